@@ -1,0 +1,60 @@
+cmake_minimum_required(VERSION 3.25)
+project(blobtex VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(BLOBTEX_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(BLOBTEX_WERROR "Treat warnings as errors" OFF)
+option(BLOBTEX_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+find_package(glm REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+
+# Warning flags shared by every target of ours.
+add_library(blobtex_warnings INTERFACE)
+target_compile_options(blobtex_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow)
+if(BLOBTEX_WERROR)
+  target_compile_options(blobtex_warnings INTERFACE -Werror)
+endif()
+if(BLOBTEX_SANITIZE)
+  target_compile_options(blobtex_warnings INTERFACE -fsanitize=address,undefined
+                                                    -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  target_link_options(blobtex_warnings INTERFACE -fsanitize=address,undefined)
+endif()
+
+file(GLOB_RECURSE BLOBTEX_SOURCES CONFIGURE_DEPENDS src/*.cpp)
+list(FILTER BLOBTEX_SOURCES EXCLUDE REGEX "_test\\.cpp$")
+add_library(blobtex ${BLOBTEX_SOURCES})
+add_library(blobtex::blobtex ALIAS blobtex)
+target_include_directories(blobtex PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(blobtex PUBLIC glm::glm blobtex_warnings PRIVATE yaml-cpp PkgConfig::STB)
+
+file(GLOB BLOBTEX_CLI_SOURCES CONFIGURE_DEPENDS cli/*.cpp)
+add_executable(blobtex_cli ${BLOBTEX_CLI_SOURCES})
+set_target_properties(blobtex_cli PROPERTIES OUTPUT_NAME blobtex)
+target_link_libraries(blobtex_cli PRIVATE blobtex CLI11::CLI11 nlohmann_json::nlohmann_json)
+
+if(BLOBTEX_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  file(GLOB_RECURSE BLOBTEX_TEST_SOURCES CONFIGURE_DEPENDS src/*_test.cpp tests/*.cpp)
+  add_executable(blobtex_tests ${BLOBTEX_TEST_SOURCES})
+  target_include_directories(blobtex_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tests)
+  target_link_libraries(blobtex_tests PRIVATE blobtex GTest::gtest_main nlohmann_json::nlohmann_json)
+  target_compile_definitions(blobtex_tests PRIVATE
+    BLOBTEX_CLI_PATH="$<TARGET_FILE:blobtex_cli>"
+    BLOBTEX_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+  add_dependencies(blobtex_tests blobtex_cli)
+  gtest_discover_tests(blobtex_tests DISCOVERY_TIMEOUT 60)
+endif()

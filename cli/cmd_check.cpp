@@ -1,0 +1,77 @@
+// `blobtex check [SCENE]`: validate a scene and print a short summary.
+#include <cstdio>
+#include <functional>
+#include <map>
+#include <sstream>
+
+#include "blobtex/io/examples.h"
+#include "commands.h"
+
+namespace blobtex::cli {
+
+namespace {
+
+std::string Counts(const std::map<std::string, int>& counts) {
+    std::string s;
+    for (const auto& [kind, n] : counts)
+        s += (s.empty() ? "" : ", ") + kind + " " + std::to_string(n);
+    return s;
+}
+
+void PrintSummary(const Scene& scene) {
+    std::map<std::string, int> prims, nodes;
+    int depth = 0, nodeCount = 0;
+    std::function<void(const Node&, int)> walk = [&](const Node& n, int d) {
+        ++nodeCount;
+        ++nodes[n.Kind()];
+        depth = std::max(depth, d);
+        n.ForEachChild([&](const Node& c) { walk(c, d + 1); });
+    };
+    walk(*scene.model, 1);
+    for (const Primitive* p : scene.primitives) ++prims[p->Kind()];
+    int textured = 0;
+    for (const Primitive* p : scene.primitives) textured += !p->GetAttributes().texture.empty();
+
+    std::ostringstream box;
+    box << scene.model->SupportBox();
+    std::printf("scene: %s\n", scene.source.c_str());
+    std::printf("primitives: %zu (%s), %d textured\n", scene.primitives.size(),
+                Counts(prims).c_str(), textured);
+    std::printf("nodes: %d (%s), depth %d\n", nodeCount, Counts(nodes).c_str(), depth);
+    std::printf("support bounds: %s\n", box.str().c_str());
+    std::printf("iso: %g\n", scene.iso);
+    std::printf("image: %dx%d, %d spp; %zu light(s)\n", scene.image.width, scene.image.height,
+                scene.image.spp, scene.lights.size());
+    std::string tex;
+    for (const auto& [name, t] : scene.textures) {
+        tex += (tex.empty() ? "" : ", ") + name + " (";
+        switch (t.kind) {
+            case TextureKind::File:
+                tex += "file " + std::to_string(t.image->width) + "x" +
+                       std::to_string(t.image->height);
+                break;
+            case TextureKind::Checker:
+                tex += "checker " + std::to_string(t.cellsU) + "x" + std::to_string(t.cellsV);
+                break;
+            case TextureKind::Uv:
+                tex += "uv";
+                break;
+        }
+        tex += ")";
+    }
+    std::printf("textures: %zu%s%s\n", scene.textures.size(), tex.empty() ? "" : ": ", tex.c_str());
+    std::printf("ok\n");
+}
+
+}  // namespace
+
+void RegisterCheck(CLI::App& app) {
+    auto* cmd = app.add_subcommand("check", "Validate a scene and print a summary");
+    auto scene = std::make_shared<std::string>();
+    cmd->add_option(
+        "scene", *scene,
+        "Scene file (YAML or JSON), or a built-in example name; default: the default example");
+    cmd->callback([scene] { PrintSummary(LoadSceneArgument(*scene)); });
+}
+
+}  // namespace blobtex::cli

@@ -1,0 +1,100 @@
+// `blobtex probe SCENE [--points FILE] [--onto-surface]`: evaluate the model at points read
+// as `x y z` lines and write one JSON object per line (DESIGN.md §5).
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <limits>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "blobtex/attrib/attribute.h"
+#include "blobtex/blobtree/surface_projection.h"
+#include "blobtex/io/examples.h"
+#include "commands.h"
+
+namespace blobtex::cli {
+
+namespace {
+
+struct ProbeOptions {
+    std::string scene;
+    std::string points;  // empty: stdin
+    bool ontoSurface = false;
+};
+
+nlohmann::ordered_json Json(const Vec3& v) {
+    return nlohmann::ordered_json::array({v.x, v.y, v.z});
+}
+
+nlohmann::ordered_json Describe(const Scene& scene, const Vec3& p) {
+    nlohmann::ordered_json out;
+    const FieldSample s = scene.model->Sample(p);
+    out["point"] = Json(p);
+    out["field"] = s.value;
+    out["gradient"] = Json(s.gradient);
+    const std::vector<PrimitiveWeight> weights = AttributeWeights(*scene.model, p);
+    out["primitives"] = nlohmann::ordered_json::array();
+    for (const PrimitiveWeight& w : weights)
+        out["primitives"].push_back({{"name", w.primitive->Name()}, {"weight", w.weight}});
+    out["color"] = weights.empty() ? nlohmann::ordered_json(nullptr)
+                                   : Json(InterpolateAttributes(weights).color);
+    return out;
+}
+
+void Run(const ProbeOptions& opt) {
+    const Scene scene = LoadSceneArgument(opt.scene);
+    std::ifstream file;
+    std::istream* in = &std::cin;
+    const std::string inName = opt.points.empty() ? "<stdin>" : opt.points;
+    if (!opt.points.empty()) {
+        file.open(opt.points);
+        if (!file) throw Error(FileLoc{opt.points}, "cannot open points file");
+        in = &file;
+    }
+    double minRadius = std::numeric_limits<double>::infinity();
+    for (const Primitive* p : scene.primitives)
+        minRadius = std::min(minRadius, p->GetSkeleton().MinSupportRadius());
+
+    std::string line;
+    for (int lineNo = 1; std::getline(*in, line); ++lineNo) {
+        const size_t first = line.find_first_not_of(" \t\r");
+        if (first == std::string::npos || line[first] == '#') continue;
+        std::istringstream ls(line);
+        double x, y, z;
+        std::string extra;
+        if (!(ls >> x >> y >> z) || (ls >> extra) || !std::isfinite(x) || !std::isfinite(y) ||
+            !std::isfinite(z))
+            throw Error(FileLoc{inName, lineNo, static_cast<int>(first) + 1},
+                        "expected three finite numbers 'x y z'");
+        const Vec3 p(x, y, z);
+        nlohmann::ordered_json out;
+        if (opt.ontoSurface) {
+            const SurfaceProjection proj =
+                ProjectOntoSurface(*scene.model, scene.iso, p, 0.25 * minRadius);
+            out = Describe(scene, proj.point.value_or(p));
+            out["input"] = Json(p);
+            if (!proj.point) out["error"] = proj.error;
+        } else {
+            out = Describe(scene, p);
+        }
+        std::printf("%s\n", out.dump().c_str());
+        std::fflush(stdout);
+    }
+}
+
+}  // namespace
+
+void RegisterProbe(CLI::App& app) {
+    auto* cmd = app.add_subcommand("probe",
+                                   "Evaluate field, gradient and eq.-3 weights at points read as "
+                                   "'x y z' lines; one JSON object per line");
+    auto opt = std::make_shared<ProbeOptions>();
+    cmd->add_option("scene", opt->scene, "Scene file or built-in example name")->required();
+    cmd->add_option("--points", opt->points, "Read points from FILE instead of stdin");
+    cmd->add_flag("--onto-surface", opt->ontoSurface,
+                  "First move each point along the gradient onto F = iso");
+    cmd->callback([opt] { Run(*opt); });
+}
+
+}  // namespace blobtex::cli

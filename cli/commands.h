@@ -1,0 +1,16 @@
+// The subcommands of the blobtex command line; each lives in its own cmd_*.cpp and only
+// fills settings and calls the library (the CLI is glue).
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+namespace blobtex::cli {
+
+// The process exit code a subcommand's callback sets (0 unless it says otherwise).
+int& ExitCode();
+
+void RegisterCheck(CLI::App& app);
+void RegisterProbe(CLI::App& app);
+void RegisterExamples(CLI::App& app);
+
+}  // namespace blobtex::cli

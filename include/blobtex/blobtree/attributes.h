@@ -1,0 +1,21 @@
+// Per-primitive surface attributes, blended by field weight (eq. 3). All are linear, so a
+// blend is a weighted sum. Colours are linear RGB.
+#pragma once
+
+#include <string>
+
+#include "blobtex/math/vec.h"
+
+namespace blobtex {
+
+struct Attributes {
+    Vec3 color{0.8, 0.8, 0.8};  // light grey unless the scene says otherwise
+    double specular = 0.3;      // Blinn–Phong specular weight
+    double shininess = 40;      // Blinn–Phong exponent
+    double transparency = 0;    // 0 opaque .. 1 clear
+    double reflection = 0;      // mirror weight (renderer issue)
+    std::string texture;        // name in the scene's `textures`, empty for none
+    bool modulate = false;      // texture multiplies the colour instead of replacing it
+};
+
+}  // namespace blobtex

@@ -1,0 +1,36 @@
+// Controlled blending (Guy & Wyvill, the paper's [8]): children blend (sum) only with their
+// neighbours in a blend graph; elsewhere they meet as a union.
+//
+// Paper note: [8] sums the most contributing child with its neighbours, which jumps where
+// that child changes between two non-neighbours with different neighbourhoods. We take
+// F = max over the maximal cliques K of the graph of Σ_{i∈K} F_i: continuous, a plain sum when
+// the graph is complete, a union when it has no edges, and children joined only through a
+// third (a chain a–b–c) never blend with each other. Attributes come from the active clique.
+#pragma once
+
+#include <utility>
+
+#include "blobtex/blobtree/composite.h"
+
+namespace blobtex {
+
+class ControlledBlend final : public CompositeNode {
+  public:
+    // edges: pairs of child indices (each < children.size(), no self-loops).
+    ControlledBlend(std::vector<std::unique_ptr<Node>> children,
+                    const std::vector<std::pair<size_t, size_t>>& edges);
+    std::string Kind() const override { return "controlled"; }
+    double Value(const Vec3& p) const noexcept override;
+    FieldSample Sample(const Vec3& p) const noexcept override;
+    void AccumulateWeights(const Vec3& p, double scale,
+                           std::vector<PrimitiveWeight>& out) const override;
+    Interval ValueBound(const Ball& region) const noexcept override;
+    double LipschitzBound(const Ball& region) const noexcept override;
+    const std::vector<std::vector<size_t>>& Cliques() const { return cliques_; }
+
+  private:
+    size_t ActiveClique(const std::vector<double>& values) const noexcept;
+    std::vector<std::vector<size_t>> cliques_;
+};
+
+}  // namespace blobtex

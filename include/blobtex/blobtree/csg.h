@@ -1,0 +1,32 @@
+// CSG on fields: union max(F_1, …), intersection min(F_1, …), difference min(F_1, 1 - F_2).
+// Through these nodes the attributes of the active child (the one that sets F) pass.
+// Gradients are those of the active child (one-sided where two children tie).
+#pragma once
+
+#include "blobtex/blobtree/composite.h"
+
+namespace blobtex {
+
+enum class CsgOp { Union, Intersection, Difference };
+
+class CsgNode final : public CompositeNode {
+  public:
+    // Precondition: Difference has exactly two children; the others at least one.
+    CsgNode(CsgOp op, std::vector<std::unique_ptr<Node>> children);
+    std::string Kind() const override;
+    double Value(const Vec3& p) const noexcept override;
+    FieldSample Sample(const Vec3& p) const noexcept override;
+    void AccumulateWeights(const Vec3& p, double scale,
+                           std::vector<PrimitiveWeight>& out) const override;
+    Interval ValueBound(const Ball& region) const noexcept override;
+    double LipschitzBound(const Ball& region) const noexcept override;
+    Box SupportBox() const override;
+    CsgOp Op() const { return op_; }
+
+  private:
+    // The child that sets F at p, and whether its field enters negated (1 - F_2).
+    size_t ActiveChild(const Vec3& p, bool* negated) const noexcept;
+    CsgOp op_;
+};
+
+}  // namespace blobtex

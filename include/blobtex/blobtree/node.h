@@ -1,0 +1,55 @@
+// The BlobTree node interface (DESIGN.md §3). A node is a scalar field F over space with
+// inside F > T. Every node answers, for a point: value, analytic gradient and attribute
+// weights; for a region (a ball, so boxes and segments too): an interval bound of its value
+// and a Lipschitz bound of its field; and it has a box outside which F ≤ 0.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "blobtex/math/box.h"
+#include "blobtex/math/interval.h"
+
+namespace blobtex {
+
+class Primitive;
+
+struct FieldSample {
+    double value = 0;
+    Vec3 gradient{0};  // ∇F: points inward (towards larger F)
+};
+
+// One primitive's share in an attribute blend (eq. 3 as corrected in DESIGN.md §1).
+struct PrimitiveWeight {
+    const Primitive* primitive = nullptr;
+    double weight = 0;
+};
+
+class Node {
+  public:
+    virtual ~Node() = default;
+
+    // A short name of the node type, as in scene files ("blend", "point", ...).
+    virtual std::string Kind() const = 0;
+    virtual double Value(const Vec3& p) const noexcept = 0;
+    virtual FieldSample Sample(const Vec3& p) const noexcept = 0;
+    // Appends the primitives whose attributes are active at p with shares summing to `scale`
+    // (nothing if no primitive contributes: F ≤ 0 there).
+    virtual void AccumulateWeights(const Vec3& p, double scale,
+                                   std::vector<PrimitiveWeight>& out) const = 0;
+    // Contains F over the ball.
+    virtual Interval ValueBound(const Ball& region) const noexcept = 0;
+    // Bounds |∇F| over the ball (so |F(x) - F(y)| ≤ L |x - y| for x, y in it).
+    virtual double LipschitzBound(const Ball& region) const noexcept = 0;
+    // F ≤ 0 outside this box.
+    virtual Box SupportBox() const = 0;
+    virtual void ForEachChild(const std::function<void(const Node&)>& visit) const = 0;
+
+    Interval ValueBound(const Box& box) const noexcept { return ValueBound(Ball::Bounding(box)); }
+    double LipschitzBound(const Vec3& a, const Vec3& b) const noexcept {
+        return LipschitzBound(Ball::Bounding(a, b));
+    }
+};
+
+}  // namespace blobtex

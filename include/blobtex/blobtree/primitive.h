@@ -1,0 +1,49 @@
+// A primitive: skeleton + kernel + strength c + attributes + a unique name. Its field is
+// c·f(r; R) (a term of eq. 1), with f the kernel, r the distance to the skeleton and R the
+// support radius there.
+#pragma once
+
+#include <memory>
+
+#include "blobtex/blobtree/attributes.h"
+#include "blobtex/blobtree/node.h"
+#include "blobtex/field/kernel.h"
+#include "blobtex/skeleton/skeleton.h"
+
+namespace blobtex {
+
+class Primitive final : public Node {
+  public:
+    Primitive(std::string name, std::unique_ptr<Skeleton> skeleton,
+              std::shared_ptr<const Kernel> kernel, double strength, Attributes attributes);
+
+    std::string Kind() const override { return skeleton_->TypeName(); }
+    double Value(const Vec3& p) const noexcept override;
+    FieldSample Sample(const Vec3& p) const noexcept override;
+    void AccumulateWeights(const Vec3& p, double scale,
+                           std::vector<PrimitiveWeight>& out) const override;
+    Interval ValueBound(const Ball& region) const noexcept override;
+    double LipschitzBound(const Ball& region) const noexcept override;
+    Box SupportBox() const override { return skeleton_->SupportBox(); }
+    void ForEachChild(const std::function<void(const Node&)>&) const override {}
+
+    const std::string& Name() const { return name_; }
+    const Skeleton& GetSkeleton() const { return *skeleton_; }
+    const Kernel& GetKernel() const { return *kernel_; }
+    double Strength() const { return strength_; }
+    const Attributes& GetAttributes() const { return attributes_; }
+    // The distance from the skeleton of a lone primitive's surface F = iso (where c·f = T).
+    double SurfaceDistance(double iso) const;
+
+  private:
+    // The interval of distances to the skeleton over the ball: distance is 1-Lipschitz.
+    Interval DistanceBound(const Ball& region) const noexcept;
+
+    std::string name_;
+    std::unique_ptr<Skeleton> skeleton_;
+    std::shared_ptr<const Kernel> kernel_;
+    double strength_;
+    Attributes attributes_;
+};
+
+}  // namespace blobtex

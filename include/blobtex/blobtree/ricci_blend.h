@@ -1,0 +1,27 @@
+// Ricci's generalised blend F = (Σ max(F_i, 0)^n)^(1/n), n ≥ 1: n = 1 is the sum of positive
+// parts, n → ∞ tends to the union (max). Attribute shares are F_i^n / Σ F_j^n.
+#pragma once
+
+#include "blobtex/blobtree/composite.h"
+
+namespace blobtex {
+
+class RicciBlend final : public CompositeNode {
+  public:
+    RicciBlend(double n, std::vector<std::unique_ptr<Node>> children)
+        : CompositeNode(std::move(children)), n_(n) {}
+    std::string Kind() const override { return "ricci"; }
+    double Value(const Vec3& p) const noexcept override;
+    FieldSample Sample(const Vec3& p) const noexcept override;
+    void AccumulateWeights(const Vec3& p, double scale,
+                           std::vector<PrimitiveWeight>& out) const override;
+    Interval ValueBound(const Ball& region) const noexcept override;
+    // The n-norm has a gradient of dual-norm 1 in the children, so |∇F| ≤ Σ L_i.
+    double LipschitzBound(const Ball& region) const noexcept override;
+    double Exponent() const { return n_; }
+
+  private:
+    double n_;
+};
+
+}  // namespace blobtex

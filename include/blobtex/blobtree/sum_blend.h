@@ -1,0 +1,26 @@
+// Eq. 1: the sum blend F = Σ F_i of its children (for primitives, Σ c_i f_i(r_i)).
+//
+// Attribute weights (eq. 3, corrected in DESIGN.md §1): child i's share is
+// max(F_i, 0) / Σ max(F_j, 0), so for primitives w_i = c_i f_i / Σ c_j f_j.
+// Paper note: eq. 3 divides by the iso level L, which normalises only on the surface of a sum
+// of unit-strength primitives; dividing by the sum is identical there and exact everywhere.
+// Negative-strength children carve the surface but lend no attributes.
+#pragma once
+
+#include "blobtex/blobtree/composite.h"
+
+namespace blobtex {
+
+class SumBlend final : public CompositeNode {
+  public:
+    using CompositeNode::CompositeNode;
+    std::string Kind() const override { return "blend"; }
+    double Value(const Vec3& p) const noexcept override;
+    FieldSample Sample(const Vec3& p) const noexcept override;
+    void AccumulateWeights(const Vec3& p, double scale,
+                           std::vector<PrimitiveWeight>& out) const override;
+    Interval ValueBound(const Ball& region) const noexcept override;
+    double LipschitzBound(const Ball& region) const noexcept override;
+};
+
+}  // namespace blobtex

@@ -1,0 +1,42 @@
+// An affine transform of a subtree: F(p) = G(localFromWorld p), ∇F = Aᵀ ∇G with A the linear
+// part of localFromWorld. Bounds map a ball to a ball of radius ρ‖A‖₂.
+#pragma once
+
+#include <memory>
+
+#include "blobtex/blobtree/node.h"
+
+namespace blobtex {
+
+struct Affine {
+    Mat3 linear{1.0};
+    Vec3 offset{0};
+    Vec3 Apply(const Vec3& p) const { return linear * p + offset; }
+    Affine Inverse() const;
+};
+
+class TransformNode final : public Node {
+  public:
+    // Precondition: worldFromLocal is invertible.
+    TransformNode(const Affine& worldFromLocal, std::unique_ptr<Node> child);
+    std::string Kind() const override { return "transform"; }
+    double Value(const Vec3& p) const noexcept override;
+    FieldSample Sample(const Vec3& p) const noexcept override;
+    void AccumulateWeights(const Vec3& p, double scale,
+                           std::vector<PrimitiveWeight>& out) const override;
+    Interval ValueBound(const Ball& region) const noexcept override;
+    double LipschitzBound(const Ball& region) const noexcept override;
+    Box SupportBox() const override;
+    void ForEachChild(const std::function<void(const Node&)>& visit) const override {
+        visit(*child_);
+    }
+    const Affine& WorldFromLocal() const { return worldFromLocal_; }
+    const Affine& LocalFromWorld() const { return localFromWorld_; }
+
+  private:
+    Affine worldFromLocal_, localFromWorld_;
+    double localStretch_;  // ‖linear part of localFromWorld‖₂
+    std::unique_ptr<Node> child_;
+};
+
+}  // namespace blobtex

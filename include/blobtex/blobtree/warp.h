@@ -1,0 +1,100 @@
+// Barr's global deformations (twist, taper, bend) as BlobTree nodes. A warp W maps the child's
+// local space to world space; the node evaluates the child at W⁻¹(p), and gradients follow the
+// chain rule ∇F = J_{W⁻¹}ᵀ ∇G(W⁻¹ p). Bounds map a ball of radius ρ around c to a ball of radius
+// ρ·sup‖J_{W⁻¹}‖₂ around W⁻¹(c) (the mean value theorem along segments in the ball).
+// All three act about the local y axis; wrap them in a transform for other axes.
+#pragma once
+
+#include <memory>
+
+#include "blobtex/blobtree/node.h"
+
+namespace blobtex {
+
+class Warp {
+  public:
+    virtual ~Warp() = default;
+    virtual std::string Kind() const = 0;
+    virtual Vec3 Inverse(const Vec3& p) const noexcept = 0;
+    // Columns are ∂W⁻¹/∂p_x, ∂W⁻¹/∂p_y, ∂W⁻¹/∂p_z.
+    virtual Mat3 InverseJacobian(const Vec3& p) const noexcept = 0;
+    // An upper bound of ‖J_{W⁻¹}‖₂ over the ball.
+    virtual double InverseStretchBound(const Ball& region) const noexcept = 0;
+    // A box containing W(local).
+    virtual Box ForwardBox(const Box& local) const = 0;
+};
+
+// Twist: rotates each slice y = const about the y axis by rate·y radians.
+class TwistWarp final : public Warp {
+  public:
+    explicit TwistWarp(double radiansPerUnit) : k_(radiansPerUnit) {}
+    std::string Kind() const override { return "twist"; }
+    Vec3 Inverse(const Vec3& p) const noexcept override;
+    Mat3 InverseJacobian(const Vec3& p) const noexcept override;
+    double InverseStretchBound(const Ball& region) const noexcept override;
+    Box ForwardBox(const Box& local) const override;
+
+  private:
+    double k_;
+};
+
+// Taper: scales x and z by s(y), linear from scaleFrom at y = from to scaleTo at y = to and
+// constant beyond. Precondition: from < to, both scales > 0.
+class TaperWarp final : public Warp {
+  public:
+    TaperWarp(double from, double to, double scaleFrom, double scaleTo)
+        : y0_(from), y1_(to), s0_(scaleFrom), s1_(scaleTo) {}
+    std::string Kind() const override { return "taper"; }
+    Vec3 Inverse(const Vec3& p) const noexcept override;
+    Mat3 InverseJacobian(const Vec3& p) const noexcept override;
+    double InverseStretchBound(const Ball& region) const noexcept override;
+    Box ForwardBox(const Box& local) const override;
+
+  private:
+    double Scale(double y) const noexcept;
+    double ScaleSlope(double y) const noexcept;
+    double y0_, y1_, s0_, s1_;
+};
+
+// Bend: bends the y axis into a circular arc of curvature `rate` (radians per unit length)
+// in the xy plane, towards +x for rate > 0 (towards -x for rate < 0). The local y range
+// (-π/|rate|, π/|rate|] fills the whole circle; beyond it the child is not seen.
+// Precondition: rate ≠ 0.
+class BendWarp final : public Warp {
+  public:
+    explicit BendWarp(double rate) : k_(std::abs(rate)), mirror_(rate < 0) {}
+    std::string Kind() const override { return "bend"; }
+    Vec3 Inverse(const Vec3& p) const noexcept override;
+    Mat3 InverseJacobian(const Vec3& p) const noexcept override;
+    double InverseStretchBound(const Ball& region) const noexcept override;
+    Box ForwardBox(const Box& local) const override;
+
+  private:
+    Vec3 Mirrored(const Vec3& p) const noexcept { return mirror_ ? Vec3(-p.x, p.y, p.z) : p; }
+    double k_;
+    bool mirror_;
+};
+
+class WarpNode final : public Node {
+  public:
+    WarpNode(std::unique_ptr<Warp> warp, std::unique_ptr<Node> child)
+        : warp_(std::move(warp)), child_(std::move(child)) {}
+    std::string Kind() const override { return warp_->Kind(); }
+    double Value(const Vec3& p) const noexcept override;
+    FieldSample Sample(const Vec3& p) const noexcept override;
+    void AccumulateWeights(const Vec3& p, double scale,
+                           std::vector<PrimitiveWeight>& out) const override;
+    Interval ValueBound(const Ball& region) const noexcept override;
+    double LipschitzBound(const Ball& region) const noexcept override;
+    Box SupportBox() const override { return warp_->ForwardBox(child_->SupportBox()); }
+    void ForEachChild(const std::function<void(const Node&)>& visit) const override {
+        visit(*child_);
+    }
+    const Warp& GetWarp() const { return *warp_; }
+
+  private:
+    std::unique_ptr<Warp> warp_;
+    std::unique_ptr<Node> child_;
+};
+
+}  // namespace blobtex

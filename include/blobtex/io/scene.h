@@ -1,0 +1,67 @@
+// A parsed scene: settings, textures and the BlobTree model. Keys and defaults are documented
+// in docs/scene-format.md; the parser is strict (unknown keys and bad values are errors with
+// file:line:column).
+#pragma once
+
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "blobtex/blobtree/node.h"
+#include "blobtex/blobtree/primitive.h"
+#include "blobtex/core/error.h"
+#include "blobtex/io/image.h"
+
+namespace blobtex {
+
+struct Camera {
+    Vec3 eye{0, 0, 8};
+    Vec3 target{0, 0, 0};
+    Vec3 up{0, 1, 0};
+    double fov = 40;  // vertical field of view, degrees
+};
+
+struct ImageSettings {
+    int width = 640;
+    int height = 480;
+    int spp = 4;
+};
+
+struct Light {
+    Vec3 position{6, 8, 10};
+    Vec3 color{1, 1, 1};
+};
+
+enum class TextureKind { File, Checker, Uv };
+
+struct TextureSpec {
+    std::string name;
+    TextureKind kind = TextureKind::Uv;
+    std::string file;                    // resolved path (File)
+    std::shared_ptr<const Image> image;  // decoded (File)
+    int cellsU = 8, cellsV = 8;          // Checker
+    Vec3 colors[2] = {Vec3(0.9), Vec3(0.1)};
+    FileLoc loc;
+};
+
+struct Scene {
+    std::string source;  // the file name, or "<builtin:NAME>"
+    double iso = 0.5;
+    Camera camera;
+    ImageSettings image;
+    std::vector<Light> lights;
+    Vec3 background{0.9, 0.9, 1.0};
+    std::map<std::string, TextureSpec> textures;
+    std::unique_ptr<Node> model;
+    std::vector<const Primitive*> primitives;  // every primitive of the model, in file order
+};
+
+// Parses scene text (YAML or JSON). `source` names it in errors; texture paths are relative
+// to `baseDir`. Throws Error with file:line:column on any bad input.
+Scene ParseScene(const std::string& text, const std::string& source, const std::string& baseDir);
+
+// Reads and parses a scene file. Throws Error if it cannot be read or is bad.
+Scene LoadScene(const std::string& path);
+
+}  // namespace blobtex

@@ -1,0 +1,35 @@
+// A circle skeleton (§4.1.5): radius a in the plane through `center` with unit `normal`;
+// toroidal support of radius R. Closest().param is the in-plane angle in [0, 2π) from the
+// seam direction (the seam vector made perpendicular to the normal). On the axis, where every
+// circle point is closest, the seam point is taken.
+#pragma once
+
+#include "blobtex/skeleton/skeleton.h"
+
+namespace blobtex {
+
+class CircleSkeleton final : public Skeleton {
+  public:
+    // Precondition: normal and seam are non-zero and not parallel (the parser checks).
+    CircleSkeleton(const Vec3& center, const Vec3& normal, double circleRadius, double radius,
+                   const Vec3& seam = Vec3(1, 0, 0));
+
+    std::string TypeName() const override { return "circle"; }
+    SkeletonQuery Closest(const Vec3& p) const noexcept override;
+    double MinSupportRadius() const noexcept override { return radius_; }
+    double MaxSupportRadius() const noexcept override { return radius_; }
+    Box SupportBox() const override;
+    bool SegmentMeetsSupport(const Vec3& a, const Vec3& b) const noexcept override;
+
+    const Vec3& Center() const { return center_; }
+    const Vec3& Normal() const { return normal_; }
+    double CircleRadius() const { return circleRadius_; }
+
+  private:
+    bool Inside(const Vec3& p) const noexcept;
+    Vec3 center_, normal_;
+    Vec3 e1_, e2_;  // in-plane frame: e1 along the seam, e2 = normal × e1
+    double circleRadius_, radius_;
+};
+
+}  // namespace blobtex

@@ -1,0 +1,34 @@
+// A poly-line skeleton (§4.1.4): n segments through n + 1 vertices, one support radius R.
+// Its distance is the minimum over its segments (the paper's appendix is missing; a minimum,
+// unlike a sum of segment fields, has no bulge at the joints). Closest().param is the arc
+// length of the closest point from the first vertex; .segment its segment.
+#pragma once
+
+#include <vector>
+
+#include "blobtex/skeleton/skeleton.h"
+
+namespace blobtex {
+
+class PolylineSkeleton final : public Skeleton {
+  public:
+    // Precondition: at least two vertices, no zero-length segment.
+    PolylineSkeleton(std::vector<Vec3> vertices, double radius);
+
+    std::string TypeName() const override { return "polyline"; }
+    SkeletonQuery Closest(const Vec3& p) const noexcept override;
+    double MinSupportRadius() const noexcept override { return radius_; }
+    double MaxSupportRadius() const noexcept override { return radius_; }
+    Box SupportBox() const override;
+    bool SegmentMeetsSupport(const Vec3& a, const Vec3& b) const noexcept override;
+
+    const std::vector<Vec3>& Vertices() const { return vertices_; }
+    double Length() const { return arcLength_.back(); }
+
+  private:
+    std::vector<Vec3> vertices_;
+    std::vector<double> arcLength_;  // at each vertex
+    double radius_;
+};
+
+}  // namespace blobtex

@@ -1,0 +1,18 @@
+// Shared geometry of segment skeletons (line, cone, poly-line).
+#pragma once
+
+#include "blobtex/math/vec.h"
+
+namespace blobtex::detail {
+
+// The parameter t in [0, 1] of the point of [a, b] nearest to p (a != b).
+double ClosestSegmentParameter(const Vec3& p, const Vec3& a, const Vec3& b) noexcept;
+
+// Exact test: does the segment [p0, p1] meet the open support of a segment [a, b] whose
+// support radius varies linearly from ra (at a) to rb (at b), with distances measured to the
+// clamped projection? The support is a frustum over the slab 0 ≤ t ≤ 1 and balls at the ends;
+// on each piece of [p0, p1] the test "r² - R² < 0" is a quadratic, minimised exactly.
+bool SegmentMeetsSegmentSupport(const Vec3& p0, const Vec3& p1, const Vec3& a, const Vec3& b,
+                                double ra, double rb) noexcept;
+
+}  // namespace blobtex::detail

@@ -1,0 +1,17 @@
+#!/usr/bin/env bash
+# Builds blobtex twice (Release with warnings as errors; Debug with AddressSanitizer and
+# UndefinedBehaviorSanitizer) and runs the whole test suite in both.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+jobs="$(nproc 2>/dev/null || echo 2)"
+for variant in release sanitize; do
+  if [ "$variant" = release ]; then
+    flags=(-DCMAKE_BUILD_TYPE=Release -DBLOBTEX_WERROR=ON)
+  else
+    flags=(-DCMAKE_BUILD_TYPE=Debug -DBLOBTEX_WERROR=ON -DBLOBTEX_SANITIZE=ON)
+  fi
+  cmake -S . -B "build/$variant" -G Ninja "${flags[@]}"
+  cmake --build "build/$variant" -j "$jobs"
+  ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+    ctest --test-dir "build/$variant" --output-on-failure -j "$jobs"
+done

@@ -1,0 +1,124 @@
+#include "blobtex/blobtree/controlled_blend.h"
+
+#include <algorithm>
+
+#include "blobtex/core/error.h"
+
+namespace blobtex {
+
+namespace {
+// Bron–Kerbosch with pivoting over a small dense adjacency matrix.
+void MaximalCliques(const std::vector<std::vector<bool>>& adj, std::vector<size_t> r,
+                    std::vector<size_t> p, std::vector<size_t> x,
+                    std::vector<std::vector<size_t>>& out) {
+    if (p.empty() && x.empty()) {
+        std::sort(r.begin(), r.end());
+        out.push_back(r);
+        return;
+    }
+    const size_t pivot = !p.empty() ? p.front() : x.front();
+    const std::vector<size_t> candidates = p;
+    for (size_t v : candidates) {
+        if (adj[pivot][v]) continue;
+        std::vector<size_t> r2 = r, p2, x2;
+        r2.push_back(v);
+        for (size_t u : p)
+            if (adj[v][u]) p2.push_back(u);
+        for (size_t u : x)
+            if (adj[v][u]) x2.push_back(u);
+        MaximalCliques(adj, r2, p2, x2, out);
+        p.erase(std::find(p.begin(), p.end(), v));
+        x.push_back(v);
+    }
+}
+}  // namespace
+
+ControlledBlend::ControlledBlend(std::vector<std::unique_ptr<Node>> children,
+                                 const std::vector<std::pair<size_t, size_t>>& edges)
+    : CompositeNode(std::move(children)) {
+    const size_t n = children_.size();
+    std::vector<std::vector<bool>> adj(n, std::vector<bool>(n, false));
+    for (auto [a, b] : edges) {
+        BLOBTEX_CHECK(a < n && b < n && a != b);
+        adj[a][b] = adj[b][a] = true;
+    }
+    std::vector<size_t> all(n);
+    for (size_t i = 0; i < n; ++i) all[i] = i;
+    MaximalCliques(adj, {}, all, {}, cliques_);
+    std::sort(cliques_.begin(), cliques_.end());
+}
+
+size_t ControlledBlend::ActiveClique(const std::vector<double>& values) const noexcept {
+    size_t best = 0;
+    double bestSum = -1e300;
+    for (size_t k = 0; k < cliques_.size(); ++k) {
+        double sum = 0;
+        for (size_t i : cliques_[k]) sum += values[i];
+        if (sum > bestSum) {
+            bestSum = sum;
+            best = k;
+        }
+    }
+    return best;
+}
+
+double ControlledBlend::Value(const Vec3& p) const noexcept {
+    std::vector<double> v(children_.size());
+    for (size_t i = 0; i < v.size(); ++i) v[i] = children_[i]->Value(p);
+    double sum = 0;
+    for (size_t i : cliques_[ActiveClique(v)]) sum += v[i];
+    return sum;
+}
+
+FieldSample ControlledBlend::Sample(const Vec3& p) const noexcept {
+    std::vector<FieldSample> s(children_.size());
+    std::vector<double> v(children_.size());
+    for (size_t i = 0; i < v.size(); ++i) {
+        s[i] = children_[i]->Sample(p);
+        v[i] = s[i].value;
+    }
+    FieldSample out;
+    for (size_t i : cliques_[ActiveClique(v)]) {
+        out.value += s[i].value;
+        out.gradient += s[i].gradient;
+    }
+    return out;
+}
+
+void ControlledBlend::AccumulateWeights(const Vec3& p, double scale,
+                                        std::vector<PrimitiveWeight>& out) const {
+    std::vector<double> v(children_.size());
+    for (size_t i = 0; i < v.size(); ++i) v[i] = children_[i]->Value(p);
+    const std::vector<size_t>& clique = cliques_[ActiveClique(v)];
+    double total = 0;
+    for (size_t i : clique) total += std::max(0.0, v[i]);
+    if (!(total > 0)) return;
+    for (size_t i : clique)
+        if (v[i] > 0) children_[i]->AccumulateWeights(p, scale * v[i] / total, out);
+}
+
+Interval ControlledBlend::ValueBound(const Ball& region) const noexcept {
+    std::vector<Interval> b(children_.size());
+    for (size_t i = 0; i < b.size(); ++i) b[i] = children_[i]->ValueBound(region);
+    Interval best{-1e300, -1e300};
+    for (const auto& clique : cliques_) {
+        Interval sum(0);
+        for (size_t i : clique) sum += b[i];
+        best = Max(best, sum);
+    }
+    return best;
+}
+
+double ControlledBlend::LipschitzBound(const Ball& region) const noexcept {
+    std::vector<double> l(children_.size());
+    for (size_t i = 0; i < l.size(); ++i) l[i] = children_[i]->LipschitzBound(region);
+    double best = 0;
+    for (const auto& clique : cliques_) {
+        double sum = 0;
+        for (size_t i : clique) sum += l[i];
+        best = std::max(best, sum);
+    }
+    return best;
+}
+
+}  // namespace blobtex

@@ -1,0 +1,107 @@
+#include "blobtex/blobtree/csg.h"
+
+#include <algorithm>
+
+#include "blobtex/core/error.h"
+
+namespace blobtex {
+
+CsgNode::CsgNode(CsgOp op, std::vector<std::unique_ptr<Node>> children)
+    : CompositeNode(std::move(children)), op_(op) {
+    BLOBTEX_CHECK(!children_.empty());
+    BLOBTEX_CHECK(op_ != CsgOp::Difference || children_.size() == 2);
+}
+
+std::string CsgNode::Kind() const {
+    switch (op_) {
+        case CsgOp::Union:
+            return "union";
+        case CsgOp::Intersection:
+            return "intersection";
+        case CsgOp::Difference:
+            return "difference";
+    }
+    return "csg";
+}
+
+size_t CsgNode::ActiveChild(const Vec3& p, bool* negated) const noexcept {
+    *negated = false;
+    if (op_ == CsgOp::Difference) {
+        const double f1 = children_[0]->Value(p), f2 = 1 - children_[1]->Value(p);
+        if (f2 < f1) {
+            *negated = true;
+            return 1;
+        }
+        return 0;
+    }
+    size_t best = 0;
+    double bestValue = children_[0]->Value(p);
+    for (size_t i = 1; i < children_.size(); ++i) {
+        const double v = children_[i]->Value(p);
+        if (op_ == CsgOp::Union ? v > bestValue : v < bestValue) {
+            best = i;
+            bestValue = v;
+        }
+    }
+    return best;
+}
+
+double CsgNode::Value(const Vec3& p) const noexcept {
+    bool negated;
+    const size_t i = ActiveChild(p, &negated);
+    const double v = children_[i]->Value(p);
+    return negated ? 1 - v : v;
+}
+
+FieldSample CsgNode::Sample(const Vec3& p) const noexcept {
+    bool negated;
+    const size_t i = ActiveChild(p, &negated);
+    FieldSample s = children_[i]->Sample(p);
+    if (negated) {
+        s.value = 1 - s.value;
+        s.gradient = -s.gradient;
+    }
+    return s;
+}
+
+void CsgNode::AccumulateWeights(const Vec3& p, double scale,
+                                std::vector<PrimitiveWeight>& out) const {
+    bool negated;
+    const size_t i = ActiveChild(p, &negated);
+    // Where the subtracted child sets the surface, its own attributes colour the cut.
+    children_[i]->AccumulateWeights(p, scale, out);
+}
+
+Interval CsgNode::ValueBound(const Ball& region) const noexcept {
+    Interval b = children_[0]->ValueBound(region);
+    if (op_ == CsgOp::Difference) return Min(b, Interval(1) - children_[1]->ValueBound(region));
+    for (size_t i = 1; i < children_.size(); ++i) {
+        const Interval c = children_[i]->ValueBound(region);
+        b = op_ == CsgOp::Union ? Max(b, c) : Min(b, c);
+    }
+    return b;
+}
+
+double CsgNode::LipschitzBound(const Ball& region) const noexcept {
+    double l = 0;
+    for (const auto& c : children_) l = std::max(l, c->LipschitzBound(region));
+    return l;
+}
+
+Box CsgNode::SupportBox() const {
+    switch (op_) {
+        case CsgOp::Union:
+            return CompositeNode::SupportBox();
+        case CsgOp::Difference:
+            return children_[0]->SupportBox();
+        case CsgOp::Intersection: {
+            Box b = children_[0]->SupportBox();
+            for (size_t i = 1; i < children_.size(); ++i)
+                b = Intersection(b, children_[i]->SupportBox());
+            return b;
+        }
+    }
+    return {};
+}
+
+}  // namespace blobtex

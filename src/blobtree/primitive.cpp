@@ -1,0 +1,68 @@
+#include "blobtex/blobtree/primitive.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace blobtex {
+
+Primitive::Primitive(std::string name, std::unique_ptr<Skeleton> skeleton,
+                     std::shared_ptr<const Kernel> kernel, double strength, Attributes attributes)
+    : name_(std::move(name)),
+      skeleton_(std::move(skeleton)),
+      kernel_(std::move(kernel)),
+      strength_(strength),
+      attributes_(std::move(attributes)) {}
+
+double Primitive::Value(const Vec3& p) const noexcept {
+    const SkeletonQuery q = skeleton_->Closest(p);
+    return strength_ * kernel_->Value(q.distance, q.supportRadius);
+}
+
+FieldSample Primitive::Sample(const Vec3& p) const noexcept {
+    const SkeletonQuery q = skeleton_->Closest(p);
+    const double R = q.supportRadius;
+    const Vec3 offset = p - q.closest;
+    const double rSq = LengthSquared(offset);
+    const double s = rSq / (R * R);
+    if (s >= 1) return {};
+    // f = h(s), s = r²/R(p)²: ∇s = 2(p - q)/R² - 2 r²/R³ ∇R (the cone's R'(t)∇t term).
+    const Vec3 gradS = (2 / (R * R)) * offset - (2 * rSq / (R * R * R)) * q.supportRadiusGradient;
+    return {strength_ * kernel_->Profile(s), (strength_ * kernel_->ProfileDerivative(s)) * gradS};
+}
+
+void Primitive::AccumulateWeights(const Vec3& p, double scale,
+                                  std::vector<PrimitiveWeight>& out) const {
+    if (scale > 0 && Value(p) > 0) out.push_back({this, scale});
+}
+
+Interval Primitive::DistanceBound(const Ball& region) const noexcept {
+    const double d = skeleton_->Distance(region.center);
+    return {std::max(0.0, d - region.radius), d + region.radius};
+}
+
+Interval Primitive::ValueBound(const Ball& region) const noexcept {
+    const Interval d = DistanceBound(region);
+    // f grows with R at fixed r, so the extreme radii give the extreme values.
+    const Interval f{kernel_->ValueBound(d, skeleton_->MinSupportRadius()).lo,
+                     kernel_->ValueBound(d, skeleton_->MaxSupportRadius()).hi};
+    return strength_ * f;
+}
+
+double Primitive::LipschitzBound(const Ball& region) const noexcept {
+    const Interval d = DistanceBound(region);
+    const double rMin = skeleton_->MinSupportRadius(), rMax = skeleton_->MaxSupportRadius();
+    if (d.lo >= rMax) return 0;
+    // |∂f/∂r| over the distances, for the worst radius; plus |∂f/∂R| |∇R| for the cone.
+    double slope = std::max(kernel_->SlopeBound(d, rMin), kernel_->SlopeBound(d, rMax));
+    if (rMin != rMax) {
+        slope = kernel_->Lipschitz(rMin);  // the peak may sit at any radius in between
+        slope += kernel_->UnitRadiusSensitivity() / rMin * skeleton_->SupportRadiusSlope();
+    }
+    return std::abs(strength_) * slope;
+}
+
+double Primitive::SurfaceDistance(double iso) const {
+    return kernel_->IsoDistance(iso / strength_, skeleton_->MaxSupportRadius());
+}
+
+}  // namespace blobtex

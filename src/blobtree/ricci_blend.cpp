@@ -1,0 +1,61 @@
+#include "blobtex/blobtree/ricci_blend.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace blobtex {
+
+double RicciBlend::Value(const Vec3& p) const noexcept {
+    double sum = 0;
+    for (const auto& c : children_) sum += std::pow(std::max(0.0, c->Value(p)), n_);
+    return std::pow(sum, 1 / n_);
+}
+
+FieldSample RicciBlend::Sample(const Vec3& p) const noexcept {
+    double sum = 0;
+    std::vector<FieldSample> samples;
+    samples.reserve(children_.size());
+    for (const auto& c : children_) {
+        samples.push_back(c->Sample(p));
+        sum += std::pow(std::max(0.0, samples.back().value), n_);
+    }
+    FieldSample out;
+    out.value = std::pow(sum, 1 / n_);
+    if (out.value <= 0) return out;
+    // ∂F/∂F_i = (F_i / F)^(n-1)
+    for (const FieldSample& s : samples)
+        if (s.value > 0) out.gradient += std::pow(s.value / out.value, n_ - 1) * s.gradient;
+    return out;
+}
+
+void RicciBlend::AccumulateWeights(const Vec3& p, double scale,
+                                   std::vector<PrimitiveWeight>& out) const {
+    std::vector<double> v(children_.size());
+    double total = 0;
+    for (size_t i = 0; i < children_.size(); ++i) {
+        v[i] = std::pow(std::max(0.0, children_[i]->Value(p)), n_);
+        total += v[i];
+    }
+    if (!(total > 0)) return;
+    for (size_t i = 0; i < children_.size(); ++i)
+        if (v[i] > 0) children_[i]->AccumulateWeights(p, scale * v[i] / total, out);
+}
+
+Interval RicciBlend::ValueBound(const Ball& region) const noexcept {
+    // F is increasing in each max(F_i, 0).
+    double lo = 0, hi = 0;
+    for (const auto& c : children_) {
+        const Interval b = c->ValueBound(region);
+        lo += std::pow(std::max(0.0, b.lo), n_);
+        hi += std::pow(std::max(0.0, b.hi), n_);
+    }
+    return {std::pow(lo, 1 / n_), std::pow(hi, 1 / n_)};
+}
+
+double RicciBlend::LipschitzBound(const Ball& region) const noexcept {
+    double sum = 0;
+    for (const auto& c : children_) sum += c->LipschitzBound(region);
+    return sum;
+}
+
+}  // namespace blobtex

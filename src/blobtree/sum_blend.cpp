@@ -1,0 +1,49 @@
+#include "blobtex/blobtree/sum_blend.h"
+
+#include <algorithm>
+
+namespace blobtex {
+
+double SumBlend::Value(const Vec3& p) const noexcept {
+    double f = 0;  // eq. 1
+    for (const auto& c : children_) f += c->Value(p);
+    return f;
+}
+
+FieldSample SumBlend::Sample(const Vec3& p) const noexcept {
+    FieldSample sum;
+    for (const auto& c : children_) {
+        const FieldSample s = c->Sample(p);
+        sum.value += s.value;
+        sum.gradient += s.gradient;
+    }
+    return sum;
+}
+
+void SumBlend::AccumulateWeights(const Vec3& p, double scale,
+                                 std::vector<PrimitiveWeight>& out) const {
+    // eq. 3 (corrected): shares c_i f_i / Σ c_j f_j, over positive contributions.
+    std::vector<double> v(children_.size());
+    double total = 0;
+    for (size_t i = 0; i < children_.size(); ++i) {
+        v[i] = std::max(0.0, children_[i]->Value(p));
+        total += v[i];
+    }
+    if (!(total > 0)) return;
+    for (size_t i = 0; i < children_.size(); ++i)
+        if (v[i] > 0) children_[i]->AccumulateWeights(p, scale * v[i] / total, out);
+}
+
+Interval SumBlend::ValueBound(const Ball& region) const noexcept {
+    Interval sum(0);
+    for (const auto& c : children_) sum += c->ValueBound(region);
+    return sum;
+}
+
+double SumBlend::LipschitzBound(const Ball& region) const noexcept {
+    double sum = 0;
+    for (const auto& c : children_) sum += c->LipschitzBound(region);
+    return sum;
+}
+
+}  // namespace blobtex

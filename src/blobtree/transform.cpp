@@ -1,0 +1,49 @@
+#include "blobtex/blobtree/transform.h"
+
+namespace blobtex {
+
+Affine Affine::Inverse() const {
+    const Mat3 inv = glm::inverse(linear);
+    return {inv, -(inv * offset)};
+}
+
+TransformNode::TransformNode(const Affine& worldFromLocal, std::unique_ptr<Node> child)
+    : worldFromLocal_(worldFromLocal),
+      localFromWorld_(worldFromLocal.Inverse()),
+      localStretch_(SpectralNorm(localFromWorld_.linear)),
+      child_(std::move(child)) {}
+
+double TransformNode::Value(const Vec3& p) const noexcept {
+    return child_->Value(localFromWorld_.Apply(p));
+}
+
+FieldSample TransformNode::Sample(const Vec3& p) const noexcept {
+    FieldSample s = child_->Sample(localFromWorld_.Apply(p));
+    s.gradient = glm::transpose(localFromWorld_.linear) * s.gradient;  // chain rule
+    return s;
+}
+
+void TransformNode::AccumulateWeights(const Vec3& p, double scale,
+                                      std::vector<PrimitiveWeight>& out) const {
+    child_->AccumulateWeights(localFromWorld_.Apply(p), scale, out);
+}
+
+Interval TransformNode::ValueBound(const Ball& region) const noexcept {
+    return child_->ValueBound(
+        Ball{localFromWorld_.Apply(region.center), region.radius * localStretch_});
+}
+
+double TransformNode::LipschitzBound(const Ball& region) const noexcept {
+    return localStretch_ * child_->LipschitzBound(Ball{localFromWorld_.Apply(region.center),
+                                                       region.radius * localStretch_});
+}
+
+Box TransformNode::SupportBox() const {
+    const Box local = child_->SupportBox();
+    if (local.IsEmpty()) return local;
+    Box b;
+    for (int i = 0; i < 8; ++i) b.Extend(worldFromLocal_.Apply(local.Corner(i)));
+    return b;
+}
+
+}  // namespace blobtex

@@ -1,0 +1,129 @@
+#include "blobtex/io/examples.h"
+
+#include <filesystem>
+
+namespace blobtex {
+
+namespace {
+
+const char* const Fig7c =
+    R"(# Figure 7(c): a line skeleton blended with a point skeleton, each with its own texture.
+# The default scene of `blobtex render` and `blobtex check`.
+iso: 0.5
+camera: {eye: [0, 0, 9], target: [0, -0.3, 0], up: [0, 1, 0], fov: 40}
+image: {width: 640, height: 480, spp: 4}
+lights: [{position: [6, 8, 10], color: [1, 1, 1]}]
+background: [0.9, 0.9, 1.0]
+textures:
+  bands: {procedural: checker, cells: [8, 6], colors: [[0.9, 0.75, 0.2], [0.2, 0.3, 0.7]]}
+  tiles: {procedural: checker, cells: [12, 6], colors: [[0.95, 0.95, 0.95], [0.8, 0.15, 0.1]]}
+model:
+  blend:
+    - line: {name: arm, from: [0, -2.4, 0], to: [0, -0.2, 0], radius: 1.4, texture: bands}
+    - point: {name: ball, center: [0, 1.2, 0], radius: 2.0, texture: tiles}
+)";
+
+const char* const Fig2 =
+    R"(# Figure 2: two point skeletons blending, colour interpolated from yellow to blue (eq. 3).
+camera: {eye: [0, 0, 8], target: [0, 0, 0], up: [0, 1, 0], fov: 40}
+image: {width: 640, height: 480, spp: 4}
+lights: [{position: [6, 8, 10], color: [1, 1, 1]}]
+background: [0.9, 0.9, 1.0]
+model:
+  blend:
+    - point: {name: yellow, center: [-0.9, 0, 0], radius: 2.2, color: [0.9, 0.8, 0.1]}
+    - point: {name: blue, center: [0.9, 0, 0], radius: 2.2, color: [0.1, 0.2, 0.9]}
+)";
+
+const char* const Fig6 =
+    R"(# Figure 6: a 2D slice (z = 0) of point skeletons; trajectories map one of them.
+camera: {eye: [0, 0, 10], target: [0, 0, 0], up: [0, 1, 0], fov: 40}
+image: {width: 512, height: 512, spp: 4}
+textures:
+  dbg: {procedural: uv}
+model:
+  blend:
+    - point: {name: C, center: [0, 0, 0], radius: 2.4, texture: dbg}
+    - point: {name: left, center: [-1.9, 0.6, 0], radius: 1.8, color: [0.8, 0.3, 0.3]}
+    - point: {name: right, center: [1.7, -0.8, 0], radius: 1.6, color: [0.3, 0.7, 0.3]}
+)";
+
+const char* const Showcase =
+    R"(# Every skeleton and node type in one scene: a test bed for `check`, `probe` and renders.
+camera: {eye: [0, 2, 14], target: [0, 0, 0], up: [0, 1, 0], fov: 45}
+image: {width: 640, height: 480, spp: 2}
+textures:
+  grid: {procedural: checker, cells: [8, 4]}
+model:
+  union:
+    - blend:
+        - point: {name: head, center: [-3, 1, 0], radius: 1.6, color: [0.9, 0.7, 0.2]}
+        - cone: {name: horn, from: [-3, 1.5, 0], to: [-3, 3.5, 0], radius_from: 1.2, radius_to: 0.5}
+        - polyline: {name: worm, points: [[-4, -1, 0], [-3, 0, 0], [-2, -1, 0]], radius: 0.9}
+    - ricci:
+        n: 4
+        children:
+          - circle: {name: ring, center: [0, 0, 0], normal: [0, 1, 0], circle_radius: 1.2, radius: 0.8, texture: grid}
+          - line: {name: post, from: [0, -1.5, 0], to: [0, 1.5, 0], radius: 0.8}
+    - difference:
+        - point: {name: body, center: [3, 0, 0], radius: 2.4, color: [0.3, 0.6, 0.9]}
+        - point: {name: bite, center: [4, 0.8, 0.8], radius: 1.4}
+    - transform:
+        translate: [0, -3, 0]
+        rotate: {axis: [0, 0, 1], degrees: 90}
+        child:
+          twist:
+            rate: 30
+            child:
+              taper:
+                from: -2
+                to: 2
+                scale_from: 1.0
+                scale_to: 0.5
+                child: {line: {name: bar, from: [0, -2, 0], to: [0, 2, 0], radius: 1.0, color: [0.5, 0.8, 0.4]}}
+    - bend:
+        rate: 15
+        child: {line: {name: arch, from: [0, 3, 0], to: [0, 6, 0], radius: 0.8}}
+    - controlled:
+        children:
+          - point: {name: a, center: [-1, -5, 0], radius: 1.4}
+          - point: {name: b, center: [0, -5, 0], radius: 1.4}
+          - point: {name: c, center: [1, -5, 0], radius: 1.4}
+        edges: [[a, b], [b, c]]
+)";
+
+}  // namespace
+
+const std::vector<Example>& Examples() {
+    static const std::vector<Example> examples = {
+        {"fig7c", "Figure 7(c): a textured line blended with a textured point (the default)",
+         Fig7c},
+        {"fig2", "Figure 2: colour interpolated across the blend of two points", Fig2},
+        {"fig6", "Figure 6: point skeletons in the plane z = 0, for trajectory plots", Fig6},
+        {"showcase", "every skeleton and node type in one scene", Showcase},
+    };
+    return examples;
+}
+
+const Example* FindExample(const std::string& name) {
+    for (const Example& e : Examples())
+        if (e.name == name) return &e;
+    return nullptr;
+}
+
+Scene LoadExample(const std::string& name) {
+    const Example* e = FindExample(name);
+    if (!e) throw Error("unknown example '" + name + "' (see `blobtex examples`)");
+    return ParseScene(e->yaml, "<builtin:" + name + ">", ".");
+}
+
+Scene LoadSceneArgument(const std::string& argument) {
+    if (argument.empty()) return LoadExample(DefaultExampleName);
+    if (argument.rfind("example:", 0) == 0) return LoadExample(argument.substr(8));
+    std::error_code ec;
+    if (!std::filesystem::exists(argument, ec) && FindExample(argument))
+        return LoadExample(argument);
+    return LoadScene(argument);
+}
+
+}  // namespace blobtex

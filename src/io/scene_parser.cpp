@@ -1,0 +1,601 @@
+// The strict scene parser: YAML (and JSON) through yaml-cpp, which gives a line:column mark for
+// every node. Every key is looked up explicitly and every map is checked for keys nobody asked
+// for, so a misspelling is an error that points at it (pbrt's ReportUnused, Mitsuba's
+// unreferenced properties).
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "blobtex/blobtree/controlled_blend.h"
+#include "blobtex/blobtree/csg.h"
+#include "blobtex/blobtree/ricci_blend.h"
+#include "blobtex/blobtree/sum_blend.h"
+#include "blobtex/blobtree/transform.h"
+#include "blobtex/blobtree/warp.h"
+#include "blobtex/io/scene.h"
+#include "blobtex/skeleton/circle.h"
+#include "blobtex/skeleton/cone.h"
+#include "blobtex/skeleton/line.h"
+#include "blobtex/skeleton/point.h"
+#include "blobtex/skeleton/polyline.h"
+
+namespace blobtex {
+
+namespace {
+
+constexpr int MaxDepth = 64;                 // model nesting
+constexpr size_t MaxNodesVisited = 1 << 20;  // YAML nodes read: stops alias bombs early
+constexpr int MaxImageSide = 16384;
+constexpr long long MaxImagePixels = 1LL << 26;
+constexpr int MaxSpp = 4096;
+constexpr size_t MaxSceneBytes = 64u << 20;
+
+class SceneParser {
+  public:
+    SceneParser(std::string source, std::string baseDir)
+        : source_(std::move(source)), baseDir_(std::move(baseDir)) {}
+
+    Scene Parse(const std::string& text);
+
+  private:
+    // --- locations and errors ----------------------------------------------------------
+    FileLoc Loc(const YAML::Mark& m) const {
+        if (m.line < 0) return {source_, 1, 1};
+        return {source_, m.line + 1, m.column + 1};
+    }
+    FileLoc Loc(const YAML::Node& n) const { return Loc(n.Mark()); }
+    [[noreturn]] void Fail(const YAML::Node& n, const std::string& what) const {
+        throw Error(Loc(n), what);
+    }
+    void Visit(const YAML::Node& n) {
+        if (++visited_ > MaxNodesVisited)
+            Fail(n, "scene too large: more than " + std::to_string(MaxNodesVisited) +
+                        " YAML nodes (an alias bomb?)");
+    }
+
+    // A mapping whose keys are consumed one by one; Finish() rejects the rest.
+    class Fields {
+      public:
+        Fields(SceneParser& p, const YAML::Node& node, std::string what)
+            : p_(p), node_(node), what_(std::move(what)) {
+            p_.Visit(node);
+            if (!node.IsMap()) p_.Fail(node, "expected a mapping for " + what_);
+        }
+        YAML::Node Optional(const std::string& key) {
+            known_.insert(key);
+            for (auto it = node_.begin(); it != node_.end(); ++it)
+                if (it->first.IsScalar() && it->first.Scalar() == key) return it->second;
+            return YAML::Node(YAML::NodeType::Undefined);
+        }
+        YAML::Node Required(const std::string& key) {
+            YAML::Node n = Optional(key);
+            if (!n.IsDefined()) p_.Fail(node_, "missing key '" + key + "' in " + what_);
+            return n;
+        }
+        void Finish() const {
+            for (auto it = node_.begin(); it != node_.end(); ++it) {
+                if (!it->first.IsScalar()) p_.Fail(it->first, "expected a key name in " + what_);
+                if (!known_.count(it->first.Scalar())) {
+                    std::string expected;
+                    for (const auto& k : known_) expected += (expected.empty() ? "" : ", ") + k;
+                    p_.Fail(it->first, "unknown key '" + it->first.Scalar() + "' in " + what_ +
+                                           "; expected one of: " + expected);
+                }
+            }
+        }
+        const YAML::Node& Node() const { return node_; }
+
+      private:
+        SceneParser& p_;
+        YAML::Node node_;
+        std::string what_;
+        std::set<std::string> known_;
+    };
+
+    // --- scalars and vectors -----------------------------------------------------------
+    double Number(const YAML::Node& n, const std::string& what) {
+        Visit(n);
+        if (!n.IsScalar()) Fail(n, "expected a number for " + what);
+        double v;
+        try {
+            v = n.as<double>();
+        } catch (const YAML::Exception&) {
+            Fail(n, "expected a number for " + what + ", got '" + n.Scalar() + "'");
+        }
+        if (!std::isfinite(v))
+            Fail(n, "expected a finite number for " + what + ", got '" + n.Scalar() + "'");
+        return v;
+    }
+    double Positive(const YAML::Node& n, const std::string& what) {
+        const double v = Number(n, what);
+        if (!(v > 0)) Fail(n, "expected a positive number for " + what + ", got " + n.Scalar());
+        return v;
+    }
+    double NumberOr(Fields& f, const std::string& key, double fallback, const std::string& what) {
+        const YAML::Node n = f.Optional(key);
+        return n.IsDefined() ? Number(n, what) : fallback;
+    }
+    long long Integer(const YAML::Node& n, const std::string& what, long long lo, long long hi) {
+        const double v = Number(n, what);
+        if (v != std::floor(v))
+            Fail(n, "expected a whole number for " + what + ", got " + n.Scalar());
+        if (v < static_cast<double>(lo) || v > static_cast<double>(hi))
+            Fail(n, "expected " + what + " in [" + std::to_string(lo) + ", " + std::to_string(hi) +
+                        "], got " + n.Scalar());
+        return static_cast<long long>(v);
+    }
+    std::string String(const YAML::Node& n, const std::string& what) {
+        Visit(n);
+        if (!n.IsScalar()) Fail(n, "expected a string for " + what);
+        return n.Scalar();
+    }
+    bool Bool(const YAML::Node& n, const std::string& what) {
+        Visit(n);
+        if (n.IsScalar()) {
+            const std::string& s = n.Scalar();
+            if (s == "true") return true;
+            if (s == "false") return false;
+        }
+        Fail(n, "expected true or false for " + what);
+    }
+    Vec3 Vector3(const YAML::Node& n, const std::string& what) {
+        Visit(n);
+        if (!n.IsSequence()) Fail(n, "expected a list of 3 numbers for " + what);
+        if (n.size() != 3)
+            Fail(n,
+                 "expected a list of 3 numbers for " + what + ", got " + std::to_string(n.size()));
+        return {Number(n[0], what), Number(n[1], what), Number(n[2], what)};
+    }
+    Vec3 Color(const YAML::Node& n, const std::string& what) {
+        const Vec3 c = Vector3(n, what);
+        if (c.x < 0 || c.y < 0 || c.z < 0) Fail(n, "expected non-negative components for " + what);
+        return c;
+    }
+    Vec3 NonZero(const YAML::Node& n, const std::string& what) {
+        const Vec3 v = Vector3(n, what);
+        if (!(glm::length(v) > 1e-12)) Fail(n, "expected a non-zero vector for " + what);
+        return v;
+    }
+    // A list of children: either a sequence or a mapping {children: [...]}.
+    std::vector<std::unique_ptr<Node>> Children(const YAML::Node& seq, const std::string& kind,
+                                                int depth) {
+        Visit(seq);
+        if (!seq.IsSequence()) Fail(seq, "expected a list of child nodes for '" + kind + "'");
+        if (seq.size() == 0) Fail(seq, "expected at least one child in '" + kind + "'");
+        std::vector<std::unique_ptr<Node>> out;
+        for (const YAML::Node& c : seq) out.push_back(ParseNode(c, depth + 1));
+        return out;
+    }
+
+    // --- sections ----------------------------------------------------------------------
+    void ParseCamera(const YAML::Node& n, Camera& cam);
+    void ParseImage(const YAML::Node& n, ImageSettings& img);
+    void ParseTextures(const YAML::Node& n, Scene& scene);
+    std::unique_ptr<Node> ParseNode(const YAML::Node& n, int depth);
+    std::unique_ptr<Node> ParsePrimitive(const std::string& type, const YAML::Node& body);
+    std::unique_ptr<Node> ParseTransform(const YAML::Node& body, int depth);
+    std::unique_ptr<Node> ParseWarp(const std::string& type, const YAML::Node& body, int depth);
+    std::unique_ptr<Node> ParseControlled(const YAML::Node& body, int depth);
+
+    std::string source_, baseDir_;
+    size_t visited_ = 0;
+    const std::map<std::string, TextureSpec>* textures_ = nullptr;
+    std::vector<const Primitive*> primitives_;
+    std::map<std::string, FileLoc> names_;
+    std::map<std::string, int> autoNameCount_;
+};
+
+Scene SceneParser::Parse(const std::string& text) {
+    if (text.size() > MaxSceneBytes)
+        throw Error(FileLoc{source_, 1, 1}, "scene file too large (over 64 MiB)");
+    // Binary data: YAML text never holds NUL bytes.
+    if (const size_t nul = text.find('\0'); nul != std::string::npos) {
+        int line = 1, col = 1;
+        for (size_t i = 0; i < nul; ++i) {
+            if (text[i] == '\n') {
+                ++line;
+                col = 1;
+            } else {
+                ++col;
+            }
+        }
+        throw Error(FileLoc{source_, line, col},
+                    "binary data (a NUL byte): expected a YAML or JSON scene");
+    }
+    YAML::Node root;
+    try {
+        root = YAML::Load(text);
+    } catch (const YAML::Exception& e) {
+        throw Error(Loc(e.mark), "invalid YAML: " + e.msg);
+    }
+    if (!root.IsMap()) {
+        throw Error(root.IsDefined() && !root.IsNull() ? Loc(root) : FileLoc{source_, 1, 1},
+                    "expected a mapping with a 'model' key (an empty or non-scene file?)");
+    }
+
+    Scene scene;
+    scene.source = source_;
+    Fields top(*this, root, "the scene");
+    if (YAML::Node n = top.Optional("iso"); n.IsDefined()) scene.iso = Positive(n, "'iso'");
+    if (YAML::Node n = top.Optional("camera"); n.IsDefined()) ParseCamera(n, scene.camera);
+    if (YAML::Node n = top.Optional("image"); n.IsDefined()) ParseImage(n, scene.image);
+    if (YAML::Node n = top.Optional("lights"); n.IsDefined()) {
+        Visit(n);
+        if (!n.IsSequence()) Fail(n, "expected a list of lights for 'lights'");
+        for (const YAML::Node& l : n) {
+            Fields f(*this, l, "a light");
+            Light light;
+            light.position = Vector3(f.Required("position"), "light 'position'");
+            if (YAML::Node c = f.Optional("color"); c.IsDefined())
+                light.color = Color(c, "light 'color'");
+            f.Finish();
+            scene.lights.push_back(light);
+        }
+    } else {
+        scene.lights.push_back(Light{});
+    }
+    if (YAML::Node n = top.Optional("background"); n.IsDefined())
+        scene.background = Color(n, "'background'");
+    if (YAML::Node n = top.Optional("textures"); n.IsDefined()) ParseTextures(n, scene);
+    textures_ = &scene.textures;
+    const YAML::Node model = top.Optional("model");
+    top.Finish();
+    if (!model.IsDefined()) Fail(root, "missing key 'model': a scene needs exactly one model node");
+    scene.model = ParseNode(model, 1);
+    scene.primitives = std::move(primitives_);
+    return scene;
+}
+
+void SceneParser::ParseCamera(const YAML::Node& n, Camera& cam) {
+    Fields f(*this, n, "'camera'");
+    if (YAML::Node v = f.Optional("eye"); v.IsDefined()) cam.eye = Vector3(v, "camera 'eye'");
+    if (YAML::Node v = f.Optional("target"); v.IsDefined())
+        cam.target = Vector3(v, "camera 'target'");
+    if (YAML::Node v = f.Optional("up"); v.IsDefined()) cam.up = NonZero(v, "camera 'up'");
+    if (YAML::Node v = f.Optional("fov"); v.IsDefined()) {
+        cam.fov = Number(v, "camera 'fov'");
+        if (!(cam.fov > 0 && cam.fov < 180)) Fail(v, "expected camera 'fov' in (0, 180) degrees");
+    }
+    f.Finish();
+    const Vec3 view = cam.target - cam.eye;
+    if (!(glm::length(view) > 1e-12)) Fail(n, "camera 'eye' and 'target' must differ");
+    if (glm::length(glm::cross(glm::normalize(view), glm::normalize(cam.up))) < 1e-6)
+        Fail(n, "camera 'up' must not be parallel to the viewing direction");
+}
+
+void SceneParser::ParseImage(const YAML::Node& n, ImageSettings& img) {
+    Fields f(*this, n, "'image'");
+    if (YAML::Node v = f.Optional("width"); v.IsDefined())
+        img.width = static_cast<int>(Integer(v, "image 'width'", 1, MaxImageSide));
+    if (YAML::Node v = f.Optional("height"); v.IsDefined())
+        img.height = static_cast<int>(Integer(v, "image 'height'", 1, MaxImageSide));
+    if (YAML::Node v = f.Optional("spp"); v.IsDefined())
+        img.spp = static_cast<int>(Integer(v, "image 'spp'", 1, MaxSpp));
+    f.Finish();
+    if (static_cast<long long>(img.width) * img.height > MaxImagePixels)
+        Fail(n, "image too large: at most " + std::to_string(MaxImagePixels) + " pixels");
+}
+
+void SceneParser::ParseTextures(const YAML::Node& n, Scene& scene) {
+    Visit(n);
+    if (!n.IsMap()) Fail(n, "expected a mapping of texture names for 'textures'");
+    for (auto it = n.begin(); it != n.end(); ++it) {
+        const std::string name = String(it->first, "a texture name");
+        Fields f(*this, it->second, "texture '" + name + "'");
+        TextureSpec t;
+        t.name = name;
+        t.loc = Loc(it->first);
+        const YAML::Node file = f.Optional("file"), procedural = f.Optional("procedural");
+        if (file.IsDefined() == procedural.IsDefined())
+            Fail(it->second, "texture '" + name + "' needs exactly one of 'file' or 'procedural'");
+        if (file.IsDefined()) {
+            t.kind = TextureKind::File;
+            const std::filesystem::path rel(String(file, "texture 'file'"));
+            const std::filesystem::path path =
+                rel.is_absolute() ? rel : std::filesystem::path(baseDir_) / rel;
+            t.file = path.string();
+            std::error_code ec;
+            if (!std::filesystem::is_regular_file(path, ec))
+                Fail(file, "texture file '" + t.file + "' does not exist or is not a file");
+            std::string why;
+            auto img = DecodeImageFile(t.file, &why);
+            if (!img)
+                Fail(file, "cannot decode texture file '" + t.file + "': " + why +
+                               " (expected PNG or JPEG)");
+            t.image = std::make_shared<const Image>(std::move(*img));
+        } else {
+            const std::string kind = String(procedural, "texture 'procedural'");
+            if (kind == "checker") {
+                t.kind = TextureKind::Checker;
+                if (YAML::Node c = f.Optional("cells"); c.IsDefined()) {
+                    Visit(c);
+                    if (!c.IsSequence() || c.size() != 2) Fail(c, "expected 'cells' as [nu, nv]");
+                    t.cellsU = static_cast<int>(Integer(c[0], "'cells'", 1, 4096));
+                    t.cellsV = static_cast<int>(Integer(c[1], "'cells'", 1, 4096));
+                }
+                if (YAML::Node c = f.Optional("colors"); c.IsDefined()) {
+                    Visit(c);
+                    if (!c.IsSequence() || c.size() != 2)
+                        Fail(c, "expected 'colors' as two colours [[r, g, b], [r, g, b]]");
+                    t.colors[0] = Color(c[0], "'colors'");
+                    t.colors[1] = Color(c[1], "'colors'");
+                }
+            } else if (kind == "uv") {
+                t.kind = TextureKind::Uv;
+            } else {
+                Fail(procedural,
+                     "unknown procedural texture '" + kind + "'; expected checker or uv");
+            }
+        }
+        f.Finish();
+        scene.textures[name] = std::move(t);
+    }
+}
+
+std::unique_ptr<Node> SceneParser::ParseNode(const YAML::Node& n, int depth) {
+    Visit(n);
+    if (depth > MaxDepth)
+        Fail(n, "model nested too deep: more than " + std::to_string(MaxDepth) + " levels");
+    if (!n.IsMap() || n.size() != 1)
+        Fail(n,
+             "expected a model node: a mapping with exactly one key such as 'blend:' or 'point:'");
+    const auto entry = n.begin();
+    const std::string type = String(entry->first, "a node type");
+    const YAML::Node& body = entry->second;
+    if (type == "point" || type == "line" || type == "cone" || type == "circle" ||
+        type == "polyline")
+        return ParsePrimitive(type, body);
+    if (type == "blend" || type == "union" || type == "intersection" || type == "difference") {
+        YAML::Node list = body;
+        if (body.IsMap()) {
+            Fields f(*this, body, "'" + type + "'");
+            list = f.Required("children");
+            f.Finish();
+        }
+        auto children = Children(list, type, depth);
+        if (type == "blend") return std::make_unique<SumBlend>(std::move(children));
+        if (type == "union") return std::make_unique<CsgNode>(CsgOp::Union, std::move(children));
+        if (type == "intersection")
+            return std::make_unique<CsgNode>(CsgOp::Intersection, std::move(children));
+        if (children.size() != 2)
+            Fail(list, "expected exactly two children in 'difference' (A minus B), got " +
+                           std::to_string(children.size()));
+        return std::make_unique<CsgNode>(CsgOp::Difference, std::move(children));
+    }
+    if (type == "ricci") {
+        Fields f(*this, body, "'ricci'");
+        const YAML::Node nn = f.Required("n");
+        const double exponent = Number(nn, "ricci 'n'");
+        if (!(exponent >= 1)) Fail(nn, "expected ricci 'n' ≥ 1");
+        auto children = Children(f.Required("children"), type, depth);
+        f.Finish();
+        return std::make_unique<RicciBlend>(exponent, std::move(children));
+    }
+    if (type == "transform") return ParseTransform(body, depth);
+    if (type == "twist" || type == "taper" || type == "bend") return ParseWarp(type, body, depth);
+    if (type == "controlled") return ParseControlled(body, depth);
+    Fail(entry->first, "unknown node type '" + type +
+                           "'; expected point, line, cone, circle, polyline, blend, ricci, union, "
+                           "intersection, difference, transform, twist, taper, bend or controlled");
+}
+
+std::unique_ptr<Node> SceneParser::ParsePrimitive(const std::string& type, const YAML::Node& body) {
+    Fields f(*this, body, "'" + type + "'");
+    std::unique_ptr<Skeleton> skeleton;
+    if (type == "point") {
+        skeleton =
+            std::make_unique<PointSkeleton>(Vector3(f.Required("center"), "point 'center'"),
+                                            Positive(f.Required("radius"), "point 'radius'"));
+    } else if (type == "line" || type == "cone") {
+        const YAML::Node to = f.Required("to");
+        const Vec3 a = Vector3(f.Required("from"), type + " 'from'");
+        const Vec3 b = Vector3(to, type + " 'to'");
+        if (!(glm::length(b - a) > 1e-9 * std::max(1.0, glm::length(a))))
+            Fail(to, "degenerate " + type + ": 'from' and 'to' must differ");
+        if (type == "line") {
+            skeleton = std::make_unique<LineSkeleton>(
+                a, b, Positive(f.Required("radius"), "line 'radius'"));
+        } else {
+            skeleton = std::make_unique<ConeSkeleton>(
+                a, b, Positive(f.Required("radius_from"), "cone 'radius_from'"),
+                Positive(f.Required("radius_to"), "cone 'radius_to'"));
+        }
+    } else if (type == "circle") {
+        const Vec3 c = Vector3(f.Required("center"), "circle 'center'");
+        const Vec3 normal = NonZero(f.Required("normal"), "circle 'normal'");
+        Vec3 seam(1, 0, 0);
+        if (YAML::Node s = f.Optional("seam"); s.IsDefined()) seam = NonZero(s, "circle 'seam'");
+        skeleton = std::make_unique<CircleSkeleton>(
+            c, normal, Positive(f.Required("circle_radius"), "circle 'circle_radius'"),
+            Positive(f.Required("radius"), "circle 'radius'"), seam);
+    } else {  // polyline
+        const YAML::Node pts = f.Required("points");
+        Visit(pts);
+        if (!pts.IsSequence() || pts.size() < 2)
+            Fail(pts, "expected polyline 'points' as a list of at least 2 points");
+        std::vector<Vec3> vertices;
+        for (const YAML::Node& p : pts) {
+            vertices.push_back(Vector3(p, "a polyline point"));
+            if (vertices.size() > 1 &&
+                !(glm::length(vertices.back() - vertices[vertices.size() - 2]) > 1e-9))
+                Fail(p, "degenerate polyline: consecutive points must differ");
+        }
+        skeleton = std::make_unique<PolylineSkeleton>(
+            std::move(vertices), Positive(f.Required("radius"), "polyline 'radius'"));
+    }
+
+    // Name: explicit ones are [A-Za-z0-9_.-]+, so the automatic "type#n" never collides.
+    std::string name;
+    const YAML::Node nameNode = f.Optional("name");
+    if (nameNode.IsDefined()) {
+        name = String(nameNode, "'name'");
+        if (name.empty() ||
+            name.find_first_not_of(
+                "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789_.-") !=
+                std::string::npos)
+            Fail(nameNode, "expected a primitive 'name' of letters, digits, '_', '.' or '-'");
+        if (auto it = names_.find(name); it != names_.end())
+            Fail(nameNode, "duplicate primitive name '" + name + "' (first used at " +
+                               it->second.ToString() + ")");
+        names_[name] = Loc(nameNode);
+    } else {
+        name = type + "#" + std::to_string(++autoNameCount_[type]);
+    }
+
+    double strength = 1;
+    if (YAML::Node s = f.Optional("strength"); s.IsDefined()) {
+        strength = Number(s, "'strength'");
+        if (strength == 0) Fail(s, "expected a non-zero 'strength'");
+    }
+    std::string kernelName = "soft";
+    const YAML::Node kernelNode = f.Optional("kernel");
+    if (kernelNode.IsDefined()) kernelName = String(kernelNode, "'kernel'");
+    double blobbiness = 4;
+    if (YAML::Node b = f.Optional("blobbiness"); b.IsDefined()) {
+        if (kernelName != "blinn") Fail(b, "'blobbiness' applies only to kernel: blinn");
+        blobbiness = Positive(b, "'blobbiness'");
+    }
+    auto kernel = MakeKernel(kernelName, blobbiness);
+    if (!kernel)
+        Fail(kernelNode, "unknown kernel '" + kernelName + "'; expected soft, cubic or blinn");
+
+    Attributes attr;
+    if (YAML::Node c = f.Optional("color"); c.IsDefined()) attr.color = Color(c, "'color'");
+    attr.specular = NumberOr(f, "specular", attr.specular, "'specular'");
+    attr.shininess = NumberOr(f, "shininess", attr.shininess, "'shininess'");
+    attr.transparency = NumberOr(f, "transparency", attr.transparency, "'transparency'");
+    attr.reflection = NumberOr(f, "reflection", attr.reflection, "'reflection'");
+    if (attr.specular < 0 || attr.shininess < 0 || attr.transparency < 0 || attr.transparency > 1 ||
+        attr.reflection < 0 || attr.reflection > 1)
+        Fail(body, "expected specular, shininess ≥ 0 and transparency, reflection in [0, 1]");
+    if (YAML::Node t = f.Optional("texture"); t.IsDefined()) {
+        attr.texture = String(t, "'texture'");
+        if (!textures_->count(attr.texture))
+            Fail(t, "undefined texture '" + attr.texture + "': define it under 'textures'");
+    }
+    if (YAML::Node m = f.Optional("modulate"); m.IsDefined()) attr.modulate = Bool(m, "'modulate'");
+    f.Finish();
+
+    auto prim = std::make_unique<Primitive>(name, std::move(skeleton), std::move(kernel), strength,
+                                            std::move(attr));
+    primitives_.push_back(prim.get());
+    return prim;
+}
+
+std::unique_ptr<Node> SceneParser::ParseTransform(const YAML::Node& body, int depth) {
+    Fields f(*this, body, "'transform'");
+    Affine m;  // worldFromLocal = T · R · S
+    if (YAML::Node s = f.Optional("scale"); s.IsDefined()) {
+        Vec3 k;
+        if (s.IsSequence()) {
+            k = Vector3(s, "transform 'scale'");
+        } else {
+            k = Vec3(Number(s, "transform 'scale'"));
+        }
+        if (!(k.x > 0 && k.y > 0 && k.z > 0)) Fail(s, "expected positive 'scale' factors");
+        m.linear = Mat3(Vec3(k.x, 0, 0), Vec3(0, k.y, 0), Vec3(0, 0, k.z));
+    }
+    if (YAML::Node r = f.Optional("rotate"); r.IsDefined()) {
+        Fields rf(*this, r, "transform 'rotate'");
+        const Vec3 axis = glm::normalize(NonZero(rf.Required("axis"), "rotate 'axis'"));
+        const double a = Number(rf.Required("degrees"), "rotate 'degrees'") * Pi / 180;
+        rf.Finish();
+        // Rodrigues: R = cos a I + sin a [axis]× + (1 - cos a) axis axisᵀ.
+        const double c = std::cos(a), s = std::sin(a);
+        Mat3 rot;
+        for (int col = 0; col < 3; ++col) {
+            Vec3 e(0);
+            e[col] = 1;
+            rot[col] = c * e + s * glm::cross(axis, e) + (1 - c) * glm::dot(axis, e) * axis;
+        }
+        m.linear = rot * m.linear;
+    }
+    if (YAML::Node t = f.Optional("translate"); t.IsDefined())
+        m.offset = Vector3(t, "transform 'translate'");
+    auto child = ParseNode(f.Required("child"), depth + 1);
+    f.Finish();
+    return std::make_unique<TransformNode>(m, std::move(child));
+}
+
+std::unique_ptr<Node> SceneParser::ParseWarp(const std::string& type, const YAML::Node& body,
+                                             int depth) {
+    Fields f(*this, body, "'" + type + "'");
+    std::unique_ptr<Warp> warp;
+    if (type == "twist" || type == "bend") {
+        const YAML::Node r = f.Required("rate");
+        const double rate = Number(r, type + " 'rate'") * Pi / 180;  // degrees per unit length
+        if (type == "twist") {
+            warp = std::make_unique<TwistWarp>(rate);
+        } else {
+            if (rate == 0) Fail(r, "expected a non-zero bend 'rate'");
+            warp = std::make_unique<BendWarp>(rate);
+        }
+    } else {
+        const YAML::Node to = f.Required("to");
+        const double y0 = Number(f.Required("from"), "taper 'from'"), y1 = Number(to, "taper 'to'");
+        if (!(y1 > y0)) Fail(to, "expected taper 'to' > 'from'");
+        warp = std::make_unique<TaperWarp>(y0, y1,
+                                           Positive(f.Required("scale_from"), "taper 'scale_from'"),
+                                           Positive(f.Required("scale_to"), "taper 'scale_to'"));
+    }
+    auto child = ParseNode(f.Required("child"), depth + 1);
+    f.Finish();
+    return std::make_unique<WarpNode>(std::move(warp), std::move(child));
+}
+
+std::unique_ptr<Node> SceneParser::ParseControlled(const YAML::Node& body, int depth) {
+    Fields f(*this, body, "'controlled'");
+    const YAML::Node list = f.Required("children");
+    auto children = Children(list, "controlled", depth);
+    if (children.size() > 64) Fail(list, "expected at most 64 children in 'controlled'");
+    std::vector<std::pair<size_t, size_t>> edges;
+    const YAML::Node e = f.Optional("edges");
+    if (e.IsDefined()) {
+        Visit(e);
+        if (!e.IsSequence()) Fail(e, "expected 'edges' as a list of pairs [a, b]");
+        // An end is a child index or the name of a primitive that is a direct child.
+        auto end = [&](const YAML::Node& n) -> size_t {
+            Visit(n);
+            if (!n.IsScalar()) Fail(n, "expected a child index or primitive name in 'edges'");
+            for (size_t i = 0; i < children.size(); ++i) {
+                const auto* p = dynamic_cast<const Primitive*>(children[i].get());
+                if (p && p->Name() == n.Scalar()) return i;
+            }
+            return static_cast<size_t>(Integer(n, "an 'edges' child index", 0,
+                                               static_cast<long long>(children.size()) - 1));
+        };
+        for (const YAML::Node& pair : e) {
+            Visit(pair);
+            if (!pair.IsSequence() || pair.size() != 2) Fail(pair, "expected an edge as [a, b]");
+            const size_t a = end(pair[0]), b = end(pair[1]);
+            if (a == b) Fail(pair, "expected an edge between two different children");
+            edges.emplace_back(a, b);
+        }
+    }
+    f.Finish();
+    return std::make_unique<ControlledBlend>(std::move(children), edges);
+}
+
+}  // namespace
+
+Scene ParseScene(const std::string& text, const std::string& source, const std::string& baseDir) {
+    return SceneParser(source, baseDir).Parse(text);
+}
+
+Scene LoadScene(const std::string& path) {
+    std::error_code ec;
+    if (std::filesystem::is_directory(path, ec))
+        throw Error(FileLoc{path}, "is a directory, expected a scene file");
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw Error(FileLoc{path}, "cannot open scene file");
+    std::ostringstream buf;
+    buf << in.rdbuf();
+    const std::filesystem::path dir = std::filesystem::path(path).parent_path();
+    return ParseScene(buf.str(), path, dir.empty() ? "." : dir.string());
+}
+
+}  // namespace blobtex

@@ -1,0 +1,80 @@
+#include "blobtex/skeleton/circle.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "blobtex/math/frame.h"
+#include "blobtex/math/polynomial.h"
+
+namespace blobtex {
+
+CircleSkeleton::CircleSkeleton(const Vec3& center, const Vec3& normal, double circleRadius,
+                               double radius, const Vec3& seam)
+    : center_(center),
+      normal_(glm::normalize(normal)),
+      circleRadius_(circleRadius),
+      radius_(radius) {
+    e1_ = SeamPerpendicular(normal_, seam);
+    e2_ = glm::cross(normal_, e1_);
+}
+
+SkeletonQuery CircleSkeleton::Closest(const Vec3& p) const noexcept {
+    const Vec3 w = p - center_;
+    const double x = glm::dot(w, e1_), z = glm::dot(w, e2_);
+    const double rho = std::hypot(x, z);
+    SkeletonQuery q;
+    if (rho > 0) {
+        q.closest = center_ + (circleRadius_ / rho) * (x * e1_ + z * e2_);
+        double angle = std::atan2(z, x);
+        if (angle < 0) angle += 2 * Pi;
+        q.param = angle;
+    } else {
+        q.closest = center_ + circleRadius_ * e1_;
+    }
+    q.distance = glm::length(p - q.closest);
+    q.supportRadius = radius_;
+    return q;
+}
+
+Box CircleSkeleton::SupportBox() const {
+    // The circle's extent along world axis i is a·sqrt(1 - n_i²).
+    const Vec3 half(circleRadius_ * std::sqrt(std::max(0.0, 1 - normal_.x * normal_.x)),
+                    circleRadius_ * std::sqrt(std::max(0.0, 1 - normal_.y * normal_.y)),
+                    circleRadius_ * std::sqrt(std::max(0.0, 1 - normal_.z * normal_.z)));
+    return Box{center_ - half, center_ + half}.Expanded(radius_);
+}
+
+bool CircleSkeleton::Inside(const Vec3& p) const noexcept {
+    const Vec3 w = p - center_;
+    const double h = glm::dot(w, normal_);
+    const double rho = std::sqrt(std::max(0.0, glm::dot(w, w) - h * h));
+    return (rho - circleRadius_) * (rho - circleRadius_) + h * h < radius_ * radius_;
+}
+
+bool CircleSkeleton::SegmentMeetsSupport(const Vec3& a, const Vec3& b) const noexcept {
+    if (Inside(a) || Inside(b)) return true;
+    if (a == b) return false;
+    // Along x(s) = a + s d: Q(s) = |w|² + a² - R² and ρ²(s) are quadratics; the torus
+    // boundary (ρ - a)² + h² = R² satisfies Q² - 4a²ρ² = 0, a quartic. Its roots cut [0, 1]
+    // into pieces on which "inside" cannot change, so testing one point per piece is exact.
+    const Vec3 d = b - a, w0 = a - center_;
+    const double A = circleRadius_, R = radius_;
+    const double hw = glm::dot(w0, normal_), hd = glm::dot(d, normal_);
+    const double q0 = glm::dot(w0, w0) + A * A - R * R, q1 = 2 * glm::dot(w0, d),
+                 q2 = glm::dot(d, d);
+    const double p0 = glm::dot(w0, w0) - hw * hw, p1 = 2 * (glm::dot(w0, d) - hw * hd),
+                 p2 = glm::dot(d, d) - hd * hd;
+    const double k = 4 * A * A;
+    const std::vector<double> quartic = {q0 * q0 - k * p0, 2 * q0 * q1 - k * p1,
+                                         q1 * q1 + 2 * q0 * q2 - k * p2, 2 * q1 * q2, q2 * q2};
+    std::vector<double> cuts = RealRootsIn(quartic, 0, 1);
+    cuts.insert(cuts.begin(), 0.0);
+    cuts.push_back(1.0);
+    for (size_t i = 0; i + 1 < cuts.size(); ++i) {
+        // Roots themselves lie on the boundary (closed), not in the open support.
+        if (cuts[i + 1] > cuts[i] && Inside(a + (0.5 * (cuts[i] + cuts[i + 1])) * d)) return true;
+    }
+    return false;
+}
+
+}  // namespace blobtex
