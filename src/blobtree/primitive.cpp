@@ -15,7 +15,8 @@ Primitive::Primitive(std::string name, std::unique_ptr<Skeleton> skeleton,
 
 double Primitive::Value(const Vec3& p) const noexcept {
     const SkeletonQuery q = skeleton_->Closest(p);
-    return strength_ * kernel_->Value(q.distance, q.supportRadius);
+    const double s = LengthSquared(p - q.closest) / (q.supportRadius * q.supportRadius);
+    return s >= 1 ? 0.0 : strength_ * kernel_->Profile(s);  // the same arithmetic as Sample()
 }
 
 FieldSample Primitive::Sample(const Vec3& p) const noexcept {

@@ -27,8 +27,7 @@ namespace blobtex {
 
 namespace {
 
-constexpr int MaxDepth = 64;                 // model nesting
-constexpr size_t MaxNodesVisited = 1 << 20;  // YAML nodes read: stops alias bombs early
+constexpr int MaxDepth = 64;  // model nesting
 constexpr int MaxImageSide = 16384;
 constexpr long long MaxImagePixels = 1LL << 26;
 constexpr int MaxSpp = 4096;
@@ -51,10 +50,14 @@ class SceneParser {
     [[noreturn]] void Fail(const YAML::Node& n, const std::string& what) const {
         throw Error(Loc(n), what);
     }
+    // Every YAML node takes at least a byte of text unless it is an alias, so reading more
+    // nodes than the text has bytes means aliases are multiplying it: stop an alias bomb
+    // before it builds millions of primitives.
     void Visit(const YAML::Node& n) {
-        if (++visited_ > MaxNodesVisited)
-            Fail(n, "scene too large: more than " + std::to_string(MaxNodesVisited) +
-                        " YAML nodes (an alias bomb?)");
+        if (++visited_ > visitBudget_)
+            Fail(n,
+                 "the scene expands to more nodes than its text holds: YAML aliases nested "
+                 "too deep (an alias bomb?)");
     }
 
     // A mapping whose keys are consumed one by one; Finish() rejects the rest.
@@ -87,7 +90,6 @@ class SceneParser {
                 }
             }
         }
-        const YAML::Node& Node() const { return node_; }
 
       private:
         SceneParser& p_;
@@ -183,6 +185,7 @@ class SceneParser {
 
     std::string source_, baseDir_;
     size_t visited_ = 0;
+    size_t visitBudget_ = 0;
     const std::map<std::string, TextureSpec>* textures_ = nullptr;
     std::vector<const Primitive*> primitives_;
     std::map<std::string, FileLoc> names_;
@@ -206,6 +209,7 @@ Scene SceneParser::Parse(const std::string& text) {
         throw Error(FileLoc{source_, line, col},
                     "binary data (a NUL byte): expected a YAML or JSON scene");
     }
+    visitBudget_ = 2 * text.size() + 1024;
     YAML::Node root;
     try {
         root = YAML::Load(text);
@@ -343,9 +347,10 @@ std::unique_ptr<Node> SceneParser::ParseNode(const YAML::Node& n, int depth) {
     if (!n.IsMap() || n.size() != 1)
         Fail(n,
              "expected a model node: a mapping with exactly one key such as 'blend:' or 'point:'");
-    const auto entry = n.begin();
-    const std::string type = String(entry->first, "a node type");
-    const YAML::Node& body = entry->second;
+    // Copies: yaml-cpp's iterator yields a temporary pair.
+    const YAML::Node key = n.begin()->first;
+    const YAML::Node body = n.begin()->second;
+    const std::string type = String(key, "a node type");
     if (type == "point" || type == "line" || type == "cone" || type == "circle" ||
         type == "polyline")
         return ParsePrimitive(type, body);
@@ -378,9 +383,9 @@ std::unique_ptr<Node> SceneParser::ParseNode(const YAML::Node& n, int depth) {
     if (type == "transform") return ParseTransform(body, depth);
     if (type == "twist" || type == "taper" || type == "bend") return ParseWarp(type, body, depth);
     if (type == "controlled") return ParseControlled(body, depth);
-    Fail(entry->first, "unknown node type '" + type +
-                           "'; expected point, line, cone, circle, polyline, blend, ricci, union, "
-                           "intersection, difference, transform, twist, taper, bend or controlled");
+    Fail(key, "unknown node type '" + type +
+                  "'; expected point, line, cone, circle, polyline, blend, ricci, union, "
+                  "intersection, difference, transform, twist, taper, bend or controlled");
 }
 
 std::unique_ptr<Node> SceneParser::ParsePrimitive(const std::string& type, const YAML::Node& body) {

@@ -1,0 +1,176 @@
+#include "blobtex/skeleton/skeleton.h"
+
+#include <gtest/gtest.h>
+
+#include <functional>
+#include <memory>
+
+#include "blobtex/skeleton/circle.h"
+#include "blobtex/skeleton/cone.h"
+#include "blobtex/skeleton/line.h"
+#include "blobtex/skeleton/point.h"
+#include "blobtex/skeleton/polyline.h"
+#include "testutil/testutil.h"
+
+namespace blobtex {
+namespace {
+
+// A skeleton with a dense sampling of its points, to check closest-point queries by brute force.
+struct SkeletonCase {
+    std::string label;
+    std::function<std::unique_ptr<Skeleton>()> make;
+    std::function<Vec3(double)> at;  // t in [0, 1] → a skeleton point
+};
+void PrintTo(const SkeletonCase& c, std::ostream* os) { *os << c.label; }
+
+std::vector<SkeletonCase> Cases() {
+    const Vec3 a(-1, 0.3, 0.2), b(1.5, -0.4, 0.7);
+    const std::vector<Vec3> pts = {{-2, 0, 0}, {-0.5, 1, 0.3}, {0.5, -0.5, 1}, {2, 0.2, -0.4}};
+    const Vec3 n = glm::normalize(Vec3(0.3, 1, -0.2)), c(0.2, -0.1, 0.4);
+    const Vec3 e1 = glm::normalize(glm::cross(n, Vec3(0, 0, 1))), e2 = glm::cross(n, e1);
+    return {
+        {"point", [] { return std::make_unique<PointSkeleton>(Vec3(0.1, 0.2, -0.3), 1.2); },
+         [](double) { return Vec3(0.1, 0.2, -0.3); }},
+        {"line", [=] { return std::make_unique<LineSkeleton>(a, b, 0.9); },
+         [=](double t) { return a + t * (b - a); }},
+        {"cone", [=] { return std::make_unique<ConeSkeleton>(a, b, 1.3, 0.4); },
+         [=](double t) { return a + t * (b - a); }},
+        {"polyline", [=] { return std::make_unique<PolylineSkeleton>(pts, 0.7); },
+         [=](double t) {
+             const double s = t * 3;
+             const int i = std::min(2, static_cast<int>(s));
+             return pts[i] + (s - i) * (pts[i + 1] - pts[i]);
+         }},
+        {"circle", [=] { return std::make_unique<CircleSkeleton>(c, n, 1.1, 0.6); },
+         [=](double t) {
+             return c + 1.1 * (std::cos(2 * Pi * t) * e1 + std::sin(2 * Pi * t) * e2);
+         }},
+        {"spindle_circle", [=] { return std::make_unique<CircleSkeleton>(c, n, 0.5, 0.9); },
+         [=](double t) {
+             return c + 0.5 * (std::cos(2 * Pi * t) * e1 + std::sin(2 * Pi * t) * e2);
+         }},
+    };
+}
+
+class AnySkeleton : public ::testing::TestWithParam<SkeletonCase> {};
+
+TEST_P(AnySkeleton, ClosestPointIsTheNearestSkeletonPoint) {
+    const auto skel = GetParam().make();
+    const uint64_t seed = 7;
+    test::Rng rng(seed);
+    const Box box = skel->SupportBox().Expanded(1.0);
+    const int n = 20000;
+    for (int trial = 0; trial < 200; ++trial) {
+        const Vec3 p = rng.InBox(box);
+        double best = 1e300, bestOnSkeleton = 1e300;
+        const SkeletonQuery q = skel->Closest(p);
+        for (int i = 0; i <= n; ++i) {
+            const Vec3 s = GetParam().at(static_cast<double>(i) / n);
+            best = std::min(best, glm::length(p - s));
+            bestOnSkeleton = std::min(bestOnSkeleton, glm::length(q.closest - s));
+        }
+        // Dense sampling overestimates the true minimum by at most the sample spacing.
+        EXPECT_LE(q.distance, best + 1e-12) << "seed " << seed << " trial " << trial;
+        EXPECT_GE(q.distance, best - 1e-3) << "seed " << seed << " trial " << trial;
+        EXPECT_LT(bestOnSkeleton, 1e-3) << "closest point is not on the skeleton";
+        EXPECT_NEAR(q.distance, glm::length(p - q.closest), 1e-12);
+    }
+}
+
+TEST_P(AnySkeleton, SupportBoxContainsSupport) {
+    const auto skel = GetParam().make();
+    const Box box = skel->SupportBox();
+    const uint64_t seed = 11;
+    test::Rng rng(seed);
+    int inside = 0;
+    for (int trial = 0; trial < 20000; ++trial) {
+        const Vec3 p = rng.InBox(box.Expanded(0.5));
+        if (skel->InSupport(p)) {
+            ++inside;
+            ASSERT_TRUE(box.Contains(p)) << "seed " << seed << " trial " << trial;
+        }
+    }
+    EXPECT_GT(inside, 100);
+}
+
+TEST_P(AnySkeleton, SegmentTestAgreesWithDenseSampling) {
+    const auto skel = GetParam().make();
+    const Box box = skel->SupportBox().Expanded(0.5);
+    const uint64_t seed = 13;
+    test::Rng rng(seed);
+    int hits = 0, misses = 0;
+    for (int trial = 0; trial < 1500; ++trial) {
+        const Vec3 a = rng.InBox(box);
+        const Vec3 b = trial % 3 == 0 ? a + 0.3 * rng.UnitVector() : rng.InBox(box);
+        const bool exact = skel->SegmentMeetsSupport(a, b);
+        // Brute force: the smallest r - R along the segment.
+        double margin = 1e300;
+        for (int i = 0; i <= 4000; ++i) {
+            const SkeletonQuery q = skel->Closest(a + (i / 4000.0) * (b - a));
+            margin = std::min(margin, q.distance - q.supportRadius);
+        }
+        if (margin < 0) {
+            ASSERT_TRUE(exact) << "missed a segment that enters the support; seed " << seed
+                               << " trial " << trial;
+        } else {
+            // Between samples the segment may dip in by at most the sample spacing.
+            ASSERT_TRUE(!exact || margin < 1e-3 * glm::length(b - a) + 1e-9)
+                << "claimed a hit with margin " << margin << "; seed " << seed << " trial "
+                << trial;
+        }
+        (exact ? hits : misses)++;
+    }
+    EXPECT_GT(hits, 100);
+    EXPECT_GT(misses, 100);
+}
+
+INSTANTIATE_TEST_SUITE_P(Skeletons, AnySkeleton, ::testing::ValuesIn(Cases()),
+                         [](const auto& testInfo) { return testInfo.param.label; });
+
+TEST(LineSkeleton, ParallelSegmentMeetsSupportIffCloserThanRadius) {
+    const LineSkeleton line({0, 0, 0}, {0, 2, 0}, 1.0);
+    EXPECT_TRUE(line.SegmentMeetsSupport({0.999, -0.5, 0}, {0.999, 2.5, 0}));
+    EXPECT_FALSE(line.SegmentMeetsSupport({1.001, -0.5, 0}, {1.001, 2.5, 0}));
+    // Past the end cap: the ball of radius 1 around (0, 2, 0).
+    EXPECT_TRUE(line.SegmentMeetsSupport({-1, 2.99, 0}, {1, 2.99, 0}));
+    EXPECT_FALSE(line.SegmentMeetsSupport({-1, 3.01, 0}, {1, 3.01, 0}));
+}
+
+TEST(ConeSkeleton, SupportRadiusGradientMatchesCentralDifference) {
+    const ConeSkeleton cone({0, 0, 0}, {0, 3, 0}, 1.5, 0.5);
+    const auto R = [&](const Vec3& p) { return cone.Closest(p).supportRadius; };
+    for (double y : {0.3, 1.0, 2.7}) {
+        const Vec3 p(0.4, y, -0.2);
+        const Vec3 fd = test::CentralDifference(R, p, 1e-6);
+        EXPECT_NEAR(glm::length(fd - cone.Closest(p).supportRadiusGradient), 0, 1e-8) << y;
+    }
+    // Beyond the ends t is clamped, so R is constant.
+    EXPECT_EQ(cone.Closest({0, -1, 0}).supportRadiusGradient, Vec3(0));
+    EXPECT_EQ(cone.Closest({0, 4, 0}).supportRadius, 0.5);
+    EXPECT_NEAR(cone.SupportRadiusSlope(), 1.0 / 3, 1e-15);
+}
+
+TEST(CircleSkeleton, AxisSegmentMeetsSupportOnlyForSpindleTori) {
+    // On the axis the distance to the circle is sqrt(a² + y²): inside iff a < R.
+    const CircleSkeleton ring({0, 0, 0}, {0, 1, 0}, 1.0, 0.6);
+    EXPECT_FALSE(ring.SegmentMeetsSupport({0, -5, 0}, {0, 5, 0}));
+    const CircleSkeleton spindle({0, 0, 0}, {0, 1, 0}, 1.0, 1.2);
+    EXPECT_TRUE(spindle.SegmentMeetsSupport({0, -5, 0}, {0, 5, 0}));
+    // Parallel to the axis at distance x: the nearest approach to the circle is |1 - x|.
+    EXPECT_TRUE(ring.SegmentMeetsSupport({0.5, -3, 0}, {0.5, 3, 0}));
+    EXPECT_FALSE(ring.SegmentMeetsSupport({0.39, -3, 0}, {0.39, 3, 0}));
+    EXPECT_TRUE(ring.SegmentMeetsSupport({1.59, -3, 0}, {1.59, 3, 0}));
+    EXPECT_FALSE(ring.SegmentMeetsSupport({1.61, -3, 0}, {1.61, 3, 0}));
+}
+
+TEST(PolylineSkeleton, ArcLengthParameter) {
+    const PolylineSkeleton poly({{0, 0, 0}, {1, 0, 0}, {1, 2, 0}}, 0.5);
+    EXPECT_NEAR(poly.Length(), 3, 1e-15);
+    const SkeletonQuery q = poly.Closest({1.3, 1.5, 0});
+    EXPECT_EQ(q.segment, 1);
+    EXPECT_NEAR(q.param, 2.5, 1e-12);
+    EXPECT_NEAR(q.distance, 0.3, 1e-12);
+}
+
+}  // namespace
+}  // namespace blobtex

@@ -1,0 +1,95 @@
+// The command line: check, examples and probe, through the real executable.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "blobtex/attrib/attribute.h"
+#include "blobtex/io/examples.h"
+#include "testutil/testutil.h"
+
+namespace blobtex {
+namespace {
+
+std::vector<nlohmann::json> JsonLines(const std::string& text) {
+    std::vector<nlohmann::json> out;
+    std::istringstream in(text);
+    std::string line;
+    while (std::getline(in, line)) out.push_back(nlohmann::json::parse(line));
+    return out;
+}
+
+TEST(CheckCommand, SummarisesTheDefaultScene) {
+    const test::CommandResult r = test::RunBlobtex("check");
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_NE(r.out.find("scene: <builtin:fig7c>"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("primitives: 2 (line 1, point 1)"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("support bounds:"), std::string::npos) << r.out;
+}
+
+TEST(ExamplesCommand, ListsAndPrintsParsableYaml) {
+    const test::CommandResult list = test::RunBlobtex("examples");
+    ASSERT_EQ(list.exitCode, 0);
+    EXPECT_NE(list.out.find("fig7c"), std::string::npos);
+    EXPECT_NE(list.out.find("[default]"), std::string::npos);
+    const test::CommandResult one = test::RunBlobtex("examples fig2");
+    ASSERT_EQ(one.exitCode, 0);
+    const std::string path = test::WriteFile(test::TempDir(), "fig2.yaml", one.out);
+    const test::CommandResult check = test::RunBlobtex("check '" + path + "'");
+    EXPECT_EQ(check.exitCode, 0) << check.err;
+}
+
+TEST(ProbeCommand, ReportsFieldGradientAndEq3Weights) {
+    const Scene scene = LoadExample("fig2");
+    const test::CommandResult r =
+        test::RunBlobtex("probe fig2", "0 0 0\n# comment\n\n-1 0.5 0.2\n9 9 9\n");
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const auto lines = JsonLines(r.out);
+    ASSERT_EQ(lines.size(), 3u);
+    for (const auto& j : lines) {
+        const Vec3 p(j["point"][0], j["point"][1], j["point"][2]);
+        const FieldSample s = scene.model->Sample(p);
+        EXPECT_DOUBLE_EQ(j["field"].get<double>(), s.value);
+        EXPECT_DOUBLE_EQ(j["gradient"][0].get<double>(), s.gradient.x);
+        double sum = 0;
+        for (const auto& w : j["primitives"]) sum += w["weight"].get<double>();
+        if (s.value > 0) {
+            EXPECT_NEAR(sum, 1, 1e-12);
+            const Vec3 c = InterpolateAttributes(AttributeWeights(*scene.model, p)).color;
+            EXPECT_DOUBLE_EQ(j["color"][2].get<double>(), c.z);
+        } else {
+            EXPECT_TRUE(j["primitives"].empty());
+            EXPECT_TRUE(j["color"].is_null());
+        }
+    }
+    // At the midpoint of the two equal points the weights are 1/2 each.
+    EXPECT_NEAR(lines[0]["primitives"][0]["weight"].get<double>(), 0.5, 1e-12);
+}
+
+TEST(ProbeCommand, OntoSurfaceLandsOnTheIsoSurface) {
+    const std::string dir = test::TempDir();
+    const std::string pts =
+        test::WriteFile(dir, "points.txt", "0 0 0.1\n0.3 -1 0.2\n0 2.5 0\n20 0 0\n");
+    const test::CommandResult r =
+        test::RunBlobtex("probe fig7c --onto-surface --points '" + pts + "'");
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const auto lines = JsonLines(r.out);
+    ASSERT_EQ(lines.size(), 4u);
+    for (int i = 0; i < 3; ++i) {
+        EXPECT_FALSE(lines[i].contains("error")) << lines[i].dump();
+        EXPECT_NEAR(lines[i]["field"].get<double>(), 0.5, 1e-9) << lines[i].dump();
+    }
+    // Far outside every support the field is zero: no gradient to follow.
+    EXPECT_TRUE(lines[3].contains("error"));
+    EXPECT_EQ(lines[3]["input"][0].get<double>(), 20);
+}
+
+TEST(ProbeCommand, BadPointLineIsBadInputWithLocation) {
+    const test::CommandResult r = test::RunBlobtex("probe fig2", "0 0 0\n  1 2 x\n");
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_NE(r.err.find("blobtex: <stdin>:2:3: expected three finite numbers"), std::string::npos)
+        << r.err;
+}
+
+}  // namespace
+}  // namespace blobtex

@@ -1,0 +1,194 @@
+// Bad input never crashes or hangs: each malformed scene gives exit 2 and one line
+// `blobtex: FILE:LINE:COL: what was expected` on stderr, well under a second.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "testutil/testutil.h"
+
+namespace blobtex {
+namespace {
+
+struct BadScene {
+    std::string label;
+    std::string text;
+    std::string at;       // the error is expected where this text first (or nth) occurs
+    int occurrence = 1;   // which occurrence of `at`; 0 with `at` empty means 1:1
+    std::string message;  // a substring the message must contain
+};
+
+void PrintTo(const BadScene& s, std::ostream* os) { *os << s.label; }
+
+const std::string Ball = "{point: {center: [0, 0, 0], radius: 1}}";
+
+std::string Nested(int depth) {
+    std::string s = "model: ";
+    for (int i = 0; i < depth; ++i) s += "{blend: [";
+    s += Ball;
+    for (int i = 0; i < depth; ++i) s += "]}";
+    return s + "\n";
+}
+
+std::string AliasBomb() {
+    std::string s = "model:\n  blend:\n    - &p0 " + Ball + "\n";
+    for (int i = 1; i <= 9; ++i) {
+        s += "    - &p" + std::to_string(i) + " {blend: [";
+        for (int k = 0; k < 10; ++k) s += (k ? ", *p" : "*p") + std::to_string(i - 1);
+        s += "]}\n";
+    }
+    return s;
+}
+
+std::string Garbage() {
+    std::mt19937 rng(99);
+    std::string s;
+    for (int i = 0; i < 4096; ++i) s += static_cast<char>(0x80 + rng() % 0x7f);  // no NUL
+    return s;
+}
+
+std::vector<BadScene> Cases() {
+    const std::string m = "model:\n  ";
+    return {
+        {"empty_file", "", "", 0, "expected a mapping with a 'model' key"},
+        {"only_comments", "# nothing here\n", "", 0, "expected a mapping with a 'model' key"},
+        {"no_model", "iso: 0.5\n", "iso", 1, "missing key 'model'"},
+        {"list_not_map", "- 1\n- 2\n", "- 1", 1, "expected a mapping"},
+        {"invalid_yaml", "model: {point: [}\n", "}", 1, "invalid YAML"},
+        {"binary_nul", std::string("model:\x01\x02\0garbage", 16), std::string(1, '\0'), 1,
+         "binary data"},
+        {"binary_garbage", Garbage(), "", 0, "expected a mapping"},
+        {"unknown_top_key", "model: " + Ball + "\nfoo: 1\n", "foo", 1, "unknown key 'foo'"},
+        {"unknown_primitive_key", m + "point: {center: [0, 0, 0], radius: 1, radios: 2}\n",
+         "radios", 1, "unknown key 'radios'"},
+        {"unknown_node_type", m + "pont: {center: [0, 0, 0], radius: 1}\n", "pont", 1,
+         "unknown node type 'pont'"},
+        {"two_node_keys", "model: {point: {center: [0, 0, 0], radius: 1}, line: {}}\n", "{point", 1,
+         "exactly one key"},
+        {"radius_not_number", m + "point: {center: [0, 0, 0], radius: big}\n", "big", 1,
+         "expected a number"},
+        {"vector_too_short", m + "point: {center: [0, 0], radius: 1}\n", "[0, 0]", 1, "3 numbers"},
+        {"vector_is_scalar", m + "point: {center: 7, radius: 1}\n", "7", 1, "3 numbers"},
+        {"nan_radius", m + "point: {center: [0, 0, 0], radius: .nan}\n", ".nan", 1, "finite"},
+        {"infinite_coordinate", m + "point: {center: [0, .inf, 0], radius: 1}\n", ".inf", 1,
+         "finite"},
+        {"negative_radius", m + "point: {center: [0, 0, 0], radius: -1}\n", "-1", 1, "positive"},
+        {"zero_radius", m + "line: {from: [0, 0, 0], to: [0, 1, 0], radius: 0}\n", "0}", 1,
+         "positive"},
+        {"missing_radius", m + "point: {center: [0, 0, 0]}\n", "{center", 1,
+         "missing key 'radius'"},
+        {"zero_length_line", m + "line: {from: [1, 1, 1], to: [1.0, 1, 1], radius: 1}\n",
+         "[1.0, 1, 1]", 1, "must differ"},
+        {"zero_normal",
+         m + "circle: {center: [0, 0, 0], normal: [0, 0, 0], circle_radius: 1, radius: 0.5}\n",
+         "[0, 0, 0]", 2, "non-zero"},
+        {"polyline_one_point", m + "polyline: {points: [[0, 0, 0]], radius: 1}\n", "[[0", 1,
+         "at least 2 points"},
+        {"cone_bad_radius",
+         m + "cone: {from: [0, 0, 0], to: [0, 1, 0], radius_from: 1, radius_to: -0.5}\n", "-0.5", 1,
+         "positive"},
+        {"empty_blend", m + "blend: []\n", "[]", 1, "at least one child"},
+        {"difference_one_child", m + "difference: [" + Ball + "]\n", "[{", 1,
+         "exactly two children"},
+        {"undefined_texture", m + "point: {center: [0, 0, 0], radius: 1, texture: nope}\n", "nope",
+         1, "undefined texture 'nope'"},
+        {"missing_texture_file", "textures: {t: {file: missing.png}}\nmodel: " + Ball + "\n",
+         "missing.png", 1, "does not exist"},
+        {"undecodable_texture_file", "textures: {t: {file: garbage.png}}\nmodel: " + Ball + "\n",
+         "garbage.png", 1, "cannot decode"},
+        {"unknown_procedural", "textures: {t: {procedural: noise}}\nmodel: " + Ball + "\n", "noise",
+         1, "unknown procedural"},
+        {"absurd_width", "image: {width: 100000, height: 10}\nmodel: " + Ball + "\n", "100000", 1,
+         "image 'width'"},
+        {"absurd_pixels", "image: {width: 16384, height: 16384}\nmodel: " + Ball + "\n", "{width",
+         1, "image too large"},
+        {"zero_spp", "image: {spp: 0}\nmodel: " + Ball + "\n", "0}", 1, "image 'spp'"},
+        {"fractional_width", "image: {width: 64.5}\nmodel: " + Ball + "\n", "64.5", 1,
+         "whole number"},
+        {"fov_out_of_range", "camera: {fov: 200}\nmodel: " + Ball + "\n", "200", 1, "fov"},
+        {"eye_is_target", "camera: {eye: [1, 2, 3], target: [1, 2, 3]}\nmodel: " + Ball + "\n",
+         "{eye", 1, "must differ"},
+        {"negative_color", m + "point: {center: [0, 0, 0], radius: 1, color: [1, -0.5, 0]}\n",
+         "[1, -0.5", 1, "non-negative"},
+        {"bad_kernel", m + "point: {center: [0, 0, 0], radius: 1, kernel: gauss}\n", "gauss", 1,
+         "unknown kernel"},
+        {"zero_strength", m + "point: {center: [0, 0, 0], radius: 1, strength: 0.0}\n", "0.0", 1,
+         "non-zero 'strength'"},
+        {"bool_not_bool", m + "point: {center: [0, 0, 0], radius: 1, modulate: 3}\n", "3}", 1,
+         "true or false"},
+        {"duplicate_name",
+         m + "blend: [{point: {name: dup, center: [0, 0, 0], radius: 1}}, {point: {name: dup, "
+             "center: [1, 0, 0], radius: 1}}]\n",
+         "dup", 2, "duplicate primitive name"},
+        {"ricci_small_n", m + "ricci: {n: 0.5, children: [" + Ball + "]}\n", "0.5", 1, "'n'"},
+        {"controlled_bad_edge",
+         m + "controlled: {children: [{point: {name: a, center: [0, 0, 0], radius: 1}}], edges: "
+             "[[a, zz]]}\n",
+         "zz", 1, "'edges'"},
+        {"taper_reversed",
+         m + "taper: {from: 1, to: -1, scale_from: 1, scale_to: 1, child: " + Ball + "}\n", "-1", 1,
+         "'to' > 'from'"},
+        {"light_without_position", "lights: [{color: [1, 1, 1]}]\nmodel: " + Ball + "\n", "{color",
+         1, "missing key 'position'"},
+        {"nesting_too_deep", Nested(80), "{blend", 65, "nested too deep"},
+        {"alias_bomb", AliasBomb(), "", -1, "alias bomb"},
+        {"json_trailing_garbage", "{\"model\": " + Ball + "} }\n", "}", 4, "invalid YAML"},
+    };
+}
+
+// 1-based line and column of the nth occurrence of `at` in text.
+std::string ExpectedLocation(const BadScene& s) {
+    if (s.at.empty()) return "1:1";
+    size_t pos = std::string::npos;
+    for (int i = 0; i < s.occurrence; ++i)
+        pos = s.text.find(s.at, pos == std::string::npos ? 0 : pos + 1);
+    if (pos == std::string::npos) return "?";
+    const size_t lineStart = s.text.rfind('\n', pos == 0 ? 0 : pos - 1);
+    const int line = 1 + static_cast<int>(std::count(s.text.begin(), s.text.begin() + pos, '\n'));
+    const int col =
+        static_cast<int>(lineStart == std::string::npos || pos == 0 ? pos + 1 : pos - lineStart);
+    return std::to_string(line) + ":" + std::to_string(col);
+}
+
+class MalformedScene : public ::testing::TestWithParam<BadScene> {};
+
+TEST_P(MalformedScene, ExitsTwoWithFileLineColumn) {
+    const BadScene& s = GetParam();
+    const std::string dir = test::TempDir();
+    test::WriteFile(dir, "garbage.png", "this is not an image");
+    const std::string path = test::WriteFile(dir, "scene.yaml", s.text);
+    const test::CommandResult r = test::RunBlobtex("check '" + path + "'");
+    EXPECT_EQ(r.exitCode, 2) << r.err;
+    EXPECT_LT(r.seconds, 1.0);
+    EXPECT_TRUE(r.out.empty()) << r.out;
+    // Exactly one line.
+    ASSERT_FALSE(r.err.empty());
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    const std::string prefix = "blobtex: " + path + ":";
+    ASSERT_EQ(r.err.rfind(prefix, 0), 0u) << r.err;
+    if (s.occurrence >= 0) {
+        EXPECT_EQ(r.err.substr(prefix.size(), r.err.find(": ", prefix.size()) - prefix.size()),
+                  ExpectedLocation(s))
+            << r.err;
+    } else {  // the location is somewhere inside; it must still be LINE:COL
+        EXPECT_NE(r.err.find_first_of("0123456789", prefix.size()), std::string::npos) << r.err;
+    }
+    EXPECT_NE(r.err.find(s.message), std::string::npos) << r.err;
+}
+
+INSTANTIATE_TEST_SUITE_P(Table, MalformedScene, ::testing::ValuesIn(Cases()),
+                         [](const auto& testInfo) { return testInfo.param.label; });
+
+TEST(SceneFile, MissingFileIsBadInput) {
+    const test::CommandResult r = test::RunBlobtex("check /nonexistent/scene.yaml");
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_EQ(r.err.rfind("blobtex: /nonexistent/scene.yaml: ", 0), 0u) << r.err;
+}
+
+TEST(CommandLine, UnknownOptionIsBadUsage) {
+    EXPECT_EQ(test::RunBlobtex("check --frobnicate").exitCode, 2);
+    EXPECT_EQ(test::RunBlobtex("").exitCode, 2);
+    EXPECT_EQ(test::RunBlobtex("examples nosuch").exitCode, 2);
+}
+
+}  // namespace
+}  // namespace blobtex
