@@ -17,6 +17,8 @@ find_package(glm REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
+find_package(TBB REQUIRED)
+find_package(OpenEXR REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 
@@ -37,7 +39,8 @@ list(FILTER BLOBTEX_SOURCES EXCLUDE REGEX "_test\\.cpp$")
 add_library(blobtex ${BLOBTEX_SOURCES})
 add_library(blobtex::blobtex ALIAS blobtex)
 target_include_directories(blobtex PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(blobtex PUBLIC glm::glm blobtex_warnings PRIVATE yaml-cpp PkgConfig::STB)
+target_link_libraries(blobtex PUBLIC glm::glm blobtex_warnings
+                              PRIVATE yaml-cpp PkgConfig::STB TBB::tbb OpenEXR::OpenEXR)
 
 file(GLOB BLOBTEX_CLI_SOURCES CONFIGURE_DEPENDS cli/*.cpp)
 add_executable(blobtex_cli ${BLOBTEX_CLI_SOURCES})

@@ -12,5 +12,6 @@ int& ExitCode();
 void RegisterCheck(CLI::App& app);
 void RegisterProbe(CLI::App& app);
 void RegisterExamples(CLI::App& app);
+void RegisterRender(CLI::App& app);
 
 }  // namespace blobtex::cli

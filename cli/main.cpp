@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
     blobtex::cli::RegisterCheck(app);
     blobtex::cli::RegisterProbe(app);
     blobtex::cli::RegisterExamples(app);
+    blobtex::cli::RegisterRender(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

@@ -8,4 +8,10 @@ Box CompositeNode::SupportBox() const {
     return b;
 }
 
+bool CompositeNode::VanishesOutsideSupport() const {
+    for (const auto& c : children_)
+        if (!c->VanishesOutsideSupport()) return false;
+    return true;
+}
+
 }  // namespace blobtex

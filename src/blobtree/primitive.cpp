@@ -13,13 +13,20 @@ Primitive::Primitive(std::string name, std::unique_ptr<Skeleton> skeleton,
       strength_(strength),
       attributes_(std::move(attributes)) {}
 
+EvaluationCounters& ThreadEvaluationCounters() noexcept {
+    static thread_local EvaluationCounters counters;
+    return counters;
+}
+
 double Primitive::Value(const Vec3& p) const noexcept {
+    ++ThreadEvaluationCounters().fields;
     const SkeletonQuery q = skeleton_->Closest(p);
     const double s = LengthSquared(p - q.closest) / (q.supportRadius * q.supportRadius);
     return s >= 1 ? 0.0 : strength_ * kernel_->Profile(s);  // the same arithmetic as Sample()
 }
 
 FieldSample Primitive::Sample(const Vec3& p) const noexcept {
+    ++ThreadEvaluationCounters().fields;
     const SkeletonQuery q = skeleton_->Closest(p);
     const double R = q.supportRadius;
     const Vec3 offset = p - q.closest;
@@ -42,7 +49,11 @@ Interval Primitive::DistanceBound(const Ball& region) const noexcept {
 }
 
 Interval Primitive::ValueBound(const Ball& region) const noexcept {
-    const Interval d = DistanceBound(region);
+    ++ThreadEvaluationCounters().bounds;
+    return ValueOverDistances(DistanceBound(region));
+}
+
+Interval Primitive::ValueOverDistances(Interval d) const noexcept {
     // f grows with R at fixed r, so the extreme radii give the extreme values.
     const Interval f{kernel_->ValueBound(d, skeleton_->MinSupportRadius()).lo,
                      kernel_->ValueBound(d, skeleton_->MaxSupportRadius()).hi};
@@ -50,7 +61,17 @@ Interval Primitive::ValueBound(const Ball& region) const noexcept {
 }
 
 double Primitive::LipschitzBound(const Ball& region) const noexcept {
+    ++ThreadEvaluationCounters().bounds;
+    return LipschitzOverDistances(DistanceBound(region));
+}
+
+RegionBound Primitive::Bound(const Ball& region) const noexcept {
+    ++ThreadEvaluationCounters().bounds;
     const Interval d = DistanceBound(region);
+    return {ValueOverDistances(d), LipschitzOverDistances(d)};
+}
+
+double Primitive::LipschitzOverDistances(Interval d) const noexcept {
     const double rMin = skeleton_->MinSupportRadius(), rMax = skeleton_->MaxSupportRadius();
     if (d.lo >= rMax) return 0;
     // |∂f/∂r| over the distances, for the worst radius; plus |∂f/∂R| |∇R| for the cone.

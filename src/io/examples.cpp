@@ -19,8 +19,8 @@ textures:
   tiles: {procedural: checker, cells: [12, 6], colors: [[0.95, 0.95, 0.95], [0.8, 0.15, 0.1]]}
 model:
   blend:
-    - line: {name: arm, from: [0, -2.4, 0], to: [0, -0.2, 0], radius: 1.4, texture: bands}
-    - point: {name: ball, center: [0, 1.2, 0], radius: 2.0, texture: tiles}
+    - line: {name: arm, from: [0, -2.4, 0], to: [0, -0.2, 0], radius: 1.4, color: [0.85, 0.45, 0.1], texture: bands}
+    - point: {name: ball, center: [0, 1.2, 0], radius: 2.0, color: [0.15, 0.35, 0.85], texture: tiles}
 )";
 
 const char* const Fig2 =

@@ -14,6 +14,7 @@ class CompositeNode : public Node {
         : children_(std::move(children)) {}
 
     Box SupportBox() const override;  // the union of the children's (blends, union)
+    bool VanishesOutsideSupport() const override;  // if every child does
     void ForEachChild(const std::function<void(const Node&)>& visit) const override {
         for (const auto& c : children_) visit(*c);
     }

@@ -20,6 +20,12 @@ struct FieldSample {
     Vec3 gradient{0};  // ∇F: points inward (towards larger F)
 };
 
+// Both bounds of a node over one region, computed together (they share distance queries).
+struct RegionBound {
+    Interval value;
+    double lipschitz = 0;
+};
+
 // One primitive's share in an attribute blend (eq. 3 as corrected in DESIGN.md §1).
 struct PrimitiveWeight {
     const Primitive* primitive = nullptr;
@@ -42,8 +48,15 @@ class Node {
     virtual Interval ValueBound(const Ball& region) const noexcept = 0;
     // Bounds |∇F| over the ball (so |F(x) - F(y)| ≤ L |x - y| for x, y in it).
     virtual double LipschitzBound(const Ball& region) const noexcept = 0;
+    // Both of the above at once; nodes override it when sharing work pays.
+    virtual RegionBound Bound(const Ball& region) const noexcept {
+        return {ValueBound(region), LipschitzBound(region)};
+    }
     // F ≤ 0 outside this box.
     virtual Box SupportBox() const = 0;
+    // Whether F is exactly 0 (not just ≤ 0) outside SupportBox(), so a sum may skip this
+    // child there. False for intersection and difference, whose value can be negative.
+    virtual bool VanishesOutsideSupport() const = 0;
     virtual void ForEachChild(const std::function<void(const Node&)>& visit) const = 0;
 
     Interval ValueBound(const Box& box) const noexcept { return ValueBound(Ball::Bounding(box)); }

@@ -3,6 +3,7 @@
 // support radius there.
 #pragma once
 
+#include <cstdint>
 #include <memory>
 
 #include "blobtex/blobtree/attributes.h"
@@ -11,6 +12,14 @@
 #include "blobtex/skeleton/skeleton.h"
 
 namespace blobtex {
+
+// Per-thread counts of primitive field evaluations (Value, Sample) and bound evaluations
+// (ValueBound, LipschitzBound, Bound): the machine-independent cost measure of renders.
+struct EvaluationCounters {
+    uint64_t fields = 0;
+    uint64_t bounds = 0;
+};
+EvaluationCounters& ThreadEvaluationCounters() noexcept;
 
 class Primitive final : public Node {
   public:
@@ -24,7 +33,9 @@ class Primitive final : public Node {
                            std::vector<PrimitiveWeight>& out) const override;
     Interval ValueBound(const Ball& region) const noexcept override;
     double LipschitzBound(const Ball& region) const noexcept override;
+    RegionBound Bound(const Ball& region) const noexcept override;
     Box SupportBox() const override { return skeleton_->SupportBox(); }
+    bool VanishesOutsideSupport() const override { return true; }
     void ForEachChild(const std::function<void(const Node&)>&) const override {}
 
     const std::string& Name() const { return name_; }
@@ -38,6 +49,8 @@ class Primitive final : public Node {
   private:
     // The interval of distances to the skeleton over the ball: distance is 1-Lipschitz.
     Interval DistanceBound(const Ball& region) const noexcept;
+    Interval ValueOverDistances(Interval d) const noexcept;
+    double LipschitzOverDistances(Interval d) const noexcept;
 
     std::string name_;
     std::unique_ptr<Skeleton> skeleton_;

@@ -27,6 +27,7 @@ class TransformNode final : public Node {
     Interval ValueBound(const Ball& region) const noexcept override;
     double LipschitzBound(const Ball& region) const noexcept override;
     Box SupportBox() const override;
+    bool VanishesOutsideSupport() const override { return child_->VanishesOutsideSupport(); }
     void ForEachChild(const std::function<void(const Node&)>& visit) const override {
         visit(*child_);
     }

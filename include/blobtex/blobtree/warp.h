@@ -87,6 +87,7 @@ class WarpNode final : public Node {
     Interval ValueBound(const Ball& region) const noexcept override;
     double LipschitzBound(const Ball& region) const noexcept override;
     Box SupportBox() const override { return warp_->ForwardBox(child_->SupportBox()); }
+    bool VanishesOutsideSupport() const override { return child_->VanishesOutsideSupport(); }
     void ForEachChild(const std::function<void(const Node&)>& visit) const override {
         visit(*child_);
     }

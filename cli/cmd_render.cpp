@@ -1,0 +1,119 @@
+// `blobtex render [SCENE] [-o OUT.png|.exr] ...`: ray-trace a scene to an image.
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <nlohmann/json.hpp>
+
+#include "blobtex/io/atomic_file.h"
+#include "blobtex/io/examples.h"
+#include "blobtex/render/image_output.h"
+#include "blobtex/render/renderer.h"
+#include "commands.h"
+
+namespace blobtex::cli {
+
+namespace {
+
+struct RenderOptions {
+    std::string scene, output = "blobtex.png", stats;
+    int width = 0, height = 0, spp = 0, threads = 0;
+    uint64_t seed = 0;
+    Intersector intersector = Intersector::Segment;
+    Filter filter = Filter::Box;
+    Aov aov = Aov::None;
+    bool quiet = false;
+};
+
+// A one-line progress bar with an ETA on stderr.
+class ProgressBar {
+public:
+    void Update(double fraction) {
+        const double elapsed = std::chrono::duration<double>(Clock::now() - start_).count();
+        const double eta = fraction > 0 ? elapsed * (1 - fraction) / fraction : 0;
+        const int width = 40, filled = static_cast<int>(fraction * width);
+        std::fprintf(stderr, "\r[%.*s%*s] %3d%%  ETA %5.1fs ", filled,
+                     "########################################", width - filled, "",
+                     static_cast<int>(100 * fraction), eta);
+        std::fflush(stderr);
+    }
+    ~ProgressBar() { std::fprintf(stderr, "\r%70s\r", ""); }
+
+private:
+    using Clock = std::chrono::steady_clock;
+    Clock::time_point start_ = Clock::now();
+};
+
+nlohmann::ordered_json StatsJson(const RenderStats& s) {
+    nlohmann::ordered_json j;
+    j["seconds_total"] = s.secondsTotal;
+    j["seconds_intersect"] = s.secondsIntersect;
+    j["seconds_shading"] = s.secondsShading;
+    j["rays"] = s.Rays();
+    j["camera_rays"] = s.cameraRays;
+    j["shadow_rays"] = s.shadowRays;
+    j["reflection_rays"] = s.reflectionRays;
+    j["field_evaluations"] = s.fieldEvaluations;
+    j["field_evaluations_per_ray"] = s.FieldEvaluationsPerRay();
+    j["bound_evaluations"] = s.boundEvaluations;
+    return j;
+}
+
+void Run(const RenderOptions& opt) {
+    const Scene scene = LoadSceneArgument(opt.scene);
+    RenderSettings settings;
+    settings.width = opt.width > 0 ? opt.width : scene.image.width;
+    settings.height = opt.height > 0 ? opt.height : scene.image.height;
+    settings.spp = opt.spp > 0 ? opt.spp : scene.image.spp;
+    settings.threads = opt.threads;
+    settings.seed = opt.seed;
+    settings.intersector = opt.intersector;
+    settings.filter = opt.filter;
+    settings.aov = opt.aov;
+    if (static_cast<long long>(settings.width) * settings.height > (1LL << 26))
+        throw Error("--width × --height: at most 2^26 pixels");
+    std::unique_ptr<ProgressBar> bar;
+    if (!opt.quiet && isatty(STDERR_FILENO)) {
+        bar = std::make_unique<ProgressBar>();
+        settings.progress = [&bar](double f) { bar->Update(f); };
+    }
+    const RenderResult result = Render(scene, settings);
+    bar.reset();
+    WriteImage(opt.output, result.width, result.height, result.rgb);
+    if (!opt.stats.empty()) WriteFileAtomically(opt.stats, StatsJson(result.stats).dump(2) + "\n");
+    if (!opt.quiet)
+        std::fprintf(stderr, "blobtex: wrote %s (%dx%d, %d spp) in %.2fs, %.1f field evaluations per ray\n",
+                     opt.output.c_str(), result.width, result.height, settings.spp,
+                     result.stats.secondsTotal, result.stats.FieldEvaluationsPerRay());
+}
+
+}  // namespace
+
+void RegisterRender(CLI::App& app) {
+    auto* cmd = app.add_subcommand("render", "Ray-trace a scene to a PNG or OpenEXR image");
+    auto opt = std::make_shared<RenderOptions>();
+    cmd->add_option("scene", opt->scene, "Scene file or built-in example; default: the default example");
+    cmd->add_option("-o,--output", opt->output, "Output image, .png (sRGB) or .exr (linear)")
+        ->capture_default_str();
+    cmd->add_option("--width", opt->width, "Override the scene's image width")->check(CLI::Range(1, 16384));
+    cmd->add_option("--height", opt->height, "Override the scene's image height")->check(CLI::Range(1, 16384));
+    cmd->add_option("--spp", opt->spp, "Override the scene's samples per pixel")->check(CLI::Range(1, 4096));
+    cmd->add_option("--threads", opt->threads, "Worker threads (0: all cores)")->check(CLI::Range(0, 1024));
+    cmd->add_option("--seed", opt->seed, "Sampling seed");
+    cmd->add_option("--intersector", opt->intersector, "segment (local Lipschitz bounds) or sphere (global)")
+        ->transform(CLI::CheckedTransformer(
+            std::map<std::string, Intersector>{{"segment", Intersector::Segment}, {"sphere", Intersector::Sphere}}));
+    cmd->add_option("--filter", opt->filter, "Pixel filter: box or gaussian")
+        ->transform(CLI::CheckedTransformer(std::map<std::string, Filter>{{"box", Filter::Box}, {"gaussian", Filter::Gaussian}}));
+    cmd->add_option("--aov", opt->aov, "Write a debugging image: normal, depth, weights, primitive or steps")
+        ->transform(CLI::CheckedTransformer(std::map<std::string, Aov>{{"normal", Aov::Normal},
+                                                                        {"depth", Aov::Depth},
+                                                                        {"weights", Aov::Weights},
+                                                                        {"primitive", Aov::Primitive},
+                                                                        {"steps", Aov::Steps}}));
+    cmd->add_option("--stats", opt->stats, "Write render statistics as JSON to FILE");
+    cmd->add_flag("-q,--quiet", opt->quiet, "No progress bar and no summary line");
+    cmd->callback([opt] { Run(*opt); });
+}
+
+}  // namespace blobtex::cli

@@ -1,0 +1,44 @@
+// A bounding volume hierarchy over boxes (the supports of the scene's field items), for
+// "which supports does this stretch of ray cross" and "where does the ray next enter one".
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "blobtex/render/ray.h"
+
+namespace blobtex {
+
+class Bvh {
+public:
+    explicit Bvh(const std::vector<Box>& boxes);
+
+    struct Crossing {
+        uint32_t item;
+        double t0, t1;  // the ray inside the item's box, clipped to the query range
+    };
+    // Appends every item whose box the ray crosses within [tMin, tMax].
+    void Query(const Ray& ray, const Vec3& invDirection, double tMin, double tMax,
+               std::vector<Crossing>& out) const;
+    // The smallest t ≥ tMin at which the ray is inside some item's box (within tMax), or
+    // +infinity.
+    double NextEntry(const Ray& ray, const Vec3& invDirection, double tMin, double tMax) const;
+
+    const Box& Bounds() const;
+    size_t NodeCount() const { return nodes_.size(); }
+
+private:
+    struct BvhNode {
+        Box box;
+        uint32_t first = 0;  // leaf: first index into order_; inner: right child
+        uint32_t count = 0;  // leaf: item count; inner: 0
+    };
+    uint32_t Build(std::vector<uint32_t>& items, size_t begin, size_t end, const std::vector<Box>& boxes,
+                   const std::vector<Vec3>& centers);
+
+    std::vector<BvhNode> nodes_;
+    std::vector<uint32_t> order_;
+    std::vector<Box> boxes_;
+};
+
+}  // namespace blobtex

@@ -1,0 +1,57 @@
+// Ray–surface intersection with F = iso, exact up to stated tolerances (DESIGN.md §4).
+//
+// The ray is walked in windows; the BVH gives the items whose supports each window crosses,
+// and the window is cut into spans where that active set is fixed. Inside a span,
+// *segment tracing* (Galin, Guérin, Paris, Peytavie 2020) steps by (T - F)/λ with λ a local
+// Lipschitz bound of the active items over the step, or skips the step outright when their
+// interval bound stays below T; *sphere tracing* uses the scene's global bound instead (the
+// reference). A sign change is refined by the Illinois method until |F - T| < 1e-7 or the
+// bracket is below 1e-6 of the scene size. Steps never fall below minStep = 1e-6 of the scene
+// size: a sliver of surface thinner than that may be stepped over; nothing thicker is.
+// One RayTracer per thread (it owns scratch buffers).
+#pragma once
+
+#include <optional>
+#include <vector>
+
+#include "blobtex/render/ray.h"
+#include "blobtex/render/scene_field.h"
+
+namespace blobtex {
+
+enum class Intersector { Segment, Sphere };
+
+struct Hit {
+    double t = 0;
+    Vec3 point{0};
+    int steps = 0;                 // field evaluations along the ray (tracing + refinement)
+    std::vector<uint32_t> active;  // the items active at the hit
+};
+
+class RayTracer {
+public:
+    RayTracer(const SceneField& field, Intersector mode) : field_(field), mode_(mode) {}
+
+    // The first t in [tMin, tMax] with F(ray(t)) ≥ iso.
+    std::optional<Hit> Intersect(const Ray& ray, double tMin, double tMax);
+    // Whether any surface lies within [tMin, tMax] (shadow rays).
+    bool Occluded(const Ray& ray, double tMin, double tMax);
+
+    int LastSteps() const { return lastSteps_; }
+
+private:
+    // Searches one span with a fixed active set; on a hit fills hit_.
+    bool TraceSpan(const Ray& ray, double a, double b, const std::vector<uint32_t>& active);
+    double Refine(const Ray& ray, double ta, double fa, double tb, double fb,
+                  const std::vector<uint32_t>& active);
+
+    const SceneField& field_;
+    Intersector mode_;
+    std::vector<Bvh::Crossing> crossings_;
+    std::vector<double> cuts_;
+    std::vector<uint32_t> active_;
+    Hit hit_;
+    int lastSteps_ = 0;
+};
+
+}  // namespace blobtex

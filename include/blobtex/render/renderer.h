@@ -1,0 +1,58 @@
+// The renderer: camera rays per pixel, segment-traced intersection, Blinn–Phong shading with
+// hard shadows and eq.-3 attributes, stratified samples, tiles in parallel (oneTBB).
+// The image is bit-identical whatever the thread count: each pixel's samples come from its
+// own seeded generator and each pixel is written by one task.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "blobtex/io/scene.h"
+#include "blobtex/render/ray_tracer.h"
+
+namespace blobtex {
+
+enum class Filter { Box, Gaussian };
+enum class Aov { None, Normal, Depth, Weights, Primitive, Steps };
+
+struct RenderSettings {
+    int width = 640;
+    int height = 480;
+    int spp = 4;
+    int threads = 0;  // 0: all cores
+    uint64_t seed = 0;
+    Intersector intersector = Intersector::Segment;
+    Filter filter = Filter::Box;
+    Aov aov = Aov::None;
+    double ambient = 0.15;
+    // Called now and then with the fraction done (from one thread at a time).
+    std::function<void(double)> progress;
+};
+
+struct RenderStats {
+    double secondsTotal = 0;
+    double secondsIntersect = 0;  // summed over threads
+    double secondsShading = 0;    // summed over threads
+    uint64_t cameraRays = 0, shadowRays = 0, reflectionRays = 0;
+    uint64_t fieldEvaluations = 0;  // primitive fields evaluated (Primitive::Value/Sample)
+    uint64_t boundEvaluations = 0;  // primitive bounds evaluated (interval + Lipschitz)
+    uint64_t Rays() const { return cameraRays + shadowRays + reflectionRays; }
+    double FieldEvaluationsPerRay() const {
+        return Rays() ? static_cast<double>(fieldEvaluations) / static_cast<double>(Rays()) : 0;
+    }
+};
+
+struct RenderResult {
+    int width = 0, height = 0;
+    std::vector<float> rgb;  // linear RGB, row-major from the top
+    RenderStats stats;
+};
+
+RenderResult Render(const Scene& scene, const RenderSettings& settings);
+
+// A distinct, stable colour per primitive index (for the weights and primitive AOVs).
+Vec3 FalseColor(size_t index);
+
+}  // namespace blobtex

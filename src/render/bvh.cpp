@@ -1,0 +1,106 @@
+#include "blobtex/render/bvh.h"
+
+#include <algorithm>
+#include <limits>
+
+namespace blobtex {
+
+namespace {
+constexpr uint32_t LeafSize = 4;
+}
+
+Bvh::Bvh(const std::vector<Box>& boxes) : boxes_(boxes) {
+    std::vector<uint32_t> items(boxes.size());
+    std::vector<Vec3> centers(boxes.size());
+    for (uint32_t i = 0; i < items.size(); ++i) {
+        items[i] = i;
+        centers[i] = boxes[i].Center();
+    }
+    nodes_.reserve(2 * boxes.size() / LeafSize + 2);
+    if (!items.empty()) Build(items, 0, items.size(), boxes, centers);
+    order_ = std::move(items);
+}
+
+// Median split on the longest axis of the centres' bounds: O(n log n), balanced, and good
+// enough for blob supports, which are similar in size.
+uint32_t Bvh::Build(std::vector<uint32_t>& items, size_t begin, size_t end,
+                    const std::vector<Box>& boxes, const std::vector<Vec3>& centers) {
+    const uint32_t index = static_cast<uint32_t>(nodes_.size());
+    nodes_.push_back({});
+    Box bounds, centerBounds;
+    for (size_t i = begin; i < end; ++i) {
+        bounds.Extend(boxes[items[i]]);
+        centerBounds.Extend(centers[items[i]]);
+    }
+    nodes_[index].box = bounds;
+    if (end - begin <= LeafSize) {
+        nodes_[index].first = static_cast<uint32_t>(begin);
+        nodes_[index].count = static_cast<uint32_t>(end - begin);
+        return index;
+    }
+    const Vec3 extent = centerBounds.Extent();
+    const int axis = extent.x >= extent.y && extent.x >= extent.z ? 0 : (extent.y >= extent.z ? 1 : 2);
+    const size_t mid = (begin + end) / 2;
+    std::nth_element(items.begin() + static_cast<long>(begin), items.begin() + static_cast<long>(mid),
+                     items.begin() + static_cast<long>(end),
+                     [&](uint32_t a, uint32_t b) { return centers[a][axis] < centers[b][axis]; });
+    Build(items, begin, mid, boxes, centers);  // the left child is index + 1
+    const uint32_t right = Build(items, mid, end, boxes, centers);
+    nodes_[index].first = right;
+    return index;
+}
+
+const Box& Bvh::Bounds() const {
+    static const Box empty;
+    return nodes_.empty() ? empty : nodes_[0].box;
+}
+
+void Bvh::Query(const Ray& ray, const Vec3& inv, double tMin, double tMax,
+                std::vector<Crossing>& out) const {
+    if (nodes_.empty()) return;
+    uint32_t stack[64];
+    int top = 0;
+    stack[top++] = 0;
+    while (top > 0) {
+        const BvhNode& node = nodes_[stack[--top]];
+        double t0, t1;
+        if (!IntersectBox(node.box, ray.origin, inv, tMin, tMax, &t0, &t1)) continue;
+        if (node.count > 0) {
+            for (uint32_t i = node.first; i < node.first + node.count; ++i) {
+                const uint32_t item = order_[i];
+                if (IntersectBox(boxes_[item], ray.origin, inv, tMin, tMax, &t0, &t1))
+                    out.push_back({item, t0, t1});
+            }
+        } else {
+            const uint32_t self = static_cast<uint32_t>(&node - nodes_.data());
+            stack[top++] = node.first;
+            stack[top++] = self + 1;
+        }
+    }
+}
+
+double Bvh::NextEntry(const Ray& ray, const Vec3& inv, double tMin, double tMax) const {
+    double best = std::numeric_limits<double>::infinity();
+    if (nodes_.empty()) return best;
+    uint32_t stack[64];
+    int top = 0;
+    stack[top++] = 0;
+    while (top > 0) {
+        const BvhNode& node = nodes_[stack[--top]];
+        double t0, t1;
+        if (!IntersectBox(node.box, ray.origin, inv, tMin, std::min(tMax, best), &t0, &t1)) continue;
+        if (t0 >= best) continue;
+        if (node.count > 0) {
+            for (uint32_t i = node.first; i < node.first + node.count; ++i)
+                if (IntersectBox(boxes_[order_[i]], ray.origin, inv, tMin, std::min(tMax, best), &t0, &t1))
+                    best = std::min(best, t0);
+        } else {
+            const uint32_t self = static_cast<uint32_t>(&node - nodes_.data());
+            stack[top++] = node.first;
+            stack[top++] = self + 1;
+        }
+    }
+    return best;
+}
+
+}  // namespace blobtex

@@ -1,0 +1,74 @@
+#include "blobtex/render/image_output.h"
+
+#include <ImfRgbaFile.h>
+#include <stb_image_write.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <stdexcept>
+
+#include "blobtex/core/error.h"
+#include "blobtex/io/image.h"
+
+namespace blobtex {
+
+unsigned char EncodeSrgb8(float linear) {
+    const float v = LinearToSrgb(std::clamp(std::isfinite(linear) ? linear : 0.0f, 0.0f, 1.0f));
+    return static_cast<unsigned char>(std::clamp(std::lround(v * 255.0f), 0L, 255L));
+}
+
+namespace {
+
+std::string Extension(const std::string& path) {
+    std::string ext = std::filesystem::path(path).extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+    return ext;
+}
+
+void WritePng(const std::string& path, int width, int height, const std::vector<float>& rgb) {
+    std::vector<unsigned char> bytes(rgb.size());
+    for (size_t i = 0; i < rgb.size(); ++i) bytes[i] = EncodeSrgb8(rgb[i]);
+    if (!stbi_write_png(path.c_str(), width, height, 3, bytes.data(), 3 * width))
+        throw std::runtime_error("cannot write PNG " + path);
+}
+
+void WriteExr(const std::string& path, int width, int height, const std::vector<float>& rgb) {
+    std::vector<Imf::Rgba> pixels(static_cast<size_t>(width) * height);
+    for (size_t i = 0; i < pixels.size(); ++i)
+        pixels[i] = Imf::Rgba(rgb[3 * i], rgb[3 * i + 1], rgb[3 * i + 2], 1.0f);
+    Imf::RgbaOutputFile file(path.c_str(), width, height, Imf::WRITE_RGBA);
+    file.setFrameBuffer(pixels.data(), 1, static_cast<size_t>(width));
+    file.writePixels(height);
+}
+
+}  // namespace
+
+void WriteImage(const std::string& path, int width, int height, const std::vector<float>& rgb) {
+    const std::string ext = Extension(path);
+    if (ext != ".png" && ext != ".exr")
+        throw Error(FileLoc{path}, "unsupported image type '" + ext + "': expected .png or .exr");
+    // The temporary keeps the extension (libraries may look at it) and is unique per process.
+    const std::filesystem::path target(path);
+    std::string name = ".";  // appends, not operator+ chains: g++ 12 warns falsely on those
+    name += target.stem().string();
+    name += ".tmp";
+    name += std::to_string(::getpid());
+    name += ext;
+    const std::filesystem::path tmp = target.parent_path() / name;
+    try {
+        if (ext == ".png") {
+            WritePng(tmp.string(), width, height, rgb);
+        } else {
+            WriteExr(tmp.string(), width, height, rgb);
+        }
+        std::filesystem::rename(tmp, target);
+    } catch (...) {
+        std::error_code ec;
+        std::filesystem::remove(tmp, ec);
+        throw;
+    }
+}
+
+}  // namespace blobtex

@@ -1,0 +1,137 @@
+#include "blobtex/render/ray_tracer.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace blobtex {
+
+namespace {
+Vec3 Reciprocal(const Vec3& d) { return {1 / d.x, 1 / d.y, 1 / d.z}; }
+}  // namespace
+
+std::optional<Hit> RayTracer::Intersect(const Ray& ray, double tMin, double tMax) {
+    lastSteps_ = 0;
+    hit_.steps = 0;
+    const Vec3 inv = Reciprocal(ray.direction);
+    double t0, t1;
+    if (!IntersectBox(field_.Bounds(), ray.origin, inv, tMin, tMax, &t0, &t1)) return std::nullopt;
+    // Windows a few supports long keep each BVH query local, so the cost per ray follows the
+    // density of supports along it, not the number of primitives.
+    const double window = 4 * field_.TypicalItemSize();
+    const std::vector<uint32_t>& always = field_.AlwaysActive();
+    double t = t0;
+    while (t < t1) {
+        if (always.empty()) {
+            t = std::max(t, field_.GetBvh().NextEntry(ray, inv, t, t1));
+            if (!(t < t1)) break;
+        }
+        const double end = std::min(t1, t + window);
+        crossings_.clear();
+        field_.GetBvh().Query(ray, inv, t, end, crossings_);
+        // Cut [t, end] where the active set changes.
+        cuts_.clear();
+        cuts_.push_back(t);
+        cuts_.push_back(end);
+        for (const Bvh::Crossing& c : crossings_) {
+            if (c.t0 > t && c.t0 < end) cuts_.push_back(c.t0);
+            if (c.t1 > t && c.t1 < end) cuts_.push_back(c.t1);
+        }
+        std::sort(cuts_.begin(), cuts_.end());
+        for (size_t k = 0; k + 1 < cuts_.size(); ++k) {
+            const double a = cuts_[k], b = cuts_[k + 1];
+            if (!(b > a)) continue;
+            const double mid = 0.5 * (a + b);
+            active_ = always;
+            for (const Bvh::Crossing& c : crossings_)
+                if (c.t0 <= mid && mid <= c.t1) active_.push_back(c.item);
+            if (active_.empty()) continue;
+            if (TraceSpan(ray, a, b, active_)) {
+                lastSteps_ = hit_.steps;
+                hit_.active = active_;
+                return hit_;
+            }
+        }
+        t = end;
+    }
+    lastSteps_ = hit_.steps;
+    return std::nullopt;
+}
+
+bool RayTracer::Occluded(const Ray& ray, double tMin, double tMax) {
+    return Intersect(ray, tMin, tMax).has_value();
+}
+
+bool RayTracer::TraceSpan(const Ray& ray, double a, double b, const std::vector<uint32_t>& active) {
+    const double T = field_.Iso();
+    const double minStep = 1e-6 * field_.Size();
+    double t = a;
+    double f = field_.Value(ray.At(t), active);
+    ++hit_.steps;
+    if (f >= T) {  // the span starts inside (a ray starting inside the surface)
+        hit_.t = t;
+        hit_.point = ray.At(t);
+        return true;
+    }
+    const double globalL = field_.GlobalLipschitz();
+    double candidate = b - a;
+    while (t < b) {
+        double step;
+        if (mode_ == Intersector::Sphere) {
+            step = globalL > 0 ? (T - f) / globalL : b - t;
+        } else {
+            const double s = std::min(candidate, b - t);
+            const RegionBound bound = field_.Bound(Ball::Bounding(ray.At(t), ray.At(t + s)), active);
+            if (bound.value.hi < T) {
+                step = s;  // the interval bound proves no root in [t, t + s]
+            } else {
+                // F(t + h) ≤ f + λh < T for h < (T - f)/λ, λ bounding |∇F| over [t, t + s].
+                step = bound.lipschitz > 0 ? std::min(s, (T - f) / bound.lipschitz) : s;
+            }
+            candidate = 2 * std::max(step, minStep);
+        }
+        step = std::max(step, minStep);
+        const double tNext = std::min(b, t + step);
+        const double fNext = field_.Value(ray.At(tNext), active);
+        ++hit_.steps;
+        if (fNext >= T) {
+            hit_.t = Refine(ray, t, f, tNext, fNext, active);
+            hit_.point = ray.At(hit_.t);
+            return true;
+        }
+        t = tNext;
+        f = fNext;
+    }
+    return false;
+}
+
+double RayTracer::Refine(const Ray& ray, double ta, double fa, double tb, double fb,
+                         const std::vector<uint32_t>& active) {
+    // Illinois (modified regula falsi) on F - T with F(ta) < T ≤ F(tb).
+    const double T = field_.Iso();
+    const double tolerance = 1e-6 * field_.Size();
+    double ga = fa - T, gb = fb - T;
+    int side = 0;
+    double t = tb;
+    for (int i = 0; i < 100 && tb - ta > tolerance; ++i) {
+        t = (ta * gb - tb * ga) / (gb - ga);
+        if (!(t > ta && t < tb)) t = 0.5 * (ta + tb);
+        const double g = field_.Value(ray.At(t), active) - T;
+        ++hit_.steps;
+        if (std::abs(g) < 1e-7) return t;
+        if (g < 0) {
+            ta = t;
+            ga = g;
+            if (side == -1) gb *= 0.5;
+            side = -1;
+        } else {
+            tb = t;
+            gb = g;
+            if (side == 1) ga *= 0.5;
+            side = 1;
+        }
+    }
+    return tb;  // F(tb) ≥ T: on or just inside the surface
+}
+
+}  // namespace blobtex

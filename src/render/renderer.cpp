@@ -1,0 +1,278 @@
+#include "blobtex/render/renderer.h"
+
+#include <tbb/blocked_range.h>
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/global_control.h>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <mutex>
+#include <unordered_map>
+
+#include "blobtex/attrib/attribute.h"
+#include "blobtex/blobtree/primitive.h"
+#include "blobtex/math/rng.h"
+#include "blobtex/render/camera.h"
+
+namespace blobtex {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double Seconds(Clock::duration d) { return std::chrono::duration<double>(d).count(); }
+
+constexpr int TileSize = 16;
+
+struct ThreadState {
+    ThreadState(const SceneField& field, Intersector mode) : tracer(field, mode) {}
+    RayTracer tracer;
+    std::vector<PrimitiveWeight> weights;
+    RenderStats stats;
+};
+
+// What one camera sample returns: a colour, or the raw value of a scalar AOV.
+struct SampleValue {
+    Vec3 rgb{0};
+    double scalar = 0;  // depth or steps, for the post-pass
+    bool hit = false;
+};
+
+class Integrator {
+public:
+    Integrator(const Scene& scene, const RenderSettings& settings, const SceneField& field)
+        : scene_(scene), settings_(settings), field_(field) {
+        for (size_t i = 0; i < scene.primitives.size(); ++i) index_[scene.primitives[i]] = i;
+        epsilon_ = 1e-5 * field.Size();
+    }
+
+    SampleValue Trace(ThreadState& ts, const Ray& ray, int depth) const {
+        SampleValue out;
+        const auto start = Clock::now();
+        std::optional<Hit> hit = ts.tracer.Intersect(ray, 0, std::numeric_limits<double>::infinity());
+        const int steps = ts.tracer.LastSteps();
+        ts.stats.secondsIntersect += Seconds(Clock::now() - start);
+        if (!hit) {
+            out.rgb = settings_.aov == Aov::None ? scene_.background : Vec3(0);
+            out.scalar = settings_.aov == Aov::Steps ? steps : 0;
+            return out;
+        }
+        out.hit = true;
+        const Vec3 p = hit->point;
+        const FieldSample s = field_.Sample(p, hit->active);
+        const double g = glm::length(s.gradient);
+        // The gradient points inward; the outward normal is its opposite.
+        Vec3 n = g > 0 ? -s.gradient / g : -ray.direction;
+        field_.Weights(p, hit->active, ts.weights);
+        switch (settings_.aov) {
+            case Aov::Normal: out.rgb = 0.5 * (n + Vec3(1)); return out;
+            case Aov::Depth: out.scalar = hit->t; return out;
+            case Aov::Steps: out.scalar = steps; return out;
+            case Aov::Weights:
+                for (const PrimitiveWeight& w : ts.weights) out.rgb += w.weight * FalseColor(index_.at(w.primitive));
+                return out;
+            case Aov::Primitive: {
+                const auto best = std::max_element(ts.weights.begin(), ts.weights.end(),
+                                                   [](auto& a, auto& b) { return a.weight < b.weight; });
+                if (best != ts.weights.end()) out.rgb = FalseColor(index_.at(best->primitive));
+                return out;
+            }
+            case Aov::None: break;
+        }
+        const Attributes a = InterpolateAttributes(ts.weights);  // eq. 3
+        Vec3 color = settings_.ambient * a.color;
+        const Vec3 origin = p + epsilon_ * n;
+        for (const Light& light : scene_.lights) {
+            const Vec3 toLight = light.position - p;
+            const double dist = glm::length(toLight);
+            const Vec3 l = toLight / dist;
+            const double ndotl = glm::dot(n, l);
+            if (ndotl <= 0) continue;
+            ++ts.stats.shadowRays;
+            const auto shadowStart = Clock::now();
+            const bool blocked = ts.tracer.Occluded({origin, l}, 0, dist);
+            ts.stats.secondsIntersect += Seconds(Clock::now() - shadowStart);
+            if (blocked) continue;
+            const Vec3 h = glm::normalize(l - ray.direction);
+            const double spec = a.specular * std::pow(std::max(0.0, glm::dot(n, h)), a.shininess);
+            color += light.color * (ndotl * a.color + Vec3(spec));
+        }
+        if (a.reflection > 0 && depth == 0) {
+            ++ts.stats.reflectionRays;
+            const Vec3 r = ray.direction - 2 * glm::dot(ray.direction, n) * n;
+            const SampleValue mirror = Trace(ts, {origin, r}, depth + 1);
+            color = (1 - a.reflection) * color + a.reflection * mirror.rgb;
+        }
+        out.rgb = color;
+        return out;
+    }
+
+private:
+    const Scene& scene_;
+    const RenderSettings& settings_;
+    const SceneField& field_;
+    std::unordered_map<const Primitive*, size_t> index_;
+    double epsilon_;
+};
+
+// Stratified sample offsets in the unit square: a jittered grid for square counts, else
+// n strata in x with a shuffled stratum in y (Latin hypercube).
+void StratifiedOffsets(Pcg32& rng, int n, std::vector<Vec3>& out) {
+    out.clear();
+    const int k = static_cast<int>(std::lround(std::sqrt(static_cast<double>(n))));
+    if (k * k == n) {
+        for (int j = 0; j < k; ++j)
+            for (int i = 0; i < k; ++i) out.push_back({(i + rng.Uniform()) / k, (j + rng.Uniform()) / k, 0});
+        return;
+    }
+    std::vector<int> perm(n);
+    for (int i = 0; i < n; ++i) perm[i] = i;
+    for (int i = n - 1; i > 0; --i) std::swap(perm[i], perm[rng.Next() % static_cast<uint32_t>(i + 1)]);
+    for (int i = 0; i < n; ++i) out.push_back({(i + rng.Uniform()) / n, (perm[i] + rng.Uniform()) / n, 0});
+}
+
+// Maps t in [0, 1] onto black → blue → red → yellow → white.
+Vec3 HeatColor(double t) {
+    const Vec3 stops[5] = {{0, 0, 0}, {0.1, 0.1, 0.9}, {0.9, 0.1, 0.1}, {1, 0.9, 0.1}, {1, 1, 1}};
+    t = std::clamp(t, 0.0, 1.0) * 4;
+    const int i = std::min(3, static_cast<int>(t));
+    return stops[i] + (t - i) * (stops[i + 1] - stops[i]);
+}
+
+}  // namespace
+
+Vec3 FalseColor(size_t index) {
+    // Golden-ratio hues, full saturation: neighbours in index differ strongly.
+    const double h = std::fmod(0.13 + 0.61803398875 * static_cast<double>(index), 1.0) * 6;
+    const int i = static_cast<int>(h);
+    const double f = h - i;
+    switch (i) {
+        case 0: return {1, f, 0.1};
+        case 1: return {1 - f, 1, 0.1};
+        case 2: return {0.1, 1, f};
+        case 3: return {0.1, 1 - f, 1};
+        case 4: return {f, 0.1, 1};
+        default: return {1, 0.1, 1 - f};
+    }
+}
+
+RenderResult Render(const Scene& scene, const RenderSettings& settings) {
+    const auto start = Clock::now();
+    RenderResult result;
+    result.width = settings.width;
+    result.height = settings.height;
+    const size_t pixels = static_cast<size_t>(settings.width) * settings.height;
+    result.rgb.assign(3 * pixels, 0.0f);
+    std::vector<double> scalar(pixels, 0.0);
+    std::vector<uint8_t> hitMask(pixels, 0);
+
+    std::unique_ptr<tbb::global_control> limit;
+    if (settings.threads > 0)
+        limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
+                                                      static_cast<size_t>(settings.threads));
+    const SceneField field(*scene.model, scene.iso);
+    const PinholeCamera camera(scene.camera, settings.width, settings.height);
+    const Integrator integrator(scene, settings, field);
+    tbb::enumerable_thread_specific<ThreadState> states(
+        [&] { return ThreadState(field, settings.intersector); });
+
+    const int tilesX = (settings.width + TileSize - 1) / TileSize;
+    const int tilesY = (settings.height + TileSize - 1) / TileSize;
+    const int tiles = tilesX * tilesY;
+    std::atomic<int> tilesDone{0};
+    std::mutex progressMutex;
+
+    tbb::parallel_for(tbb::blocked_range<int>(0, tiles, 1), [&](const tbb::blocked_range<int>& range) {
+        ThreadState& ts = states.local();
+        const EvaluationCounters before = ThreadEvaluationCounters();
+        const auto tileStart = Clock::now();
+        const double intersectBefore = ts.stats.secondsIntersect;
+        std::vector<Vec3> offsets;
+        for (int tile = range.begin(); tile != range.end(); ++tile) {
+            const int x0 = (tile % tilesX) * TileSize, y0 = (tile / tilesX) * TileSize;
+            for (int y = y0; y < std::min(y0 + TileSize, settings.height); ++y) {
+                for (int x = x0; x < std::min(x0 + TileSize, settings.width); ++x) {
+                    Pcg32 rng(HashSeed(static_cast<uint64_t>(x), static_cast<uint64_t>(y), settings.seed));
+                    StratifiedOffsets(rng, settings.spp, offsets);
+                    Vec3 sum(0);
+                    double sumScalar = 0, sumWeight = 0;
+                    bool anyHit = false;
+                    for (const Vec3& o : offsets) {
+                        double ox = o.x, oy = o.y, w = 1;
+                        if (settings.filter == Filter::Gaussian) {
+                            // A 2-pixel footprint around the pixel centre, σ = 0.5 pixel.
+                            ox = 2 * o.x - 0.5;
+                            oy = 2 * o.y - 0.5;
+                            const double dx = ox - 0.5, dy = oy - 0.5;
+                            w = std::exp(-(dx * dx + dy * dy) / (2 * 0.25));
+                        }
+                        ++ts.stats.cameraRays;
+                        const SampleValue v = integrator.Trace(ts, camera.Generate(x + ox, y + oy), 0);
+                        Vec3 rgb = v.rgb;
+                        if (!IsFinite(rgb)) rgb = Vec3(0);  // never happens; never reaches a pixel
+                        sum += w * rgb;
+                        sumScalar += w * v.scalar;
+                        sumWeight += w;
+                        anyHit |= v.hit;
+                    }
+                    const size_t idx = static_cast<size_t>(y) * settings.width + x;
+                    for (int c = 0; c < 3; ++c) result.rgb[3 * idx + c] = static_cast<float>(sum[c] / sumWeight);
+                    scalar[idx] = sumScalar / sumWeight;
+                    hitMask[idx] = anyHit;
+                }
+            }
+            const int done = ++tilesDone;
+            if (settings.progress && progressMutex.try_lock()) {
+                settings.progress(static_cast<double>(done) / tiles);
+                progressMutex.unlock();
+            }
+        }
+        const EvaluationCounters& after = ThreadEvaluationCounters();
+        ts.stats.fieldEvaluations += after.fields - before.fields;
+        ts.stats.boundEvaluations += after.bounds - before.bounds;
+        ts.stats.secondsShading +=
+            Seconds(Clock::now() - tileStart) - (ts.stats.secondsIntersect - intersectBefore);
+    });
+
+    for (const ThreadState& ts : states) {
+        RenderStats& s = result.stats;
+        s.secondsIntersect += ts.stats.secondsIntersect;
+        s.secondsShading += ts.stats.secondsShading;
+        s.cameraRays += ts.stats.cameraRays;
+        s.shadowRays += ts.stats.shadowRays;
+        s.reflectionRays += ts.stats.reflectionRays;
+        s.fieldEvaluations += ts.stats.fieldEvaluations;
+        s.boundEvaluations += ts.stats.boundEvaluations;
+    }
+
+    // Scalar AOVs become false colour once their range is known.
+    if (settings.aov == Aov::Depth || settings.aov == Aov::Steps) {
+        double lo = std::numeric_limits<double>::infinity(), hi = 0;
+        std::vector<double> values;
+        for (size_t i = 0; i < pixels; ++i) {
+            if (settings.aov == Aov::Depth && !hitMask[i]) continue;
+            lo = std::min(lo, scalar[i]);
+            hi = std::max(hi, scalar[i]);
+            values.push_back(scalar[i]);
+        }
+        if (settings.aov == Aov::Steps && !values.empty()) {  // the 99th percentile as white
+            std::nth_element(values.begin(), values.begin() + static_cast<long>(values.size() * 99 / 100), values.end());
+            hi = std::max(1.0, values[values.size() * 99 / 100]);
+        }
+        for (size_t i = 0; i < pixels; ++i) {
+            Vec3 c(0);
+            if (settings.aov == Aov::Depth) {
+                if (hitMask[i]) c = Vec3(hi > lo ? 1 - 0.85 * (scalar[i] - lo) / (hi - lo) : 1);
+            } else {
+                c = HeatColor(scalar[i] / hi);
+            }
+            for (int k = 0; k < 3; ++k) result.rgb[3 * i + k] = static_cast<float>(c[k]);
+        }
+    }
+    result.stats.secondsTotal = Seconds(Clock::now() - start);
+    return result;
+}
+
+}  // namespace blobtex
