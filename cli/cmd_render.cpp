@@ -27,7 +27,7 @@ struct RenderOptions {
 
 // A one-line progress bar with an ETA on stderr.
 class ProgressBar {
-public:
+  public:
     void Update(double fraction) {
         const double elapsed = std::chrono::duration<double>(Clock::now() - start_).count();
         const double eta = fraction > 0 ? elapsed * (1 - fraction) / fraction : 0;
@@ -39,7 +39,7 @@ public:
     }
     ~ProgressBar() { std::fprintf(stderr, "\r%70s\r", ""); }
 
-private:
+  private:
     using Clock = std::chrono::steady_clock;
     Clock::time_point start_ = Clock::now();
 };
@@ -82,7 +82,8 @@ void Run(const RenderOptions& opt) {
     WriteImage(opt.output, result.width, result.height, result.rgb);
     if (!opt.stats.empty()) WriteFileAtomically(opt.stats, StatsJson(result.stats).dump(2) + "\n");
     if (!opt.quiet)
-        std::fprintf(stderr, "blobtex: wrote %s (%dx%d, %d spp) in %.2fs, %.1f field evaluations per ray\n",
+        std::fprintf(stderr,
+                     "blobtex: wrote %s (%dx%d, %d spp) in %.2fs, %.1f field evaluations per ray\n",
                      opt.output.c_str(), result.width, result.height, settings.spp,
                      result.stats.secondsTotal, result.stats.FieldEvaluationsPerRay());
 }
@@ -92,25 +93,34 @@ void Run(const RenderOptions& opt) {
 void RegisterRender(CLI::App& app) {
     auto* cmd = app.add_subcommand("render", "Ray-trace a scene to a PNG or OpenEXR image");
     auto opt = std::make_shared<RenderOptions>();
-    cmd->add_option("scene", opt->scene, "Scene file or built-in example; default: the default example");
+    cmd->add_option("scene", opt->scene,
+                    "Scene file or built-in example; default: the default example");
     cmd->add_option("-o,--output", opt->output, "Output image, .png (sRGB) or .exr (linear)")
         ->capture_default_str();
-    cmd->add_option("--width", opt->width, "Override the scene's image width")->check(CLI::Range(1, 16384));
-    cmd->add_option("--height", opt->height, "Override the scene's image height")->check(CLI::Range(1, 16384));
-    cmd->add_option("--spp", opt->spp, "Override the scene's samples per pixel")->check(CLI::Range(1, 4096));
-    cmd->add_option("--threads", opt->threads, "Worker threads (0: all cores)")->check(CLI::Range(0, 1024));
+    cmd->add_option("--width", opt->width, "Override the scene's image width")
+        ->check(CLI::Range(1, 16384));
+    cmd->add_option("--height", opt->height, "Override the scene's image height")
+        ->check(CLI::Range(1, 16384));
+    cmd->add_option("--spp", opt->spp, "Override the scene's samples per pixel")
+        ->check(CLI::Range(1, 4096));
+    cmd->add_option("--threads", opt->threads, "Worker threads (0: all cores)")
+        ->check(CLI::Range(0, 1024));
     cmd->add_option("--seed", opt->seed, "Sampling seed");
-    cmd->add_option("--intersector", opt->intersector, "segment (local Lipschitz bounds) or sphere (global)")
-        ->transform(CLI::CheckedTransformer(
-            std::map<std::string, Intersector>{{"segment", Intersector::Segment}, {"sphere", Intersector::Sphere}}));
+    cmd->add_option("--intersector", opt->intersector,
+                    "segment (local Lipschitz bounds) or sphere (global)")
+        ->transform(CLI::CheckedTransformer(std::map<std::string, Intersector>{
+            {"segment", Intersector::Segment}, {"sphere", Intersector::Sphere}}));
     cmd->add_option("--filter", opt->filter, "Pixel filter: box or gaussian")
-        ->transform(CLI::CheckedTransformer(std::map<std::string, Filter>{{"box", Filter::Box}, {"gaussian", Filter::Gaussian}}));
-    cmd->add_option("--aov", opt->aov, "Write a debugging image: normal, depth, weights, primitive or steps")
-        ->transform(CLI::CheckedTransformer(std::map<std::string, Aov>{{"normal", Aov::Normal},
-                                                                        {"depth", Aov::Depth},
-                                                                        {"weights", Aov::Weights},
-                                                                        {"primitive", Aov::Primitive},
-                                                                        {"steps", Aov::Steps}}));
+        ->transform(CLI::CheckedTransformer(
+            std::map<std::string, Filter>{{"box", Filter::Box}, {"gaussian", Filter::Gaussian}}));
+    cmd->add_option("--aov", opt->aov,
+                    "Write a debugging image: normal, depth, weights, primitive or steps")
+        ->transform(
+            CLI::CheckedTransformer(std::map<std::string, Aov>{{"normal", Aov::Normal},
+                                                               {"depth", Aov::Depth},
+                                                               {"weights", Aov::Weights},
+                                                               {"primitive", Aov::Primitive},
+                                                               {"steps", Aov::Steps}}));
     cmd->add_option("--stats", opt->stats, "Write render statistics as JSON to FILE");
     cmd->add_flag("-q,--quiet", opt->quiet, "No progress bar and no summary line");
     cmd->callback([opt] { Run(*opt); });

@@ -39,10 +39,11 @@ uint32_t Bvh::Build(std::vector<uint32_t>& items, size_t begin, size_t end,
         return index;
     }
     const Vec3 extent = centerBounds.Extent();
-    const int axis = extent.x >= extent.y && extent.x >= extent.z ? 0 : (extent.y >= extent.z ? 1 : 2);
+    const int axis =
+        extent.x >= extent.y && extent.x >= extent.z ? 0 : (extent.y >= extent.z ? 1 : 2);
     const size_t mid = (begin + end) / 2;
-    std::nth_element(items.begin() + static_cast<long>(begin), items.begin() + static_cast<long>(mid),
-                     items.begin() + static_cast<long>(end),
+    std::nth_element(items.begin() + static_cast<long>(begin),
+                     items.begin() + static_cast<long>(mid), items.begin() + static_cast<long>(end),
                      [&](uint32_t a, uint32_t b) { return centers[a][axis] < centers[b][axis]; });
     Build(items, begin, mid, boxes, centers);  // the left child is index + 1
     const uint32_t right = Build(items, mid, end, boxes, centers);
@@ -88,11 +89,13 @@ double Bvh::NextEntry(const Ray& ray, const Vec3& inv, double tMin, double tMax)
     while (top > 0) {
         const BvhNode& node = nodes_[stack[--top]];
         double t0, t1;
-        if (!IntersectBox(node.box, ray.origin, inv, tMin, std::min(tMax, best), &t0, &t1)) continue;
+        if (!IntersectBox(node.box, ray.origin, inv, tMin, std::min(tMax, best), &t0, &t1))
+            continue;
         if (t0 >= best) continue;
         if (node.count > 0) {
             for (uint32_t i = node.first; i < node.first + node.count; ++i)
-                if (IntersectBox(boxes_[order_[i]], ray.origin, inv, tMin, std::min(tMax, best), &t0, &t1))
+                if (IntersectBox(boxes_[order_[i]], ray.origin, inv, tMin, std::min(tMax, best),
+                                 &t0, &t1))
                     best = std::min(best, t0);
         } else {
             const uint32_t self = static_cast<uint32_t>(&node - nodes_.data());

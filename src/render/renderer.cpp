@@ -41,7 +41,7 @@ struct SampleValue {
 };
 
 class Integrator {
-public:
+  public:
     Integrator(const Scene& scene, const RenderSettings& settings, const SceneField& field)
         : scene_(scene), settings_(settings), field_(field) {
         for (size_t i = 0; i < scene.primitives.size(); ++i) index_[scene.primitives[i]] = i;
@@ -51,7 +51,8 @@ public:
     SampleValue Trace(ThreadState& ts, const Ray& ray, int depth) const {
         SampleValue out;
         const auto start = Clock::now();
-        std::optional<Hit> hit = ts.tracer.Intersect(ray, 0, std::numeric_limits<double>::infinity());
+        std::optional<Hit> hit =
+            ts.tracer.Intersect(ray, 0, std::numeric_limits<double>::infinity());
         const int steps = ts.tracer.LastSteps();
         ts.stats.secondsIntersect += Seconds(Clock::now() - start);
         if (!hit) {
@@ -67,19 +68,28 @@ public:
         Vec3 n = g > 0 ? -s.gradient / g : -ray.direction;
         field_.Weights(p, hit->active, ts.weights);
         switch (settings_.aov) {
-            case Aov::Normal: out.rgb = 0.5 * (n + Vec3(1)); return out;
-            case Aov::Depth: out.scalar = hit->t; return out;
-            case Aov::Steps: out.scalar = steps; return out;
+            case Aov::Normal:
+                out.rgb = 0.5 * (n + Vec3(1));
+                return out;
+            case Aov::Depth:
+                out.scalar = hit->t;
+                return out;
+            case Aov::Steps:
+                out.scalar = steps;
+                return out;
             case Aov::Weights:
-                for (const PrimitiveWeight& w : ts.weights) out.rgb += w.weight * FalseColor(index_.at(w.primitive));
+                for (const PrimitiveWeight& w : ts.weights)
+                    out.rgb += w.weight * FalseColor(index_.at(w.primitive));
                 return out;
             case Aov::Primitive: {
-                const auto best = std::max_element(ts.weights.begin(), ts.weights.end(),
-                                                   [](auto& a, auto& b) { return a.weight < b.weight; });
+                const auto best =
+                    std::max_element(ts.weights.begin(), ts.weights.end(),
+                                     [](auto& a, auto& b) { return a.weight < b.weight; });
                 if (best != ts.weights.end()) out.rgb = FalseColor(index_.at(best->primitive));
                 return out;
             }
-            case Aov::None: break;
+            case Aov::None:
+                break;
         }
         const Attributes a = InterpolateAttributes(ts.weights);  // eq. 3
         Vec3 color = settings_.ambient * a.color;
@@ -109,7 +119,7 @@ public:
         return out;
     }
 
-private:
+  private:
     const Scene& scene_;
     const RenderSettings& settings_;
     const SceneField& field_;
@@ -124,13 +134,16 @@ void StratifiedOffsets(Pcg32& rng, int n, std::vector<Vec3>& out) {
     const int k = static_cast<int>(std::lround(std::sqrt(static_cast<double>(n))));
     if (k * k == n) {
         for (int j = 0; j < k; ++j)
-            for (int i = 0; i < k; ++i) out.push_back({(i + rng.Uniform()) / k, (j + rng.Uniform()) / k, 0});
+            for (int i = 0; i < k; ++i)
+                out.push_back({(i + rng.Uniform()) / k, (j + rng.Uniform()) / k, 0});
         return;
     }
     std::vector<int> perm(n);
     for (int i = 0; i < n; ++i) perm[i] = i;
-    for (int i = n - 1; i > 0; --i) std::swap(perm[i], perm[rng.Next() % static_cast<uint32_t>(i + 1)]);
-    for (int i = 0; i < n; ++i) out.push_back({(i + rng.Uniform()) / n, (perm[i] + rng.Uniform()) / n, 0});
+    for (int i = n - 1; i > 0; --i)
+        std::swap(perm[i], perm[rng.Next() % static_cast<uint32_t>(i + 1)]);
+    for (int i = 0; i < n; ++i)
+        out.push_back({(i + rng.Uniform()) / n, (perm[i] + rng.Uniform()) / n, 0});
 }
 
 // Maps t in [0, 1] onto black → blue → red → yellow → white.
@@ -149,12 +162,18 @@ Vec3 FalseColor(size_t index) {
     const int i = static_cast<int>(h);
     const double f = h - i;
     switch (i) {
-        case 0: return {1, f, 0.1};
-        case 1: return {1 - f, 1, 0.1};
-        case 2: return {0.1, 1, f};
-        case 3: return {0.1, 1 - f, 1};
-        case 4: return {f, 0.1, 1};
-        default: return {1, 0.1, 1 - f};
+        case 0:
+            return {1, f, 0.1};
+        case 1:
+            return {1 - f, 1, 0.1};
+        case 2:
+            return {0.1, 1, f};
+        case 3:
+            return {0.1, 1 - f, 1};
+        case 4:
+            return {f, 0.1, 1};
+        default:
+            return {1, 0.1, 1 - f};
     }
 }
 
@@ -184,57 +203,62 @@ RenderResult Render(const Scene& scene, const RenderSettings& settings) {
     std::atomic<int> tilesDone{0};
     std::mutex progressMutex;
 
-    tbb::parallel_for(tbb::blocked_range<int>(0, tiles, 1), [&](const tbb::blocked_range<int>& range) {
-        ThreadState& ts = states.local();
-        const EvaluationCounters before = ThreadEvaluationCounters();
-        const auto tileStart = Clock::now();
-        const double intersectBefore = ts.stats.secondsIntersect;
-        std::vector<Vec3> offsets;
-        for (int tile = range.begin(); tile != range.end(); ++tile) {
-            const int x0 = (tile % tilesX) * TileSize, y0 = (tile / tilesX) * TileSize;
-            for (int y = y0; y < std::min(y0 + TileSize, settings.height); ++y) {
-                for (int x = x0; x < std::min(x0 + TileSize, settings.width); ++x) {
-                    Pcg32 rng(HashSeed(static_cast<uint64_t>(x), static_cast<uint64_t>(y), settings.seed));
-                    StratifiedOffsets(rng, settings.spp, offsets);
-                    Vec3 sum(0);
-                    double sumScalar = 0, sumWeight = 0;
-                    bool anyHit = false;
-                    for (const Vec3& o : offsets) {
-                        double ox = o.x, oy = o.y, w = 1;
-                        if (settings.filter == Filter::Gaussian) {
-                            // A 2-pixel footprint around the pixel centre, σ = 0.5 pixel.
-                            ox = 2 * o.x - 0.5;
-                            oy = 2 * o.y - 0.5;
-                            const double dx = ox - 0.5, dy = oy - 0.5;
-                            w = std::exp(-(dx * dx + dy * dy) / (2 * 0.25));
+    tbb::parallel_for(
+        tbb::blocked_range<int>(0, tiles, 1), [&](const tbb::blocked_range<int>& range) {
+            ThreadState& ts = states.local();
+            const EvaluationCounters before = ThreadEvaluationCounters();
+            const auto tileStart = Clock::now();
+            const double intersectBefore = ts.stats.secondsIntersect;
+            std::vector<Vec3> offsets;
+            for (int tile = range.begin(); tile != range.end(); ++tile) {
+                const int x0 = (tile % tilesX) * TileSize, y0 = (tile / tilesX) * TileSize;
+                for (int y = y0; y < std::min(y0 + TileSize, settings.height); ++y) {
+                    for (int x = x0; x < std::min(x0 + TileSize, settings.width); ++x) {
+                        Pcg32 rng(HashSeed(static_cast<uint64_t>(x), static_cast<uint64_t>(y),
+                                           settings.seed));
+                        StratifiedOffsets(rng, settings.spp, offsets);
+                        Vec3 sum(0);
+                        double sumScalar = 0, sumWeight = 0;
+                        bool anyHit = false;
+                        for (const Vec3& o : offsets) {
+                            double ox = o.x, oy = o.y, w = 1;
+                            if (settings.filter == Filter::Gaussian) {
+                                // A 2-pixel footprint around the pixel centre, σ = 0.5 pixel.
+                                ox = 2 * o.x - 0.5;
+                                oy = 2 * o.y - 0.5;
+                                const double dx = ox - 0.5, dy = oy - 0.5;
+                                w = std::exp(-(dx * dx + dy * dy) / (2 * 0.25));
+                            }
+                            ++ts.stats.cameraRays;
+                            const SampleValue v =
+                                integrator.Trace(ts, camera.Generate(x + ox, y + oy), 0);
+                            Vec3 rgb = v.rgb;
+                            if (!IsFinite(rgb))
+                                rgb = Vec3(0);  // never happens; never reaches a pixel
+                            sum += w * rgb;
+                            sumScalar += w * v.scalar;
+                            sumWeight += w;
+                            anyHit |= v.hit;
                         }
-                        ++ts.stats.cameraRays;
-                        const SampleValue v = integrator.Trace(ts, camera.Generate(x + ox, y + oy), 0);
-                        Vec3 rgb = v.rgb;
-                        if (!IsFinite(rgb)) rgb = Vec3(0);  // never happens; never reaches a pixel
-                        sum += w * rgb;
-                        sumScalar += w * v.scalar;
-                        sumWeight += w;
-                        anyHit |= v.hit;
+                        const size_t idx = static_cast<size_t>(y) * settings.width + x;
+                        for (int c = 0; c < 3; ++c)
+                            result.rgb[3 * idx + c] = static_cast<float>(sum[c] / sumWeight);
+                        scalar[idx] = sumScalar / sumWeight;
+                        hitMask[idx] = anyHit;
                     }
-                    const size_t idx = static_cast<size_t>(y) * settings.width + x;
-                    for (int c = 0; c < 3; ++c) result.rgb[3 * idx + c] = static_cast<float>(sum[c] / sumWeight);
-                    scalar[idx] = sumScalar / sumWeight;
-                    hitMask[idx] = anyHit;
+                }
+                const int done = ++tilesDone;
+                if (settings.progress && progressMutex.try_lock()) {
+                    settings.progress(static_cast<double>(done) / tiles);
+                    progressMutex.unlock();
                 }
             }
-            const int done = ++tilesDone;
-            if (settings.progress && progressMutex.try_lock()) {
-                settings.progress(static_cast<double>(done) / tiles);
-                progressMutex.unlock();
-            }
-        }
-        const EvaluationCounters& after = ThreadEvaluationCounters();
-        ts.stats.fieldEvaluations += after.fields - before.fields;
-        ts.stats.boundEvaluations += after.bounds - before.bounds;
-        ts.stats.secondsShading +=
-            Seconds(Clock::now() - tileStart) - (ts.stats.secondsIntersect - intersectBefore);
-    });
+            const EvaluationCounters& after = ThreadEvaluationCounters();
+            ts.stats.fieldEvaluations += after.fields - before.fields;
+            ts.stats.boundEvaluations += after.bounds - before.bounds;
+            ts.stats.secondsShading +=
+                Seconds(Clock::now() - tileStart) - (ts.stats.secondsIntersect - intersectBefore);
+        });
 
     for (const ThreadState& ts : states) {
         RenderStats& s = result.stats;
@@ -258,7 +282,9 @@ RenderResult Render(const Scene& scene, const RenderSettings& settings) {
             values.push_back(scalar[i]);
         }
         if (settings.aov == Aov::Steps && !values.empty()) {  // the 99th percentile as white
-            std::nth_element(values.begin(), values.begin() + static_cast<long>(values.size() * 99 / 100), values.end());
+            std::nth_element(values.begin(),
+                             values.begin() + static_cast<long>(values.size() * 99 / 100),
+                             values.end());
             hi = std::max(1.0, values[values.size() * 99 / 100]);
         }
         for (size_t i = 0; i < pixels; ++i) {

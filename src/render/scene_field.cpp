@@ -25,7 +25,8 @@ SceneField::SceneField(const Node& root, double iso) : iso_(iso) {
     bvh_ = std::make_unique<Bvh>(boxes);
     size_ = bounds_.IsEmpty() ? 1.0 : std::max(2 * bounds_.HalfDiagonal(), 1e-12);
     if (!sizes.empty()) {
-        std::nth_element(sizes.begin(), sizes.begin() + static_cast<long>(sizes.size() / 2), sizes.end());
+        std::nth_element(sizes.begin(), sizes.begin() + static_cast<long>(sizes.size() / 2),
+                         sizes.end());
         typicalItemSize_ = sizes[sizes.size() / 2];
     }
     const Ball all = Ball::Bounding(bounds_);
@@ -57,7 +58,8 @@ FieldSample SceneField::Sample(const Vec3& p, const std::vector<uint32_t>& activ
     return sum;
 }
 
-RegionBound SceneField::Bound(const Ball& region, const std::vector<uint32_t>& active) const noexcept {
+RegionBound SceneField::Bound(const Ball& region,
+                              const std::vector<uint32_t>& active) const noexcept {
     RegionBound sum;
     for (uint32_t i : active) {
         const RegionBound b = items_[i]->Bound(region);

@@ -13,7 +13,7 @@ class CompositeNode : public Node {
     explicit CompositeNode(std::vector<std::unique_ptr<Node>> children)
         : children_(std::move(children)) {}
 
-    Box SupportBox() const override;  // the union of the children's (blends, union)
+    Box SupportBox() const override;               // the union of the children's (blends, union)
     bool VanishesOutsideSupport() const override;  // if every child does
     void ForEachChild(const std::function<void(const Node&)>& visit) const override {
         for (const auto& c : children_) visit(*c);

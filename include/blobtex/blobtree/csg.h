@@ -22,7 +22,9 @@ class CsgNode final : public CompositeNode {
     double LipschitzBound(const Ball& region) const noexcept override;
     Box SupportBox() const override;
     // min(F_1, …) and min(F_1, 1 - F_2) can be negative outside the support box.
-    bool VanishesOutsideSupport() const override { return op_ == CsgOp::Union && CompositeNode::VanishesOutsideSupport(); }
+    bool VanishesOutsideSupport() const override {
+        return op_ == CsgOp::Union && CompositeNode::VanishesOutsideSupport();
+    }
     CsgOp Op() const { return op_; }
 
   private:

@@ -7,7 +7,7 @@
 namespace blobtex {
 
 class Pcg32 {
-public:
+  public:
     explicit Pcg32(uint64_t seed, uint64_t stream = 0x853c49e6748fea9bULL)
         : inc_((stream << 1u) | 1u) {
         Next();
@@ -24,7 +24,7 @@ public:
     // Uniform in [0, 1).
     double Uniform() { return Next() * (1.0 / 4294967296.0); }
 
-private:
+  private:
     uint64_t state_ = 0;
     uint64_t inc_;
 };

@@ -10,7 +10,7 @@
 namespace blobtex {
 
 class Bvh {
-public:
+  public:
     explicit Bvh(const std::vector<Box>& boxes);
 
     struct Crossing {
@@ -27,14 +27,14 @@ public:
     const Box& Bounds() const;
     size_t NodeCount() const { return nodes_.size(); }
 
-private:
+  private:
     struct BvhNode {
         Box box;
         uint32_t first = 0;  // leaf: first index into order_; inner: right child
         uint32_t count = 0;  // leaf: item count; inner: 0
     };
-    uint32_t Build(std::vector<uint32_t>& items, size_t begin, size_t end, const std::vector<Box>& boxes,
-                   const std::vector<Vec3>& centers);
+    uint32_t Build(std::vector<uint32_t>& items, size_t begin, size_t end,
+                   const std::vector<Box>& boxes, const std::vector<Vec3>& centers);
 
     std::vector<BvhNode> nodes_;
     std::vector<uint32_t> order_;

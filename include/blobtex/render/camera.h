@@ -7,12 +7,12 @@
 namespace blobtex {
 
 class PinholeCamera {
-public:
+  public:
     PinholeCamera(const Camera& camera, int width, int height);
     // The ray through image position (x, y) in pixels, (0, 0) the top-left corner.
     Ray Generate(double x, double y) const;
 
-private:
+  private:
     Vec3 eye_, forward_, right_, up_;
     double tanHalfFov_, aspect_;
     int width_, height_;

@@ -11,7 +11,8 @@ namespace blobtex {
 
 // Throws Error for an unsupported extension (bad usage) and std::runtime_error when writing
 // fails.
-void WriteImage(const std::string& path, int width, int height, const std::vector<float>& linearRgb);
+void WriteImage(const std::string& path, int width, int height,
+                const std::vector<float>& linearRgb);
 
 // The 8-bit sRGB encoding of a linear value (clamped): 0 → 0, 1 → 255.
 unsigned char EncodeSrgb8(float linear);

@@ -29,7 +29,7 @@ struct Hit {
 };
 
 class RayTracer {
-public:
+  public:
     RayTracer(const SceneField& field, Intersector mode) : field_(field), mode_(mode) {}
 
     // The first t in [tMin, tMax] with F(ray(t)) ≥ iso.
@@ -39,7 +39,7 @@ public:
 
     int LastSteps() const { return lastSteps_; }
 
-private:
+  private:
     // Searches one span with a fixed active set; on a hit fills hit_.
     bool TraceSpan(const Ray& ray, double a, double b, const std::vector<uint32_t>& active);
     double Refine(const Ray& ray, double ta, double fa, double tb, double fb,

@@ -15,7 +15,7 @@
 namespace blobtex {
 
 class SceneField {
-public:
+  public:
     SceneField(const Node& root, double iso);
 
     double Iso() const { return iso_; }
@@ -40,7 +40,7 @@ public:
     void Weights(const Vec3& p, const std::vector<uint32_t>& active,
                  std::vector<PrimitiveWeight>& out) const;
 
-private:
+  private:
     void Flatten(const Node& n);
 
     double iso_;

@@ -1,0 +1,221 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "blobtex/field/soft_object_kernel.h"
+#include "blobtex/io/scene.h"
+#include "blobtex/render/camera.h"
+#include "blobtex/render/ray_tracer.h"
+#include "blobtex/render/renderer.h"
+#include "testutil/testutil.h"
+
+namespace blobtex {
+namespace {
+
+Scene SceneFromYaml(const std::string& yaml) { return ParseScene(yaml, "<test>", "."); }
+
+RenderSettings Small(int w, int h, int spp) {
+    RenderSettings s;
+    s.width = w;
+    s.height = h;
+    s.spp = spp;
+    return s;
+}
+
+// Pixels whose colour differs from black (every AOV image is black where nothing is hit).
+int CoveredPixels(const RenderResult& r) {
+    int n = 0;
+    for (size_t i = 0; i < r.rgb.size(); i += 3) n += (r.rgb[i] + r.rgb[i + 1] + r.rgb[i + 2]) > 0;
+    return n;
+}
+
+TEST(Renderer, LoneSphereSilhouetteMatchesTheProjectedDisc) {
+    // A point of support radius 2 has its surface at r = 1; from distance D the silhouette is
+    // a circle of radius tan(asin(r/D)) on the image plane at unit distance.
+    for (Intersector mode : {Intersector::Segment, Intersector::Sphere}) {
+        const Scene scene = SceneFromYaml(
+            "camera: {eye: [0, 0, 6], target: [0, 0, 0], fov: 40}\nmodel: {point: {center: [0, 0, "
+            "0], radius: 2}}");
+        RenderSettings s = Small(400, 400, 1);
+        s.aov = Aov::Primitive;
+        s.intersector = mode;
+        const RenderResult r = Render(scene, s);
+        const double rho = std::tan(std::asin(1.0 / 6)) / std::tan(20 * Pi / 180) * 200;  // pixels
+        const double expected = Pi * rho * rho;
+        EXPECT_NEAR(CoveredPixels(r) / expected, 1.0, 0.01) << static_cast<int>(mode);
+    }
+}
+
+std::string ThinLineScene(double supportRadius) {
+    std::string yaml = "camera: {eye: [0, 0, 10], target: [0, 0, 0], fov: 40}\n";
+    yaml += "model: {line: {from: [-3, 0.013, 0], to: [3, -0.021, 0], radius: ";
+    yaml += std::to_string(supportRadius);
+    yaml += "}}";
+    return yaml;
+}
+
+TEST(RayTracer, ThinLineIsNotSkippedAlongItsLength) {
+    // Surface radius 0.6 pixel widths: in every image column the line spans, some pixel
+    // centre's ray passes within the surface radius, and must hit.
+    const double pixel = 2 * 10 * std::tan(20 * Pi / 180) / 300;
+    const Scene scene = SceneFromYaml(ThinLineScene(2 * 0.6 * pixel));
+    const SceneField field(*scene.model, scene.iso);
+    const PinholeCamera camera(scene.camera, 300, 300);
+    RayTracer tracer(field, Intersector::Segment);
+    const int first = static_cast<int>(150 - 3 / pixel) + 2,
+              last = static_cast<int>(150 + 3 / pixel) - 2;
+    for (int x = first; x <= last; ++x) {
+        int hits = 0;
+        for (int y = 0; y < 300; ++y)
+            hits += tracer.Intersect(camera.Generate(x + 0.5, y + 0.5), 0, 100).has_value();
+        EXPECT_GE(hits, 1) << "column " << x;
+    }
+}
+
+TEST(Renderer, ThinLineIsNotSkippedWithJitteredSamples) {
+    // Surface diameter 2.1 pixels: each column has a whole pixel inside the line, so even a
+    // jittered single sample per pixel finds it.
+    const double pixel = 2 * 10 * std::tan(20 * Pi / 180) / 300;
+    const Scene scene = SceneFromYaml(ThinLineScene(2 * 1.05 * pixel));
+    RenderSettings s = Small(300, 300, 1);
+    s.aov = Aov::Primitive;
+    const RenderResult r = Render(scene, s);
+    const int first = static_cast<int>(150 - 3 / pixel) + 2,
+              last = static_cast<int>(150 + 3 / pixel) - 2;
+    for (int x = first; x <= last; ++x) {
+        int hits = 0;
+        for (int y = 0; y < 300; ++y)
+            hits += r.rgb[3 * (y * 300 + x)] + r.rgb[3 * (y * 300 + x) + 1] > 0;
+        EXPECT_GE(hits, 1) << "column " << x;
+    }
+}
+
+TEST(RayTracer, GrazingRaysAtTheRimAgreeWithTheClosedForm) {
+    const Scene scene = SceneFromYaml("model: {point: {center: [0, 0, 0], radius: 2}}");
+    const SceneField field(*scene.model, scene.iso);
+    for (Intersector mode : {Intersector::Segment, Intersector::Sphere}) {
+        RayTracer tracer(field, mode);
+        for (double rel : {1e-2, 1e-3, 1e-4}) {
+            for (double sign : {-1.0, 1.0}) {
+                const double b = 1 + sign * rel;  // offset of the ray from the centre
+                const auto hit = tracer.Intersect({{b, 0, 5}, {0, 0, -1}}, 0, 100);
+                EXPECT_EQ(hit.has_value(), sign < 0) << "offset " << b;
+                if (hit) {
+                    const double tExact = 5 - std::sqrt(1 - b * b);
+                    EXPECT_NEAR(hit->t, tExact, 1e-5) << b;
+                    EXPECT_NEAR(scene.model->Value(hit->point), 0.5, 1e-6) << b;
+                }
+            }
+        }
+    }
+}
+
+TEST(RayTracer, SegmentAndSphereTracingFindTheSameFirstHit) {
+    const Scene scene = SceneFromYaml(
+        "model:\n  blend:\n    - line: {from: [-1, -1, 0], to: [1, 1, 0.3], radius: 1}\n"
+        "    - point: {center: [0.6, -0.5, 0.2], radius: 1.5}\n"
+        "    - circle: {center: [0, 0, 0], normal: [0, 1, 0.3], circle_radius: 1.3, radius: 0.7}");
+    const SceneField field(*scene.model, scene.iso);
+    RayTracer segment(field, Intersector::Segment), sphere(field, Intersector::Sphere);
+    const uint64_t seed = 77;
+    test::Rng rng(seed);
+    int hits = 0;
+    for (int i = 0; i < 400; ++i) {
+        const Vec3 origin = 6.0 * rng.UnitVector();
+        const Vec3 dir = glm::normalize(rng.InBall(Vec3(0), 1.2) - origin);
+        const auto a = segment.Intersect({origin, dir}, 0, 50),
+                   b = sphere.Intersect({origin, dir}, 0, 50);
+        ASSERT_EQ(a.has_value(), b.has_value()) << "seed " << seed << " ray " << i;
+        if (a) {
+            ++hits;
+            EXPECT_NEAR(a->t, b->t, 1e-5) << "seed " << seed << " ray " << i;
+        }
+    }
+    EXPECT_GT(hits, 100);
+}
+
+TEST(Renderer, ImageIsIdenticalWhateverTheThreadCount) {
+    const Scene scene = SceneFromYaml(
+        "model:\n  blend:\n    - point: {center: [-0.6, 0, 0], radius: 2, color: [1, 0.5, 0]}\n"
+        "    - line: {from: [0, -1.5, 0], to: [1, 1, 0], radius: 1.2, color: [0, 0.5, 1]}");
+    RenderSettings s = Small(96, 72, 4);
+    s.threads = 1;
+    const RenderResult one = Render(scene, s);
+    s.threads = 2;
+    const RenderResult two = Render(scene, s);
+    const RenderResult again = Render(scene, s);
+    EXPECT_EQ(one.rgb, two.rgb);
+    EXPECT_EQ(two.rgb, again.rgb);
+    EXPECT_EQ(one.stats.fieldEvaluations, two.stats.fieldEvaluations);
+    s.filter = Filter::Gaussian;
+    s.threads = 1;
+    const RenderResult g1 = Render(scene, s);
+    s.threads = 2;
+    EXPECT_EQ(g1.rgb, Render(scene, s).rgb);
+}
+
+TEST(Renderer, RandomScenesNeverProduceNonFiniteValues) {
+    const char* types[] = {"point", "line", "cone", "circle", "polyline"};
+    for (uint64_t seed = 1; seed <= 6; ++seed) {
+        test::Rng rng(seed);
+        std::string yaml = "model:\n  blend:\n";
+        auto v = [&](double s) {  // appends: g++ 12 warns falsely on "[" + std::string chains
+            std::string out = "[";
+            for (int k = 0; k < 3; ++k) {
+                out += std::to_string(rng.Uniform(-s, s));
+                out += k < 2 ? ", " : "]";
+            }
+            return out;
+        };
+        for (int i = 0; i < 8; ++i) {
+            const std::string type = types[static_cast<int>(rng.Uniform(0, 5))];
+            const std::string R = std::to_string(rng.Uniform(0.3, 2));
+            const std::string c = ", strength: " + std::to_string(rng.Uniform(0.2, 1.5));
+            if (type == "point")
+                yaml += "    - point: {center: " + v(2) + ", radius: " + R + c + "}\n";
+            if (type == "line")
+                yaml +=
+                    "    - line: {from: " + v(2) + ", to: " + v(2) + ", radius: " + R + c + "}\n";
+            if (type == "cone")
+                yaml += "    - cone: {from: " + v(2) + ", to: " + v(2) + ", radius_from: " + R +
+                        ", radius_to: 0.4" + c + "}\n";
+            if (type == "circle")
+                yaml += "    - circle: {center: " + v(2) + ", normal: " + v(1) +
+                        ", circle_radius: 1, radius: " + R + c + "}\n";
+            if (type == "polyline")
+                yaml += "    - polyline: {points: [" + v(2) + ", " + v(2) + ", " + v(2) +
+                        "], radius: " + R + c + "}\n";
+        }
+        const Scene scene = SceneFromYaml(yaml);
+        for (Aov aov : {Aov::None, Aov::Normal, Aov::Steps}) {
+            RenderSettings s = Small(40, 30, 2);
+            s.aov = aov;
+            const RenderResult r = Render(scene, s);
+            for (float x : r.rgb) ASSERT_TRUE(std::isfinite(x)) << "seed " << seed;
+            EXPECT_TRUE(std::isfinite(r.stats.FieldEvaluationsPerRay())) << "seed " << seed;
+            EXPECT_GT(r.stats.fieldEvaluations, 0u) << "seed " << seed;
+        }
+    }
+}
+
+TEST(Renderer, StatisticsCountRays) {
+    const Scene scene = SceneFromYaml("model: {point: {center: [0, 0, 0], radius: 2}}");
+    const RenderResult r = Render(scene, Small(32, 24, 2));
+    EXPECT_EQ(r.stats.cameraRays, 32u * 24u * 2u);
+    EXPECT_GT(r.stats.shadowRays, 0u);
+    EXPECT_EQ(r.stats.Rays(), r.stats.cameraRays + r.stats.shadowRays);
+    EXPECT_GT(r.stats.FieldEvaluationsPerRay(), 1.0);
+    EXPECT_GE(r.stats.secondsTotal, 0.0);
+}
+
+TEST(PinholeCamera, CentreRayLooksAtTheTarget) {
+    Camera c;
+    c.eye = {1, 2, 3};
+    c.target = {0, 0, 0};
+    const PinholeCamera cam(c, 64, 48);
+    const Ray r = cam.Generate(32, 24);
+    EXPECT_NEAR(glm::length(r.direction - glm::normalize(c.target - c.eye)), 0, 1e-12);
+}
+
+}  // namespace
+}  // namespace blobtex

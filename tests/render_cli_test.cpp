@@ -1,0 +1,85 @@
+// `blobtex render` through the executable: outputs, statistics, interruption, bad usage.
+#include <ImfRgbaFile.h>
+#include <gtest/gtest.h>
+#include <stb_image.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "testutil/testutil.h"
+
+namespace blobtex {
+namespace {
+
+TEST(RenderCommand, PngBackgroundIsExactSrgb) {
+    const std::string dir = test::TempDir();
+    // The camera looks away from the model: every pixel is background [0, 1, 0].
+    const std::string scene =
+        test::WriteFile(dir, "green.yaml",
+                        "camera: {eye: [0, 0, 8], target: [0, 0, 20]}\nbackground: [0, 1, 0]\n"
+                        "model: {point: {center: [0, 0, 0], radius: 1}}\n");
+    const std::string out = dir + "/green.png";
+    const test::CommandResult r =
+        test::RunBlobtex("render '" + scene + "' -o '" + out + "' --width 16 --height 8 -q");
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    int w, h, n;
+    unsigned char* px = stbi_load(out.c_str(), &w, &h, &n, 3);
+    ASSERT_NE(px, nullptr);
+    EXPECT_EQ(w, 16);
+    EXPECT_EQ(h, 8);
+    for (int i = 0; i < w * h; ++i) {
+        ASSERT_EQ(px[3 * i], 0);
+        ASSERT_EQ(px[3 * i + 1], 255);
+        ASSERT_EQ(px[3 * i + 2], 0);
+    }
+    stbi_image_free(px);
+}
+
+TEST(RenderCommand, ExrIsLinearAndStatsAreWritten) {
+    const std::string dir = test::TempDir();
+    const std::string out = dir + "/img.exr", stats = dir + "/stats.json";
+    const test::CommandResult r = test::RunBlobtex(
+        "render -o '" + out + "' --width 40 --height 30 --spp 1 --stats '" + stats + "' -q");
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    Imf::RgbaInputFile file(out.c_str());
+    const Imath::Box2i dw = file.dataWindow();
+    EXPECT_EQ(dw.max.x - dw.min.x + 1, 40);
+    std::vector<Imf::Rgba> px(40 * 30);
+    file.setFrameBuffer(px.data() - dw.min.x - dw.min.y * 40, 1, 40);
+    file.readPixels(dw.min.y, dw.max.y);
+    // The top-left corner is the default scene's background, linear [0.9, 0.9, 1.0].
+    EXPECT_NEAR(static_cast<float>(px[0].r), 0.9f, 1e-3);
+    EXPECT_NEAR(static_cast<float>(px[0].b), 1.0f, 1e-3);
+    std::ifstream in(stats);
+    const nlohmann::json j = nlohmann::json::parse(in);
+    for (const char* key : {"seconds_total", "seconds_intersect", "seconds_shading", "rays",
+                            "field_evaluations", "field_evaluations_per_ray"})
+        EXPECT_TRUE(j.contains(key)) << key;
+    EXPECT_EQ(j["camera_rays"].get<int>(), 40 * 30);
+    EXPECT_GT(j["field_evaluations_per_ray"].get<double>(), 1.0);
+}
+
+TEST(RenderCommand, InterruptedRenderLeavesNoFile) {
+    const std::string dir = test::TempDir();
+    const std::string out = dir + "/big.png";
+    const std::string cmd = std::string("timeout -s KILL 0.5 '") + BLOBTEX_CLI_PATH +
+                            "' render --width 4000 --height 4000 --spp 64 -q -o '" + out +
+                            "' 2>/dev/null";
+    const int status = std::system(cmd.c_str());
+    EXPECT_NE(status, 0);  // killed
+    EXPECT_TRUE(std::filesystem::is_empty(dir)) << "something was left in " << dir;
+}
+
+TEST(RenderCommand, BadOptionsAreBadUsage) {
+    EXPECT_EQ(test::RunBlobtex("render --aov nonsense -o /tmp/x.png").exitCode, 2);
+    EXPECT_EQ(test::RunBlobtex("render --intersector magic").exitCode, 2);
+    EXPECT_EQ(test::RunBlobtex("render --width 0").exitCode, 2);
+    const test::CommandResult r =
+        test::RunBlobtex("render -o /tmp/blobtex_test_image.bmp --width 8 --height 8 -q");
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_NE(r.err.find("expected .png or .exr"), std::string::npos) << r.err;
+}
+
+}  // namespace
+}  // namespace blobtex
