@@ -25,6 +25,11 @@ pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 # Warning flags shared by every target of ours.
 add_library(blobtex_warnings INTERFACE)
 target_compile_options(blobtex_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow)
+# g++ 12 reports -Wrestrict falsely on `"literal" + std::string` at -O2 and above (GCC bug 105329,
+# fixed in 13); the warning stays on for every other compiler.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  target_compile_options(blobtex_warnings INTERFACE -Wno-restrict)
+endif()
 if(BLOBTEX_WERROR)
   target_compile_options(blobtex_warnings INTERFACE -Werror)
 endif()

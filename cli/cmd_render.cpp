@@ -107,9 +107,13 @@ void RegisterRender(CLI::App& app) {
         ->check(CLI::Range(0, 1024));
     cmd->add_option("--seed", opt->seed, "Sampling seed");
     cmd->add_option("--intersector", opt->intersector,
-                    "segment (local Lipschitz bounds) or sphere (global)")
-        ->transform(CLI::CheckedTransformer(std::map<std::string, Intersector>{
-            {"segment", Intersector::Segment}, {"sphere", Intersector::Sphere}}));
+                    "segment (local Lipschitz bounds), sphere (global bound) or polynomial (exact "
+                    "for point and "
+                    "line blobs, segment elsewhere)")
+        ->transform(CLI::CheckedTransformer(
+            std::map<std::string, Intersector>{{"segment", Intersector::Segment},
+                                               {"sphere", Intersector::Sphere},
+                                               {"polynomial", Intersector::Polynomial}}));
     cmd->add_option("--filter", opt->filter, "Pixel filter: box or gaussian")
         ->transform(CLI::CheckedTransformer(
             std::map<std::string, Filter>{{"box", Filter::Box}, {"gaussian", Filter::Gaussian}}));

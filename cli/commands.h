@@ -13,5 +13,6 @@ void RegisterCheck(CLI::App& app);
 void RegisterProbe(CLI::App& app);
 void RegisterExamples(CLI::App& app);
 void RegisterRender(CLI::App& app);
+void RegisterBench(CLI::App& app);
 
 }  // namespace blobtex::cli

@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
     blobtex::cli::RegisterProbe(app);
     blobtex::cli::RegisterExamples(app);
     blobtex::cli::RegisterRender(app);
+    blobtex::cli::RegisterBench(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

@@ -29,6 +29,11 @@ std::optional<Hit> RayTracer::Intersect(const Ray& ray, double tMin, double tMax
         const double end = std::min(t1, t + window);
         crossings_.clear();
         field_.GetBvh().Query(ray, inv, t, end, crossings_);
+        // Boxes → exact supports where known (fewer, shorter active spans).
+        size_t kept = 0;
+        for (Bvh::Crossing c : crossings_)
+            if (field_.ClipToSupport(c.item, ray, &c.t0, &c.t1)) crossings_[kept++] = c;
+        crossings_.resize(kept);
         // Cut [t, end] where the active set changes.
         cuts_.clear();
         cuts_.push_back(t);
@@ -46,6 +51,16 @@ std::optional<Hit> RayTracer::Intersect(const Ray& ray, double tMin, double tMax
             for (const Bvh::Crossing& c : crossings_)
                 if (c.t0 <= mid && mid <= c.t1) active_.push_back(c.item);
             if (active_.empty()) continue;
+            if (mode_ == Intersector::Polynomial && polynomial_ && polynomial_->Applies(active_)) {
+                if (auto root = polynomial_->FirstRoot(ray, a, b, active_, cuts2_)) {
+                    hit_.t = *root;
+                    hit_.point = ray.At(*root);
+                    hit_.active = active_;
+                    lastSteps_ = hit_.steps;
+                    return hit_;
+                }
+                continue;
+            }
             if (TraceSpan(ray, a, b, active_)) {
                 lastSteps_ = hit_.steps;
                 hit_.active = active_;

@@ -5,6 +5,7 @@
 #include "blobtex/field/soft_object_kernel.h"
 #include "blobtex/io/scene.h"
 #include "blobtex/render/camera.h"
+#include "blobtex/render/polynomial_span.h"
 #include "blobtex/render/ray_tracer.h"
 #include "blobtex/render/renderer.h"
 #include "testutil/testutil.h"
@@ -132,6 +133,41 @@ TEST(RayTracer, SegmentAndSphereTracingFindTheSameFirstHit) {
         }
     }
     EXPECT_GT(hits, 100);
+}
+
+TEST(RayTracer, PolynomialFastPathAgreesWithSegmentTracing) {
+    // Points and lines take the exact polynomial path; the circle's spans fall back.
+    for (const char* extra : {"",
+                              "    - circle: {center: [0, 0.5, 0], normal: [1, 0, 0], "
+                              "circle_radius: 1, radius: 0.6}\n"}) {
+        const Scene scene = SceneFromYaml(
+            std::string("model:\n  blend:\n    - line: {from: [-1.5, -1, 0], to: [1, 1.2, 0.3], "
+                        "radius: 1.1}\n"
+                        "    - point: {center: [0.6, -0.5, 0.2], radius: 1.5, strength: 0.8}\n"
+                        "    - line: {from: [0.2, -1.5, -0.8], to: [0.4, 1.5, 0.9], radius: 0.7, "
+                        "kernel: cubic}\n"
+                        "    - point: {center: [-0.8, 0.9, -0.4], radius: 1.2}\n") +
+            extra);
+        const SceneField field(*scene.model, scene.iso);
+        const PolynomialSpans polynomial(field);
+        RayTracer segment(field, Intersector::Segment),
+            exact(field, Intersector::Polynomial, &polynomial);
+        const uint64_t seed = 91;
+        test::Rng rng(seed);
+        int hits = 0;
+        for (int i = 0; i < 2000; ++i) {
+            const Vec3 origin = 7.0 * rng.UnitVector();
+            const Vec3 dir = glm::normalize(rng.InBall(Vec3(0), 1.8) - origin);
+            const auto a = segment.Intersect({origin, dir}, 0, 50),
+                       b = exact.Intersect({origin, dir}, 0, 50);
+            ASSERT_EQ(a.has_value(), b.has_value()) << "seed " << seed << " ray " << i;
+            if (!a) continue;
+            ++hits;
+            EXPECT_NEAR(a->t, b->t, 1e-5) << "seed " << seed << " ray " << i;
+            EXPECT_NEAR(scene.model->Value(b->point), 0.5, 1e-7) << "seed " << seed << " ray " << i;
+        }
+        EXPECT_GT(hits, 500);
+    }
 }
 
 TEST(Renderer, ImageIsIdenticalWhateverTheThreadCount) {

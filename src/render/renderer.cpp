@@ -27,7 +27,8 @@ double Seconds(Clock::duration d) { return std::chrono::duration<double>(d).coun
 constexpr int TileSize = 16;
 
 struct ThreadState {
-    ThreadState(const SceneField& field, Intersector mode) : tracer(field, mode) {}
+    ThreadState(const SceneField& field, Intersector mode, const PolynomialSpans* polynomial)
+        : tracer(field, mode, polynomial) {}
     RayTracer tracer;
     std::vector<PrimitiveWeight> weights;
     RenderStats stats;
@@ -62,11 +63,10 @@ class Integrator {
         }
         out.hit = true;
         const Vec3 p = hit->point;
-        const FieldSample s = field_.Sample(p, hit->active);
+        const FieldSample s = field_.Shade(p, hit->active, ts.weights);
         const double g = glm::length(s.gradient);
         // The gradient points inward; the outward normal is its opposite.
         Vec3 n = g > 0 ? -s.gradient / g : -ray.direction;
-        field_.Weights(p, hit->active, ts.weights);
         switch (settings_.aov) {
             case Aov::Normal:
                 out.rgb = 0.5 * (n + Vec3(1));
@@ -192,10 +192,11 @@ RenderResult Render(const Scene& scene, const RenderSettings& settings) {
         limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
                                                       static_cast<size_t>(settings.threads));
     const SceneField field(*scene.model, scene.iso);
+    const PolynomialSpans polynomial(field);
     const PinholeCamera camera(scene.camera, settings.width, settings.height);
     const Integrator integrator(scene, settings, field);
     tbb::enumerable_thread_specific<ThreadState> states(
-        [&] { return ThreadState(field, settings.intersector); });
+        [&] { return ThreadState(field, settings.intersector, &polynomial); });
 
     const int tilesX = (settings.width + TileSize - 1) / TileSize;
     const int tilesY = (settings.height + TileSize - 1) / TileSize;

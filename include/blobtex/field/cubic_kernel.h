@@ -17,6 +17,10 @@ class CubicKernel final : public Kernel {
         return -3 * t * t;
     }
     std::string Name() const override { return "cubic"; }
+    bool CubicProfile(double k[4]) const noexcept override {
+        k[0] = 1, k[1] = -3, k[2] = 3, k[3] = -1;
+        return true;
+    }
 };
 
 }  // namespace blobtex

@@ -22,6 +22,12 @@ class Kernel {
     // dh/ds for s in [0, 1].
     virtual double ProfileDerivative(double s) const noexcept = 0;
     virtual std::string Name() const = 0;
+    // If h is a cubic polynomial in s, its coefficients (h = Σ k_i s^i); else false. Along a
+    // ray r² is quadratic in t, so such a field is a polynomial of degree 6 in t.
+    virtual bool CubicProfile(double k[4]) const noexcept {
+        (void)k;
+        return false;
+    }
 
     // f(r) with support radius R: h(r²/R²) inside, 0 outside.
     double Value(double r, double R) const noexcept;

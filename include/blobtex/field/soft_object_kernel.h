@@ -16,6 +16,10 @@ class SoftObjectKernel final : public Kernel {
         return -22.0 / 9 + s * (34.0 / 9 - s * (12.0 / 9));
     }
     std::string Name() const override { return "soft"; }
+    bool CubicProfile(double k[4]) const noexcept override {
+        k[0] = 1, k[1] = -22.0 / 9, k[2] = 17.0 / 9, k[3] = -4.0 / 9;
+        return true;
+    }
 };
 
 }  // namespace blobtex

@@ -1,5 +1,7 @@
 // Ray–surface intersection with F = iso, exact up to stated tolerances (DESIGN.md §4).
 //
+// With Intersector::Polynomial, spans whose active items are point and line primitives with a
+// polynomial kernel are solved exactly instead (render/polynomial_span.h).
 // The ray is walked in windows; the BVH gives the items whose supports each window crosses,
 // and the window is cut into spans where that active set is fixed. Inside a span,
 // *segment tracing* (Galin, Guérin, Paris, Peytavie 2020) steps by (T - F)/λ with λ a local
@@ -14,12 +16,13 @@
 #include <optional>
 #include <vector>
 
+#include "blobtex/render/polynomial_span.h"
 #include "blobtex/render/ray.h"
 #include "blobtex/render/scene_field.h"
 
 namespace blobtex {
 
-enum class Intersector { Segment, Sphere };
+enum class Intersector { Segment, Sphere, Polynomial };
 
 struct Hit {
     double t = 0;
@@ -30,7 +33,11 @@ struct Hit {
 
 class RayTracer {
   public:
-    RayTracer(const SceneField& field, Intersector mode) : field_(field), mode_(mode) {}
+    // `polynomial` is needed for Intersector::Polynomial (spans it does not apply to fall back
+    // to segment tracing).
+    RayTracer(const SceneField& field, Intersector mode,
+              const PolynomialSpans* polynomial = nullptr)
+        : field_(field), mode_(mode), polynomial_(polynomial) {}
 
     // The first t in [tMin, tMax] with F(ray(t)) ≥ iso.
     std::optional<Hit> Intersect(const Ray& ray, double tMin, double tMax);
@@ -47,8 +54,9 @@ class RayTracer {
 
     const SceneField& field_;
     Intersector mode_;
+    const PolynomialSpans* polynomial_;
     std::vector<Bvh::Crossing> crossings_;
-    std::vector<double> cuts_;
+    std::vector<double> cuts_, cuts2_;
     std::vector<uint32_t> active_;
     Hit hit_;
     int lastSteps_ = 0;

@@ -36,12 +36,25 @@ class SceneField {
     double Value(const Vec3& p, const std::vector<uint32_t>& active) const noexcept;
     FieldSample Sample(const Vec3& p, const std::vector<uint32_t>& active) const noexcept;
     RegionBound Bound(const Ball& region, const std::vector<uint32_t>& active) const noexcept;
-    // Eq. 3 weights at p from the active items (the same as AttributeWeights(root, p)).
-    void Weights(const Vec3& p, const std::vector<uint32_t>& active,
-                 std::vector<PrimitiveWeight>& out) const;
+    // F and ∇F at p, and the eq. 3 weights there (the same as AttributeWeights(root, p)),
+    // evaluating each active item once where it is a primitive.
+    FieldSample Shade(const Vec3& p, const std::vector<uint32_t>& active,
+                      std::vector<PrimitiveWeight>& weights) const;
+    // The ray's parameter interval inside item i's support, tightened from its box to the
+    // exact sphere or capsule for point and line primitives; false if the ray misses it.
+    bool ClipToSupport(uint32_t i, const Ray& ray, double* t0, double* t1) const noexcept;
 
   private:
     void Flatten(const Node& n);
+
+    // The exact support of point and line primitives (a capsule with a == b for points).
+    struct Capsule {
+        bool exact = false;
+        Vec3 a{0}, b{0};
+        double radius = 0;
+    };
+    std::vector<Capsule> capsules_;
+    std::vector<const Primitive*> primitiveItems_;  // null where the item is not a primitive
 
     double iso_;
     std::vector<const Node*> items_;

@@ -1,0 +1,44 @@
+// The exact fast path of DESIGN.md §4 (what POV-Ray does for its blobs): where every active
+// item is a point or line primitive with a polynomial kernel (soft, cubic) and the ray is
+// inside each one's support, r_i²(t) is a quadratic in t (for a line, piecewise: three pieces
+// where the projection is clamped), so F(t) - T is a polynomial of degree ≤ 6. Its first root
+// is isolated by Bernstein subdivision (the convex hull property proves pieces root-free;
+// Descartes' rule of signs on the Bernstein coefficients proves a single root) and polished
+// by the Illinois method to |F - T| < 1e-9.
+#pragma once
+
+#include <optional>
+#include <vector>
+
+#include "blobtex/render/ray.h"
+#include "blobtex/render/scene_field.h"
+
+namespace blobtex {
+
+class PolynomialSpans {
+  public:
+    explicit PolynomialSpans(const SceneField& field);
+
+    // Whether every item in `active` has a polynomial form along rays.
+    bool Applies(const std::vector<uint32_t>& active) const noexcept;
+    // The first t in [a, b] with F ≥ T, given the ray is inside the support of every active
+    // item over [a, b] (exact supports). Adds one field evaluation per item and piece.
+    // `cuts` is scratch space (one per thread).
+    std::optional<double> FirstRoot(const Ray& ray, double a, double b,
+                                    const std::vector<uint32_t>& active,
+                                    std::vector<double>& cuts) const;
+
+  private:
+    struct Term {
+        bool line = false;
+        Vec3 a{0}, b{0};
+        double radiusSq = 1;
+        double strength = 1;
+        double k[4] = {0, 0, 0, 0};
+    };
+    std::vector<Term> terms_;  // per item (unused where not polynomial)
+    std::vector<uint8_t> polynomial_;
+    double iso_, tolerance_;
+};
+
+}  // namespace blobtex
