@@ -81,7 +81,7 @@ void Run(const RenderOptions& opt) {
     bar.reset();
     WriteImage(opt.output, result.width, result.height, result.rgb);
     if (!opt.stats.empty()) WriteFileAtomically(opt.stats, StatsJson(result.stats).dump(2) + "\n");
-    if (!opt.quiet)
+    if (!opt.quiet && isatty(STDERR_FILENO))  // on a terminal only, like the bar
         std::fprintf(stderr,
                      "blobtex: wrote %s (%dx%d, %d spp) in %.2fs, %.1f field evaluations per ray\n",
                      opt.output.c_str(), result.width, result.height, settings.spp,
