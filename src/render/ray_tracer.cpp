@@ -13,6 +13,7 @@ Vec3 Reciprocal(const Vec3& d) { return {1 / d.x, 1 / d.y, 1 / d.z}; }
 std::optional<Hit> RayTracer::Intersect(const Ray& ray, double tMin, double tMax) {
     lastSteps_ = 0;
     hit_.steps = 0;
+    lastT_ = lastEnd_ = -std::numeric_limits<double>::infinity();
     const Vec3 inv = Reciprocal(ray.direction);
     double t0, t1;
     if (!IntersectBox(field_.Bounds(), ray.origin, inv, tMin, tMax, &t0, &t1)) return std::nullopt;
@@ -59,6 +60,7 @@ std::optional<Hit> RayTracer::Intersect(const Ray& ray, double tMin, double tMax
                     lastSteps_ = hit_.steps;
                     return hit_;
                 }
+                lastEnd_ = b;  // F at b is unknown here: the next span evaluates it
                 continue;
             }
             if (TraceSpan(ray, a, b, active_)) {
@@ -81,8 +83,18 @@ bool RayTracer::TraceSpan(const Ray& ray, double a, double b, const std::vector<
     const double T = field_.Iso();
     const double minStep = 1e-6 * field_.Size();
     double t = a;
-    double f = field_.Value(ray.At(t), active);
-    ++hit_.steps;
+    // F is continuous and every item is 0 on the boundary of its support box: a span that
+    // continues the last one starts at the value it ended with, and one that starts after a
+    // gap (nothing active before) starts at 0. Only always-active items need a fresh look.
+    double f;
+    if (a == lastT_) {
+        f = lastF_;
+    } else if (field_.AlwaysActive().empty() && a != lastEnd_) {
+        f = 0;
+    } else {
+        f = field_.Value(ray.At(t), active);
+        ++hit_.steps;
+    }
     if (f >= T) {  // the span starts inside (a ray starting inside the surface)
         hit_.t = t;
         hit_.point = ray.At(t);
@@ -118,6 +130,8 @@ bool RayTracer::TraceSpan(const Ray& ray, double a, double b, const std::vector<
         t = tNext;
         f = fNext;
     }
+    lastT_ = lastEnd_ = t;
+    lastF_ = f;
     return false;
 }
 

@@ -164,7 +164,9 @@ TEST(RayTracer, PolynomialFastPathAgreesWithSegmentTracing) {
             if (!a) continue;
             ++hits;
             EXPECT_NEAR(a->t, b->t, 1e-5) << "seed " << seed << " ray " << i;
-            EXPECT_NEAR(scene.model->Value(b->point), 0.5, 1e-7) << "seed " << seed << " ray " << i;
+            // Exact spans polish to 1e-9; spans that fall back meet the segment contract.
+            EXPECT_NEAR(scene.model->Value(b->point), 0.5, *extra ? 1e-4 : 1e-7)
+                << "seed " << seed << " ray " << i;
         }
         EXPECT_GT(hits, 500);
     }

@@ -60,6 +60,9 @@ class RayTracer {
     std::vector<uint32_t> active_;
     Hit hit_;
     int lastSteps_ = 0;
+    // Where the last segment-traced span of this ray ended and F there; where the last span
+    // of any kind ended.
+    double lastT_ = 0, lastF_ = 0, lastEnd_ = 0;
 };
 
 }  // namespace blobtex
