@@ -93,8 +93,14 @@ void Run(const BenchOptions& opt) {
         "|\n|---|---|---|---|---|---|\n");
     auto print = [&](const Row& r) {
         const double raysPerSecond = r.seconds > 0 ? r.stats.Rays() / r.seconds : 0;
-        std::printf("| %s | %s | %dx%d | %.3f | %.0f | %.1f |\n", r.scene.c_str(), r.config.c_str(),
-                    r.width, r.height, r.seconds, raysPerSecond, r.stats.FieldEvaluationsPerRay());
+        if (r.stats.Rays() == 0) {  // a peer: only its time is known
+            std::printf("| %s | %s | %dx%d | %.3f | — | — |\n", r.scene.c_str(), r.config.c_str(),
+                        r.width, r.height, r.seconds);
+        } else {
+            std::printf("| %s | %s | %dx%d | %.3f | %.0f | %.1f |\n", r.scene.c_str(),
+                        r.config.c_str(), r.width, r.height, r.seconds, raysPerSecond,
+                        r.stats.FieldEvaluationsPerRay());
+        }
         std::fflush(stdout);
         json["runs"].push_back({{"scene", r.scene},
                                 {"renderer", r.config},
