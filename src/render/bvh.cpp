@@ -10,10 +10,11 @@ constexpr uint32_t LeafSize = 4;
 }
 
 Bvh::Bvh(const std::vector<Box>& boxes) : boxes_(boxes) {
-    std::vector<uint32_t> items(boxes.size());
+    std::vector<uint32_t> items;  // empty boxes are left out: no ray can cross them
     std::vector<Vec3> centers(boxes.size());
-    for (uint32_t i = 0; i < items.size(); ++i) {
-        items[i] = i;
+    for (uint32_t i = 0; i < boxes.size(); ++i) {
+        if (boxes[i].IsEmpty()) continue;
+        items.push_back(i);
         centers[i] = boxes[i].Center();
     }
     nodes_.reserve(2 * boxes.size() / LeafSize + 2);

@@ -111,11 +111,10 @@ TEST(RayTracer, GrazingRaysAtTheRimAgreeWithTheClosedForm) {
     }
 }
 
-TEST(RayTracer, SegmentAndSphereTracingFindTheSameFirstHit) {
-    const Scene scene = SceneFromYaml(
-        "model:\n  blend:\n    - line: {from: [-1, -1, 0], to: [1, 1, 0.3], radius: 1}\n"
-        "    - point: {center: [0.6, -0.5, 0.2], radius: 1.5}\n"
-        "    - circle: {center: [0, 0, 0], normal: [0, 1, 0.3], circle_radius: 1.3, radius: 0.7}");
+class TracerAgreement : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(TracerAgreement, SegmentAndSphereTracingFindTheSameFirstHit) {
+    const Scene scene = SceneFromYaml(GetParam());
     const SceneField field(*scene.model, scene.iso);
     RayTracer segment(field, Intersector::Segment), sphere(field, Intersector::Sphere);
     const uint64_t seed = 77;
@@ -134,6 +133,19 @@ TEST(RayTracer, SegmentAndSphereTracingFindTheSameFirstHit) {
     }
     EXPECT_GT(hits, 100);
 }
+
+// A blend (items in the BVH) and general trees whose root is one always-active item.
+INSTANTIATE_TEST_SUITE_P(
+    Scenes, TracerAgreement,
+    ::testing::Values(
+        "model:\n  blend:\n    - line: {from: [-1, -1, 0], to: [1, 1, 0.3], radius: 1}\n"
+        "    - point: {center: [0.6, -0.5, 0.2], radius: 1.5}\n"
+        "    - circle: {center: [0, 0, 0], normal: [0, 1, 0.3], circle_radius: 1.3, radius: 0.7}",
+        "model:\n  difference:\n    - point: {center: [0, 0, 0], radius: 2.6}\n"
+        "    - line: {from: [-2, 0.3, 0], to: [2, 0.5, 0.4], radius: 1}",
+        "model:\n  twist:\n    rate: 40\n    child:\n      union:\n"
+        "        - line: {from: [0.6, -1.2, 0], to: [-0.4, 1.2, 0.3], radius: 1}\n"
+        "        - point: {center: [0.5, 0, 0.5], radius: 1.4}"));
 
 TEST(RayTracer, PolynomialFastPathAgreesWithSegmentTracing) {
     // Points and lines take the exact polynomial path; the circle's spans fall back.

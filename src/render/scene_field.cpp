@@ -14,7 +14,6 @@ namespace blobtex {
 SceneField::SceneField(const Node& root, double iso) : iso_(iso) {
     Flatten(root);
     std::vector<Box> boxes;
-    std::vector<uint32_t> bvhItems;
     std::vector<double> sizes;
     for (uint32_t i = 0; i < items_.size(); ++i) {
         const Box b = items_[i]->SupportBox();
@@ -24,7 +23,7 @@ SceneField::SceneField(const Node& root, double iso) : iso_(iso) {
             boxes.push_back(b);
         } else {
             alwaysActive_.push_back(i);
-            boxes.push_back(Box::Empty());  // never returned by the BVH
+            boxes.push_back(Box::Empty());  // the BVH skips empty boxes
         }
     }
     bvh_ = std::make_unique<Bvh>(boxes);
@@ -39,7 +38,6 @@ SceneField::SceneField(const Node& root, double iso) : iso_(iso) {
 }
 
 void SceneField::Flatten(const Node& n) {
-    // (the capsule and primitive tables are filled alongside the items)
     // Nested sums are one sum (eq. 1 is associative); so are the eq. 3 shares.
     if (dynamic_cast<const SumBlend*>(&n)) {
         n.ForEachChild([this](const Node& c) { Flatten(c); });
@@ -64,16 +62,6 @@ double SceneField::Value(const Vec3& p, const std::vector<uint32_t>& active) con
     double f = 0;
     for (uint32_t i : active) f += items_[i]->Value(p);
     return f;
-}
-
-FieldSample SceneField::Sample(const Vec3& p, const std::vector<uint32_t>& active) const noexcept {
-    FieldSample sum;
-    for (uint32_t i : active) {
-        const FieldSample s = items_[i]->Sample(p);
-        sum.value += s.value;
-        sum.gradient += s.gradient;
-    }
-    return sum;
 }
 
 RegionBound SceneField::Bound(const Ball& region,

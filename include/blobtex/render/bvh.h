@@ -11,6 +11,7 @@ namespace blobtex {
 
 class Bvh {
   public:
+    // Items are the indices of `boxes`; empty boxes are never returned.
     explicit Bvh(const std::vector<Box>& boxes);
 
     struct Crossing {

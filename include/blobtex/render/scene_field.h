@@ -34,7 +34,6 @@ class SceneField {
 
     // F restricted to the active items (exact where the others are zero).
     double Value(const Vec3& p, const std::vector<uint32_t>& active) const noexcept;
-    FieldSample Sample(const Vec3& p, const std::vector<uint32_t>& active) const noexcept;
     RegionBound Bound(const Ball& region, const std::vector<uint32_t>& active) const noexcept;
     // F and ∇F at p, and the eq. 3 weights there (the same as AttributeWeights(root, p)),
     // evaluating each active item once where it is a primitive.
