@@ -146,6 +146,28 @@ TEST_P(AnyNode, LipschitzBoundNeverExceeded) {
     }
 }
 
+TEST_P(AnyNode, SegmentBoundsHoldAlongTheSegment) {
+    const uint64_t seed = 606;
+    test::Rng rng(seed);
+    for (int trial = 0; trial < 300; ++trial) {
+        const Vec3 a = rng.InBox(box.Expanded(0.5));
+        const Vec3 b = a + rng.Uniform(0.01, 2.0) * rng.UnitVector();
+        const RegionBound bound = model().BoundAlong(a, b);
+        double previous = model().Value(a);
+        for (int i = 1; i <= 100; ++i) {
+            const Vec3 x = a + (i / 100.0) * (b - a);
+            const double v = model().Value(x);
+            ASSERT_TRUE(bound.value.lo - 1e-12 <= v && v <= bound.value.hi + 1e-12)
+                << "seed " << seed << " trial " << trial << " value " << v << " bound "
+                << bound.value;
+            ASSERT_LE(std::abs(v - previous),
+                      bound.lipschitz * glm::length(b - a) / 100 * (1 + 1e-9) + 1e-12)
+                << "seed " << seed << " trial " << trial;
+            previous = v;
+        }
+    }
+}
+
 TEST_P(AnyNode, FieldVanishesOutsideSupportBox) {
     const uint64_t seed = 404;
     test::Rng rng(seed);

@@ -71,6 +71,12 @@ RegionBound Primitive::Bound(const Ball& region) const noexcept {
     return {ValueOverDistances(d), LipschitzOverDistances(d)};
 }
 
+RegionBound Primitive::BoundAlong(const Vec3& a, const Vec3& b) const noexcept {
+    ++ThreadEvaluationCounters().bounds;
+    const Interval d = skeleton_->DistanceRange(a, b);
+    return {ValueOverDistances(d), LipschitzOverDistances(d)};
+}
+
 double Primitive::LipschitzOverDistances(Interval d) const noexcept {
     const double rMin = skeleton_->MinSupportRadius(), rMax = skeleton_->MaxSupportRadius();
     if (d.lo >= rMax) return 0;

@@ -108,8 +108,7 @@ bool RayTracer::TraceSpan(const Ray& ray, double a, double b, const std::vector<
             step = globalL > 0 ? (T - f) / globalL : b - t;
         } else {
             const double s = std::min(candidate, b - t);
-            const RegionBound bound =
-                field_.Bound(Ball::Bounding(ray.At(t), ray.At(t + s)), active);
+            const RegionBound bound = field_.BoundAlong(ray.At(t), ray.At(t + s), active);
             if (bound.value.hi < T) {
                 step = s;  // the interval bound proves no root in [t, t + s]
             } else {

@@ -64,13 +64,13 @@ double SceneField::Value(const Vec3& p, const std::vector<uint32_t>& active) con
     return f;
 }
 
-RegionBound SceneField::Bound(const Ball& region,
-                              const std::vector<uint32_t>& active) const noexcept {
+RegionBound SceneField::BoundAlong(const Vec3& a, const Vec3& b,
+                                   const std::vector<uint32_t>& active) const noexcept {
     RegionBound sum;
     for (uint32_t i : active) {
-        const RegionBound b = items_[i]->Bound(region);
-        sum.value += b.value;
-        sum.lipschitz += b.lipschitz;
+        const RegionBound bound = items_[i]->BoundAlong(a, b);
+        sum.value += bound.value;
+        sum.lipschitz += bound.lipschitz;
     }
     return sum;
 }

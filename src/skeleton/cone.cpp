@@ -44,4 +44,8 @@ bool ConeSkeleton::SegmentMeetsSupport(const Vec3& a, const Vec3& b) const noexc
     return detail::SegmentMeetsSegmentSupport(a, b, from_, to_, radiusFrom_, radiusTo_);
 }
 
+Interval ConeSkeleton::DistanceRange(const Vec3& a, const Vec3& b) const noexcept {
+    return {detail::SegmentSegmentDistance(a, b, from_, to_), std::max(Distance(a), Distance(b))};
+}
+
 }  // namespace blobtex

@@ -24,4 +24,8 @@ bool LineSkeleton::SegmentMeetsSupport(const Vec3& a, const Vec3& b) const noexc
     return detail::SegmentMeetsSegmentSupport(a, b, from_, to_, radius_, radius_);
 }
 
+Interval LineSkeleton::DistanceRange(const Vec3& a, const Vec3& b) const noexcept {
+    return {detail::SegmentSegmentDistance(a, b, from_, to_), std::max(Distance(a), Distance(b))};
+}
+
 }  // namespace blobtex

@@ -18,4 +18,9 @@ bool PointSkeleton::SegmentMeetsSupport(const Vec3& a, const Vec3& b) const noex
     return LengthSquared(a + t * (b - a) - center_) < radius_ * radius_;
 }
 
+Interval PointSkeleton::DistanceRange(const Vec3& a, const Vec3& b) const noexcept {
+    return {detail::SegmentSegmentDistance(a, b, center_, center_),
+            std::max(glm::length(a - center_), glm::length(b - center_))};
+}
+
 }  // namespace blobtex

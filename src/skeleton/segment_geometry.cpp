@@ -71,4 +71,33 @@ bool SegmentMeetsSegmentSupport(const Vec3& p0, const Vec3& p1, const Vec3& a, c
     return false;
 }
 
+double SegmentSegmentDistance(const Vec3& p0, const Vec3& p1, const Vec3& q0,
+                              const Vec3& q1) noexcept {
+    // Closest points of two segments (Ericson, Real-Time Collision Detection, 5.1.9).
+    const Vec3 d1 = p1 - p0, d2 = q1 - q0, r = p0 - q0;
+    const double a = glm::dot(d1, d1), e = glm::dot(d2, d2), f = glm::dot(d2, r);
+    double s = 0, t = 0;
+    if (a <= 1e-300 && e <= 1e-300) return glm::length(r);
+    if (a <= 1e-300) {
+        t = std::clamp(f / e, 0.0, 1.0);
+    } else {
+        const double c = glm::dot(d1, r);
+        if (e <= 1e-300) {
+            s = std::clamp(-c / a, 0.0, 1.0);
+        } else {
+            const double b = glm::dot(d1, d2), denom = a * e - b * b;
+            s = denom > 0 ? std::clamp((b * f - c * e) / denom, 0.0, 1.0) : 0.0;
+            t = (b * s + f) / e;
+            if (t < 0) {
+                t = 0;
+                s = std::clamp(-c / a, 0.0, 1.0);
+            } else if (t > 1) {
+                t = 1;
+                s = std::clamp((b - c) / a, 0.0, 1.0);
+            }
+        }
+    }
+    return glm::length((p0 + s * d1) - (q0 + t * d2));
+}
+
 }  // namespace blobtex::detail

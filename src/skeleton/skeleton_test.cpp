@@ -124,6 +124,31 @@ TEST_P(AnySkeleton, SegmentTestAgreesWithDenseSampling) {
     EXPECT_GT(misses, 100);
 }
 
+TEST_P(AnySkeleton, DistanceRangeContainsTheDistancesAlongASegment) {
+    const auto skel = GetParam().make();
+    const Box box = skel->SupportBox().Expanded(1.0);
+    const uint64_t seed = 17;
+    test::Rng rng(seed);
+    const bool convex =
+        GetParam().label == "point" || GetParam().label == "line" || GetParam().label == "cone";
+    for (int trial = 0; trial < 300; ++trial) {
+        const Vec3 a = rng.InBox(box), b = trial % 4 == 0 ? a : rng.InBox(box);
+        const Interval range = skel->DistanceRange(a, b);
+        double lo = 1e300, hi = 0;
+        for (int i = 0; i <= 2000; ++i) {
+            const double d = skel->Distance(a + (i / 2000.0) * (b - a));
+            lo = std::min(lo, d);
+            hi = std::max(hi, d);
+        }
+        ASSERT_LE(range.lo, lo + 1e-12) << "seed " << seed << " trial " << trial;
+        ASSERT_GE(range.hi, hi - 1e-12) << "seed " << seed << " trial " << trial;
+        if (convex) {  // exact: sampling misses the minimum by at most the spacing
+            EXPECT_GE(range.lo, lo - 1e-3 * glm::length(b - a) - 1e-12) << "trial " << trial;
+            EXPECT_NEAR(range.hi, hi, 1e-12) << "trial " << trial;
+        }
+    }
+}
+
 INSTANTIATE_TEST_SUITE_P(Skeletons, AnySkeleton, ::testing::ValuesIn(Cases()),
                          [](const auto& testInfo) { return testInfo.param.label; });
 

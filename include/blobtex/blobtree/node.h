@@ -52,6 +52,11 @@ class Node {
     virtual RegionBound Bound(const Ball& region) const noexcept {
         return {ValueBound(region), LipschitzBound(region)};
     }
+    // Both bounds along the segment [a, b] (the ray marcher's question); primitives answer it
+    // from exact distance ranges, tighter than the segment's ball.
+    virtual RegionBound BoundAlong(const Vec3& a, const Vec3& b) const noexcept {
+        return Bound(Ball::Bounding(a, b));
+    }
     // F ≤ 0 outside this box.
     virtual Box SupportBox() const = 0;
     // Whether F is exactly 0 (not just ≤ 0) outside SupportBox(), so a sum may skip this

@@ -34,6 +34,7 @@ class Primitive final : public Node {
     Interval ValueBound(const Ball& region) const noexcept override;
     double LipschitzBound(const Ball& region) const noexcept override;
     RegionBound Bound(const Ball& region) const noexcept override;
+    RegionBound BoundAlong(const Vec3& a, const Vec3& b) const noexcept override;
     Box SupportBox() const override { return skeleton_->SupportBox(); }
     bool VanishesOutsideSupport() const override { return true; }
     void ForEachChild(const std::function<void(const Node&)>&) const override {}

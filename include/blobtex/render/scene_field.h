@@ -34,7 +34,8 @@ class SceneField {
 
     // F restricted to the active items (exact where the others are zero).
     double Value(const Vec3& p, const std::vector<uint32_t>& active) const noexcept;
-    RegionBound Bound(const Ball& region, const std::vector<uint32_t>& active) const noexcept;
+    RegionBound BoundAlong(const Vec3& a, const Vec3& b,
+                           const std::vector<uint32_t>& active) const noexcept;
     // F and ∇F at p, and the eq. 3 weights there (the same as AttributeWeights(root, p)),
     // evaluating each active item once where it is a primitive.
     FieldSample Shade(const Vec3& p, const std::vector<uint32_t>& active,

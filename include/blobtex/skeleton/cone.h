@@ -19,6 +19,7 @@ class ConeSkeleton final : public Skeleton {
     double SupportRadiusSlope() const noexcept override;
     Box SupportBox() const override;
     bool SegmentMeetsSupport(const Vec3& a, const Vec3& b) const noexcept override;
+    Interval DistanceRange(const Vec3& a, const Vec3& b) const noexcept override;
 
     const Vec3& From() const { return from_; }
     const Vec3& To() const { return to_; }

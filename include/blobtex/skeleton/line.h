@@ -17,6 +17,7 @@ class LineSkeleton final : public Skeleton {
     double MaxSupportRadius() const noexcept override { return radius_; }
     Box SupportBox() const override;
     bool SegmentMeetsSupport(const Vec3& a, const Vec3& b) const noexcept override;
+    Interval DistanceRange(const Vec3& a, const Vec3& b) const noexcept override;
 
     const Vec3& From() const { return from_; }
     const Vec3& To() const { return to_; }

@@ -15,6 +15,7 @@ class PointSkeleton final : public Skeleton {
     double MaxSupportRadius() const noexcept override { return radius_; }
     Box SupportBox() const override { return Box::Around(center_, radius_); }
     bool SegmentMeetsSupport(const Vec3& a, const Vec3& b) const noexcept override;
+    Interval DistanceRange(const Vec3& a, const Vec3& b) const noexcept override;
 
     const Vec3& Center() const { return center_; }
 

@@ -15,4 +15,8 @@ double ClosestSegmentParameter(const Vec3& p, const Vec3& a, const Vec3& b) noex
 bool SegmentMeetsSegmentSupport(const Vec3& p0, const Vec3& p1, const Vec3& a, const Vec3& b,
                                 double ra, double rb) noexcept;
 
+// The distance between the segments [p0, p1] and [q0, q1] (either may be a point).
+double SegmentSegmentDistance(const Vec3& p0, const Vec3& p1, const Vec3& q0,
+                              const Vec3& q1) noexcept;
+
 }  // namespace blobtex::detail

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "blobtex/math/box.h"
+#include "blobtex/math/interval.h"
 
 namespace blobtex {
 
@@ -34,6 +35,11 @@ class Skeleton {
     virtual Box SupportBox() const = 0;
     // Exact: does the closed segment [a, b] meet the open support {r < R}? (§4.2 cull.)
     virtual bool SegmentMeetsSupport(const Vec3& a, const Vec3& b) const noexcept = 0;
+
+    // An interval containing the distances from the points of [a, b] to the skeleton. The
+    // default uses the segment's ball; convex skeletons (point, line, cone) are exact: the
+    // distance to a convex set is convex along a segment, so its maximum is at an end.
+    virtual Interval DistanceRange(const Vec3& a, const Vec3& b) const noexcept;
 
     double Distance(const Vec3& p) const noexcept { return Closest(p).distance; }
     bool InSupport(const Vec3& p) const noexcept {
