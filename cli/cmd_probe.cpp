@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "blobtex/attrib/attribute.h"
+#include "blobtex/attrib/texture_mapper.h"
 #include "blobtex/blobtree/surface_projection.h"
 #include "blobtex/io/examples.h"
 #include "commands.h"
@@ -21,13 +22,14 @@ struct ProbeOptions {
     std::string scene;
     std::string points;  // empty: stdin
     bool ontoSurface = false;
+    MappingMode mapping = MappingMode::Direct;
 };
 
 nlohmann::ordered_json Json(const Vec3& v) {
     return nlohmann::ordered_json::array({v.x, v.y, v.z});
 }
 
-nlohmann::ordered_json Describe(const Scene& scene, const Vec3& p) {
+nlohmann::ordered_json Describe(const Scene& scene, const TextureMapper& mapper, const Vec3& p) {
     nlohmann::ordered_json out;
     const FieldSample s = scene.model->Sample(p);
     out["point"] = Json(p);
@@ -35,15 +37,24 @@ nlohmann::ordered_json Describe(const Scene& scene, const Vec3& p) {
     out["gradient"] = Json(s.gradient);
     const std::vector<PrimitiveWeight> weights = AttributeWeights(*scene.model, p);
     out["primitives"] = nlohmann::ordered_json::array();
-    for (const PrimitiveWeight& w : weights)
-        out["primitives"].push_back({{"name", w.primitive->Name()}, {"weight", w.weight}});
-    out["color"] = weights.empty() ? nlohmann::ordered_json(nullptr)
-                                   : Json(InterpolateAttributes(weights).color);
+    for (const PrimitiveWeight& w : weights) {
+        nlohmann::ordered_json j = {{"name", w.primitive->Name()}, {"weight", w.weight}};
+        if (mapper.Mode() != MappingMode::None) {
+            const PrimitiveMapping m = mapper.Map(w);
+            j["uv"] = nlohmann::ordered_json::array({m.uv.u, m.uv.v});
+            j["method"] = MappingMethodName(m.method);
+            j["steps"] = m.steps;
+            j["end"] = Json(m.end);
+        }
+        out["primitives"].push_back(j);
+    }
+    out["color"] = weights.empty() ? nlohmann::ordered_json(nullptr) : Json(mapper.Color(weights));
     return out;
 }
 
 void Run(const ProbeOptions& opt) {
     const Scene scene = LoadSceneArgument(opt.scene);
+    const TextureMapper mapper(scene.primitives, scene.textures, scene.iso, opt.mapping);
     std::ifstream file;
     std::istream* in = &std::cin;
     const std::string inName = opt.points.empty() ? "<stdin>" : opt.points;
@@ -72,11 +83,11 @@ void Run(const ProbeOptions& opt) {
         if (opt.ontoSurface) {
             const SurfaceProjection proj =
                 ProjectOntoSurface(*scene.model, scene.iso, p, 0.25 * minRadius);
-            out = Describe(scene, proj.point.value_or(p));
+            out = Describe(scene, mapper, proj.point.value_or(p));
             out["input"] = Json(p);
             if (!proj.point) out["error"] = proj.error;
         } else {
-            out = Describe(scene, p);
+            out = Describe(scene, mapper, p);
         }
         std::printf("%s\n", out.dump().c_str());
         std::fflush(stdout);
@@ -92,6 +103,10 @@ void RegisterProbe(CLI::App& app) {
     auto opt = std::make_shared<ProbeOptions>();
     cmd->add_option("scene", opt->scene, "Scene file or built-in example name")->required();
     cmd->add_option("--points", opt->points, "Read points from FILE instead of stdin");
+    cmd->add_option("--mapping", opt->mapping,
+                    "direct (closed form per primitive) or none (colours only)")
+        ->transform(CLI::CheckedTransformer(std::map<std::string, MappingMode>{
+            {"direct", MappingMode::Direct}, {"none", MappingMode::None}}));
     cmd->add_flag("--onto-surface", opt->ontoSurface,
                   "First move each point along the gradient onto F = iso");
     cmd->callback([opt] { Run(*opt); });

@@ -22,6 +22,7 @@ struct RenderOptions {
     Intersector intersector = Intersector::Segment;
     Filter filter = Filter::Box;
     Aov aov = Aov::None;
+    MappingMode mapping = MappingMode::Direct;
     bool quiet = false;
 };
 
@@ -49,6 +50,7 @@ nlohmann::ordered_json StatsJson(const RenderStats& s) {
     j["seconds_total"] = s.secondsTotal;
     j["seconds_intersect"] = s.secondsIntersect;
     j["seconds_shading"] = s.secondsShading;
+    j["seconds_texturing"] = s.secondsTexturing;
     j["rays"] = s.Rays();
     j["camera_rays"] = s.cameraRays;
     j["shadow_rays"] = s.shadowRays;
@@ -70,6 +72,7 @@ void Run(const RenderOptions& opt) {
     settings.intersector = opt.intersector;
     settings.filter = opt.filter;
     settings.aov = opt.aov;
+    settings.mapping = opt.mapping;
     if (static_cast<long long>(settings.width) * settings.height > (1LL << 26))
         throw Error("--width × --height: at most 2^26 pixels");
     std::unique_ptr<ProgressBar> bar;
@@ -118,13 +121,19 @@ void RegisterRender(CLI::App& app) {
         ->transform(CLI::CheckedTransformer(
             std::map<std::string, Filter>{{"box", Filter::Box}, {"gaussian", Filter::Gaussian}}));
     cmd->add_option("--aov", opt->aov,
-                    "Write a debugging image: normal, depth, weights, primitive or steps")
+                    "Write a debugging image: normal, depth, weights, primitive, steps or uv")
         ->transform(
             CLI::CheckedTransformer(std::map<std::string, Aov>{{"normal", Aov::Normal},
                                                                {"depth", Aov::Depth},
                                                                {"weights", Aov::Weights},
                                                                {"primitive", Aov::Primitive},
-                                                               {"steps", Aov::Steps}}));
+                                                               {"steps", Aov::Steps},
+                                                               {"uv", Aov::Uv}}));
+    cmd->add_option(
+           "--mapping", opt->mapping,
+           "Texture mapping: direct (closed form on each primitive) or none (colours only)")
+        ->transform(CLI::CheckedTransformer(std::map<std::string, MappingMode>{
+            {"direct", MappingMode::Direct}, {"none", MappingMode::None}}));
     cmd->add_option("--stats", opt->stats, "Write render statistics as JSON to FILE");
     cmd->add_flag("-q,--quiet", opt->quiet, "No progress bar and no summary line");
     cmd->callback([opt] { Run(*opt); });

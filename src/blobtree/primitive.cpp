@@ -40,7 +40,7 @@ FieldSample Primitive::Sample(const Vec3& p) const noexcept {
 
 void Primitive::AccumulateWeights(const Vec3& p, double scale,
                                   std::vector<PrimitiveWeight>& out) const {
-    if (scale > 0 && Value(p) > 0) out.push_back({this, scale});
+    if (scale > 0 && Value(p) > 0) out.push_back({this, scale, p});
 }
 
 Interval Primitive::DistanceBound(const Ball& region) const noexcept {

@@ -16,6 +16,7 @@
 #include "blobtex/blobtree/sum_blend.h"
 #include "blobtex/blobtree/transform.h"
 #include "blobtex/blobtree/warp.h"
+#include "blobtex/io/image.h"
 #include "blobtex/io/scene.h"
 #include "blobtex/skeleton/circle.h"
 #include "blobtex/skeleton/cone.h"
@@ -483,6 +484,19 @@ std::unique_ptr<Node> SceneParser::ParsePrimitive(const std::string& type, const
             Fail(t, "undefined texture '" + attr.texture + "': define it under 'textures'");
     }
     if (YAML::Node m = f.Optional("modulate"); m.IsDefined()) attr.modulate = Bool(m, "'modulate'");
+    if (YAML::Node s = f.Optional("seam"); s.IsDefined()) attr.mapping.seam = NonZero(s, "'seam'");
+    if (YAML::Node c = f.Optional("cap_radius"); c.IsDefined()) {
+        const std::string v = String(c, "'cap_radius'");
+        if (v == "support") {
+            attr.mapping.capRadius = CapRadius::Support;
+        } else if (v != "surface") {
+            Fail(c, "expected 'cap_radius' to be surface or support");
+        }
+    }
+    if (YAML::Node a = f.Optional("arc_length"); a.IsDefined()) {
+        if (type != "cone") Fail(a, "'arc_length' applies only to cones");
+        attr.mapping.coneArcLength = Bool(a, "'arc_length'");
+    }
     f.Finish();
 
     auto prim = std::make_unique<Primitive>(name, std::move(skeleton), std::move(kernel), strength,

@@ -13,6 +13,7 @@
 #include <unordered_map>
 
 #include "blobtex/attrib/attribute.h"
+#include "blobtex/attrib/texture_mapper.h"
 #include "blobtex/blobtree/primitive.h"
 #include "blobtex/math/rng.h"
 #include "blobtex/render/camera.h"
@@ -44,7 +45,10 @@ struct SampleValue {
 class Integrator {
   public:
     Integrator(const Scene& scene, const RenderSettings& settings, const SceneField& field)
-        : scene_(scene), settings_(settings), field_(field) {
+        : scene_(scene),
+          settings_(settings),
+          field_(field),
+          mapper_(scene.primitives, scene.textures, scene.iso, settings.mapping) {
         for (size_t i = 0; i < scene.primitives.size(); ++i) index_[scene.primitives[i]] = i;
         epsilon_ = 1e-5 * field.Size();
     }
@@ -81,17 +85,27 @@ class Integrator {
                 for (const PrimitiveWeight& w : ts.weights)
                     out.rgb += w.weight * FalseColor(index_.at(w.primitive));
                 return out;
-            case Aov::Primitive: {
+            case Aov::Primitive:
+            case Aov::Uv: {
                 const auto best =
                     std::max_element(ts.weights.begin(), ts.weights.end(),
                                      [](auto& a, auto& b) { return a.weight < b.weight; });
-                if (best != ts.weights.end()) out.rgb = FalseColor(index_.at(best->primitive));
+                if (best == ts.weights.end()) return out;
+                if (settings_.aov == Aov::Primitive) {
+                    out.rgb = FalseColor(index_.at(best->primitive));
+                } else {  // the dominant primitive's (u, v) as (red, green)
+                    const Uv uv = mapper_.Map(*best).uv;
+                    out.rgb = Vec3(uv.u, uv.v, 0.15);
+                }
                 return out;
             }
             case Aov::None:
                 break;
         }
-        const Attributes a = InterpolateAttributes(ts.weights);  // eq. 3
+        Attributes a = InterpolateAttributes(ts.weights);  // eq. 3
+        const auto mapStart = Clock::now();
+        a.color = mapper_.Color(ts.weights);  // textures looked up, then blended by eq. 3
+        ts.stats.secondsTexturing += Seconds(Clock::now() - mapStart);
         Vec3 color = settings_.ambient * a.color;
         const Vec3 origin = p + epsilon_ * n;
         for (const Light& light : scene_.lights) {
@@ -123,6 +137,7 @@ class Integrator {
     const Scene& scene_;
     const RenderSettings& settings_;
     const SceneField& field_;
+    TextureMapper mapper_;
     std::unordered_map<const Primitive*, size_t> index_;
     double epsilon_;
 };
@@ -265,6 +280,7 @@ RenderResult Render(const Scene& scene, const RenderSettings& settings) {
         RenderStats& s = result.stats;
         s.secondsIntersect += ts.stats.secondsIntersect;
         s.secondsShading += ts.stats.secondsShading;
+        s.secondsTexturing += ts.stats.secondsTexturing;
         s.cameraRays += ts.stats.cameraRays;
         s.shadowRays += ts.stats.shadowRays;
         s.reflectionRays += ts.stats.reflectionRays;

@@ -95,7 +95,7 @@ FieldSample SceneField::Shade(const Vec3& p, const std::vector<uint32_t>& active
         if (!(values[k] > 0)) continue;
         const uint32_t i = active[k];
         if (primitiveItems_[i]) {
-            weights.push_back({primitiveItems_[i], values[k] / total});
+            weights.push_back({primitiveItems_[i], values[k] / total, p});
         } else {
             items_[i]->AccumulateWeights(p, values[k] / total, weights);
         }

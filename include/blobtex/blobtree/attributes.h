@@ -8,6 +8,15 @@
 
 namespace blobtex {
 
+// How a primitive's texture is laid on it (the parametrization contract, docs/scene-format.md).
+enum class CapRadius { Surface, Support };
+
+struct MappingOptions {
+    Vec3 seam{1, 0, 0};  // the u = 0 direction, made perpendicular to the axis
+    CapRadius capRadius = CapRadius::Surface;  // r in eqs. 5-6: the lone surface radius, or R
+    bool coneArcLength = false;  // cone: d_i over the mean meridian (arc-length) instead of eq. 6
+};
+
 struct Attributes {
     Vec3 color{0.8, 0.8, 0.8};  // light grey unless the scene says otherwise
     double specular = 0.3;      // Blinn–Phong specular weight
@@ -16,6 +25,7 @@ struct Attributes {
     double reflection = 0;      // mirror weight (renderer issue)
     std::string texture;        // name in the scene's `textures`, empty for none
     bool modulate = false;      // texture multiplies the colour instead of replacing it
+    MappingOptions mapping;
 };
 
 }  // namespace blobtex

@@ -30,6 +30,7 @@ struct RegionBound {
 struct PrimitiveWeight {
     const Primitive* primitive = nullptr;
     double weight = 0;
+    Vec3 localPoint{0};  // the query point in the primitive's own space (through transforms)
 };
 
 class Node {

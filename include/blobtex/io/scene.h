@@ -8,10 +8,10 @@
 #include <string>
 #include <vector>
 
+#include "blobtex/attrib/texture.h"
 #include "blobtex/blobtree/node.h"
 #include "blobtex/blobtree/primitive.h"
 #include "blobtex/core/error.h"
-#include "blobtex/io/image.h"
 
 namespace blobtex {
 
@@ -31,18 +31,6 @@ struct ImageSettings {
 struct Light {
     Vec3 position{6, 8, 10};
     Vec3 color{1, 1, 1};
-};
-
-enum class TextureKind { File, Checker, Uv };
-
-struct TextureSpec {
-    std::string name;
-    TextureKind kind = TextureKind::Uv;
-    std::string file;                    // resolved path (File)
-    std::shared_ptr<const Image> image;  // decoded (File)
-    int cellsU = 8, cellsV = 8;          // Checker
-    Vec3 colors[2] = {Vec3(0.9), Vec3(0.1)};
-    FileLoc loc;
 };
 
 struct Scene {

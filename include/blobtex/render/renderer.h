@@ -9,13 +9,14 @@
 #include <string>
 #include <vector>
 
+#include "blobtex/attrib/texture_mapper.h"
 #include "blobtex/io/scene.h"
 #include "blobtex/render/ray_tracer.h"
 
 namespace blobtex {
 
 enum class Filter { Box, Gaussian };
-enum class Aov { None, Normal, Depth, Weights, Primitive, Steps };
+enum class Aov { None, Normal, Depth, Weights, Primitive, Steps, Uv };
 
 struct RenderSettings {
     int width = 640;
@@ -26,6 +27,7 @@ struct RenderSettings {
     Intersector intersector = Intersector::Segment;
     Filter filter = Filter::Box;
     Aov aov = Aov::None;
+    MappingMode mapping = MappingMode::Direct;
     double ambient = 0.15;
     // Called now and then with the fraction done (from one thread at a time).
     std::function<void(double)> progress;
@@ -35,6 +37,7 @@ struct RenderStats {
     double secondsTotal = 0;
     double secondsIntersect = 0;  // summed over threads
     double secondsShading = 0;    // summed over threads
+    double secondsTexturing = 0;  // within shading: mappings and texture look-ups
     uint64_t cameraRays = 0, shadowRays = 0, reflectionRays = 0;
     uint64_t fieldEvaluations = 0;  // primitive fields evaluated (Primitive::Value/Sample)
     uint64_t boundEvaluations = 0;  // primitive bounds evaluated (interval + Lipschitz)

@@ -1,0 +1,54 @@
+// Texture coordinates and colours at a surface point: for each primitive with an eq.-3 weight,
+// its (u, v) (closed form on its own parametrization, or, in blends, through the eq.-7
+// trajectory), its texture looked up there, and the colours blended by eq. 3 — the looked-up
+// colours, never the (u, v) themselves (DESIGN.md §1).
+#pragma once
+
+#include <map>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "blobtex/attrib/mapping.h"
+#include "blobtex/attrib/texture.h"
+
+namespace blobtex {
+
+enum class MappingMode {
+    None,    // colours only
+    Direct,  // closed form everywhere (Sherstyuk-style baseline)
+};
+
+enum class MappingMethod { ClosedForm, Trajectory, Fallback };
+const char* MappingMethodName(MappingMethod m);
+
+struct PrimitiveMapping {
+    Uv uv;
+    MappingMethod method = MappingMethod::ClosedForm;
+    int steps = 0;
+    Vec3 end{0};  // where the path ends on C's L = 0 surface, in the primitive's own space
+};
+
+class TextureMapper {
+  public:
+    TextureMapper(const std::vector<const Primitive*>& primitives,
+                  const std::map<std::string, TextureSpec>& textures, double iso, MappingMode mode);
+
+    MappingMode Mode() const { return mode_; }
+    // The mapping of one weighted primitive at the surface point.
+    PrimitiveMapping Map(const PrimitiveWeight& w) const;
+    // Eq. 3 over the primitives' colours, textured ones looked up at their (u, v).
+    Vec3 Color(const std::vector<PrimitiveWeight>& weights) const;
+
+  private:
+    struct Entry {
+        std::unique_ptr<Parametrization> parametrization;
+        const TextureSpec* texture = nullptr;
+    };
+    const Entry& Find(const Primitive* p) const { return entries_.at(p); }
+
+    MappingMode mode_;
+    std::unordered_map<const Primitive*, Entry> entries_;
+};
+
+}  // namespace blobtex
