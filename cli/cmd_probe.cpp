@@ -22,7 +22,7 @@ struct ProbeOptions {
     std::string scene;
     std::string points;  // empty: stdin
     bool ontoSurface = false;
-    MappingMode mapping = MappingMode::Direct;
+    MappingMode mapping = MappingMode::Field;
 };
 
 nlohmann::ordered_json Json(const Vec3& v) {
@@ -40,7 +40,7 @@ nlohmann::ordered_json Describe(const Scene& scene, const TextureMapper& mapper,
     for (const PrimitiveWeight& w : weights) {
         nlohmann::ordered_json j = {{"name", w.primitive->Name()}, {"weight", w.weight}};
         if (mapper.Mode() != MappingMode::None) {
-            const PrimitiveMapping m = mapper.Map(w);
+            const PrimitiveMapping m = mapper.Map(w, p);
             j["uv"] = nlohmann::ordered_json::array({m.uv.u, m.uv.v});
             j["method"] = MappingMethodName(m.method);
             j["steps"] = m.steps;
@@ -48,13 +48,15 @@ nlohmann::ordered_json Describe(const Scene& scene, const TextureMapper& mapper,
         }
         out["primitives"].push_back(j);
     }
-    out["color"] = weights.empty() ? nlohmann::ordered_json(nullptr) : Json(mapper.Color(weights));
+    out["color"] =
+        weights.empty() ? nlohmann::ordered_json(nullptr) : Json(mapper.Color(weights, p));
     return out;
 }
 
 void Run(const ProbeOptions& opt) {
     const Scene scene = LoadSceneArgument(opt.scene);
-    const TextureMapper mapper(scene.primitives, scene.textures, scene.iso, opt.mapping);
+    const TextureMapper mapper(*scene.model, scene.primitives, scene.textures, scene.iso,
+                               opt.mapping);
     std::ifstream file;
     std::istream* in = &std::cin;
     const std::string inName = opt.points.empty() ? "<stdin>" : opt.points;
@@ -104,9 +106,11 @@ void RegisterProbe(CLI::App& app) {
     cmd->add_option("scene", opt->scene, "Scene file or built-in example name")->required();
     cmd->add_option("--points", opt->points, "Read points from FILE instead of stdin");
     cmd->add_option("--mapping", opt->mapping,
-                    "direct (closed form per primitive) or none (colours only)")
-        ->transform(CLI::CheckedTransformer(std::map<std::string, MappingMode>{
-            {"direct", MappingMode::Direct}, {"none", MappingMode::None}}));
+                    "field (the paper's, eq. 7), direct (closed form per primitive) or none")
+        ->transform(CLI::CheckedTransformer(
+            std::map<std::string, MappingMode>{{"field", MappingMode::Field},
+                                               {"direct", MappingMode::Direct},
+                                               {"none", MappingMode::None}}));
     cmd->add_flag("--onto-surface", opt->ontoSurface,
                   "First move each point along the gradient onto F = iso");
     cmd->callback([opt] { Run(*opt); });

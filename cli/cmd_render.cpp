@@ -22,7 +22,7 @@ struct RenderOptions {
     Intersector intersector = Intersector::Segment;
     Filter filter = Filter::Box;
     Aov aov = Aov::None;
-    MappingMode mapping = MappingMode::Direct;
+    MappingMode mapping = MappingMode::Field;
     bool quiet = false;
 };
 
@@ -58,6 +58,10 @@ nlohmann::ordered_json StatsJson(const RenderStats& s) {
     j["field_evaluations"] = s.fieldEvaluations;
     j["field_evaluations_per_ray"] = s.FieldEvaluationsPerRay();
     j["bound_evaluations"] = s.boundEvaluations;
+    j["trajectories"] = s.mapping.trajectories;
+    j["trajectory_steps"] = s.mapping.trajectorySteps;
+    j["trajectory_fallbacks"] = s.mapping.fallbacks;
+    j["closed_form_mappings"] = s.mapping.closedForm;
     return j;
 }
 
@@ -129,11 +133,13 @@ void RegisterRender(CLI::App& app) {
                                                                {"primitive", Aov::Primitive},
                                                                {"steps", Aov::Steps},
                                                                {"uv", Aov::Uv}}));
-    cmd->add_option(
-           "--mapping", opt->mapping,
-           "Texture mapping: direct (closed form on each primitive) or none (colours only)")
-        ->transform(CLI::CheckedTransformer(std::map<std::string, MappingMode>{
-            {"direct", MappingMode::Direct}, {"none", MappingMode::None}}));
+    cmd->add_option("--mapping", opt->mapping,
+                    "Texture mapping: field (the paper's, eq. 7; default), direct (closed form on "
+                    "each primitive) or none")
+        ->transform(CLI::CheckedTransformer(
+            std::map<std::string, MappingMode>{{"field", MappingMode::Field},
+                                               {"direct", MappingMode::Direct},
+                                               {"none", MappingMode::None}}));
     cmd->add_option("--stats", opt->stats, "Write render statistics as JSON to FILE");
     cmd->add_flag("-q,--quiet", opt->quiet, "No progress bar and no summary line");
     cmd->callback([opt] { Run(*opt); });

@@ -14,12 +14,16 @@ const char* MappingMethodName(MappingMethod m) {
     return "?";
 }
 
-TextureMapper::TextureMapper(const std::vector<const Primitive*>& primitives,
+TextureMapper::TextureMapper(const Node& root, const std::vector<const Primitive*>& primitives,
                              const std::map<std::string, TextureSpec>& textures, double iso,
                              MappingMode mode)
     : mode_(mode) {
+    std::unordered_map<const Primitive*, PrimitiveContext> contexts;
+    for (PrimitiveContext& c : BuildPrimitiveContexts(root)) contexts[c.primitive] = std::move(c);
     for (const Primitive* p : primitives) {
         Entry e;
+        if (auto it = contexts.find(p); it != contexts.end()) e.context = it->second;
+        e.context.primitive = p;
         e.parametrization = MakeParametrization(*p, iso);
         const std::string& name = p->GetAttributes().texture;
         if (!name.empty()) e.texture = &textures.at(name);
@@ -27,24 +31,41 @@ TextureMapper::TextureMapper(const std::vector<const Primitive*>& primitives,
     }
 }
 
-PrimitiveMapping TextureMapper::Map(const PrimitiveWeight& w) const {
+PrimitiveMapping TextureMapper::Map(const PrimitiveWeight& w, const Vec3& pWorld) const {
     PrimitiveMapping m;
-    const Vec3& p = w.localPoint;
-    m.uv = Find(w.primitive).parametrization->Map(p);
-    // The straight path's end: the radial projection onto C's L = 0 surface (r = R).
+    const Entry& e = Find(w.primitive);
+    Vec3 p = w.localPoint;
+    if (mode_ == MappingMode::Field) {
+        const TrajectoryResult t = TraceToSkeletonSurface(e.context, pWorld);
+        p = t.endLocal;
+        m.steps = t.steps;
+        m.method = t.status == TrajectoryStatus::Straight    ? MappingMethod::ClosedForm
+                   : t.status == TrajectoryStatus::Converged ? MappingMethod::Trajectory
+                                                             : MappingMethod::Fallback;
+    }
+    m.uv = e.parametrization->Map(p);
+    // The path's end on C's L = 0 surface (r = R): radially from p.
     const SkeletonQuery q = w.primitive->GetSkeleton().Closest(p);
     m.end = q.distance > 0 ? q.closest + (q.supportRadius / q.distance) * (p - q.closest) : p;
     return m;
 }
 
-Vec3 TextureMapper::Color(const std::vector<PrimitiveWeight>& weights) const {
+Vec3 TextureMapper::Color(const std::vector<PrimitiveWeight>& weights, const Vec3& pWorld,
+                          MappingCounters* counters) const {
     Vec3 color(0);
     for (const PrimitiveWeight& w : weights) {  // eq. 3 over looked-up colours
         const Attributes& a = w.primitive->GetAttributes();
         Vec3 c = a.color;
         const TextureSpec* tex = Find(w.primitive).texture;
         if (mode_ != MappingMode::None && tex) {
-            const Vec3 t = SampleTexture(*tex, Map(w).uv);
+            const PrimitiveMapping m = Map(w, pWorld);
+            if (counters) {
+                counters->closedForm += m.method == MappingMethod::ClosedForm;
+                counters->trajectories += m.method == MappingMethod::Trajectory;
+                counters->fallbacks += m.method == MappingMethod::Fallback;
+                counters->trajectorySteps += static_cast<uint64_t>(m.steps);
+            }
+            const Vec3 t = SampleTexture(*tex, m.uv);
             c = a.modulate ? c * t : t;
         }
         color += w.weight * c;

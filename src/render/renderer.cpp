@@ -33,6 +33,7 @@ struct ThreadState {
     RayTracer tracer;
     std::vector<PrimitiveWeight> weights;
     RenderStats stats;
+    MappingCounters mapping;
 };
 
 // What one camera sample returns: a colour, or the raw value of a scalar AOV.
@@ -48,7 +49,7 @@ class Integrator {
         : scene_(scene),
           settings_(settings),
           field_(field),
-          mapper_(scene.primitives, scene.textures, scene.iso, settings.mapping) {
+          mapper_(*scene.model, scene.primitives, scene.textures, scene.iso, settings.mapping) {
         for (size_t i = 0; i < scene.primitives.size(); ++i) index_[scene.primitives[i]] = i;
         epsilon_ = 1e-5 * field.Size();
     }
@@ -94,7 +95,7 @@ class Integrator {
                 if (settings_.aov == Aov::Primitive) {
                     out.rgb = FalseColor(index_.at(best->primitive));
                 } else {  // the dominant primitive's (u, v) as (red, green)
-                    const Uv uv = mapper_.Map(*best).uv;
+                    const Uv uv = mapper_.Map(*best, p).uv;
                     out.rgb = Vec3(uv.u, uv.v, 0.15);
                 }
                 return out;
@@ -104,7 +105,8 @@ class Integrator {
         }
         Attributes a = InterpolateAttributes(ts.weights);  // eq. 3
         const auto mapStart = Clock::now();
-        a.color = mapper_.Color(ts.weights);  // textures looked up, then blended by eq. 3
+        a.color =
+            mapper_.Color(ts.weights, p, &ts.mapping);  // textures looked up, then blended by eq. 3
         ts.stats.secondsTexturing += Seconds(Clock::now() - mapStart);
         Vec3 color = settings_.ambient * a.color;
         const Vec3 origin = p + epsilon_ * n;
@@ -281,6 +283,10 @@ RenderResult Render(const Scene& scene, const RenderSettings& settings) {
         s.secondsIntersect += ts.stats.secondsIntersect;
         s.secondsShading += ts.stats.secondsShading;
         s.secondsTexturing += ts.stats.secondsTexturing;
+        s.mapping.closedForm += ts.mapping.closedForm;
+        s.mapping.trajectories += ts.mapping.trajectories;
+        s.mapping.fallbacks += ts.mapping.fallbacks;
+        s.mapping.trajectorySteps += ts.mapping.trajectorySteps;
         s.cameraRays += ts.stats.cameraRays;
         s.shadowRays += ts.stats.shadowRays;
         s.reflectionRays += ts.stats.reflectionRays;

@@ -11,12 +11,14 @@
 
 #include "blobtex/attrib/mapping.h"
 #include "blobtex/attrib/texture.h"
+#include "blobtex/attrib/trajectory.h"
 
 namespace blobtex {
 
 enum class MappingMode {
     None,    // colours only
     Direct,  // closed form everywhere (Sherstyuk-style baseline)
+    Field,   // the paper's method: closed form where the §4.2 cull allows, else eq. 7
 };
 
 enum class MappingMethod { ClosedForm, Trajectory, Fallback };
@@ -29,21 +31,27 @@ struct PrimitiveMapping {
     Vec3 end{0};  // where the path ends on C's L = 0 surface, in the primitive's own space
 };
 
+struct MappingCounters {
+    uint64_t closedForm = 0, trajectories = 0, fallbacks = 0, trajectorySteps = 0;
+};
+
 class TextureMapper {
   public:
-    TextureMapper(const std::vector<const Primitive*>& primitives,
+    TextureMapper(const Node& root, const std::vector<const Primitive*>& primitives,
                   const std::map<std::string, TextureSpec>& textures, double iso, MappingMode mode);
 
     MappingMode Mode() const { return mode_; }
-    // The mapping of one weighted primitive at the surface point.
-    PrimitiveMapping Map(const PrimitiveWeight& w) const;
+    // The mapping of one weighted primitive at the surface point pWorld.
+    PrimitiveMapping Map(const PrimitiveWeight& w, const Vec3& pWorld) const;
     // Eq. 3 over the primitives' colours, textured ones looked up at their (u, v).
-    Vec3 Color(const std::vector<PrimitiveWeight>& weights) const;
+    Vec3 Color(const std::vector<PrimitiveWeight>& weights, const Vec3& pWorld,
+               MappingCounters* counters = nullptr) const;
 
   private:
     struct Entry {
         std::unique_ptr<Parametrization> parametrization;
         const TextureSpec* texture = nullptr;
+        PrimitiveContext context;
     };
     const Entry& Find(const Primitive* p) const { return entries_.at(p); }
 

@@ -27,7 +27,7 @@ struct RenderSettings {
     Intersector intersector = Intersector::Segment;
     Filter filter = Filter::Box;
     Aov aov = Aov::None;
-    MappingMode mapping = MappingMode::Direct;
+    MappingMode mapping = MappingMode::Field;
     double ambient = 0.15;
     // Called now and then with the fraction done (from one thread at a time).
     std::function<void(double)> progress;
@@ -41,6 +41,7 @@ struct RenderStats {
     uint64_t cameraRays = 0, shadowRays = 0, reflectionRays = 0;
     uint64_t fieldEvaluations = 0;  // primitive fields evaluated (Primitive::Value/Sample)
     uint64_t boundEvaluations = 0;  // primitive bounds evaluated (interval + Lipschitz)
+    MappingCounters mapping;        // textured look-ups by method
     uint64_t Rays() const { return cameraRays + shadowRays + reflectionRays; }
     double FieldEvaluationsPerRay() const {
         return Rays() ? static_cast<double>(fieldEvaluations) / static_cast<double>(Rays()) : 0;

@@ -1,0 +1,54 @@
+// Eq. 7, the field-interpolated mapping of blends (§4.2, corrected in DESIGN.md §1): a surface
+// point p0 of the blend S is carried to the L = 0 surface of its primitive C (dist_C = R_C)
+// along dp/ds = -V/|V|, V = (1 - k)∇f_C + k∇F_S, k = clamp(c_C f_C, 0, 1), integrated in arc
+// length by Dormand–Prince 5(4) with error control and located on the event dist_C = R_C by
+// bisection on the step's cubic Hermite interpolant. The (u, v) come from C's parametrization
+// at the end. Before and during the integration the §4.2 cull is tried: once the straight
+// radial path to C's L = 0 surface meets no other support of S, the path is straight from there
+// and the mapping is closed-form.
+// Paper note: the paper's eq. 7 adds δ·V; with inward gradients that walks into the skeleton,
+// so we step along -V. "The L = 0 level surface of C" is dist_C = R_C, where f_C = 0.
+#pragma once
+
+#include <vector>
+
+#include "blobtex/attrib/mapping.h"
+#include "blobtex/blobtree/node.h"
+
+namespace blobtex {
+
+enum class TrajectoryStatus { Straight, Converged, Fallback };
+
+struct TrajectoryResult {
+    TrajectoryStatus status = TrajectoryStatus::Straight;
+    Vec3 endLocal{0};  // the end point in C's own space
+    int steps = 0;     // accepted integration steps
+};
+
+// Where a primitive sits in the tree, for the trajectory: its blend S and the transforms and
+// warps on the way from the root to S and from S to C.
+struct PrimitiveContext {
+    const Primitive* primitive = nullptr;
+    const Node* blend = nullptr;                // S, or null when C blends with nothing
+    std::vector<const Node*> rootToBlend;       // transform and warp nodes, outermost first
+    std::vector<const Node*> blendToPrimitive;  // likewise, from S down to C
+    bool rigid = true;                          // blendToPrimitive are affine transforms only
+    std::vector<const Primitive*> partners;     // S's other primitives, in S's own space
+    bool partnersExact = true;                  // S is a sum of exactly those and C
+};
+
+// The contexts of every primitive of the tree.
+std::vector<PrimitiveContext> BuildPrimitiveContexts(const Node& root);
+
+struct TrajectorySettings {
+    double toleranceScale = 1e-4;  // local error tolerance, × R_C
+    double maxStepScale = 0.1;     // step cap, × R_C
+    double maxLengthScale = 3;     // arc length guard, × R_C
+    int maxSteps = 400;
+};
+
+// Traces p (world space) to C's L = 0 surface. Never loops unbounded, never returns NaN.
+TrajectoryResult TraceToSkeletonSurface(const PrimitiveContext& ctx, const Vec3& pWorld,
+                                        const TrajectorySettings& settings = {});
+
+}  // namespace blobtex

@@ -1,0 +1,184 @@
+#include "blobtex/attrib/trajectory.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "blobtex/attrib/texture_mapper.h"
+#include "blobtex/blobtree/surface_projection.h"
+#include "blobtex/io/scene.h"
+#include "testutil/testutil.h"
+
+namespace blobtex {
+namespace {
+
+Scene Yaml(const std::string& s) { return ParseScene(s, "<test>", "."); }
+
+const PrimitiveContext& ContextOf(const std::vector<PrimitiveContext>& all,
+                                  const std::string& name) {
+    for (const PrimitiveContext& c : all)
+        if (c.primitive->Name() == name) return c;
+    throw std::runtime_error("no primitive " + name);
+}
+
+// Surface points of the scene: random points moved onto F = iso.
+std::vector<Vec3> SurfacePoints(const Scene& s, int count, uint64_t seed) {
+    test::Rng rng(seed);
+    std::vector<Vec3> out;
+    const Box box = s.model->SupportBox();
+    while (static_cast<int>(out.size()) < count) {
+        const auto proj = ProjectOntoSurface(*s.model, s.iso, rng.InBox(box), 0.1);
+        if (proj.point) out.push_back(*proj.point);
+    }
+    return out;
+}
+
+const char* const TwoPoints =
+    "model:\n  blend:\n    - point: {name: C, center: [0, 0, 0], radius: 2}\n"
+    "    - point: {name: D, center: [1.4, 0, 0], radius: 1.6}\n";
+
+TEST(Trajectory, EndsOnTheLZeroSurfaceOfItsPrimitive) {
+    const Scene s = Yaml(TwoPoints);
+    const auto contexts = BuildPrimitiveContexts(*s.model);
+    const PrimitiveContext& c = ContextOf(contexts, "C");
+    int traced = 0, onSurface = 0;
+    for (const Vec3& p : SurfacePoints(s, 300, 3)) {
+        if (s.primitives[0]->Value(p) <= 0) continue;
+        const TrajectoryResult r = TraceToSkeletonSurface(c, p);
+        ASSERT_TRUE(IsFinite(r.endLocal));
+        if (r.status != TrajectoryStatus::Converged) continue;
+        ++traced;
+        const double dist = glm::length(r.endLocal);
+        // Ends on dist = R, or stops early where the rest of the path is straight: D's field
+        // vanishes all along the radial segment from the end out to dist = R.
+        if (std::abs(dist - 2) < 1e-6 * 2) {
+            ++onSurface;
+            continue;
+        }
+        const Vec3 end = 2.0 * glm::normalize(r.endLocal);
+        for (int k = 0; k <= 500; ++k)
+            ASSERT_LE(s.primitives[1]->Value(r.endLocal + (k / 500.0) * (end - r.endLocal)), 0)
+                << p;
+    }
+    EXPECT_GT(traced, 20);
+    EXPECT_GT(onSurface, 5);
+}
+
+TEST(Trajectory, StraightWhereThePrimitiveActsAlone) {
+    const Scene s = Yaml(TwoPoints);
+    const auto contexts = BuildPrimitiveContexts(*s.model);
+    // On the far side of C, D's support is nowhere near the radial path.
+    const TrajectoryResult r = TraceToSkeletonSurface(ContextOf(contexts, "C"), Vec3(-1, 0, 0));
+    EXPECT_EQ(r.status, TrajectoryStatus::Straight);
+    EXPECT_EQ(r.steps, 0);
+}
+
+TEST(Trajectory, MirrorSymmetricSceneGivesMirroredEnds) {
+    // Two equal points: the plane x = 0 mirrors the scene, so a trajectory from a mirrored
+    // start ends at the mirrored end (for C and for its twin).
+    const Scene s = Yaml(
+        "model:\n  blend:\n    - point: {name: A, center: [-0.8, 0, 0], radius: 2}\n"
+        "    - point: {name: B, center: [0.8, 0, 0], radius: 2}\n");
+    const auto contexts = BuildPrimitiveContexts(*s.model);
+    for (const Vec3& p : SurfacePoints(s, 40, 9)) {
+        const Vec3 m(-p.x, p.y, p.z);
+        const TrajectoryResult a = TraceToSkeletonSurface(ContextOf(contexts, "A"), p);
+        const TrajectoryResult b = TraceToSkeletonSurface(ContextOf(contexts, "B"), m);
+        const Vec3 mirroredEnd(-b.endLocal.x, b.endLocal.y, b.endLocal.z);
+        EXPECT_LT(glm::length(a.endLocal - mirroredEnd), 1e-5) << p;
+        // Rotational symmetry about the x axis: rotating the start rotates the end.
+        const double angle = 0.7, c = std::cos(angle), sn = std::sin(angle);
+        const Vec3 turned(p.x, c * p.y - sn * p.z, sn * p.y + c * p.z);
+        const TrajectoryResult t = TraceToSkeletonSurface(ContextOf(contexts, "A"), turned);
+        const Vec3 e = a.endLocal;
+        const Vec3 turnedEnd(e.x, c * e.y - sn * e.z, sn * e.y + c * e.z);
+        EXPECT_LT(glm::length(t.endLocal - turnedEnd), 1e-5) << p;
+    }
+}
+
+TEST(Trajectory, CullAgreesWithBruteForceSamplingOfTheStraightPath) {
+    for (uint64_t seed = 1; seed <= 4; ++seed) {
+        test::Rng rng(seed);
+        std::string yaml =
+            "model:\n  blend:\n    - point: {name: C, center: [0, 0, 0], radius: 2}\n";
+        for (int i = 0; i < 4; ++i) {
+            const Vec3 c = 2.2 * rng.UnitVector();
+            yaml += "    - line: {from: [" + std::to_string(c.x) + ", " + std::to_string(c.y) +
+                    ", " + std::to_string(c.z) + "], to: [" + std::to_string(c.x + 0.5) + ", " +
+                    std::to_string(c.y) + ", " + std::to_string(c.z) +
+                    "], radius: " + std::to_string(rng.Uniform(0.3, 1.0)) + "}\n";
+        }
+        const Scene s = Yaml(yaml);
+        const auto contexts = BuildPrimitiveContexts(*s.model);
+        const PrimitiveContext& c = ContextOf(contexts, "C");
+        for (int trial = 0; trial < 200; ++trial) {
+            const Vec3 p = rng.InBall(Vec3(0), 1.8);
+            // Brute force: do the others' fields vanish all along the radial path to r = R?
+            const Vec3 end = 2.0 * glm::normalize(p);
+            double others = 0;
+            for (int k = 0; k <= 2000; ++k) {
+                const Vec3 x = p + (k / 2000.0) * (end - p);
+                others = std::max(others, s.model->Value(x) - s.primitives[0]->Value(x));
+            }
+            const TrajectoryResult r = TraceToSkeletonSurface(c, p);
+            if (others > 1e-9) {
+                EXPECT_NE(r.status, TrajectoryStatus::Straight)
+                    << "seed " << seed << " trial " << trial;
+            } else if (r.status != TrajectoryStatus::Straight) {
+                // Only a graze between samples may disagree.
+                EXPECT_LT(others, 1e-6) << "seed " << seed << " trial " << trial;
+            }
+        }
+    }
+}
+
+TEST(Trajectory, StallCasesEndFlaggedNeverHang) {
+    // A partner of half the radius and twice the strength, and points at the saddle between
+    // two equal points: the method must end (converged or flagged fallback), never NaN.
+    for (const char* yaml :
+         {"model:\n  blend:\n    - point: {name: C, center: [0, 0, 0], radius: 2}\n"
+          "    - point: {name: D, center: [0.9, 0, 0], radius: 1, strength: 2}\n",
+          "model:\n  blend:\n    - point: {name: C, center: [-1, 0, 0], radius: 2.4}\n"
+          "    - point: {name: D, center: [1, 0, 0], radius: 2.4}\n"}) {
+        const Scene s = Yaml(yaml);
+        const auto contexts = BuildPrimitiveContexts(*s.model);
+        const PrimitiveContext& c = ContextOf(contexts, "C");
+        std::vector<Vec3> starts = SurfacePoints(s, 100, 21);
+        starts.push_back(Vec3(0, 0, 0));    // the saddle itself (inside)
+        starts.push_back(Vec3(0.9, 0, 0));  // on D's skeleton
+        starts.push_back(Vec3(0, 1e-9, 0));
+        for (const Vec3& p : starts) {
+            const TrajectoryResult r = TraceToSkeletonSurface(c, p);
+            ASSERT_TRUE(IsFinite(r.endLocal)) << p;
+            EXPECT_LE(r.steps, TrajectorySettings{}.maxSteps);
+        }
+    }
+}
+
+TEST(TextureMapper, BlendedColourIsContinuousAcrossTheBlend) {
+    // Along a surface curve from C's pure region across the neck into D's, the eq.-3 blend of
+    // the uv texture changes by small amounts between close points.
+    const Scene s = Yaml(
+        "textures: {dbg: {procedural: uv}}\n"
+        "model:\n  blend:\n    - point: {name: C, center: [0, 0, 0], radius: 2, texture: dbg}\n"
+        "    - line: {name: D, from: [1.2, 0, 0], to: [3, 0, 0], radius: 1.4, texture: dbg}\n");
+    const TextureMapper mapper(*s.model, s.primitives, s.textures, s.iso, MappingMode::Field);
+    Vec3 previousColor(-1);
+    for (int i = 0; i <= 400; ++i) {
+        // The curve: start points above the axis, projected onto the surface.
+        const Vec3 start(-0.5 + 3.0 * i / 400, 1.2, 0.35);
+        const auto proj = ProjectOntoSurface(*s.model, s.iso, start, 0.05);
+        ASSERT_TRUE(proj.point.has_value()) << i;
+        std::vector<PrimitiveWeight> weights;
+        s.model->AccumulateWeights(*proj.point, 1.0, weights);
+        const Vec3 color = mapper.Color(weights, *proj.point);
+        ASSERT_TRUE(IsFinite(color));
+        if (previousColor.x >= 0) {
+            EXPECT_LT(glm::length(color - previousColor), 0.05) << i;
+        }
+        previousColor = color;
+    }
+}
+
+}  // namespace
+}  // namespace blobtex
