@@ -23,6 +23,7 @@ struct ProbeOptions {
     std::string points;  // empty: stdin
     bool ontoSurface = false;
     MappingMode mapping = MappingMode::Field;
+    TrajectorySettings trajectory;
 };
 
 nlohmann::ordered_json Json(const Vec3& v) {
@@ -56,7 +57,7 @@ nlohmann::ordered_json Describe(const Scene& scene, const TextureMapper& mapper,
 void Run(const ProbeOptions& opt) {
     const Scene scene = LoadSceneArgument(opt.scene);
     const TextureMapper mapper(*scene.model, scene.primitives, scene.textures, scene.iso,
-                               opt.mapping);
+                               opt.mapping, opt.trajectory);
     std::ifstream file;
     std::istream* in = &std::cin;
     const std::string inName = opt.points.empty() ? "<stdin>" : opt.points;
@@ -111,6 +112,12 @@ void RegisterProbe(CLI::App& app) {
             std::map<std::string, MappingMode>{{"field", MappingMode::Field},
                                                {"direct", MappingMode::Direct},
                                                {"none", MappingMode::None}}));
+    cmd->add_option("--integrator", opt->trajectory.integrator, "rk45 (default) or euler")
+        ->transform(CLI::CheckedTransformer(std::map<std::string, TrajectoryIntegrator>{
+            {"rk45", TrajectoryIntegrator::DormandPrince},
+            {"euler", TrajectoryIntegrator::Euler}}));
+    cmd->add_option("--step", opt->trajectory.eulerStep, "Euler's fixed arc-length step δ")
+        ->check(CLI::PositiveNumber);
     cmd->add_flag("--onto-surface", opt->ontoSurface,
                   "First move each point along the gradient onto F = iso");
     cmd->callback([opt] { Run(*opt); });

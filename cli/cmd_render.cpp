@@ -23,6 +23,8 @@ struct RenderOptions {
     Filter filter = Filter::Box;
     Aov aov = Aov::None;
     MappingMode mapping = MappingMode::Field;
+    TrajectoryIntegrator integrator = TrajectoryIntegrator::DormandPrince;
+    double eulerStep = 1e-3;
     bool quiet = false;
 };
 
@@ -77,6 +79,8 @@ void Run(const RenderOptions& opt) {
     settings.filter = opt.filter;
     settings.aov = opt.aov;
     settings.mapping = opt.mapping;
+    settings.trajectory.integrator = opt.integrator;
+    settings.trajectory.eulerStep = opt.eulerStep;
     if (static_cast<long long>(settings.width) * settings.height > (1LL << 26))
         throw Error("--width × --height: at most 2^26 pixels");
     std::unique_ptr<ProgressBar> bar;
@@ -125,14 +129,23 @@ void RegisterRender(CLI::App& app) {
         ->transform(CLI::CheckedTransformer(
             std::map<std::string, Filter>{{"box", Filter::Box}, {"gaussian", Filter::Gaussian}}));
     cmd->add_option("--aov", opt->aov,
-                    "Write a debugging image: normal, depth, weights, primitive, steps or uv")
-        ->transform(
-            CLI::CheckedTransformer(std::map<std::string, Aov>{{"normal", Aov::Normal},
-                                                               {"depth", Aov::Depth},
-                                                               {"weights", Aov::Weights},
-                                                               {"primitive", Aov::Primitive},
-                                                               {"steps", Aov::Steps},
-                                                               {"uv", Aov::Uv}}));
+                    "Write a debugging image: normal, depth, weights, primitive, steps, uv or "
+                    "trajectory-steps")
+        ->transform(CLI::CheckedTransformer(
+            std::map<std::string, Aov>{{"normal", Aov::Normal},
+                                       {"depth", Aov::Depth},
+                                       {"weights", Aov::Weights},
+                                       {"primitive", Aov::Primitive},
+                                       {"steps", Aov::Steps},
+                                       {"uv", Aov::Uv},
+                                       {"trajectory-steps", Aov::TrajectorySteps}}));
+    cmd->add_option("--integrator", opt->integrator,
+                    "Trajectory integrator: rk45 (Dormand-Prince, default) or euler")
+        ->transform(CLI::CheckedTransformer(std::map<std::string, TrajectoryIntegrator>{
+            {"rk45", TrajectoryIntegrator::DormandPrince},
+            {"euler", TrajectoryIntegrator::Euler}}));
+    cmd->add_option("--step", opt->eulerStep, "Euler's fixed arc-length step δ (scene units)")
+        ->check(CLI::PositiveNumber);
     cmd->add_option("--mapping", opt->mapping,
                     "Texture mapping: field (the paper's, eq. 7; default), direct (closed form on "
                     "each primitive) or none")

@@ -16,8 +16,8 @@ const char* MappingMethodName(MappingMethod m) {
 
 TextureMapper::TextureMapper(const Node& root, const std::vector<const Primitive*>& primitives,
                              const std::map<std::string, TextureSpec>& textures, double iso,
-                             MappingMode mode)
-    : mode_(mode) {
+                             MappingMode mode, const TrajectorySettings& trajectory)
+    : mode_(mode), trajectory_(trajectory) {
     std::unordered_map<const Primitive*, PrimitiveContext> contexts;
     for (PrimitiveContext& c : BuildPrimitiveContexts(root)) contexts[c.primitive] = std::move(c);
     for (const Primitive* p : primitives) {
@@ -36,7 +36,7 @@ PrimitiveMapping TextureMapper::Map(const PrimitiveWeight& w, const Vec3& pWorld
     const Entry& e = Find(w.primitive);
     Vec3 p = w.localPoint;
     if (mode_ == MappingMode::Field) {
-        const TrajectoryResult t = TraceToSkeletonSurface(e.context, pWorld);
+        const TrajectoryResult t = TraceToSkeletonSurface(e.context, pWorld, trajectory_);
         p = t.endLocal;
         m.steps = t.steps;
         m.method = t.status == TrajectoryStatus::Straight    ? MappingMethod::ClosedForm

@@ -179,6 +179,38 @@ TrajectoryResult TraceToSkeletonSurface(const PrimitiveContext& ctx, const Vec3&
         r.endLocal = startLocal;
         return r;
     };
+    if (settings.integrator == TrajectoryIntegrator::Euler) {
+        const double delta = settings.eulerStep;
+        const int maxSteps =
+            std::max(settings.maxSteps, static_cast<int>(settings.maxLengthScale * R / delta) + 1);
+        while (r.steps < maxSteps) {
+            if (f0 == Vec3(0)) return fallback();
+            const Vec3 p1 = p + delta * f0;
+            ++r.steps;
+            if (space.Event(p1) >= 0) {  // locate dist_C = R_C on the step's segment
+                double lo = 0, hi = 1;
+                for (int i = 0; i < 50; ++i) {
+                    const double mid = 0.5 * (lo + hi);
+                    (space.Event(p + (mid * delta) * f0) < 0 ? lo : hi) = mid;
+                }
+                r.status = TrajectoryStatus::Converged;
+                r.endLocal = space.ToPrimitive(p + (hi * delta) * f0);
+                return r;
+            }
+            double kNew;
+            const Vec3 f1 = space.Direction(p1, &kNew);
+            if (kNew > k0 + 1e-9) return fallback();
+            p = p1;
+            f0 = f1;
+            k0 = kNew;
+            if (space.StraightFrom(p)) {
+                r.status = TrajectoryStatus::Converged;
+                r.endLocal = space.ToPrimitive(p);
+                return r;
+            }
+        }
+        return fallback();
+    }
     while (r.steps < settings.maxSteps) {
         if (f0 == Vec3(0)) return fallback();  // stalled: V vanishes
         if (length > settings.maxLengthScale * R) return fallback();

@@ -132,6 +132,34 @@ TEST(Trajectory, CullAgreesWithBruteForceSamplingOfTheStraightPath) {
     }
 }
 
+TEST(Trajectory, Rk45AndTinyStepEulerAgree) {
+    const Scene s = Yaml(
+        "textures: {dbg: {procedural: uv}}\n"
+        "model:\n  blend:\n    - point: {name: C, center: [0, 0, 0], radius: 2, texture: dbg}\n"
+        "    - line: {name: D, from: [1.2, -0.5, 0], to: [2.5, 1, 0.3], radius: 1.4, texture: "
+        "dbg}\n");
+    TrajectorySettings euler;
+    euler.integrator = TrajectoryIntegrator::Euler;
+    euler.eulerStep = 1e-4;
+    const TextureMapper rk(*s.model, s.primitives, s.textures, s.iso, MappingMode::Field);
+    const TextureMapper eu(*s.model, s.primitives, s.textures, s.iso, MappingMode::Field, euler);
+    int compared = 0;
+    for (const Vec3& p : SurfacePoints(s, 60, 31)) {
+        std::vector<PrimitiveWeight> weights;
+        s.model->AccumulateWeights(p, 1.0, weights);
+        for (const PrimitiveWeight& w : weights) {
+            const PrimitiveMapping a = rk.Map(w, p), b = eu.Map(w, p);
+            if (a.method != MappingMethod::Trajectory || b.method != MappingMethod::Trajectory)
+                continue;
+            ++compared;
+            const double du = std::min(std::abs(a.uv.u - b.uv.u), 1 - std::abs(a.uv.u - b.uv.u));
+            EXPECT_LT(du, 1e-4) << p;
+            EXPECT_LT(std::abs(a.uv.v - b.uv.v), 1e-4) << p;
+        }
+    }
+    EXPECT_GT(compared, 10);
+}
+
 TEST(Trajectory, StallCasesEndFlaggedNeverHang) {
     // A partner of half the radius and twice the strength, and points at the saddle between
     // two equal points: the method must end (converged or flagged fallback), never NaN.

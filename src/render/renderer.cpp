@@ -49,7 +49,8 @@ class Integrator {
         : scene_(scene),
           settings_(settings),
           field_(field),
-          mapper_(*scene.model, scene.primitives, scene.textures, scene.iso, settings.mapping) {
+          mapper_(*scene.model, scene.primitives, scene.textures, scene.iso, settings.mapping,
+                  settings.trajectory) {
         for (size_t i = 0; i < scene.primitives.size(); ++i) index_[scene.primitives[i]] = i;
         epsilon_ = 1e-5 * field.Size();
     }
@@ -82,6 +83,12 @@ class Integrator {
             case Aov::Steps:
                 out.scalar = steps;
                 return out;
+            case Aov::TrajectorySteps: {
+                MappingCounters local;
+                mapper_.Color(ts.weights, p, &local);
+                out.scalar = static_cast<double>(local.trajectorySteps);
+                return out;
+            }
             case Aov::Weights:
                 for (const PrimitiveWeight& w : ts.weights)
                     out.rgb += w.weight * FalseColor(index_.at(w.primitive));
@@ -295,7 +302,8 @@ RenderResult Render(const Scene& scene, const RenderSettings& settings) {
     }
 
     // Scalar AOVs become false colour once their range is known.
-    if (settings.aov == Aov::Depth || settings.aov == Aov::Steps) {
+    if (settings.aov == Aov::Depth || settings.aov == Aov::Steps ||
+        settings.aov == Aov::TrajectorySteps) {
         double lo = std::numeric_limits<double>::infinity(), hi = 0;
         std::vector<double> values;
         for (size_t i = 0; i < pixels; ++i) {
@@ -304,7 +312,7 @@ RenderResult Render(const Scene& scene, const RenderSettings& settings) {
             hi = std::max(hi, scalar[i]);
             values.push_back(scalar[i]);
         }
-        if (settings.aov == Aov::Steps && !values.empty()) {  // the 99th percentile as white
+        if (settings.aov != Aov::Depth && !values.empty()) {  // the 99th percentile as white
             std::nth_element(values.begin(),
                              values.begin() + static_cast<long>(values.size() * 99 / 100),
                              values.end());

@@ -38,7 +38,8 @@ struct MappingCounters {
 class TextureMapper {
   public:
     TextureMapper(const Node& root, const std::vector<const Primitive*>& primitives,
-                  const std::map<std::string, TextureSpec>& textures, double iso, MappingMode mode);
+                  const std::map<std::string, TextureSpec>& textures, double iso, MappingMode mode,
+                  const TrajectorySettings& trajectory = {});
 
     MappingMode Mode() const { return mode_; }
     // The mapping of one weighted primitive at the surface point pWorld.
@@ -56,6 +57,7 @@ class TextureMapper {
     const Entry& Find(const Primitive* p) const { return entries_.at(p); }
 
     MappingMode mode_;
+    TrajectorySettings trajectory_;
     std::unordered_map<const Primitive*, Entry> entries_;
 };
 

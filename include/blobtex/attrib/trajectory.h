@@ -40,7 +40,14 @@ struct PrimitiveContext {
 // The contexts of every primitive of the tree.
 std::vector<PrimitiveContext> BuildPrimitiveContexts(const Node& root);
 
+enum class TrajectoryIntegrator { DormandPrince, Euler };
+
 struct TrajectorySettings {
+    TrajectoryIntegrator integrator = TrajectoryIntegrator::DormandPrince;
+    // Euler's fixed arc-length step δ in scene units. Paper note: the paper steps δ·V; with V
+    // unnormalised that never reaches dist = R (∇f_C vanishes there), so our Euler steps δ
+    // along -V/|V|: the same curves, ending on the event.
+    double eulerStep = 1e-3;
     double toleranceScale = 1e-4;  // local error tolerance, × R_C
     double maxStepScale = 0.1;     // step cap, × R_C
     double maxLengthScale = 3;     // arc length guard, × R_C

@@ -16,7 +16,7 @@
 namespace blobtex {
 
 enum class Filter { Box, Gaussian };
-enum class Aov { None, Normal, Depth, Weights, Primitive, Steps, Uv };
+enum class Aov { None, Normal, Depth, Weights, Primitive, Steps, Uv, TrajectorySteps };
 
 struct RenderSettings {
     int width = 640;
@@ -28,6 +28,7 @@ struct RenderSettings {
     Filter filter = Filter::Box;
     Aov aov = Aov::None;
     MappingMode mapping = MappingMode::Field;
+    TrajectorySettings trajectory;
     double ambient = 0.15;
     // Called now and then with the fraction done (from one thread at a time).
     std::function<void(double)> progress;
