@@ -14,5 +14,6 @@ void RegisterProbe(CLI::App& app);
 void RegisterExamples(CLI::App& app);
 void RegisterRender(CLI::App& app);
 void RegisterBench(CLI::App& app);
+void RegisterPlot(CLI::App& app);
 
 }  // namespace blobtex::cli

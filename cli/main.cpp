@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
     blobtex::cli::RegisterExamples(app);
     blobtex::cli::RegisterRender(app);
     blobtex::cli::RegisterBench(app);
+    blobtex::cli::RegisterPlot(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

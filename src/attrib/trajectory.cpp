@@ -160,10 +160,12 @@ std::vector<PrimitiveContext> BuildPrimitiveContexts(const Node& root) {
 }
 
 TrajectoryResult TraceToSkeletonSurface(const PrimitiveContext& ctx, const Vec3& pWorld,
-                                        const TrajectorySettings& settings) {
+                                        const TrajectorySettings& settings,
+                                        std::vector<Vec3>* path) {
     TrajectoryResult r;
     Vec3 p = pWorld;
     for (const Node* n : ctx.rootToBlend) p = Down(n, p);
+    if (path) path->assign(1, p);
     const BlendSpace space(ctx);
     const Vec3 startLocal = space.ToPrimitive(p);
     r.endLocal = startLocal;
@@ -195,12 +197,14 @@ TrajectoryResult TraceToSkeletonSurface(const PrimitiveContext& ctx, const Vec3&
                 }
                 r.status = TrajectoryStatus::Converged;
                 r.endLocal = space.ToPrimitive(p + (hi * delta) * f0);
+                if (path) path->push_back(p + (hi * delta) * f0);
                 return r;
             }
             double kNew;
             const Vec3 f1 = space.Direction(p1, &kNew);
             if (kNew > k0 + 1e-9) return fallback();
             p = p1;
+            if (path) path->push_back(p);
             f0 = f1;
             k0 = kNew;
             if (space.StraightFrom(p)) {
@@ -246,11 +250,13 @@ TrajectoryResult TraceToSkeletonSurface(const PrimitiveContext& ctx, const Vec3&
             }
             r.status = TrajectoryStatus::Converged;
             r.endLocal = space.ToPrimitive(hermite(hi));
+            if (path) path->push_back(hermite(hi));
             return r;
         }
         if (kNew > k0 + 1e-9) return fallback();  // f_C rising: the path turned inward
         length += h;
         p = p1;
+        if (path) path->push_back(p);
         f0 = k7;
         k0 = kNew;
         // The exact early exit: from here the path is straight.

@@ -55,7 +55,10 @@ struct TrajectorySettings {
 };
 
 // Traces p (world space) to C's L = 0 surface. Never loops unbounded, never returns NaN.
+// If `path` is given, it receives the accepted points of the path in S's space, from the start
+// to the end (for plots).
 TrajectoryResult TraceToSkeletonSurface(const PrimitiveContext& ctx, const Vec3& pWorld,
-                                        const TrajectorySettings& settings = {});
+                                        const TrajectorySettings& settings = {},
+                                        std::vector<Vec3>* path = nullptr);
 
 }  // namespace blobtex
