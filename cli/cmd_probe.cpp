@@ -118,6 +118,8 @@ void RegisterProbe(CLI::App& app) {
             {"euler", TrajectoryIntegrator::Euler}}));
     cmd->add_option("--step", opt->trajectory.eulerStep, "Euler's fixed arc-length step δ")
         ->check(CLI::PositiveNumber);
+    cmd->add_flag("--ignore-hidden-partners", opt->trajectory.ignoreHiddenPartners,
+                  "Beyond the paper: blobs that never reach the surface do not bend trajectories");
     cmd->add_flag("--onto-surface", opt->ontoSurface,
                   "First move each point along the gradient onto F = iso");
     cmd->callback([opt] { Run(*opt); });

@@ -25,6 +25,7 @@ struct RenderOptions {
     MappingMode mapping = MappingMode::Field;
     TrajectoryIntegrator integrator = TrajectoryIntegrator::DormandPrince;
     double eulerStep = 1e-3;
+    bool ignoreHidden = false;
     bool quiet = false;
 };
 
@@ -81,6 +82,7 @@ void Run(const RenderOptions& opt) {
     settings.mapping = opt.mapping;
     settings.trajectory.integrator = opt.integrator;
     settings.trajectory.eulerStep = opt.eulerStep;
+    settings.trajectory.ignoreHiddenPartners = opt.ignoreHidden;
     if (static_cast<long long>(settings.width) * settings.height > (1LL << 26))
         throw Error("--width × --height: at most 2^26 pixels");
     std::unique_ptr<ProgressBar> bar;
@@ -153,6 +155,8 @@ void RegisterRender(CLI::App& app) {
             std::map<std::string, MappingMode>{{"field", MappingMode::Field},
                                                {"direct", MappingMode::Direct},
                                                {"none", MappingMode::None}}));
+    cmd->add_flag("--ignore-hidden-partners", opt->ignoreHidden,
+                  "Beyond the paper: blobs that never reach the surface do not bend trajectories");
     cmd->add_option("--stats", opt->stats, "Write render statistics as JSON to FILE");
     cmd->add_flag("-q,--quiet", opt->quiet, "No progress bar and no summary line");
     cmd->callback([opt] { Run(*opt); });

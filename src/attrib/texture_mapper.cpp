@@ -19,7 +19,9 @@ TextureMapper::TextureMapper(const Node& root, const std::vector<const Primitive
                              MappingMode mode, const TrajectorySettings& trajectory)
     : mode_(mode), trajectory_(trajectory) {
     std::unordered_map<const Primitive*, PrimitiveContext> contexts;
-    for (PrimitiveContext& c : BuildPrimitiveContexts(root)) contexts[c.primitive] = std::move(c);
+    for (PrimitiveContext& c :
+         BuildPrimitiveContexts(root, trajectory.ignoreHiddenPartners ? iso : -1))
+        contexts[c.primitive] = std::move(c);
     for (const Primitive* p : primitives) {
         Entry e;
         if (auto it = contexts.find(p); it != contexts.end()) e.context = it->second;

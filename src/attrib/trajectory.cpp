@@ -39,7 +39,22 @@ void SumPartners(const Node& n, std::vector<const Primitive*>& out, bool& exact)
     }
 }
 
+// Whether F < T holds on all of the box, proved by interval bounds (subdividing up to depth).
+bool ProvablyBelow(const Node& s, const Box& box, double T, int depth) {
+    if (s.ValueBound(box).hi < T) return true;
+    if (depth == 0) return false;
+    const Vec3 mid = box.Center();
+    for (int i = 0; i < 8; ++i) {
+        Box child;
+        child.Extend(box.Corner(i));
+        child.Extend(mid);
+        if (!ProvablyBelow(s, child, T, depth - 1)) return false;
+    }
+    return true;
+}
+
 struct Walker {
+    double iso = -1;
     std::vector<PrimitiveContext> out;
     void Visit(const Node& n, const Node* blend, std::vector<const Node*> rootToBlend,
                std::vector<const Node*> blendToHere) {
@@ -58,6 +73,9 @@ struct Walker {
                 for (const Primitive* p : all)
                     if (p != prim) c.partners.push_back(p);
                 c.partnersExact = exact && blendToHere.empty();
+                if (iso > 0 && c.partnersExact && c.partners.size() <= 64)
+                    for (const Primitive* j : c.partners)
+                        if (ProvablyBelow(*blend, j->SupportBox(), iso, 4)) c.hidden.push_back(j);
             }
             out.push_back(std::move(c));
             return;
@@ -75,7 +93,11 @@ struct Walker {
 // Evaluation of the pieces of eq. 7 in S's space.
 class BlendSpace {
   public:
-    explicit BlendSpace(const PrimitiveContext& ctx) : ctx_(ctx) {}
+    BlendSpace(const PrimitiveContext& ctx, bool ignoreHidden)
+        : ctx_(ctx), ignored_(ignoreHidden ? &ctx.hidden : nullptr) {}
+    bool Ignored(const blobtex::Primitive* j) const {
+        return ignored_ && std::find(ignored_->begin(), ignored_->end(), j) != ignored_->end();
+    }
 
     Vec3 ToPrimitive(const Vec3& pS) const {
         Vec3 p = pS;
@@ -113,7 +135,14 @@ class BlendSpace {
     // -V/|V| (unit), or zero where V vanishes.
     Vec3 Direction(const Vec3& pS, double* kOut = nullptr, double* speed = nullptr) const {
         const FieldSample c = Primitive(pS);
-        const FieldSample s = ctx_.blend->Sample(pS);
+        FieldSample s = ctx_.blend->Sample(pS);
+        if (ignored_) {  // F_S without the hidden partners (partnersExact: same space, a sum)
+            for (const blobtex::Primitive* j : *ignored_) {
+                const FieldSample js = j->Sample(pS);
+                s.value -= js.value;
+                s.gradient -= js.gradient;
+            }
+        }
         const double k = std::clamp(c.value, 0.0, 1.0);
         const Vec3 v = (1 - k) * c.gradient + k * s.gradient;  // eq. 7, DESIGN.md §1
         const double len = glm::length(v);
@@ -130,12 +159,13 @@ class BlendSpace {
         const Vec3 endC = q.closest + (q.supportRadius / q.distance) * (pC - q.closest);
         // partnersExact implies no transforms between S and C: the spaces coincide.
         for (const blobtex::Primitive* j : ctx_.partners)
-            if (j->GetSkeleton().SegmentMeetsSupport(pS, endC)) return false;
+            if (!Ignored(j) && j->GetSkeleton().SegmentMeetsSupport(pS, endC)) return false;
         return true;
     }
 
   private:
     const PrimitiveContext& ctx_;
+    const std::vector<const blobtex::Primitive*>* ignored_;
 };
 
 // Dormand–Prince 5(4) tableau.
@@ -153,8 +183,9 @@ constexpr double E1 = B1 - 5179.0 / 57600, E3 = B3 - 7571.0 / 16695, E4 = B4 - 3
 
 }  // namespace
 
-std::vector<PrimitiveContext> BuildPrimitiveContexts(const Node& root) {
+std::vector<PrimitiveContext> BuildPrimitiveContexts(const Node& root, double iso) {
     Walker w;
+    w.iso = iso;
     w.Visit(root, nullptr, {}, {});
     return std::move(w.out);
 }
@@ -166,7 +197,7 @@ TrajectoryResult TraceToSkeletonSurface(const PrimitiveContext& ctx, const Vec3&
     Vec3 p = pWorld;
     for (const Node* n : ctx.rootToBlend) p = Down(n, p);
     if (path) path->assign(1, p);
-    const BlendSpace space(ctx);
+    const BlendSpace space(ctx, settings.ignoreHiddenPartners);
     const Vec3 startLocal = space.ToPrimitive(p);
     r.endLocal = startLocal;
     if (!ctx.blend || space.StraightFrom(p)) return r;  // closed form (§4.2 cull)

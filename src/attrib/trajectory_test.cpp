@@ -160,6 +160,35 @@ TEST(Trajectory, Rk45AndTinyStepEulerAgree) {
     EXPECT_GT(compared, 10);
 }
 
+// DESIGN.md §1's known weakness: a weak blob D inside C's support, beyond C's surface and never
+// reaching it, bends the trajectories of surface points that belong to C alone, distorting C's
+// texture where the radial (closed-form) mapping is the right one. Ignoring hidden partners
+// mends it: those points map straight again.
+TEST(Trajectory, HiddenBlobDistortsTheTextureUnlessIgnored) {
+    const Scene s = Yaml(
+        "model:\n  blend:\n    - point: {name: C, center: [0, 0, 0], radius: 3}\n"
+        "    - point: {name: D, center: [2.6, 0, 0], radius: 0.8, strength: 0.4}\n");
+    const auto contexts = BuildPrimitiveContexts(*s.model, s.iso);
+    const PrimitiveContext& c = ContextOf(contexts, "C");
+    ASSERT_EQ(c.hidden.size(), 1u);  // D is proved never to reach the surface
+    const auto mapping = MakeParametrization(*s.primitives[0], s.iso);
+    TrajectorySettings plain, fixed;
+    fixed.ignoreHiddenPartners = true;
+    double worst = 0;
+    for (double theta : {0.05, 0.1, 0.15, 0.2, -0.1}) {
+        const Vec3 p(1.5 * std::cos(theta), 1.5 * std::sin(theta), 0);
+        ASSERT_NEAR(s.model->Value(p), 0.5, 1e-9);  // C's own, unchanged surface
+        const double closed = mapping->Map(p).v;
+        const TrajectoryResult bent = TraceToSkeletonSurface(c, p, plain);
+        const TrajectoryResult straight = TraceToSkeletonSurface(c, p, fixed);
+        EXPECT_EQ(bent.status, TrajectoryStatus::Converged) << theta;
+        worst = std::max(worst, std::abs(mapping->Map(bent.endLocal).v - closed));
+        EXPECT_EQ(straight.status, TrajectoryStatus::Straight) << theta;
+        EXPECT_NEAR(mapping->Map(straight.endLocal).v, closed, 1e-12) << theta;
+    }
+    EXPECT_GT(worst, 5e-3);  // reproduced: visibly off the radial mapping
+}
+
 TEST(Trajectory, StallCasesEndFlaggedNeverHang) {
     // A partner of half the radius and twice the strength, and points at the saddle between
     // two equal points: the method must end (converged or flagged fallback), never NaN.

@@ -35,10 +35,14 @@ struct PrimitiveContext {
     bool rigid = true;                          // blendToPrimitive are affine transforms only
     std::vector<const Primitive*> partners;     // S's other primitives, in S's own space
     bool partnersExact = true;                  // S is a sum of exactly those and C
+    // Partners whose support provably holds no point of the surface (F_S < T on all of it):
+    // a blob hidden inside C's support. Filled by BuildPrimitiveContexts(root, iso).
+    std::vector<const Primitive*> hidden;
 };
 
-// The contexts of every primitive of the tree.
-std::vector<PrimitiveContext> BuildPrimitiveContexts(const Node& root);
+// The contexts of every primitive of the tree. With an iso value, also the hidden partners
+// (proved by interval bounds of S over each partner's support box, subdivided a few times).
+std::vector<PrimitiveContext> BuildPrimitiveContexts(const Node& root, double iso = -1);
 
 enum class TrajectoryIntegrator { DormandPrince, Euler };
 
@@ -52,6 +56,9 @@ struct TrajectorySettings {
     double maxStepScale = 0.1;     // step cap, × R_C
     double maxLengthScale = 3;     // arc length guard, × R_C
     int maxSteps = 400;
+    // Beyond the paper (DESIGN.md §1, "tear"): hidden partners do not bend the trajectory, so a
+    // small blob inside C's support that never reaches the surface cannot tear C's texture.
+    bool ignoreHiddenPartners = false;
 };
 
 // Traces p (world space) to C's L = 0 surface. Never loops unbounded, never returns NaN.
