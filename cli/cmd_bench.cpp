@@ -171,6 +171,47 @@ void Run(const BenchOptions& opt) {
     if (!opt.json.empty()) WriteFileAtomically(opt.json, json.dump(2) + "\n");
 }
 
+// The mapping benchmark (issue: the paper's method): the default scene rendered untextured and
+// with direct and field mapping in one process, one thread, so the times are comparable.
+void RunMapping(int size, int spp) {
+    const Scene scene = LoadExample(DefaultExampleName);
+    std::printf(
+        "| mapping | seconds | seconds in mapping | textured look-ups | trajectories | mean steps "
+        "| fallbacks |\n"
+        "|---|---|---|---|---|---|---|\n");
+    double none = 0;
+    for (MappingMode mode : {MappingMode::None, MappingMode::Direct, MappingMode::Field}) {
+        RenderSettings s;
+        s.width = size;
+        s.height = size * 3 / 4;
+        s.spp = spp;
+        s.threads = 1;
+        s.mapping = mode;
+        const RenderResult r = Render(scene, s);
+        const MappingCounters& m = r.stats.mapping;
+        const uint64_t lookups = m.closedForm + m.trajectories + m.fallbacks;
+        if (mode == MappingMode::None) none = r.stats.secondsTotal;
+        std::printf(
+            "| %s | %.3f | %.3f | %llu | %llu (%.1f%%) | %.2f | %llu |\n",
+            mode == MappingMode::None     ? "none"
+            : mode == MappingMode::Direct ? "direct"
+                                          : "field",
+            r.stats.secondsTotal, r.stats.secondsTexturing,
+            static_cast<unsigned long long>(lookups),
+            static_cast<unsigned long long>(m.trajectories),
+            lookups ? 100.0 * static_cast<double>(m.trajectories) / static_cast<double>(lookups)
+                    : 0.0,
+            m.trajectories
+                ? static_cast<double>(m.trajectorySteps) / static_cast<double>(m.trajectories)
+                : 0.0,
+            static_cast<unsigned long long>(m.fallbacks));
+        if (mode != MappingMode::None)
+            std::printf("|   t_textures/t_notextures = %.2f | | | | | | |\n",
+                        r.stats.secondsTotal / none);
+        std::fflush(stdout);
+    }
+}
+
 }  // namespace
 
 void RegisterBench(CLI::App& app) {
@@ -188,6 +229,14 @@ void RegisterBench(CLI::App& app) {
                      "Also render each scene with POV-Ray 3.7 (povray on PATH)");
     render->add_option("--json", opt->json, "Write the results as JSON to FILE");
     render->callback([opt] { Run(*opt); });
+    auto* mapping = bench->add_subcommand(
+        "mapping", "Texture mapping cost on the default scene: none, direct, field");
+    auto size = std::make_shared<int>(640);
+    auto spp = std::make_shared<int>(4);
+    mapping->add_option("--width", *size, "Image width (height is 3/4 of it)")
+        ->check(CLI::Range(8, 4096));
+    mapping->add_option("--spp", *spp, "Samples per pixel")->check(CLI::Range(1, 256));
+    mapping->callback([size, spp] { RunMapping(*size, *spp); });
 }
 
 }  // namespace blobtex::cli

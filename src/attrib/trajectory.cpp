@@ -135,13 +135,19 @@ class BlendSpace {
     // -V/|V| (unit), or zero where V vanishes.
     Vec3 Direction(const Vec3& pS, double* kOut = nullptr, double* speed = nullptr) const {
         const FieldSample c = Primitive(pS);
-        FieldSample s = ctx_.blend->Sample(pS);
-        if (ignored_) {  // F_S without the hidden partners (partnersExact: same space, a sum)
-            for (const blobtex::Primitive* j : *ignored_) {
+        FieldSample s;
+        if (ctx_.partnersExact) {
+            // S is C plus its partners, all in S's space: reuse C's sample, add the others
+            // (leaving out the hidden ones when asked).
+            s = c;
+            for (const blobtex::Primitive* j : ctx_.partners) {
+                if (Ignored(j)) continue;
                 const FieldSample js = j->Sample(pS);
-                s.value -= js.value;
-                s.gradient -= js.gradient;
+                s.value += js.value;
+                s.gradient += js.gradient;
             }
+        } else {
+            s = ctx_.blend->Sample(pS);
         }
         const double k = std::clamp(c.value, 0.0, 1.0);
         const Vec3 v = (1 - k) * c.gradient + k * s.gradient;  // eq. 7, DESIGN.md §1
@@ -204,7 +210,7 @@ TrajectoryResult TraceToSkeletonSurface(const PrimitiveContext& ctx, const Vec3&
 
     const double R = ctx.primitive->GetSkeleton().MaxSupportRadius();
     const double tol = settings.toleranceScale * R, hMax = settings.maxStepScale * R;
-    double h = 0.25 * hMax, length = 0;
+    double h = 0.5 * hMax, length = 0;
     double k0;
     Vec3 f0 = space.Direction(p, &k0);
     auto fallback = [&] {

@@ -53,7 +53,7 @@ struct TrajectorySettings {
     // along -V/|V|: the same curves, ending on the event.
     double eulerStep = 1e-3;
     double toleranceScale = 1e-4;  // local error tolerance, × R_C
-    double maxStepScale = 0.1;     // step cap, × R_C
+    double maxStepScale = 0.1;     // step cap, × R_C: the field is only C¹ at support boundaries
     double maxLengthScale = 3;     // arc length guard, × R_C
     int maxSteps = 400;
     // Beyond the paper (DESIGN.md §1, "tear"): hidden partners do not bend the trajectory, so a
