@@ -91,6 +91,8 @@ std::vector<BadScene> Cases() {
          "exactly two children"},
         {"undefined_texture", m + "point: {center: [0, 0, 0], radius: 1, texture: nope}\n", "nope",
          1, "undefined texture 'nope'"},
+        {"undefined_bump", m + "point: {center: [0, 0, 0], radius: 1, bump: bumpy}\n", "bumpy", 1,
+         "undefined texture 'bumpy'"},
         {"missing_texture_file", "textures: {t: {file: missing.png}}\nmodel: " + Ball + "\n",
          "missing.png", 1, "does not exist"},
         {"undecodable_texture_file", "textures: {t: {file: garbage.png}}\nmodel: " + Ball + "\n",

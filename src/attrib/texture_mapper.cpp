@@ -29,6 +29,11 @@ TextureMapper::TextureMapper(const Node& root, const std::vector<const Primitive
         e.parametrization = MakeParametrization(*p, iso);
         const std::string& name = p->GetAttributes().texture;
         if (!name.empty()) e.texture = &textures.at(name);
+        const std::string& bump = p->GetAttributes().bump;
+        if (!bump.empty()) {
+            e.bump = &textures.at(bump);
+            hasBump_ = true;
+        }
         entries_.emplace(p, std::move(e));
     }
 }
@@ -73,6 +78,33 @@ Vec3 TextureMapper::Color(const std::vector<PrimitiveWeight>& weights, const Vec
         color += w.weight * c;
     }
     return color;
+}
+
+double TextureMapper::Height(const Node& root, const Vec3& pWorld) const {
+    thread_local std::vector<PrimitiveWeight> weights;
+    weights.clear();
+    root.AccumulateWeights(pWorld, 1.0, weights);
+    double h = 0;
+    for (const PrimitiveWeight& w : weights) {  // eq. 3 over the heights
+        const Entry& e = Find(w.primitive);
+        if (!e.bump) continue;
+        const Vec3 t = SampleTexture(*e.bump, Map(w, pWorld).uv);
+        h += w.weight * w.primitive->GetAttributes().bumpScale *
+             (0.2126 * t.x + 0.7152 * t.y + 0.0722 * t.z);
+    }
+    return h;
+}
+
+Vec3 TextureMapper::BumpNormal(const Node& root, const Vec3& pWorld, const Vec3& n,
+                               double epsilon) const {
+    const Vec3 t1 = AnyPerpendicular(n), t2 = glm::cross(n, t1);
+    const double d1 =
+        (Height(root, pWorld + epsilon * t1) - Height(root, pWorld - epsilon * t1)) / (2 * epsilon);
+    const double d2 =
+        (Height(root, pWorld + epsilon * t2) - Height(root, pWorld - epsilon * t2)) / (2 * epsilon);
+    const Vec3 bumped = n - (d1 * t1 + d2 * t2);
+    const double len = glm::length(bumped);
+    return len > 0 && IsFinite(bumped) ? bumped / len : n;
 }
 
 }  // namespace blobtex

@@ -484,6 +484,13 @@ std::unique_ptr<Node> SceneParser::ParsePrimitive(const std::string& type, const
             Fail(t, "undefined texture '" + attr.texture + "': define it under 'textures'");
     }
     if (YAML::Node m = f.Optional("modulate"); m.IsDefined()) attr.modulate = Bool(m, "'modulate'");
+    if (YAML::Node b = f.Optional("bump"); b.IsDefined()) {
+        attr.bump = String(b, "'bump'");
+        if (!textures_->count(attr.bump))
+            Fail(b, "undefined texture '" + attr.bump + "' for 'bump': define it under 'textures'");
+    }
+    if (YAML::Node b = f.Optional("bump_scale"); b.IsDefined())
+        attr.bumpScale = Number(b, "'bump_scale'");
     if (YAML::Node s = f.Optional("seam"); s.IsDefined()) attr.mapping.seam = NonZero(s, "'seam'");
     if (YAML::Node c = f.Optional("cap_radius"); c.IsDefined()) {
         const std::string v = String(c, "'cap_radius'");

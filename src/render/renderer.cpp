@@ -110,13 +110,16 @@ class Integrator {
             case Aov::None:
                 break;
         }
+        // Rays leave along the geometric normal; shading uses the bumped one.
+        const Vec3 origin = p + epsilon_ * n;
+        if (mapper_.HasBump() && settings_.mapping != MappingMode::None)
+            n = mapper_.BumpNormal(*scene_.model, p, n, 1e-4 * field_.Size());
         Attributes a = InterpolateAttributes(ts.weights);  // eq. 3
         const auto mapStart = Clock::now();
         a.color =
             mapper_.Color(ts.weights, p, &ts.mapping);  // textures looked up, then blended by eq. 3
         ts.stats.secondsTexturing += Seconds(Clock::now() - mapStart);
         Vec3 color = settings_.ambient * a.color;
-        const Vec3 origin = p + epsilon_ * n;
         for (const Light& light : scene_.lights) {
             const Vec3 toLight = light.position - p;
             const double dist = glm::length(toLight);

@@ -48,15 +48,26 @@ class TextureMapper {
     Vec3 Color(const std::vector<PrimitiveWeight>& weights, const Vec3& pWorld,
                MappingCounters* counters = nullptr) const;
 
+    // Whether any primitive has a bump map.
+    bool HasBump() const { return hasBump_; }
+    // The bump height at pWorld: eq. 3 over the primitives' bump heights (scale × luminance of
+    // their bump texture at their (u, v)); `root` gives the weights there.
+    double Height(const Node& root, const Vec3& pWorld) const;
+    // The shading normal perturbed by the tangential gradient of the height (central
+    // differences over `epsilon` along two tangents): n' = normalize(n - ∇_t H).
+    Vec3 BumpNormal(const Node& root, const Vec3& pWorld, const Vec3& n, double epsilon) const;
+
   private:
     struct Entry {
         std::unique_ptr<Parametrization> parametrization;
         const TextureSpec* texture = nullptr;
+        const TextureSpec* bump = nullptr;
         PrimitiveContext context;
     };
     const Entry& Find(const Primitive* p) const { return entries_.at(p); }
 
     MappingMode mode_;
+    bool hasBump_ = false;
     TrajectorySettings trajectory_;
     std::unordered_map<const Primitive*, Entry> entries_;
 };

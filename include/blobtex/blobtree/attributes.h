@@ -24,6 +24,8 @@ struct Attributes {
     double transparency = 0;    // 0 opaque .. 1 clear
     double reflection = 0;      // mirror weight (renderer issue)
     std::string texture;        // name in the scene's `textures`, empty for none
+    std::string bump;           // a texture used as height (its luminance), empty for none
+    double bumpScale = 0.05;    // height in scene units per unit of luminance
     bool modulate = false;      // texture multiplies the colour instead of replacing it
     MappingOptions mapping;
 };
