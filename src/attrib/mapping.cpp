@@ -182,9 +182,7 @@ std::unique_ptr<Parametrization> MakeParametrization(const Primitive& prim, doub
     const MappingOptions& opt = prim.GetAttributes().mapping;
     // r: the lone primitive's surface radius where c·f(r; R) = T, or R itself.
     auto radius = [&](double R) {
-        return opt.capRadius == CapRadius::Support
-                   ? R
-                   : prim.GetKernel().IsoDistance(iso / prim.Strength(), R);
+        return opt.capRadius == CapRadius::Support ? R : prim.SurfaceDistance(iso, R);
     };
     if (const auto* p = dynamic_cast<const PointSkeleton*>(&sk))
         return std::make_unique<PointMapping>(p->Center());

@@ -218,37 +218,48 @@ TrajectoryResult TraceToSkeletonSurface(const PrimitiveContext& ctx, const Vec3&
         r.endLocal = startLocal;
         return r;
     };
+    // After a step p → p1 whose path is curve(t), t ∈ [0, 1]: end on the event dist_C = R_C
+    // (located by bisection on the curve), fall back if f_C rose (the path turned inward), or
+    // end early where the rest of the path is straight (the exact early exit). True when done.
+    auto advance = [&](const Vec3& p1, const Vec3& f1, double k1, const auto& curve) {
+        ++r.steps;
+        if (space.Event(p1) >= 0) {
+            double lo = 0, hi = 1;
+            for (int i = 0; i < 50; ++i) {
+                const double mid = 0.5 * (lo + hi);
+                (space.Event(curve(mid)) < 0 ? lo : hi) = mid;
+            }
+            const Vec3 end = curve(hi);
+            r.status = TrajectoryStatus::Converged;
+            r.endLocal = space.ToPrimitive(end);
+            if (path) path->push_back(end);
+            return true;
+        }
+        if (k1 > k0 + 1e-9) {
+            fallback();
+            return true;
+        }
+        p = p1;
+        f0 = f1;
+        k0 = k1;
+        if (path) path->push_back(p);
+        if (space.StraightFrom(p)) {
+            r.status = TrajectoryStatus::Converged;
+            r.endLocal = space.ToPrimitive(p);
+            return true;
+        }
+        return false;
+    };
     if (settings.integrator == TrajectoryIntegrator::Euler) {
         const double delta = settings.eulerStep;
         const int maxSteps =
             std::max(settings.maxSteps, static_cast<int>(settings.maxLengthScale * R / delta) + 1);
         while (r.steps < maxSteps) {
-            if (f0 == Vec3(0)) return fallback();
+            if (f0 == Vec3(0)) return fallback();  // stalled: V vanishes
             const Vec3 p1 = p + delta * f0;
-            ++r.steps;
-            if (space.Event(p1) >= 0) {  // locate dist_C = R_C on the step's segment
-                double lo = 0, hi = 1;
-                for (int i = 0; i < 50; ++i) {
-                    const double mid = 0.5 * (lo + hi);
-                    (space.Event(p + (mid * delta) * f0) < 0 ? lo : hi) = mid;
-                }
-                r.status = TrajectoryStatus::Converged;
-                r.endLocal = space.ToPrimitive(p + (hi * delta) * f0);
-                if (path) path->push_back(p + (hi * delta) * f0);
-                return r;
-            }
             double kNew;
             const Vec3 f1 = space.Direction(p1, &kNew);
-            if (kNew > k0 + 1e-9) return fallback();
-            p = p1;
-            if (path) path->push_back(p);
-            f0 = f1;
-            k0 = kNew;
-            if (space.StraightFrom(p)) {
-                r.status = TrajectoryStatus::Converged;
-                r.endLocal = space.ToPrimitive(p);
-                return r;
-            }
+            if (advance(p1, f1, kNew, [&](double t) { return p + (t * delta) * f0; })) return r;
         }
         return fallback();
     }
@@ -271,37 +282,16 @@ TrajectoryResult TraceToSkeletonSurface(const PrimitiveContext& ctx, const Vec3&
             h *= std::clamp(0.9 * std::pow(tol / std::max(err, 1e-300), 0.2), 0.2, 0.9);
             continue;
         }
-        ++r.steps;
-        const double g1 = space.Event(p1);
-        if (g1 >= 0) {
-            // Locate dist_C = R_C on the cubic Hermite interpolant of the step.
-            double lo = 0, hi = 1;
-            auto hermite = [&](double t) {
-                const double t2 = t * t, t3 = t2 * t;
-                return (2 * t3 - 3 * t2 + 1) * p + (t3 - 2 * t2 + t) * h * k1 +
-                       (-2 * t3 + 3 * t2) * p1 + (t3 - t2) * h * k7;
-            };
-            for (int i = 0; i < 50; ++i) {
-                const double mid = 0.5 * (lo + hi);
-                (space.Event(hermite(mid)) < 0 ? lo : hi) = mid;
-            }
-            r.status = TrajectoryStatus::Converged;
-            r.endLocal = space.ToPrimitive(hermite(hi));
-            if (path) path->push_back(hermite(hi));
-            return r;
-        }
-        if (kNew > k0 + 1e-9) return fallback();  // f_C rising: the path turned inward
+        // The step's cubic Hermite interpolant (ends and unit tangents k1, k7).
+        const Vec3 p0 = p;
+        const double step = h;
+        auto hermite = [&](double t) {
+            const double t2 = t * t, t3 = t2 * t;
+            return (2 * t3 - 3 * t2 + 1) * p0 + (t3 - 2 * t2 + t) * step * k1 +
+                   (-2 * t3 + 3 * t2) * p1 + (t3 - t2) * step * k7;
+        };
+        if (advance(p1, k7, kNew, hermite)) return r;
         length += h;
-        p = p1;
-        if (path) path->push_back(p);
-        f0 = k7;
-        k0 = kNew;
-        // The exact early exit: from here the path is straight.
-        if (space.StraightFrom(p)) {
-            r.status = TrajectoryStatus::Converged;
-            r.endLocal = space.ToPrimitive(p);
-            return r;
-        }
         h = std::min(hMax,
                      h * std::clamp(0.9 * std::pow(tol / std::max(err, 1e-300), 0.2), 1.0, 5.0));
     }

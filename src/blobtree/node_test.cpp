@@ -238,7 +238,7 @@ TEST(Primitive, LoneSurfaceAtHalfTheSupportRadius) {
     const Scene s = ModelScene("  line: {from: [0, 0, 0], to: [0, 3, 0], radius: 2}");
     EXPECT_NEAR(s.model->Value({1, 1.5, 0}), 0.5, 1e-15);
     EXPECT_NEAR(s.model->Value({0, 4, 0}), 0.5, 1e-15);
-    EXPECT_NEAR(s.primitives[0]->SurfaceDistance(0.5), 1.0, 1e-12);
+    EXPECT_NEAR(s.primitives[0]->SurfaceDistance(0.5, 2), 1.0, 1e-12);
 }
 
 TEST(ConePrimitive, FieldUsesTheLocalRadius) {

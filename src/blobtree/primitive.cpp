@@ -89,8 +89,8 @@ double Primitive::LipschitzOverDistances(Interval d) const noexcept {
     return std::abs(strength_) * slope;
 }
 
-double Primitive::SurfaceDistance(double iso) const {
-    return kernel_->IsoDistance(iso / strength_, skeleton_->MaxSupportRadius());
+double Primitive::SurfaceDistance(double iso, double R) const {
+    return kernel_->IsoDistance(iso / strength_, R);
 }
 
 }  // namespace blobtex

@@ -44,8 +44,9 @@ class Primitive final : public Node {
     const Kernel& GetKernel() const { return *kernel_; }
     double Strength() const { return strength_; }
     const Attributes& GetAttributes() const { return attributes_; }
-    // The distance from the skeleton of a lone primitive's surface F = iso (where c·f = T).
-    double SurfaceDistance(double iso) const;
+    // The distance from the skeleton of a lone primitive's surface F = iso (where c·f = T)
+    // where the support radius is R.
+    double SurfaceDistance(double iso, double R) const;
 
   private:
     // The interval of distances to the skeleton over the ball: distance is 1-Lipschitz.

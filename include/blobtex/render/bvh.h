@@ -26,7 +26,6 @@ class Bvh {
     double NextEntry(const Ray& ray, const Vec3& invDirection, double tMin, double tMax) const;
 
     const Box& Bounds() const;
-    size_t NodeCount() const { return nodes_.size(); }
 
   private:
     struct BvhNode {
