@@ -51,8 +51,7 @@ class ProgressBar {
 nlohmann::ordered_json StatsJson(const RenderStats& s) {
     nlohmann::ordered_json j;
     j["seconds_total"] = s.secondsTotal;
-    j["seconds_intersect"] = s.secondsIntersect;
-    j["seconds_shading"] = s.secondsShading;
+    j["seconds_threads"] = s.secondsThreads;
     j["seconds_texturing"] = s.secondsTexturing;
     j["rays"] = s.Rays();
     j["camera_rays"] = s.cameraRays;

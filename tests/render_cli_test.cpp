@@ -53,7 +53,7 @@ TEST(RenderCommand, ExrIsLinearAndStatsAreWritten) {
     EXPECT_NEAR(static_cast<float>(px[0].b), 1.0f, 1e-3);
     std::ifstream in(stats);
     const nlohmann::json j = nlohmann::json::parse(in);
-    for (const char* key : {"seconds_total", "seconds_intersect", "seconds_shading", "rays",
+    for (const char* key : {"seconds_total", "seconds_threads", "seconds_texturing", "rays",
                             "field_evaluations", "field_evaluations_per_ray"})
         EXPECT_TRUE(j.contains(key)) << key;
     EXPECT_EQ(j["camera_rays"].get<int>(), 40 * 30);

@@ -1,6 +1,13 @@
 #include "blobtex/attrib/texture_mapper.h"
 
+#include <chrono>
+#include <optional>
+
 namespace blobtex {
+
+namespace {
+using Clock = std::chrono::steady_clock;
+}  // namespace
 
 const char* MappingMethodName(MappingMethod m) {
     switch (m) {
@@ -39,8 +46,16 @@ TextureMapper::TextureMapper(const Node& root, const std::vector<const Primitive
 }
 
 PrimitiveMapping TextureMapper::Map(const PrimitiveWeight& w, const Vec3& pWorld) const {
+    PrimitiveMapping m = MapUv(Find(w.primitive), w, pWorld);
+    // The path's end on C's L = 0 surface (r = R): radially from p.
+    const SkeletonQuery q = w.primitive->GetSkeleton().Closest(m.end);
+    if (q.distance > 0) m.end = q.closest + (q.supportRadius / q.distance) * (m.end - q.closest);
+    return m;
+}
+
+PrimitiveMapping TextureMapper::MapUv(const Entry& e, const PrimitiveWeight& w,
+                                      const Vec3& pWorld) const {
     PrimitiveMapping m;
-    const Entry& e = Find(w.primitive);
     Vec3 p = w.localPoint;
     if (mode_ == MappingMode::Field) {
         const TrajectoryResult t = TraceToSkeletonSurface(e.context, pWorld, trajectory_);
@@ -51,32 +66,35 @@ PrimitiveMapping TextureMapper::Map(const PrimitiveWeight& w, const Vec3& pWorld
                                                              : MappingMethod::Fallback;
     }
     m.uv = e.parametrization->Map(p);
-    // The path's end on C's L = 0 surface (r = R): radially from p.
-    const SkeletonQuery q = w.primitive->GetSkeleton().Closest(p);
-    m.end = q.distance > 0 ? q.closest + (q.supportRadius / q.distance) * (p - q.closest) : p;
+    m.end = p;  // where the mapping was taken; Map() carries it out to L = 0
     return m;
 }
 
 Vec3 TextureMapper::Color(const std::vector<PrimitiveWeight>& weights, const Vec3& pWorld,
                           MappingCounters* counters) const {
     Vec3 color(0);
+    // Timed from the first texture look-up on (one pair of clock reads per textured point:
+    // reading the clock per primitive would cost more than a closed-form mapping).
+    std::optional<Clock::time_point> start;
     for (const PrimitiveWeight& w : weights) {  // eq. 3 over looked-up colours
         const Attributes& a = w.primitive->GetAttributes();
         Vec3 c = a.color;
-        const TextureSpec* tex = Find(w.primitive).texture;
-        if (mode_ != MappingMode::None && tex) {
-            const PrimitiveMapping m = Map(w, pWorld);
+        const Entry& e = Find(w.primitive);
+        if (mode_ != MappingMode::None && e.texture) {
+            if (counters && !start) start = Clock::now();
+            const PrimitiveMapping m = MapUv(e, w, pWorld);
             if (counters) {
                 counters->closedForm += m.method == MappingMethod::ClosedForm;
                 counters->trajectories += m.method == MappingMethod::Trajectory;
                 counters->fallbacks += m.method == MappingMethod::Fallback;
                 counters->trajectorySteps += static_cast<uint64_t>(m.steps);
             }
-            const Vec3 t = SampleTexture(*tex, m.uv);
+            const Vec3 t = SampleTexture(*e.texture, m.uv);
             c = a.modulate ? c * t : t;
         }
         color += w.weight * c;
     }
+    if (start) counters->seconds += std::chrono::duration<double>(Clock::now() - *start).count();
     return color;
 }
 
@@ -88,7 +106,7 @@ double TextureMapper::Height(const Node& root, const Vec3& pWorld) const {
     for (const PrimitiveWeight& w : weights) {  // eq. 3 over the heights
         const Entry& e = Find(w.primitive);
         if (!e.bump) continue;
-        const Vec3 t = SampleTexture(*e.bump, Map(w, pWorld).uv);
+        const Vec3 t = SampleTexture(*e.bump, MapUv(e, w, pWorld).uv);
         h += w.weight * w.primitive->GetAttributes().bumpScale *
              (0.2126 * t.x + 0.7152 * t.y + 0.0722 * t.z);
     }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "blobtex/blobtree/controlled_blend.h"
 #include "blobtex/blobtree/primitive.h"
@@ -9,6 +10,7 @@
 #include "blobtex/blobtree/sum_blend.h"
 #include "blobtex/blobtree/transform.h"
 #include "blobtex/blobtree/warp.h"
+#include "blobtex/math/dormand_prince.h"
 
 namespace blobtex {
 
@@ -53,42 +55,88 @@ bool ProvablyBelow(const Node& s, const Box& box, double T, int depth) {
     return true;
 }
 
+// Builds each primitive's context from its chain of ancestors. S is found by walking up from
+// C: past anything (CSG, transforms, warps) up to the nearest blend, then on through blends,
+// transforms and warps — nested blends are one surface — and no further than a CSG node above
+// a blend (union(sum(C, D), E): E is another object, not a partner).
 struct Walker {
     double iso = -1;
     std::vector<PrimitiveContext> out;
-    void Visit(const Node& n, const Node* blend, std::vector<const Node*> rootToBlend,
-               std::vector<const Node*> blendToHere) {
+    std::vector<const Node*> stack;  // root first
+
+    void Visit(const Node& n) {
         if (const auto* prim = dynamic_cast<const Primitive*>(&n)) {
-            PrimitiveContext c;
-            c.primitive = prim;
-            c.blend = blend;
-            c.rootToBlend = rootToBlend;
-            c.blendToPrimitive = blendToHere;
-            for (const Node* s : blendToHere)
-                c.rigid &= dynamic_cast<const TransformNode*>(s) != nullptr;
-            if (blend) {
-                std::vector<const Primitive*> all;
-                bool exact = dynamic_cast<const SumBlend*>(blend) != nullptr;
-                SumPartners(*blend, all, exact);
-                for (const Primitive* p : all)
-                    if (p != prim) c.partners.push_back(p);
-                c.partnersExact = exact && blendToHere.empty();
-                if (iso > 0 && c.partnersExact && c.partners.size() <= 64)
-                    for (const Primitive* j : c.partners)
-                        if (ProvablyBelow(*blend, j->SupportBox(), iso, 4)) c.hidden.push_back(j);
-            }
-            out.push_back(std::move(c));
+            out.push_back(Context(*prim));
             return;
         }
-        if (IsBlend(n)) {
-            for (const Node* s : blendToHere) rootToBlend.push_back(s);
-            n.ForEachChild([&](const Node& ch) { Visit(ch, &n, rootToBlend, {}); });
-            return;
+        stack.push_back(&n);
+        n.ForEachChild([&](const Node& ch) { Visit(ch); });
+        stack.pop_back();
+    }
+
+    PrimitiveContext Context(const Primitive& prim) const {
+        PrimitiveContext c;
+        c.primitive = &prim;
+        long s = static_cast<long>(stack.size()) - 1;
+        while (s >= 0 && !IsBlend(*stack[s])) --s;
+        for (long j = s - 1; s >= 0 && j >= 0; --j) {
+            if (IsBlend(*stack[j]))
+                s = j;
+            else if (!IsSpaceChange(*stack[j]))
+                break;
         }
-        if (IsSpaceChange(n)) blendToHere.push_back(&n);
-        n.ForEachChild([&](const Node& ch) { Visit(ch, blend, rootToBlend, blendToHere); });
+        const size_t top = s < 0 ? 0 : static_cast<size_t>(s);
+        for (size_t i = 0; i < stack.size(); ++i) {
+            if (!IsSpaceChange(*stack[i])) continue;
+            (s >= 0 && i > top ? c.blendToPrimitive : c.rootToBlend).push_back(stack[i]);
+        }
+        if (s < 0) return c;  // C blends with nothing
+        c.blend = stack[top];
+        for (const Node* n : c.blendToPrimitive)
+            c.rigid &= dynamic_cast<const TransformNode*>(n) != nullptr;
+        std::vector<const Primitive*> all;
+        bool exact = dynamic_cast<const SumBlend*>(c.blend) != nullptr;
+        SumPartners(*c.blend, all, exact);
+        for (const Primitive* p : all)
+            if (p != &prim) c.partners.push_back(p);
+        c.partnersExact = exact && c.blendToPrimitive.empty();
+        if (iso > 0 && c.partnersExact && c.partners.size() <= 64)
+            for (const Primitive* j : c.partners)
+                if (ProvablyBelow(*c.blend, j->SupportBox(), iso, 4)) c.hidden.push_back(j);
+        std::vector<const Node*> path(stack.begin() + s, stack.end());
+        path.push_back(&prim);
+        c.cull = std::make_shared<const StraightPathCull>(path);
+        return c;
     }
 };
+
+// The first t in [0, 1] where event(t) = 0, given event(0) = e0 < 0 ≤ e1 = event(1): the
+// Illinois variant of regula falsi, which keeps the root bracketed and converges superlinearly
+// (the event dist_C - R_C is smooth along one step). Returns the bracket's upper end, where
+// 0 ≤ event ≤ tolerance, or the bracket has shrunk to 1e-12 of the step.
+template <class Event>
+double LocateEvent(double e0, double e1, double tolerance, const Event& event) {
+    double lo = 0, hi = 1, flo = e0, fhi = e1;  // fhi, flo: Illinois-scaled
+    double eventHi = e1;
+    int side = 0;
+    for (int i = 0; i < 60 && hi - lo > 1e-12 && eventHi > tolerance; ++i) {
+        double t = (lo * fhi - hi * flo) / (fhi - flo);
+        if (!(t > lo && t < hi)) t = 0.5 * (lo + hi);
+        const double f = event(t);
+        if (f < 0) {
+            lo = t;
+            flo = f;
+            if (side == -1) fhi *= 0.5;  // the same end moved twice: halve the other's weight
+            side = -1;
+        } else {
+            hi = t;
+            fhi = eventHi = f;
+            if (side == 1) flo *= 0.5;
+            side = 1;
+        }
+    }
+    return hi;
+}
 
 // Evaluation of the pieces of eq. 7 in S's space.
 class BlendSpace {
@@ -105,7 +153,16 @@ class BlendSpace {
         return p;
     }
     // c_C f_C and its gradient in S's space (chain rule through the transforms and warps).
+    // Beyond C's support, where f_C and its gradient vanish, the gradient is replaced by that
+    // of -dist_C: the limit direction of ∇f_C at the support boundary. It keeps the direction
+    // field continuous across dist_C = R_C, so a Runge–Kutta step that overshoots the event
+    // is accurate instead of rejected (its stages would otherwise see V = 0 past the event).
     FieldSample Primitive(const Vec3& pS) const {
+        if (ctx_.blendToPrimitive.empty()) {  // the common case: C lives in S's space
+            FieldSample s = ctx_.primitive->Sample(pS);
+            if (s.gradient == Vec3(0)) s.gradient = OutsideGradient(pS);
+            return s;
+        }
         thread_local std::vector<Vec3> levels;
         levels.clear();
         Vec3 p = pS;
@@ -114,6 +171,7 @@ class BlendSpace {
             p = Down(n, p);
         }
         FieldSample s = ctx_.primitive->Sample(p);
+        if (s.gradient == Vec3(0)) s.gradient = OutsideGradient(p);
         for (size_t i = ctx_.blendToPrimitive.size(); i-- > 0;) {
             const Node* n = ctx_.blendToPrimitive[i];
             if (const auto* t = dynamic_cast<const TransformNode*>(n)) {
@@ -127,25 +185,35 @@ class BlendSpace {
         }
         return s;
     }
+    // ∇(-dist_C) at pC (C's space): where ∇f_C vanishes, its direction in the limit.
+    Vec3 OutsideGradient(const Vec3& pC) const {
+        const SkeletonQuery q = ctx_.primitive->GetSkeleton().Closest(pC);
+        return q.distance > 0 ? (q.closest - pC) / q.distance : Vec3(0);
+    }
     // dist_C - R_C: negative inside C's support, 0 on its L = 0 surface.
     double Event(const Vec3& pS) const {
         const SkeletonQuery q = ctx_.primitive->GetSkeleton().Closest(ToPrimitive(pS));
         return q.distance - q.supportRadius;
     }
-    // -V/|V| (unit), or zero where V vanishes.
-    Vec3 Direction(const Vec3& pS, double* kOut = nullptr, double* speed = nullptr) const {
+    // -V/|V| (unit), or zero where V vanishes. `others` receives Σ_{j≠C} c_j f_j when S is an
+    // exact sum (else NaN).
+    Vec3 Direction(const Vec3& pS, double* kOut = nullptr, double* others = nullptr) const {
         const FieldSample c = Primitive(pS);
         FieldSample s;
+        if (others) *others = std::numeric_limits<double>::quiet_NaN();
         if (ctx_.partnersExact) {
             // S is C plus its partners, all in S's space: reuse C's sample, add the others
             // (leaving out the hidden ones when asked).
             s = c;
+            double rest = 0;
             for (const blobtex::Primitive* j : ctx_.partners) {
                 if (Ignored(j)) continue;
                 const FieldSample js = j->Sample(pS);
-                s.value += js.value;
+                rest += js.value;
                 s.gradient += js.gradient;
             }
+            s.value += rest;
+            if (others) *others = rest;
         } else {
             s = ctx_.blend->Sample(pS);
         }
@@ -153,20 +221,48 @@ class BlendSpace {
         const Vec3 v = (1 - k) * c.gradient + k * s.gradient;  // eq. 7, DESIGN.md §1
         const double len = glm::length(v);
         if (kOut) *kOut = c.value;
-        if (speed) *speed = len;
         return len > 1e-300 ? -v / len : Vec3(0);
     }
-    // §4.2: does the straight radial path from pS to C's L = 0 surface avoid every partner?
+    // §4.2: does the straight radial path from pS to C's L = 0 surface meet nothing but C?
     bool StraightFrom(const Vec3& pS) const {
-        if (!ctx_.partnersExact || !ctx_.rigid) return false;
+        if (!ctx_.cull || !ctx_.cull->Usable() || !ctx_.rigid) return false;
         const Vec3 pC = ToPrimitive(pS);
         const SkeletonQuery q = ctx_.primitive->GetSkeleton().Closest(pC);
         if (!(q.distance > 0)) return false;
-        const Vec3 endC = q.closest + (q.supportRadius / q.distance) * (pC - q.closest);
-        // partnersExact implies no transforms between S and C: the spaces coincide.
-        for (const blobtex::Primitive* j : ctx_.partners)
-            if (!Ignored(j) && j->GetSkeleton().SegmentMeetsSupport(pS, endC)) return false;
-        return true;
+        Vec3 end = q.closest + (q.supportRadius / q.distance) * (pC - q.closest);
+        // Back to S's space: affine maps keep the path a segment.
+        for (size_t i = ctx_.blendToPrimitive.size(); i-- > 0;)
+            end = static_cast<const TransformNode*>(ctx_.blendToPrimitive[i])
+                      ->WorldFromLocal()
+                      .Apply(end);
+        return ctx_.cull->Misses(pS, end, ignored_);
+    }
+
+    // Where a step a → b (along curve(t), t ∈ [0, 1]) first crosses the support boundary of a
+    // partner, or 1. A partner's field is only C¹ there (∇f_j is kinked), which fools a
+    // Runge–Kutta error estimate, so the integrator stops its step at the crossing and starts
+    // the next one from the other side. Only for exact sums (the partners are the whole
+    // story); a step that enters and leaves a support between a and b is not seen (steps are
+    // capped well below a support radius).
+    template <class Curve>
+    double FirstSupportCrossing(const Vec3& a, const Vec3& b, const Curve& curve) const {
+        if (!ctx_.partnersExact) return 1;
+        double first = 1;
+        for (const blobtex::Primitive* j : ctx_.partners) {
+            if (Ignored(j)) continue;
+            const Skeleton& sk = j->GetSkeleton();
+            const auto outside = [&](const Vec3& p) {
+                const SkeletonQuery q = sk.Closest(p);
+                return q.distance - q.supportRadius;
+            };
+            const double ea = outside(a), eb = outside(b);
+            if ((ea < 0) == (eb < 0)) continue;
+            const double sign = ea < 0 ? 1 : -1;  // LocateEvent wants a rising function
+            first =
+                std::min(first, LocateEvent(sign * ea, sign * eb, 1e-9 * sk.MaxSupportRadius(),
+                                            [&](double t) { return sign * outside(curve(t)); }));
+        }
+        return first;
     }
 
   private:
@@ -174,25 +270,12 @@ class BlendSpace {
     const std::vector<const blobtex::Primitive*>* ignored_;
 };
 
-// Dormand–Prince 5(4) tableau.
-constexpr double A21 = 1.0 / 5;
-constexpr double A31 = 3.0 / 40, A32 = 9.0 / 40;
-constexpr double A41 = 44.0 / 45, A42 = -56.0 / 15, A43 = 32.0 / 9;
-constexpr double A51 = 19372.0 / 6561, A52 = -25360.0 / 2187, A53 = 64448.0 / 6561,
-                 A54 = -212.0 / 729;
-constexpr double A61 = 9017.0 / 3168, A62 = -355.0 / 33, A63 = 46732.0 / 5247, A64 = 49.0 / 176,
-                 A65 = -5103.0 / 18656;
-constexpr double B1 = 35.0 / 384, B3 = 500.0 / 1113, B4 = 125.0 / 192, B5 = -2187.0 / 6784,
-                 B6 = 11.0 / 84;
-constexpr double E1 = B1 - 5179.0 / 57600, E3 = B3 - 7571.0 / 16695, E4 = B4 - 393.0 / 640,
-                 E5 = B5 - -92097.0 / 339200, E6 = B6 - 187.0 / 2100, E7 = -1.0 / 40;
-
 }  // namespace
 
 std::vector<PrimitiveContext> BuildPrimitiveContexts(const Node& root, double iso) {
     Walker w;
     w.iso = iso;
-    w.Visit(root, nullptr, {}, {});
+    w.Visit(root);
     return std::move(w.out);
 }
 
@@ -206,33 +289,45 @@ TrajectoryResult TraceToSkeletonSurface(const PrimitiveContext& ctx, const Vec3&
     const BlendSpace space(ctx, settings.ignoreHiddenPartners);
     const Vec3 startLocal = space.ToPrimitive(p);
     r.endLocal = startLocal;
-    if (!ctx.blend || space.StraightFrom(p)) return r;  // closed form (§4.2 cull)
+    if (!ctx.blend) return r;
+    double k0, others0;
+    Vec3 f0 = space.Direction(p, &k0, &others0);
+    // §4.2 shortcut: a partner's field is non-zero at p0 itself, so the straight path starts
+    // inside its support and the cull cannot succeed. Otherwise try the cull (closed form).
+    const bool insidePartner = std::abs(others0) > 0;  // false when unknown (NaN)
+    if (!insidePartner && space.StraightFrom(p)) return r;
 
     const double R = ctx.primitive->GetSkeleton().MaxSupportRadius();
     const double tol = settings.toleranceScale * R, hMax = settings.maxStepScale * R;
     double h = 0.5 * hMax, length = 0;
-    double k0;
-    Vec3 f0 = space.Direction(p, &k0);
     auto fallback = [&] {
         r.status = TrajectoryStatus::Fallback;  // radial projection from the start
         r.endLocal = startLocal;
         return r;
     };
-    // After a step p → p1 whose path is curve(t), t ∈ [0, 1]: end on the event dist_C = R_C
-    // (located by bisection on the curve), fall back if f_C rose (the path turned inward), or
-    // end early where the rest of the path is straight (the exact early exit). True when done.
-    auto advance = [&](const Vec3& p1, const Vec3& f1, double k1, const auto& curve) {
+    // After a step p → p1 along curve(t), t ∈ [0, 1] (the integrator's dense output), and
+    // exact(t) the point at t computed afresh (a shorter step): end on the event
+    // dist_C = R_C (located on the curve, the point then computed exactly: C's field is only C¹
+    // there, which spoils the dense output of a step across it), fall back if f_C rose (the
+    // path turned inward), or end early where the rest of the path is straight (the exact
+    // early exit). True when done.
+    auto advance = [&](const Vec3& p1, const Vec3& f1, double k1, const auto& curve,
+                       const auto& exact) {
         ++r.steps;
-        if (space.Event(p1) >= 0) {
-            double lo = 0, hi = 1;
-            for (int i = 0; i < 50; ++i) {
-                const double mid = 0.5 * (lo + hi);
-                (space.Event(curve(mid)) < 0 ? lo : hi) = mid;
-            }
-            const Vec3 end = curve(hi);
+        const double e1 = space.Event(p1);
+        if (e1 >= 0) {
+            const double t = LocateEvent(space.Event(curve(0)), e1, 1e-10 * R,
+                                         [&](double s) { return space.Event(curve(s)); });
+            // The point is within the curve's error of the event, where the path runs
+            // radially out of C (k → 0, V → ∇f_C): finish on dist_C = R_C radially, which
+            // leaves C's (u, v) unchanged.
+            const Vec3 endS = exact(t), endC = space.ToPrimitive(endS);
+            const SkeletonQuery q = ctx.primitive->GetSkeleton().Closest(endC);
             r.status = TrajectoryStatus::Converged;
-            r.endLocal = space.ToPrimitive(end);
-            if (path) path->push_back(end);
+            r.endLocal = q.distance > 0
+                             ? q.closest + (q.supportRadius / q.distance) * (endC - q.closest)
+                             : endC;
+            if (path) path->push_back(ctx.blendToPrimitive.empty() ? r.endLocal : endS);
             return true;
         }
         if (k1 > k0 + 1e-9) {
@@ -259,38 +354,49 @@ TrajectoryResult TraceToSkeletonSurface(const PrimitiveContext& ctx, const Vec3&
             const Vec3 p1 = p + delta * f0;
             double kNew;
             const Vec3 f1 = space.Direction(p1, &kNew);
-            if (advance(p1, f1, kNew, [&](double t) { return p + (t * delta) * f0; })) return r;
+            const auto line = [&](double t) { return p + (t * delta) * f0; };
+            if (advance(p1, f1, kNew, line, line)) return r;
         }
         return fallback();
     }
+    double lastK = 0;  // c_C f_C at the last point the direction was taken
+    const auto direction = [&](const Vec3& x) { return space.Direction(x, &lastK); };
     while (r.steps < settings.maxSteps) {
         if (f0 == Vec3(0)) return fallback();  // stalled: V vanishes
         if (length > settings.maxLengthScale * R) return fallback();
-        const Vec3 k1 = f0;
-        const Vec3 k2 = space.Direction(p + h * (A21 * k1));
-        const Vec3 k3 = space.Direction(p + h * (A31 * k1 + A32 * k2));
-        const Vec3 k4 = space.Direction(p + h * (A41 * k1 + A42 * k2 + A43 * k3));
-        const Vec3 k5 = space.Direction(p + h * (A51 * k1 + A52 * k2 + A53 * k3 + A54 * k4));
-        const Vec3 k6 =
-            space.Direction(p + h * (A61 * k1 + A62 * k2 + A63 * k3 + A64 * k4 + A65 * k5));
-        const Vec3 p1 = p + h * (B1 * k1 + B3 * k3 + B4 * k4 + B5 * k5 + B6 * k6);
-        double kNew;
-        const Vec3 k7 = space.Direction(p1, &kNew);
-        const double err =
-            h * glm::length(E1 * k1 + E3 * k3 + E4 * k4 + E5 * k5 + E6 * k6 + E7 * k7);
+        const DormandPrinceStep<Vec3> step = TakeDormandPrinceStep(direction, p, f0, h);
+        const double endK = lastK;  // the step's last evaluation is at its end
+        const double err = glm::length(step.error);
         if (!(err <= tol) && h > 1e-9 * R) {
             h *= std::clamp(0.9 * std::pow(tol / std::max(err, 1e-300), 0.2), 0.2, 0.9);
             continue;
         }
-        // The step's cubic Hermite interpolant (ends and unit tangents k1, k7).
-        const Vec3 p0 = p;
-        const double step = h;
-        auto hermite = [&](double t) {
-            const double t2 = t * t, t3 = t2 * t;
-            return (2 * t3 - 3 * t2 + 1) * p0 + (t3 - 2 * t2 + t) * step * k1 +
-                   (-2 * t3 + 3 * t2) * p1 + (t3 - t2) * step * k7;
+        // A step that crosses a partner's support boundary is taken again, ending there: the
+        // field is only C¹ on the boundary, so the stages beyond it spoil the step (and its
+        // dense output) by more than the error estimate shows; the next step starts smooth
+        // on the other side.
+        const double cross = h > 1e-3 * R ? space.FirstSupportCrossing(
+                                                p, step.end, [&](double t) { return step.At(t); })
+                                          : 1;
+        const Vec3 p0 = p, f00 = f0;
+        const auto exact = [&](double h0) {
+            return
+                [&, h0](double t) { return TakeDormandPrinceStep(direction, p0, f00, t * h0).end; };
         };
-        if (advance(p1, k7, kNew, hermite)) return r;
+        if (cross < 1) {
+            h *= cross;
+            const DormandPrinceStep<Vec3> part = TakeDormandPrinceStep(direction, p, f0, h);
+            const double partK = lastK;
+            if (advance(
+                    part.end, part.endSlope, partK, [&](double t) { return part.At(t); }, exact(h)))
+                return r;
+            length += h;
+            h /= cross;  // the step was accurate; it only met a kink
+            continue;
+        }
+        if (advance(
+                step.end, step.endSlope, endK, [&](double t) { return step.At(t); }, exact(h)))
+            return r;
         length += h;
         h = std::min(hMax,
                      h * std::clamp(0.9 * std::pow(tol / std::max(err, 1e-300), 0.2), 1.0, 5.0));

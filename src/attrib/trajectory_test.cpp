@@ -37,6 +37,39 @@ const char* const TwoPoints =
     "model:\n  blend:\n    - point: {name: C, center: [0, 0, 0], radius: 2}\n"
     "    - point: {name: D, center: [1.4, 0, 0], radius: 1.6}\n";
 
+// The cull against brute force for C = the scene's first primitive, a point at the origin
+// with support radius 2: at random starts in its support, do the other fields vanish all
+// along the radial path out to r = 2 (sampled densely), and does the cull say "straight"
+// exactly then? Counts the starts where they vanish, where the path was straight and where
+// it was bent.
+struct CullTally {
+    int vanishing = 0, straight = 0, bent = 0;
+};
+CullTally CompareCullWithSampling(const Scene& s, const PrimitiveContext& c, test::Rng& rng,
+                                  int trials, const std::string& label) {
+    CullTally t;
+    for (int trial = 0; trial < trials; ++trial) {
+        const Vec3 p = rng.InBall(Vec3(0), 1.8);
+        const Vec3 end = 2.0 * glm::normalize(p);
+        double others = 0;
+        for (int k = 0; k <= 2000; ++k) {
+            const Vec3 x = p + (k / 2000.0) * (end - p);
+            others = std::max(others, std::abs(s.model->Value(x) - s.primitives[0]->Value(x)));
+        }
+        const TrajectoryResult r = TraceToSkeletonSurface(c, p);
+        t.vanishing += others == 0;
+        t.straight += r.status == TrajectoryStatus::Straight;
+        if (others > 1e-9) {
+            EXPECT_NE(r.status, TrajectoryStatus::Straight) << label << " trial " << trial;
+            ++t.bent;
+        } else if (r.status != TrajectoryStatus::Straight) {
+            // Only a graze between samples may disagree.
+            EXPECT_LT(others, 1e-6) << label << " trial " << trial;
+        }
+    }
+    return t;
+}
+
 TEST(Trajectory, EndsOnTheLZeroSurfaceOfItsPrimitive) {
     const Scene s = Yaml(TwoPoints);
     const auto contexts = BuildPrimitiveContexts(*s.model);
@@ -101,7 +134,8 @@ TEST(Trajectory, CullAgreesWithBruteForceSamplingOfTheStraightPath) {
         test::Rng rng(seed);
         std::string yaml =
             "model:\n  blend:\n    - point: {name: C, center: [0, 0, 0], radius: 2}\n";
-        for (int i = 0; i < 4; ++i) {
+        // Seeds 3 and 4 have more partners than the cull's linear-scan limit: its BVH answers.
+        for (int i = 0; i < (seed <= 2 ? 4 : 12); ++i) {
             const Vec3 c = 2.2 * rng.UnitVector();
             yaml += "    - line: {from: [" + std::to_string(c.x) + ", " + std::to_string(c.y) +
                     ", " + std::to_string(c.z) + "], to: [" + std::to_string(c.x + 0.5) + ", " +
@@ -110,26 +144,76 @@ TEST(Trajectory, CullAgreesWithBruteForceSamplingOfTheStraightPath) {
         }
         const Scene s = Yaml(yaml);
         const auto contexts = BuildPrimitiveContexts(*s.model);
-        const PrimitiveContext& c = ContextOf(contexts, "C");
-        for (int trial = 0; trial < 200; ++trial) {
-            const Vec3 p = rng.InBall(Vec3(0), 1.8);
-            // Brute force: do the others' fields vanish all along the radial path to r = R?
-            const Vec3 end = 2.0 * glm::normalize(p);
-            double others = 0;
-            for (int k = 0; k <= 2000; ++k) {
-                const Vec3 x = p + (k / 2000.0) * (end - p);
-                others = std::max(others, s.model->Value(x) - s.primitives[0]->Value(x));
-            }
-            const TrajectoryResult r = TraceToSkeletonSurface(c, p);
-            if (others > 1e-9) {
-                EXPECT_NE(r.status, TrajectoryStatus::Straight)
-                    << "seed " << seed << " trial " << trial;
-            } else if (r.status != TrajectoryStatus::Straight) {
-                // Only a graze between samples may disagree.
-                EXPECT_LT(others, 1e-6) << "seed " << seed << " trial " << trial;
-            }
-        }
+        const CullTally t = CompareCullWithSampling(s, ContextOf(contexts, "C"), rng, 200,
+                                                    "seed " + std::to_string(seed));
+        // The cull must not just play safe.
+        EXPECT_GT(t.vanishing, 10) << "seed " << seed;
+        EXPECT_GE(t.straight, 0.9 * t.vanishing) << "seed " << seed;
     }
+}
+
+// The others of a general tree: a transformed line, a union of points and a nested blend under
+// a transform. The cull interval-evaluates them (exact for the primitives, bounds along the
+// path for the rest) and must agree with sampling, and must still find straight paths.
+TEST(Trajectory, CullThroughCsgAndTransformsAgreesWithBruteForce) {
+    const Scene s = Yaml(
+        "model:\n  blend:\n    - point: {name: C, center: [0, 0, 0], radius: 2}\n"
+        "    - transform:\n        translate: [1.6, 0.4, 0]\n"
+        "        rotate: {axis: [0, 0, 1], degrees: 30}\n"
+        "        child: {line: {from: [0, 0, 0], to: [0.8, 0, 0], radius: 0.7}}\n"
+        "    - union:\n        - point: {center: [-1.5, 1.2, 0.3], radius: 0.8}\n"
+        "        - point: {center: [-1.2, -1.6, 0], radius: 0.6}\n"
+        "    - transform:\n        translate: [0, 0.3, 1.9]\n        scale: 0.8\n"
+        "        child:\n          blend:\n"
+        "            - point: {center: [0.3, 0, 0], radius: 0.7}\n"
+        "            - point: {center: [-0.3, 0, 0], radius: 0.7}\n");
+    const auto contexts = BuildPrimitiveContexts(*s.model);
+    const PrimitiveContext& c = ContextOf(contexts, "C");
+    ASSERT_TRUE(c.cull && c.cull->Usable());
+    EXPECT_EQ(c.cull->OtherCount(), 3u);
+    test::Rng rng(17);
+    const CullTally t = CompareCullWithSampling(s, c, rng, 400, "csg");
+    EXPECT_GT(t.straight, 40);
+    EXPECT_GT(t.bent, 40);
+}
+
+TEST(Trajectory, CullIsConservativeThroughAnIntersection) {
+    // With min(f_C, f_D) between S and C, "the others vanish" does not make F_S = f_C.
+    const Scene s = Yaml(
+        "model:\n  blend:\n    - intersection:\n"
+        "        - point: {name: C, center: [0, 0, 0], radius: 2}\n"
+        "        - point: {center: [0.5, 0, 0], radius: 3}\n"
+        "    - point: {center: [5, 0, 0], radius: 1}\n");
+    const auto contexts = BuildPrimitiveContexts(*s.model);
+    const PrimitiveContext& c = ContextOf(contexts, "C");
+    ASSERT_TRUE(c.cull);
+    EXPECT_FALSE(c.cull->Usable());
+    EXPECT_NE(TraceToSkeletonSurface(c, Vec3(-1, 0, 0)).status, TrajectoryStatus::Straight);
+}
+
+TEST(Trajectory, NestedBlendsAreOneSurface) {
+    // sum(sum(C, D), E) is the surface of sum(C, D, E): E bends C's paths just the same.
+    const std::string c = "point: {name: C, center: [0, 0, 0], radius: 2}";
+    const std::string d = "point: {name: D, center: [1.4, 0, 0], radius: 1.6}";
+    const std::string e = "point: {name: E, center: [0, 1.5, 0], radius: 1.5}";
+    const Scene nested = Yaml("model:\n  blend:\n    - blend:\n        - " + c + "\n        - " +
+                              d + "\n    - " + e + "\n");
+    const Scene flat =
+        Yaml("model:\n  blend:\n    - " + c + "\n    - " + d + "\n    - " + e + "\n");
+    const auto nc = BuildPrimitiveContexts(*nested.model);
+    const auto fc = BuildPrimitiveContexts(*flat.model);
+    EXPECT_EQ(ContextOf(nc, "C").blend, nested.model.get());
+    EXPECT_EQ(ContextOf(nc, "C").partners.size(), 2u);
+    int bentByE = 0;
+    for (const Vec3& p : SurfacePoints(flat, 80, 5)) {
+        if (flat.primitives[0]->Value(p) <= 0) continue;
+        const TrajectoryResult a = TraceToSkeletonSurface(ContextOf(nc, "C"), p);
+        const TrajectoryResult b = TraceToSkeletonSurface(ContextOf(fc, "C"), p);
+        EXPECT_EQ(a.status, b.status) << p;
+        EXPECT_LT(glm::length(a.endLocal - b.endLocal), 1e-12) << p;
+        bentByE += flat.primitives[2]->Value(p) > 0 && a.status != TrajectoryStatus::Straight;
+    }
+    EXPECT_GT(bentByE, 3);
 }
 
 TEST(Trajectory, Rk45AndTinyStepEulerAgree) {

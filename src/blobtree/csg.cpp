@@ -82,6 +82,18 @@ Interval CsgNode::ValueBound(const Ball& region) const noexcept {
     return b;
 }
 
+RegionBound CsgNode::BoundAlong(const Vec3& a, const Vec3& b) const noexcept {
+    RegionBound r = children_[0]->BoundAlong(a, b);
+    for (size_t i = 1; i < children_.size(); ++i) {
+        const RegionBound c = children_[i]->BoundAlong(a, b);
+        r.value = op_ == CsgOp::Union          ? Max(r.value, c.value)
+                  : op_ == CsgOp::Intersection ? Min(r.value, c.value)
+                                               : Min(r.value, Interval(1) - c.value);
+        r.lipschitz = std::max(r.lipschitz, c.lipschitz);
+    }
+    return r;
+}
+
 double CsgNode::LipschitzBound(const Ball& region) const noexcept {
     double l = 0;
     for (const auto& c : children_) l = std::max(l, c->LipschitzBound(region));

@@ -46,4 +46,14 @@ double SumBlend::LipschitzBound(const Ball& region) const noexcept {
     return sum;
 }
 
+RegionBound SumBlend::BoundAlong(const Vec3& a, const Vec3& b) const noexcept {
+    RegionBound sum{Interval(0), 0};
+    for (const auto& c : children_) {
+        const RegionBound cb = c->BoundAlong(a, b);
+        sum.value += cb.value;
+        sum.lipschitz += cb.lipschitz;
+    }
+    return sum;
+}
+
 }  // namespace blobtex

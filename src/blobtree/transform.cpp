@@ -38,6 +38,12 @@ double TransformNode::LipschitzBound(const Ball& region) const noexcept {
                                                        region.radius * localStretch_});
 }
 
+RegionBound TransformNode::BoundAlong(const Vec3& a, const Vec3& b) const noexcept {
+    RegionBound r = child_->BoundAlong(localFromWorld_.Apply(a), localFromWorld_.Apply(b));
+    r.lipschitz *= localStretch_;  // |∇F| = |Aᵀ ∇F_child| ≤ ‖A‖₂ |∇F_child|
+    return r;
+}
+
 Box TransformNode::SupportBox() const {
     const Box local = child_->SupportBox();
     if (local.IsEmpty()) return local;

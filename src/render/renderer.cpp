@@ -57,11 +57,11 @@ class Integrator {
 
     SampleValue Trace(ThreadState& ts, const Ray& ray, int depth) const {
         SampleValue out;
-        const auto start = Clock::now();
+        // No clock is read per ray: at ~25 ns a read, timing each intersection cost ~10% of a
+        // render. Only texturing is timed (inside TextureMapper::Color, once per point).
         std::optional<Hit> hit =
             ts.tracer.Intersect(ray, 0, std::numeric_limits<double>::infinity());
         const int steps = ts.tracer.LastSteps();
-        ts.stats.secondsIntersect += Seconds(Clock::now() - start);
         if (!hit) {
             out.rgb = settings_.aov == Aov::None ? scene_.background : Vec3(0);
             out.scalar = settings_.aov == Aov::Steps ? steps : 0;
@@ -115,10 +115,8 @@ class Integrator {
         if (mapper_.HasBump() && settings_.mapping != MappingMode::None)
             n = mapper_.BumpNormal(*scene_.model, p, n, 1e-4 * field_.Size());
         Attributes a = InterpolateAttributes(ts.weights);  // eq. 3
-        const auto mapStart = Clock::now();
         a.color =
             mapper_.Color(ts.weights, p, &ts.mapping);  // textures looked up, then blended by eq. 3
-        ts.stats.secondsTexturing += Seconds(Clock::now() - mapStart);
         Vec3 color = settings_.ambient * a.color;
         for (const Light& light : scene_.lights) {
             const Vec3 toLight = light.position - p;
@@ -127,10 +125,7 @@ class Integrator {
             const double ndotl = glm::dot(n, l);
             if (ndotl <= 0) continue;
             ++ts.stats.shadowRays;
-            const auto shadowStart = Clock::now();
-            const bool blocked = ts.tracer.Occluded({origin, l}, 0, dist);
-            ts.stats.secondsIntersect += Seconds(Clock::now() - shadowStart);
-            if (blocked) continue;
+            if (ts.tracer.Occluded({origin, l}, 0, dist)) continue;
             const Vec3 h = glm::normalize(l - ray.direction);
             const double spec = a.specular * std::pow(std::max(0.0, glm::dot(n, h)), a.shininess);
             color += light.color * (ndotl * a.color + Vec3(spec));
@@ -236,7 +231,6 @@ RenderResult Render(const Scene& scene, const RenderSettings& settings) {
             ThreadState& ts = states.local();
             const EvaluationCounters before = ThreadEvaluationCounters();
             const auto tileStart = Clock::now();
-            const double intersectBefore = ts.stats.secondsIntersect;
             std::vector<Vec3> offsets;
             for (int tile = range.begin(); tile != range.end(); ++tile) {
                 const int x0 = (tile % tilesX) * TileSize, y0 = (tile / tilesX) * TileSize;
@@ -284,19 +278,18 @@ RenderResult Render(const Scene& scene, const RenderSettings& settings) {
             const EvaluationCounters& after = ThreadEvaluationCounters();
             ts.stats.fieldEvaluations += after.fields - before.fields;
             ts.stats.boundEvaluations += after.bounds - before.bounds;
-            ts.stats.secondsShading +=
-                Seconds(Clock::now() - tileStart) - (ts.stats.secondsIntersect - intersectBefore);
+            ts.stats.secondsThreads += Seconds(Clock::now() - tileStart);
         });
 
     for (const ThreadState& ts : states) {
         RenderStats& s = result.stats;
-        s.secondsIntersect += ts.stats.secondsIntersect;
-        s.secondsShading += ts.stats.secondsShading;
-        s.secondsTexturing += ts.stats.secondsTexturing;
+        s.secondsThreads += ts.stats.secondsThreads;
+        s.secondsTexturing += ts.mapping.seconds;
         s.mapping.closedForm += ts.mapping.closedForm;
         s.mapping.trajectories += ts.mapping.trajectories;
         s.mapping.fallbacks += ts.mapping.fallbacks;
         s.mapping.trajectorySteps += ts.mapping.trajectorySteps;
+        s.mapping.seconds += ts.mapping.seconds;
         s.cameraRays += ts.stats.cameraRays;
         s.shadowRays += ts.stats.shadowRays;
         s.reflectionRays += ts.stats.reflectionRays;

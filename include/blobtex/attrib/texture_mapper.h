@@ -33,6 +33,7 @@ struct PrimitiveMapping {
 
 struct MappingCounters {
     uint64_t closedForm = 0, trajectories = 0, fallbacks = 0, trajectorySteps = 0;
+    double seconds = 0;  // in texture mappings and look-ups (monotonic clock)
 };
 
 class TextureMapper {
@@ -65,6 +66,8 @@ class TextureMapper {
         PrimitiveContext context;
     };
     const Entry& Find(const Primitive* p) const { return entries_.at(p); }
+    // Map() without carrying the end point out to L = 0 (`end` is where (u, v) was taken).
+    PrimitiveMapping MapUv(const Entry& e, const PrimitiveWeight& w, const Vec3& pWorld) const;
 
     MappingMode mode_;
     bool hasBump_ = false;

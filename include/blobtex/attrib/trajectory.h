@@ -10,9 +10,11 @@
 // so we step along -V. "The L = 0 level surface of C" is dist_C = R_C, where f_C = 0.
 #pragma once
 
+#include <memory>
 #include <vector>
 
 #include "blobtex/attrib/mapping.h"
+#include "blobtex/attrib/straight_path_cull.h"
 #include "blobtex/blobtree/node.h"
 
 namespace blobtex {
@@ -26,7 +28,9 @@ struct TrajectoryResult {
 };
 
 // Where a primitive sits in the tree, for the trajectory: its blend S and the transforms and
-// warps on the way from the root to S and from S to C.
+// warps on the way from the root to S and from S to C. S is the surface C contributes to: from
+// C up past anything to the nearest blend, then on up through blends, transforms and warps
+// (nested blends are one surface), stopping below the first CSG node above a blend.
 struct PrimitiveContext {
     const Primitive* primitive = nullptr;
     const Node* blend = nullptr;                // S, or null when C blends with nothing
@@ -38,6 +42,8 @@ struct PrimitiveContext {
     // Partners whose support provably holds no point of the surface (F_S < T on all of it):
     // a blob hidden inside C's support. Filled by BuildPrimitiveContexts(root, iso).
     std::vector<const Primitive*> hidden;
+    // The §4.2 cull over the other subtrees between S and C (shared: contexts are copied).
+    std::shared_ptr<const StraightPathCull> cull;
 };
 
 // The contexts of every primitive of the tree. With an iso value, also the hidden partners
@@ -53,7 +59,7 @@ struct TrajectorySettings {
     // along -V/|V|: the same curves, ending on the event.
     double eulerStep = 1e-3;
     double toleranceScale = 1e-4;  // local error tolerance, × R_C
-    double maxStepScale = 0.1;     // step cap, × R_C: the field is only C¹ at support boundaries
+    double maxStepScale = 0.25;    // step cap, × R_C (see FirstSupportCrossing for kinks)
     double maxLengthScale = 3;     // arc length guard, × R_C
     int maxSteps = 400;
     // Beyond the paper (DESIGN.md §1, "tear"): hidden partners do not bend the trajectory, so a

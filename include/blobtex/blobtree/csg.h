@@ -20,6 +20,7 @@ class CsgNode final : public CompositeNode {
                            std::vector<PrimitiveWeight>& out) const override;
     Interval ValueBound(const Ball& region) const noexcept override;
     double LipschitzBound(const Ball& region) const noexcept override;
+    RegionBound BoundAlong(const Vec3& a, const Vec3& b) const noexcept override;
     Box SupportBox() const override;
     // min(F_1, …) and min(F_1, 1 - F_2) can be negative outside the support box.
     bool VanishesOutsideSupport() const override {

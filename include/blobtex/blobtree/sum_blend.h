@@ -21,6 +21,7 @@ class SumBlend final : public CompositeNode {
                            std::vector<PrimitiveWeight>& out) const override;
     Interval ValueBound(const Ball& region) const noexcept override;
     double LipschitzBound(const Ball& region) const noexcept override;
+    RegionBound BoundAlong(const Vec3& a, const Vec3& b) const noexcept override;
 };
 
 }  // namespace blobtex

@@ -2,7 +2,7 @@
 #pragma once
 
 #include "blobtex/io/scene.h"
-#include "blobtex/render/ray.h"
+#include "blobtex/math/ray.h"
 
 namespace blobtex {
 

@@ -10,7 +10,7 @@
 #include <optional>
 #include <vector>
 
-#include "blobtex/render/ray.h"
+#include "blobtex/math/ray.h"
 #include "blobtex/render/scene_field.h"
 
 namespace blobtex {

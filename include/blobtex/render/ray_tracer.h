@@ -16,8 +16,8 @@
 #include <optional>
 #include <vector>
 
+#include "blobtex/math/ray.h"
 #include "blobtex/render/polynomial_span.h"
-#include "blobtex/render/ray.h"
 #include "blobtex/render/scene_field.h"
 
 namespace blobtex {

@@ -36,9 +36,8 @@ struct RenderSettings {
 
 struct RenderStats {
     double secondsTotal = 0;
-    double secondsIntersect = 0;  // summed over threads
-    double secondsShading = 0;    // summed over threads
-    double secondsTexturing = 0;  // within shading: mappings and texture look-ups
+    double secondsThreads = 0;    // the tiles' wall time, summed over threads
+    double secondsTexturing = 0;  // within that: mappings and texture look-ups, summed
     uint64_t cameraRays = 0, shadowRays = 0, reflectionRays = 0;
     uint64_t fieldEvaluations = 0;  // primitive fields evaluated (Primitive::Value/Sample)
     uint64_t boundEvaluations = 0;  // primitive bounds evaluated (interval + Lipschitz)

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "blobtex/blobtree/node.h"
-#include "blobtex/render/bvh.h"
+#include "blobtex/math/bvh.h"
 
 namespace blobtex {
 

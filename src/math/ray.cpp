@@ -1,4 +1,4 @@
-#include "blobtex/render/ray.h"
+#include "blobtex/math/ray.h"
 
 #include <algorithm>
 #include <cmath>

@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "blobtex/render/ray.h"
+#include "blobtex/math/ray.h"
 
 namespace blobtex {
 

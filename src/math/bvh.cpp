@@ -1,4 +1,4 @@
-#include "blobtex/render/bvh.h"
+#include "blobtex/math/bvh.h"
 
 #include <algorithm>
 #include <limits>

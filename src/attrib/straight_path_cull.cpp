@@ -1,0 +1,108 @@
+#include "blobtex/attrib/straight_path_cull.h"
+
+#include <algorithm>
+
+#include "blobtex/blobtree/controlled_blend.h"
+#include "blobtex/blobtree/csg.h"
+#include "blobtex/blobtree/primitive.h"
+#include "blobtex/blobtree/ricci_blend.h"
+#include "blobtex/blobtree/sum_blend.h"
+
+namespace blobtex {
+
+namespace {
+
+// Below this many others a plain loop beats the BVH.
+constexpr size_t BvhThreshold = 8;
+
+// a ∘ b: first b, then a.
+Affine Compose(const Affine& a, const Affine& b) {
+    return {a.linear * b.linear, a.linear * b.offset + a.offset};
+}
+
+// The box around `box` (in some local space) seen from the space `localFromOuter` maps out of.
+Box OuterBox(const Box& box, const Affine& localFromOuter) {
+    if (box.IsEmpty()) return box;
+    const Affine outerFromLocal = localFromOuter.Inverse();
+    Box out;
+    for (int i = 0; i < 8; ++i) out.Extend(outerFromLocal.Apply(box.Corner(i)));
+    return out;
+}
+
+}  // namespace
+
+StraightPathCull::StraightPathCull(const std::vector<const Node*>& pathFromBlend) {
+    const auto* c = dynamic_cast<const Primitive*>(pathFromBlend.back());
+    usable_ = c && c->Strength() > 0;
+    Affine localFromBlend;
+    bool identity = true;
+    std::vector<Box> boxes;
+    std::vector<Other> bounded, unbounded;
+    for (size_t k = 0; k + 1 < pathFromBlend.size() && usable_; ++k) {
+        const Node* n = pathFromBlend[k];
+        const Node* next = pathFromBlend[k + 1];
+        if (const auto* t = dynamic_cast<const TransformNode*>(n)) {
+            localFromBlend = Compose(t->LocalFromWorld(), localFromBlend);
+            identity = false;
+            continue;
+        }
+        const auto* csg = dynamic_cast<const CsgNode*>(n);
+        const bool passes =
+            dynamic_cast<const SumBlend*>(n) || dynamic_cast<const RicciBlend*>(n) ||
+            dynamic_cast<const ControlledBlend*>(n) || (csg && csg->Op() == CsgOp::Union);
+        if (!passes) {  // intersection, difference, warp
+            usable_ = false;
+            break;
+        }
+        n->ForEachChild([&](const Node& child) {
+            if (&child == next) return;
+            Other o{&child, dynamic_cast<const Primitive*>(&child), localFromBlend, identity};
+            if (child.VanishesOutsideSupport()) {
+                bounded.push_back(o);
+                boxes.push_back(OuterBox(child.SupportBox(), localFromBlend));
+            } else {
+                unbounded.push_back(o);  // may be negative anywhere: always asked
+            }
+        });
+    }
+    // Others with supports first (indices match `boxes`), then the rest.
+    others_ = std::move(bounded);
+    if (others_.size() > BvhThreshold) bvh_ = std::make_unique<Bvh>(boxes);
+    boundedCount_ = others_.size();
+    others_.insert(others_.end(), unbounded.begin(), unbounded.end());
+}
+
+bool StraightPathCull::OtherMisses(const Other& o, const Vec3& a, const Vec3& b) const {
+    const Vec3 la = o.inBlendSpace ? a : o.localFromBlend.Apply(a);
+    const Vec3 lb = o.inBlendSpace ? b : o.localFromBlend.Apply(b);
+    if (o.primitive) return !o.primitive->GetSkeleton().SegmentMeetsSupport(la, lb);
+    const Interval v = o.node->BoundAlong(la, lb).value;
+    return v.lo >= 0 && v.hi <= 0;  // exactly zero all along
+}
+
+bool StraightPathCull::Misses(const Vec3& a, const Vec3& b,
+                              const std::vector<const Primitive*>* ignored) const {
+    const auto skipped = [&](const Other& o) {
+        return ignored && o.primitive &&
+               std::find(ignored->begin(), ignored->end(), o.primitive) != ignored->end();
+    };
+    for (size_t i = boundedCount_; i < others_.size(); ++i)
+        if (!OtherMisses(others_[i], a, b)) return false;
+    const double length = glm::length(b - a);
+    if (!bvh_ || !(length > 0)) {
+        for (size_t i = 0; i < boundedCount_; ++i)
+            if (!skipped(others_[i]) && !OtherMisses(others_[i], a, b)) return false;
+        return true;
+    }
+    const Ray ray{a, (b - a) / length};
+    thread_local std::vector<Bvh::Crossing> crossings;
+    crossings.clear();
+    bvh_->Query(ray, 1.0 / ray.direction, 0, length, crossings);
+    for (const Bvh::Crossing& c : crossings) {
+        const Other& o = others_[c.item];
+        if (!skipped(o) && !OtherMisses(o, a, b)) return false;
+    }
+    return true;
+}
+
+}  // namespace blobtex
