@@ -238,6 +238,30 @@ class BlendSpace {
         return ctx_.cull->Misses(pS, end, ignored_);
     }
 
+    // The arc length from pS along the unit direction `dir` to the nearest boundary ahead —
+    // C's L = 0 surface, or a partner's support boundary being left or entered — predicted
+    // from the rate at which dir moves across it (exact for a straight path), or +infinity.
+    // The integrator aims its steps there, so that they end just past a boundary instead of
+    // straddling it. Only in S's own space (no transforms between S and C).
+    double DistanceToNextBoundary(const Vec3& pS, const Vec3& dir) const {
+        double best = std::numeric_limits<double>::infinity();
+        if (!ctx_.blendToPrimitive.empty()) return best;
+        const auto consider = [&](const Skeleton& sk, bool primitive) {
+            const SkeletonQuery q = sk.Closest(pS);
+            if (!(q.distance > 0)) return;
+            const double e = q.distance - q.supportRadius;  // < 0 inside
+            const double rate =
+                glm::dot(dir, (pS - q.closest) / q.distance - q.supportRadiusGradient);
+            if (e < 0 && rate > 0.05) best = std::min(best, -e / rate);
+            if (!primitive && e > 0 && rate < -0.05) best = std::min(best, e / -rate);
+        };
+        consider(ctx_.primitive->GetSkeleton(), true);
+        if (ctx_.partnersExact)
+            for (const blobtex::Primitive* j : ctx_.partners)
+                if (!Ignored(j)) consider(j->GetSkeleton(), false);
+        return best;
+    }
+
     // Where a step a → b (along curve(t), t ∈ [0, 1]) first crosses the support boundary of a
     // partner, or 1. A partner's field is only C¹ there (∇f_j is kinked), which fools a
     // Runge–Kutta error estimate, so the integrator stops its step at the crossing and starts
@@ -311,17 +335,21 @@ TrajectoryResult TraceToSkeletonSurface(const PrimitiveContext& ctx, const Vec3&
     // there, which spoils the dense output of a step across it), fall back if f_C rose (the
     // path turned inward), or end early where the rest of the path is straight (the exact
     // early exit). True when done.
+    // A boundary met within `slack` of a step's end is taken from the dense output: the part
+    // of the step beyond it is too short to spoil it (the error grows as its length squared).
+    const double slack = 1e-3 * R;
     auto advance = [&](const Vec3& p1, const Vec3& f1, double k1, const auto& curve,
-                       const auto& exact) {
+                       const auto& exact, double stepLength) {
         ++r.steps;
         const double e1 = space.Event(p1);
         if (e1 >= 0) {
             const double t = LocateEvent(space.Event(curve(0)), e1, 1e-10 * R,
                                          [&](double s) { return space.Event(curve(s)); });
+            const bool close = (1 - t) * stepLength <= slack;
             // The point is within the curve's error of the event, where the path runs
             // radially out of C (k → 0, V → ∇f_C): finish on dist_C = R_C radially, which
             // leaves C's (u, v) unchanged.
-            const Vec3 endS = exact(t), endC = space.ToPrimitive(endS);
+            const Vec3 endS = close ? curve(t) : exact(t), endC = space.ToPrimitive(endS);
             const SkeletonQuery q = ctx.primitive->GetSkeleton().Closest(endC);
             r.status = TrajectoryStatus::Converged;
             r.endLocal = q.distance > 0
@@ -355,7 +383,7 @@ TrajectoryResult TraceToSkeletonSurface(const PrimitiveContext& ctx, const Vec3&
             double kNew;
             const Vec3 f1 = space.Direction(p1, &kNew);
             const auto line = [&](double t) { return p + (t * delta) * f0; };
-            if (advance(p1, f1, kNew, line, line)) return r;
+            if (advance(p1, f1, kNew, line, line, delta)) return r;
         }
         return fallback();
     }
@@ -364,42 +392,49 @@ TrajectoryResult TraceToSkeletonSurface(const PrimitiveContext& ctx, const Vec3&
     while (r.steps < settings.maxSteps) {
         if (f0 == Vec3(0)) return fallback();  // stalled: V vanishes
         if (length > settings.maxLengthScale * R) return fallback();
-        const DormandPrinceStep<Vec3> step = TakeDormandPrinceStep(direction, p, f0, h);
+        // h is the error-controlled step; a boundary predicted closer shortens this one step.
+        const double ahead = space.DistanceToNextBoundary(p, f0);
+        const bool aimed = ahead < h;
+        const double len = aimed ? std::max(ahead * (1 + 1e-3) + 1e-6 * R, 1e-6 * R) : h;
+        const DormandPrinceStep<Vec3> step = TakeDormandPrinceStep(direction, p, f0, len);
         const double endK = lastK;  // the step's last evaluation is at its end
         const double err = glm::length(step.error);
-        if (!(err <= tol) && h > 1e-9 * R) {
-            h *= std::clamp(0.9 * std::pow(tol / std::max(err, 1e-300), 0.2), 0.2, 0.9);
+        if (!(err <= tol) && len > 1e-9 * R) {
+            h = len * std::clamp(0.9 * std::pow(tol / std::max(err, 1e-300), 0.2), 0.2, 0.9);
             continue;
         }
-        // A step that crosses a partner's support boundary is taken again, ending there: the
-        // field is only C¹ on the boundary, so the stages beyond it spoil the step (and its
-        // dense output) by more than the error estimate shows; the next step starts smooth
-        // on the other side.
-        const double cross = h > 1e-3 * R ? space.FirstSupportCrossing(
-                                                p, step.end, [&](double t) { return step.At(t); })
-                                          : 1;
         const Vec3 p0 = p, f00 = f0;
         const auto exact = [&](double h0) {
             return
                 [&, h0](double t) { return TakeDormandPrinceStep(direction, p0, f00, t * h0).end; };
         };
-        if (cross < 1) {
-            h *= cross;
-            const DormandPrinceStep<Vec3> part = TakeDormandPrinceStep(direction, p, f0, h);
+        // A step that crosses a partner's support boundary well before its end is taken
+        // again, ending there: the field is only C¹ on the boundary, so the stages beyond it
+        // spoil the step (and its dense output) by more than the error estimate shows; the
+        // next step starts smooth on the other side.
+        const double cross = len > slack ? space.FirstSupportCrossing(
+                                               p, step.end, [&](double t) { return step.At(t); })
+                                         : 1;
+        if (cross < 1 && (1 - cross) * len > slack) {
+            const double partLength = cross * len;
+            const DormandPrinceStep<Vec3> part =
+                TakeDormandPrinceStep(direction, p, f0, partLength);
             const double partK = lastK;
             if (advance(
-                    part.end, part.endSlope, partK, [&](double t) { return part.At(t); }, exact(h)))
+                    part.end, part.endSlope, partK, [&](double t) { return part.At(t); },
+                    exact(partLength), partLength))
                 return r;
-            length += h;
-            h /= cross;  // the step was accurate; it only met a kink
-            continue;
+            length += partLength;
+            continue;  // h stays: the step was accurate, it only met a kink
         }
         if (advance(
-                step.end, step.endSlope, endK, [&](double t) { return step.At(t); }, exact(h)))
+                step.end, step.endSlope, endK, [&](double t) { return step.At(t); }, exact(len),
+                len))
             return r;
-        length += h;
-        h = std::min(hMax,
-                     h * std::clamp(0.9 * std::pow(tol / std::max(err, 1e-300), 0.2), 1.0, 5.0));
+        length += len;
+        if (!aimed)
+            h = std::min(
+                hMax, h * std::clamp(0.9 * std::pow(tol / std::max(err, 1e-300), 0.2), 1.0, 5.0));
     }
     return fallback();
 }
