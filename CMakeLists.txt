@@ -41,6 +41,11 @@ endif()
 
 file(GLOB_RECURSE BLOBTEX_SOURCES CONFIGURE_DEPENDS src/*.cpp)
 list(FILTER BLOBTEX_SOURCES EXCLUDE REGEX "_test\\.cpp$")
+# The example textures, built into the library for the built-in scenes.
+include(cmake/EmbedFiles.cmake)
+file(GLOB BLOBTEX_EMBEDDED CONFIGURE_DEPENDS examples/textures/*.png)
+blobtex_embed_files(${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_files.cpp ${BLOBTEX_EMBEDDED})
+list(APPEND BLOBTEX_SOURCES ${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_files.cpp)
 add_library(blobtex ${BLOBTEX_SOURCES})
 add_library(blobtex::blobtex ALIAS blobtex)
 target_include_directories(blobtex PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -13,6 +13,7 @@
 #include "blobtex/blobtree/surface_projection.h"
 #include "blobtex/io/examples.h"
 #include "commands.h"
+#include "mapping_options.h"
 
 namespace blobtex::cli {
 
@@ -22,8 +23,7 @@ struct ProbeOptions {
     std::string scene;
     std::string points;  // empty: stdin
     bool ontoSurface = false;
-    MappingMode mapping = MappingMode::Field;
-    TrajectorySettings trajectory;
+    MappingOptions mapping;
 };
 
 nlohmann::ordered_json Json(const Vec3& v) {
@@ -57,7 +57,8 @@ nlohmann::ordered_json Describe(const Scene& scene, const TextureMapper& mapper,
 void Run(const ProbeOptions& opt) {
     const Scene scene = LoadSceneArgument(opt.scene);
     const TextureMapper mapper(*scene.model, scene.primitives, scene.textures, scene.iso,
-                               opt.mapping, opt.trajectory);
+                               opt.mapping.ModeFor(scene), opt.mapping.trajectory,
+                               AuxiliaryMappingOf(scene, opt.mapping.auxiliaryWeight));
     std::ifstream file;
     std::istream* in = &std::cin;
     const std::string inName = opt.points.empty() ? "<stdin>" : opt.points;
@@ -106,20 +107,7 @@ void RegisterProbe(CLI::App& app) {
     auto opt = std::make_shared<ProbeOptions>();
     cmd->add_option("scene", opt->scene, "Scene file or built-in example name")->required();
     cmd->add_option("--points", opt->points, "Read points from FILE instead of stdin");
-    cmd->add_option("--mapping", opt->mapping,
-                    "field (the paper's, eq. 7), direct (closed form per primitive) or none")
-        ->transform(CLI::CheckedTransformer(
-            std::map<std::string, MappingMode>{{"field", MappingMode::Field},
-                                               {"direct", MappingMode::Direct},
-                                               {"none", MappingMode::None}}));
-    cmd->add_option("--integrator", opt->trajectory.integrator, "rk45 (default) or euler")
-        ->transform(CLI::CheckedTransformer(std::map<std::string, TrajectoryIntegrator>{
-            {"rk45", TrajectoryIntegrator::DormandPrince},
-            {"euler", TrajectoryIntegrator::Euler}}));
-    cmd->add_option("--step", opt->trajectory.eulerStep, "Euler's fixed arc-length step δ")
-        ->check(CLI::PositiveNumber);
-    cmd->add_flag("--ignore-hidden-partners", opt->trajectory.ignoreHiddenPartners,
-                  "Beyond the paper: blobs that never reach the surface do not bend trajectories");
+    AddMappingOptions(cmd, opt->mapping);
     cmd->add_flag("--onto-surface", opt->ontoSurface,
                   "First move each point along the gradient onto F = iso");
     cmd->callback([opt] { Run(*opt); });

@@ -10,6 +10,7 @@
 #include "blobtex/render/image_output.h"
 #include "blobtex/render/renderer.h"
 #include "commands.h"
+#include "mapping_options.h"
 
 namespace blobtex::cli {
 
@@ -22,10 +23,7 @@ struct RenderOptions {
     Intersector intersector = Intersector::Segment;
     Filter filter = Filter::Box;
     Aov aov = Aov::None;
-    MappingMode mapping = MappingMode::Field;
-    TrajectoryIntegrator integrator = TrajectoryIntegrator::DormandPrince;
-    double eulerStep = 1e-3;
-    bool ignoreHidden = false;
+    MappingOptions mapping;
     bool quiet = false;
 };
 
@@ -78,10 +76,9 @@ void Run(const RenderOptions& opt) {
     settings.intersector = opt.intersector;
     settings.filter = opt.filter;
     settings.aov = opt.aov;
-    settings.mapping = opt.mapping;
-    settings.trajectory.integrator = opt.integrator;
-    settings.trajectory.eulerStep = opt.eulerStep;
-    settings.trajectory.ignoreHiddenPartners = opt.ignoreHidden;
+    settings.mapping = opt.mapping.ModeFor(scene);
+    settings.trajectory = opt.mapping.trajectory;
+    settings.auxiliaryWeight = opt.mapping.auxiliaryWeight;
     if (static_cast<long long>(settings.width) * settings.height > (1LL << 26))
         throw Error("--width × --height: at most 2^26 pixels");
     std::unique_ptr<ProgressBar> bar;
@@ -140,22 +137,7 @@ void RegisterRender(CLI::App& app) {
                                        {"steps", Aov::Steps},
                                        {"uv", Aov::Uv},
                                        {"trajectory-steps", Aov::TrajectorySteps}}));
-    cmd->add_option("--integrator", opt->integrator,
-                    "Trajectory integrator: rk45 (Dormand-Prince, default) or euler")
-        ->transform(CLI::CheckedTransformer(std::map<std::string, TrajectoryIntegrator>{
-            {"rk45", TrajectoryIntegrator::DormandPrince},
-            {"euler", TrajectoryIntegrator::Euler}}));
-    cmd->add_option("--step", opt->eulerStep, "Euler's fixed arc-length step δ (scene units)")
-        ->check(CLI::PositiveNumber);
-    cmd->add_option("--mapping", opt->mapping,
-                    "Texture mapping: field (the paper's, eq. 7; default), direct (closed form on "
-                    "each primitive) or none")
-        ->transform(CLI::CheckedTransformer(
-            std::map<std::string, MappingMode>{{"field", MappingMode::Field},
-                                               {"direct", MappingMode::Direct},
-                                               {"none", MappingMode::None}}));
-    cmd->add_flag("--ignore-hidden-partners", opt->ignoreHidden,
-                  "Beyond the paper: blobs that never reach the surface do not bend trajectories");
+    AddMappingOptions(cmd, opt->mapping);
     cmd->add_option("--stats", opt->stats, "Write render statistics as JSON to FILE");
     cmd->add_flag("-q,--quiet", opt->quiet, "No progress bar and no summary line");
     cmd->callback([opt] { Run(*opt); });

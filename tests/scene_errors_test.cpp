@@ -134,6 +134,27 @@ std::vector<BadScene> Cases() {
         {"nesting_too_deep", Nested(80), "{blend", 65, "nested too deep"},
         {"alias_bomb", AliasBomb(), "", -1, "alias bomb"},
         {"json_trailing_garbage", "{\"model\": " + Ball + "} }\n", "}", 4, "invalid YAML"},
+        {"auxiliary_both_shapes",
+         "auxiliary: {cylinder: {from: [0, 0, 0], to: [0, 1, 0], radius: 1}, sphere: {center: "
+         "[0, 0, 0], radius: 1}}\nmodel: " +
+             Ball + "\n",
+         "{cylinder", 1, "not both"},
+        {"auxiliary_degenerate_cylinder",
+         "auxiliary: {cylinder: {from: [0, 1, 0], to: [0, 1, 0], radius: 1}}\nmodel: " + Ball +
+             "\n",
+         "[0, 1, 0], to", 1, "apart"},
+        {"auxiliary_undefined_texture",
+         "auxiliary: {sphere: {center: [0, 0, 0], radius: 2}, texture: nope}\nmodel: " + Ball +
+             "\n",
+         "nope", 1, "undefined texture 'nope'"},
+        {"auxiliary_zero_radius",
+         "auxiliary: {sphere: {center: [0, 0, 0], radius: 0}}\nmodel: " + Ball + "\n", "0}}", 1,
+         "positive"},
+        {"unknown_mapping", "mapping: zonenschein\nmodel: " + Ball + "\n", "zonenschein", 1,
+         "unknown mapping 'zonenschein'"},
+        {"unknown_builtin_file",
+         "textures: {t: {file: \"builtin:nope.png\"}}\nmodel: " + Ball + "\n", "\"builtin", 1,
+         "no built-in file 'nope.png'"},
     };
 }
 

@@ -104,6 +104,43 @@ TEST(Examples, AllParseWithUniqueNames) {
     }
 }
 
+TEST(SceneParser, AuxiliarySurfaceAndDefaultMapping) {
+    const Scene s = ParseScene(
+        "mapping: zonenschein-global\n"
+        "textures: {t: {procedural: uv}}\n"
+        "auxiliary:\n  cylinder: {from: [0, -1, 0], to: [0, 2, 0], radius: 1.5, seam: [0, 0, 1]}\n"
+        "  texture: t\n"
+        "model: {point: {center: [0, 0, 0], radius: 1}}\n",
+        "<test>", ".");
+    ASSERT_TRUE(s.mapping);
+    EXPECT_EQ(*s.mapping, MappingMode::ZonenscheinGlobal);
+    ASSERT_TRUE(s.auxiliary.surface);
+    EXPECT_EQ(s.auxiliary.surface->kind, AuxiliarySurface::Kind::Cylinder);
+    EXPECT_EQ(s.auxiliary.surface->to, Vec3(0, 2, 0));
+    EXPECT_DOUBLE_EQ(s.auxiliary.surface->radius, 1.5);
+    EXPECT_EQ(s.auxiliary.surface->seam, Vec3(0, 0, 1));
+    EXPECT_EQ(s.auxiliary.texture, "t");
+    const Scene plain = ParseScene("model: {point: {center: [0, 0, 0], radius: 1}}\n", "<t>", ".");
+    EXPECT_FALSE(plain.mapping);
+    EXPECT_FALSE(plain.auxiliary.surface);
+}
+
+TEST(Examples, Figure7ScenesShareTheModelAndTheBuiltInTexture) {
+    const Scene a = LoadExample("fig7a"), b = LoadExample("fig7b"), c = LoadExample("fig7c");
+    EXPECT_EQ(*a.mapping, MappingMode::ZonenscheinGlobal);
+    EXPECT_EQ(*b.mapping, MappingMode::ZonenscheinPerPrimitive);
+    EXPECT_EQ(*c.mapping, MappingMode::Field);
+    EXPECT_EQ(a.auxiliary.texture, "fig7");
+    for (const Scene* s : {&a, &b, &c}) {
+        ASSERT_EQ(s->primitives.size(), 2u);
+        const TextureSpec& t = s->textures.at("fig7");
+        ASSERT_EQ(t.kind, TextureKind::File);
+        EXPECT_EQ(t.image->width, 512);  // examples/textures/fig7.png, built in
+        EXPECT_EQ(t.image->height, 256);
+        for (const Primitive* p : s->primitives) EXPECT_EQ(p->GetAttributes().texture, "fig7");
+    }
+}
+
 TEST(Examples, DefaultIsALineBlendedWithAPoint) {  // Figure 7(c)
     const Scene s = LoadExample(DefaultExampleName);
     ASSERT_EQ(s.primitives.size(), 2u);

@@ -11,19 +11,14 @@
 
 namespace blobtex {
 
-namespace {
+namespace detail {
 
-double WrapUnit(double x) {
+double WrapUnit(double x) noexcept {
     x -= std::floor(x);
     return x >= 1 ? 0 : x;
 }
 
-// u = atan2(z, x)/2π in [0, 1).
-double AngleU(double x, double z) { return WrapUnit(std::atan2(z, x) / (2 * Pi)); }
-
-struct Frame {
-    Vec3 x, y, z;
-};
+double AngleU(double x, double z) noexcept { return WrapUnit(std::atan2(z, x) / (2 * Pi)); }
 
 Frame AxisFrame(const Vec3& axis, const Vec3& seam) {
     Frame f;
@@ -32,6 +27,15 @@ Frame AxisFrame(const Vec3& axis, const Vec3& seam) {
     f.z = glm::cross(f.x, f.y);
     return f;
 }
+
+}  // namespace detail
+
+namespace {
+
+using detail::AngleU;
+using detail::AxisFrame;
+using detail::Frame;
+using detail::WrapUnit;
 
 class PointMapping final : public Parametrization {
   public:

@@ -15,11 +15,6 @@ namespace {
 // Below this many others a plain loop beats the BVH.
 constexpr size_t BvhThreshold = 8;
 
-// a ∘ b: first b, then a.
-Affine Compose(const Affine& a, const Affine& b) {
-    return {a.linear * b.linear, a.linear * b.offset + a.offset};
-}
-
 // The box around `box` (in some local space) seen from the space `localFromOuter` maps out of.
 Box OuterBox(const Box& box, const Affine& localFromOuter) {
     if (box.IsEmpty()) return box;

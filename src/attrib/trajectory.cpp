@@ -11,6 +11,7 @@
 #include "blobtex/blobtree/transform.h"
 #include "blobtex/blobtree/warp.h"
 #include "blobtex/math/dormand_prince.h"
+#include "blobtex/math/event_location.h"
 
 namespace blobtex {
 
@@ -109,34 +110,6 @@ struct Walker {
         return c;
     }
 };
-
-// The first t in [0, 1] where event(t) = 0, given event(0) = e0 < 0 ≤ e1 = event(1): the
-// Illinois variant of regula falsi, which keeps the root bracketed and converges superlinearly
-// (the event dist_C - R_C is smooth along one step). Returns the bracket's upper end, where
-// 0 ≤ event ≤ tolerance, or the bracket has shrunk to 1e-12 of the step.
-template <class Event>
-double LocateEvent(double e0, double e1, double tolerance, const Event& event) {
-    double lo = 0, hi = 1, flo = e0, fhi = e1;  // fhi, flo: Illinois-scaled
-    double eventHi = e1;
-    int side = 0;
-    for (int i = 0; i < 60 && hi - lo > 1e-12 && eventHi > tolerance; ++i) {
-        double t = (lo * fhi - hi * flo) / (fhi - flo);
-        if (!(t > lo && t < hi)) t = 0.5 * (lo + hi);
-        const double f = event(t);
-        if (f < 0) {
-            lo = t;
-            flo = f;
-            if (side == -1) fhi *= 0.5;  // the same end moved twice: halve the other's weight
-            side = -1;
-        } else {
-            hi = t;
-            fhi = eventHi = f;
-            if (side == 1) flo *= 0.5;
-            side = 1;
-        }
-    }
-    return hi;
-}
 
 // Evaluation of the pieces of eq. 7 in S's space.
 class BlendSpace {

@@ -1,27 +1,57 @@
 #include "blobtex/io/examples.h"
 
 #include <filesystem>
+#include <string>
 
 namespace blobtex {
 
 namespace {
 
-const char* const Fig7c =
-    R"(# Figure 7(c): a line skeleton blended with a point skeleton, each with its own texture.
-# The default scene of `blobtex render` and `blobtex check`.
-iso: 0.5
-camera: {eye: [0, 0, 9], target: [0, -0.3, 0], up: [0, 1, 0], fov: 40}
-image: {width: 640, height: 480, spp: 4}
+// Figure 7's model: a line skeleton blended with a point skeleton, both with the project's
+// texture (examples/textures/fig7.png: a grid, a star and letters, built into the binary).
+// (a), (b) and (c) differ only in the mapping; Table 1 (`blobtex bench table1`) renders it.
+const char* const Fig7Model =
+    R"(iso: 0.5
+camera: {eye: [0, -0.4, 8.5], target: [0, -0.4, 0], up: [0, 1, 0], fov: 40}
+image: {width: 480, height: 640, spp: 4}
 lights: [{position: [6, 8, 10], color: [1, 1, 1]}]
 background: [0.9, 0.9, 1.0]
 textures:
-  bands: {procedural: checker, cells: [8, 6], colors: [[0.9, 0.75, 0.2], [0.2, 0.3, 0.7]]}
-  tiles: {procedural: checker, cells: [12, 6], colors: [[0.95, 0.95, 0.95], [0.8, 0.15, 0.1]]}
+  fig7: {file: "builtin:fig7.png"}
 model:
   blend:
-    - line: {name: arm, from: [0, -2.4, 0], to: [0, -0.2, 0], radius: 1.4, color: [0.85, 0.45, 0.1], texture: bands}
-    - point: {name: ball, center: [0, 1.2, 0], radius: 2.0, color: [0.15, 0.35, 0.85], texture: tiles}
+    - line: {name: arm, from: [0, -2.4, 0], to: [0, -0.2, 0], radius: 1.4, color: [0.85, 0.45, 0.1], texture: fig7}
+    - point: {name: ball, center: [0, 1.2, 0], radius: 2.0, color: [0.15, 0.35, 0.85], texture: fig7}
 )";
+
+const std::string Fig7a =
+    std::string(
+        R"(# Figure 7(a): Zonenschein et al. with one auxiliary cylinder around the whole model and one
+# texture for it: every shading point flows out along the blended normal field to the cylinder.
+# As in the paper, the cylinder surrounds the non-zero portion of the field, along the blend's
+# axis (leave `cylinder` out and blobtex fits one the same way).
+mapping: zonenschein-global
+auxiliary:
+  cylinder: {from: [0, -3.8, 0], to: [0, 3.2, 0], radius: 2.0}
+  texture: fig7
+)") +
+    Fig7Model;
+
+const std::string Fig7b =
+    std::string(
+        R"(# Figure 7(b): Zonenschein et al. with a tight cylinder (a sphere for the point) per
+# primitive; a trajectory per primitive for every shading point, colours blended by eq. 3.
+mapping: zonenschein-per-primitive
+)") +
+    Fig7Model;
+
+const std::string Fig7c =
+    std::string(
+        R"(# Figure 7(c): the paper's method, each primitive's own parametrization and texture, and
+# eq.-7 trajectories through the blend. The default scene of `blobtex render` and `check`.
+mapping: field
+)") +
+    Fig7Model;
 
 const char* const Fig2 =
     R"(# Figure 2: two point skeletons blending, colour interpolated from yellow to blue (eq. 3).
@@ -96,8 +126,14 @@ model:
 
 const std::vector<Example>& Examples() {
     static const std::vector<Example> examples = {
-        {"fig7c", "Figure 7(c): a textured line blended with a textured point (the default)",
+        {"fig7c",
+         "Figure 7(c): a textured line blended with a textured point, the paper's mapping "
+         "(the default)",
          Fig7c},
+        {"fig7a", "Figure 7(a): the same model, Zonenschein et al. with one global cylinder",
+         Fig7a},
+        {"fig7b", "Figure 7(b): the same model, Zonenschein et al. with one surface per primitive",
+         Fig7b},
         {"fig2", "Figure 2: colour interpolated across the blend of two points", Fig2},
         {"fig6", "Figure 6: point skeletons in the plane z = 0, for trajectory plots", Fig6},
         {"showcase", "every skeleton and node type in one scene", Showcase},

@@ -14,9 +14,9 @@ float LinearToSrgb(float v) {
     return v <= 0.0031308f ? 12.92f * v : 1.055f * std::pow(v, 1 / 2.4f) - 0.055f;
 }
 
-std::optional<Image> DecodeImageFile(const std::string& path, std::string* why) {
-    int w = 0, h = 0, channels = 0;
-    unsigned char* data = stbi_load(path.c_str(), &w, &h, &channels, 3);
+namespace {
+// stb's 8-bit RGB pixels as a linear image; frees them.
+std::optional<Image> ToLinear(unsigned char* data, int w, int h, std::string* why) {
     if (!data) {
         if (why) *why = stbi_failure_reason() ? stbi_failure_reason() : "unknown format";
         return std::nullopt;
@@ -30,6 +30,22 @@ std::optional<Image> DecodeImageFile(const std::string& path, std::string* why) 
     for (size_t i = 0; i < img.rgb.size(); ++i) img.rgb[i] = table[data[i]];
     stbi_image_free(data);
     return img;
+}
+}  // namespace
+
+// (The loads come first: w and h are only set once they have run.)
+std::optional<Image> DecodeImageFile(const std::string& path, std::string* why) {
+    int w = 0, h = 0, channels = 0;
+    unsigned char* data = stbi_load(path.c_str(), &w, &h, &channels, 3);
+    return ToLinear(data, w, h, why);
+}
+
+std::optional<Image> DecodeImageBytes(std::string_view bytes, std::string* why) {
+    int w = 0, h = 0, channels = 0;
+    unsigned char* data =
+        stbi_load_from_memory(reinterpret_cast<const unsigned char*>(bytes.data()),
+                              static_cast<int>(bytes.size()), &w, &h, &channels, 3);
+    return ToLinear(data, w, h, why);
 }
 
 }  // namespace blobtex

@@ -16,6 +16,7 @@
 #include "blobtex/blobtree/sum_blend.h"
 #include "blobtex/blobtree/transform.h"
 #include "blobtex/blobtree/warp.h"
+#include "blobtex/io/embedded_files.h"
 #include "blobtex/io/image.h"
 #include "blobtex/io/scene.h"
 #include "blobtex/skeleton/circle.h"
@@ -178,6 +179,8 @@ class SceneParser {
     void ParseCamera(const YAML::Node& n, Camera& cam);
     void ParseImage(const YAML::Node& n, ImageSettings& img);
     void ParseTextures(const YAML::Node& n, Scene& scene);
+    void ParseAuxiliary(const YAML::Node& n, Scene& scene);
+    MappingMode ParseMapping(const YAML::Node& n);
     std::unique_ptr<Node> ParseNode(const YAML::Node& n, int depth);
     std::unique_ptr<Node> ParsePrimitive(const std::string& type, const YAML::Node& body);
     std::unique_ptr<Node> ParseTransform(const YAML::Node& body, int depth);
@@ -247,12 +250,57 @@ Scene SceneParser::Parse(const std::string& text) {
         scene.background = Color(n, "'background'");
     if (YAML::Node n = top.Optional("textures"); n.IsDefined()) ParseTextures(n, scene);
     textures_ = &scene.textures;
+    if (YAML::Node n = top.Optional("auxiliary"); n.IsDefined()) ParseAuxiliary(n, scene);
+    if (YAML::Node n = top.Optional("mapping"); n.IsDefined()) scene.mapping = ParseMapping(n);
     const YAML::Node model = top.Optional("model");
     top.Finish();
     if (!model.IsDefined()) Fail(root, "missing key 'model': a scene needs exactly one model node");
     scene.model = ParseNode(model, 1);
     scene.primitives = std::move(primitives_);
     return scene;
+}
+
+void SceneParser::ParseAuxiliary(const YAML::Node& n, Scene& scene) {
+    Fields f(*this, n, "'auxiliary'");
+    const YAML::Node cylinder = f.Optional("cylinder"), sphere = f.Optional("sphere");
+    if (cylinder.IsDefined() && sphere.IsDefined())
+        Fail(n, "'auxiliary' takes one of 'cylinder' or 'sphere', not both");
+    if (cylinder.IsDefined()) {
+        Fields c(*this, cylinder, "auxiliary 'cylinder'");
+        const YAML::Node fromNode = c.Required("from");
+        const Vec3 from = Vector3(fromNode, "cylinder 'from'");
+        const Vec3 to = Vector3(c.Required("to"), "cylinder 'to'");
+        if (!(glm::length(to - from) > 1e-9))
+            Fail(fromNode, "auxiliary cylinder needs 'from' and 'to' apart");
+        const double radius = Positive(c.Required("radius"), "cylinder 'radius'");
+        Vec3 seam(1, 0, 0);
+        if (YAML::Node s = c.Optional("seam"); s.IsDefined()) seam = NonZero(s, "cylinder 'seam'");
+        c.Finish();
+        scene.auxiliary.surface = AuxiliarySurface::Cylinder(from, to, radius, seam);
+    }
+    if (sphere.IsDefined()) {
+        Fields c(*this, sphere, "auxiliary 'sphere'");
+        const Vec3 center = Vector3(c.Required("center"), "sphere 'center'");
+        const double radius = Positive(c.Required("radius"), "sphere 'radius'");
+        c.Finish();
+        scene.auxiliary.surface = AuxiliarySurface::Sphere(center, radius);
+    }
+    if (YAML::Node t = f.Optional("texture"); t.IsDefined()) {
+        scene.auxiliary.texture = String(t, "auxiliary 'texture'");
+        if (!textures_->count(scene.auxiliary.texture))
+            Fail(t, "undefined texture '" + scene.auxiliary.texture +
+                        "' for 'auxiliary': define it under 'textures'");
+    }
+    f.Finish();
+}
+
+MappingMode SceneParser::ParseMapping(const YAML::Node& n) {
+    const std::string name = String(n, "'mapping'");
+    for (MappingMode m : {MappingMode::None, MappingMode::Direct, MappingMode::Field,
+                          MappingMode::ZonenscheinGlobal, MappingMode::ZonenscheinPerPrimitive})
+        if (name == MappingModeName(m)) return m;
+    Fail(n, "unknown mapping '" + name +
+                "'; expected none, direct, field, zonenschein-global or zonenschein-per-primitive");
 }
 
 void SceneParser::ParseCamera(const YAML::Node& n, Camera& cam) {
@@ -297,7 +345,17 @@ void SceneParser::ParseTextures(const YAML::Node& n, Scene& scene) {
         const YAML::Node file = f.Optional("file"), procedural = f.Optional("procedural");
         if (file.IsDefined() == procedural.IsDefined())
             Fail(it->second, "texture '" + name + "' needs exactly one of 'file' or 'procedural'");
-        if (file.IsDefined()) {
+        if (file.IsDefined() && String(file, "texture 'file'").rfind("builtin:", 0) == 0) {
+            t.kind = TextureKind::File;
+            t.file = file.Scalar();
+            const std::string builtin = t.file.substr(8);
+            const auto bytes = EmbeddedFile(builtin);
+            if (!bytes) Fail(file, "no built-in file '" + builtin + "' (built in: fig7.png)");
+            std::string why;
+            auto img = DecodeImageBytes(*bytes, &why);
+            if (!img) Fail(file, "cannot decode built-in file '" + builtin + "': " + why);
+            t.image = std::make_shared<const Image>(std::move(*img));
+        } else if (file.IsDefined()) {
             t.kind = TextureKind::File;
             const std::filesystem::path rel(String(file, "texture 'file'"));
             const std::filesystem::path path =
@@ -610,6 +668,15 @@ std::unique_ptr<Node> SceneParser::ParseControlled(const YAML::Node& body, int d
 
 Scene ParseScene(const std::string& text, const std::string& source, const std::string& baseDir) {
     return SceneParser(source, baseDir).Parse(text);
+}
+
+AuxiliaryMapping AuxiliaryMappingOf(const Scene& scene, AuxiliaryWeight weight) {
+    AuxiliaryMapping a;
+    a.global = scene.auxiliary.surface;
+    if (!scene.auxiliary.texture.empty())
+        a.globalTexture = &scene.textures.at(scene.auxiliary.texture);
+    a.weight = weight;
+    return a;
 }
 
 Scene LoadScene(const std::string& path) {

@@ -50,7 +50,7 @@ class Integrator {
           settings_(settings),
           field_(field),
           mapper_(*scene.model, scene.primitives, scene.textures, scene.iso, settings.mapping,
-                  settings.trajectory) {
+                  settings.trajectory, AuxiliaryMappingOf(scene, settings.auxiliaryWeight)) {
         for (size_t i = 0; i < scene.primitives.size(); ++i) index_[scene.primitives[i]] = i;
         epsilon_ = 1e-5 * field.Size();
     }

@@ -39,6 +39,15 @@ class Parametrization {
 std::unique_ptr<Parametrization> MakeParametrization(const Primitive& primitive, double iso);
 
 namespace detail {
+// x - floor(x), in [0, 1).
+double WrapUnit(double x) noexcept;
+// u = atan2(z, x)/2π in [0, 1).
+double AngleU(double x, double z) noexcept;
+// The frame of the contract above for an axis: y along it, x the seam made perpendicular.
+struct Frame {
+    Vec3 x, y, z;
+};
+Frame AxisFrame(const Vec3& axis, const Vec3& seam);
 // Eq. 5/6's v from the axial coordinate y on [0, l] and the cap angles: φ1 from the bottom pole
 // (0) to the rim (π/2), φ2 from the top rim (0) to the pole (π/2).
 double CapsuleV(double y, double rho, double l, double d1, double d2) noexcept;

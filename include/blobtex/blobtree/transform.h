@@ -15,6 +15,11 @@ struct Affine {
     Affine Inverse() const;
 };
 
+// a ∘ b: first b, then a.
+inline Affine Compose(const Affine& a, const Affine& b) {
+    return {a.linear * b.linear, a.linear * b.offset + a.offset};
+}
+
 class TransformNode final : public Node {
   public:
     // Precondition: worldFromLocal is invertible.

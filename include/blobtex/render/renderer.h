@@ -29,6 +29,7 @@ struct RenderSettings {
     Aov aov = Aov::None;
     MappingMode mapping = MappingMode::Field;
     TrajectorySettings trajectory;
+    AuxiliaryWeight auxiliaryWeight = AuxiliaryWeight::Linear;  // Zonenschein modes
     double ambient = 0.15;
     // Called now and then with the fraction done (from one thread at a time).
     std::function<void(double)> progress;
