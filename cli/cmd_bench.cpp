@@ -171,55 +171,6 @@ void Run(const BenchOptions& opt) {
     if (!opt.json.empty()) WriteFileAtomically(opt.json, json.dump(2) + "\n");
 }
 
-// The mapping benchmark (issue: the paper's method): the default scene rendered untextured and
-// with direct and field mapping in one process, one thread, so the times are comparable. The
-// modes are interleaved over `rounds` rounds and each keeps its fastest: on a shared machine the
-// minimum is the least disturbed measurement, and interleaving spreads any slow spell evenly.
-void RunMapping(int size, int spp, int rounds) {
-    const Scene scene = LoadExample(DefaultExampleName);
-    const MappingMode modes[] = {MappingMode::None, MappingMode::Direct, MappingMode::Field};
-    std::vector<RenderResult> best(std::size(modes));
-    for (int round = 0; round < rounds; ++round) {
-        for (size_t i = 0; i < std::size(modes); ++i) {
-            RenderSettings s;
-            s.width = size;
-            s.height = size * 3 / 4;
-            s.spp = spp;
-            s.threads = 1;
-            s.mapping = modes[i];
-            RenderResult r = Render(scene, s);
-            r.rgb.clear();
-            if (round == 0 || r.stats.secondsTotal < best[i].stats.secondsTotal)
-                best[i] = std::move(r);
-        }
-    }
-    std::printf(
-        "| mapping | seconds | seconds in mapping | textured look-ups | trajectories | mean steps "
-        "| fallbacks | t_textures/t_notextures |\n"
-        "|---|---|---|---|---|---|---|---|\n");
-    const double none = best[0].stats.secondsTotal;
-    for (size_t i = 0; i < std::size(modes); ++i) {
-        const RenderStats& st = best[i].stats;
-        const MappingCounters& m = st.mapping;
-        const uint64_t lookups = m.closedForm + m.trajectories + m.fallbacks;
-        std::printf(
-            "| %s | %.3f | %.3f | %llu | %llu (%.1f%%) | %.2f | %llu | %.2f |\n",
-            modes[i] == MappingMode::None     ? "none"
-            : modes[i] == MappingMode::Direct ? "direct"
-                                              : "field",
-            st.secondsTotal, st.secondsTexturing, static_cast<unsigned long long>(lookups),
-            static_cast<unsigned long long>(m.trajectories),
-            lookups ? 100.0 * static_cast<double>(m.trajectories) / static_cast<double>(lookups)
-                    : 0.0,
-            m.trajectories
-                ? static_cast<double>(m.trajectorySteps) / static_cast<double>(m.trajectories)
-                : 0.0,
-            static_cast<unsigned long long>(m.fallbacks), st.secondsTotal / none);
-    }
-    std::printf("\n(%dx%d, %d spp, 1 thread, fastest of %d interleaved rounds)\n", size,
-                size * 3 / 4, spp, rounds);
-}
-
 }  // namespace
 
 void RegisterBench(CLI::App& app) {
@@ -237,18 +188,7 @@ void RegisterBench(CLI::App& app) {
                      "Also render each scene with POV-Ray 3.7 (povray on PATH)");
     render->add_option("--json", opt->json, "Write the results as JSON to FILE");
     render->callback([opt] { Run(*opt); });
-    auto* mapping = bench->add_subcommand(
-        "mapping", "Texture mapping cost on the default scene: none, direct, field");
-    auto size = std::make_shared<int>(640);
-    auto spp = std::make_shared<int>(4);
-    mapping->add_option("--width", *size, "Image width (height is 3/4 of it)")
-        ->check(CLI::Range(8, 4096));
-    mapping->add_option("--spp", *spp, "Samples per pixel")->check(CLI::Range(1, 256));
-    auto rounds = std::make_shared<int>(3);
-    mapping->add_option("--rounds", *rounds, "Rounds; each mode keeps its fastest")
-        ->check(CLI::Range(1, 100))
-        ->capture_default_str();
-    mapping->callback([size, spp, rounds] { RunMapping(*size, *spp, *rounds); });
+    RegisterTable1(*bench);
 }
 
 }  // namespace blobtex::cli

@@ -14,6 +14,7 @@ void RegisterProbe(CLI::App& app);
 void RegisterExamples(CLI::App& app);
 void RegisterRender(CLI::App& app);
 void RegisterBench(CLI::App& app);
+void RegisterTable1(CLI::App& bench);  // `blobtex bench table1`, under `bench`
 void RegisterPlot(CLI::App& app);
 
 }  // namespace blobtex::cli

@@ -1,0 +1,154 @@
+// `blobtex bench table1`: the paper's Table 1, measured. Figure 7's model is rendered untextured
+// (none) and with direct, field, zonenschein-per-primitive and zonenschein-global mapping in one
+// process, at the same settings, on one thread by default, so that the time in mappings
+// (t_texturing, a monotonic clock around every mapping and look-up) and the render's time
+// (t_rendering) are on one clock; with more threads both are summed thread-times. The methods are
+// interleaved over --rounds rounds and each keeps its fastest render: on a shared machine the
+// minimum is the least disturbed, and interleaving spreads a slow spell over all methods.
+#include <cstdio>
+#include <nlohmann/json.hpp>
+
+#include "blobtex/io/atomic_file.h"
+#include "blobtex/io/examples.h"
+#include "blobtex/render/renderer.h"
+#include "commands.h"
+#include "mapping_options.h"
+
+namespace blobtex::cli {
+
+namespace {
+
+struct Table1Options {
+    std::string json;
+    int width = 0, height = 0, spp = 0, threads = 1, rounds = 3;
+    MappingOptions mapping;
+};
+
+struct Method {
+    MappingMode mode;
+    const char* paperFigure;               // nullptr: not in the paper's table
+    double paperTexturing, paperTextures;  // the paper's two ratios
+};
+
+constexpr Method Methods[] = {
+    {MappingMode::None, nullptr, 0, 0},
+    {MappingMode::Direct, nullptr, 0, 0},
+    {MappingMode::Field, "7(c)", 0.27, 1.52},
+    {MappingMode::ZonenscheinPerPrimitive, "7(b)", 0.82, 6.21},
+    {MappingMode::ZonenscheinGlobal, "7(a)", 0.95, 25.78},
+};
+
+const char* MetOrMissed(bool met) { return met ? "met" : "missed"; }
+
+void Run(const Table1Options& opt) {
+    // fig7a carries the model, the texture and the global cylinder; the mapping is set per row.
+    const Scene scene = LoadExample("fig7a");
+    RenderSettings base;
+    base.width = opt.width > 0 ? opt.width : scene.image.width;
+    base.height = opt.height > 0 ? opt.height : scene.image.height;
+    base.spp = opt.spp > 0 ? opt.spp : scene.image.spp;
+    base.threads = opt.threads;
+    base.trajectory = opt.mapping.trajectory;
+    base.auxiliaryWeight = opt.mapping.auxiliaryWeight;
+    constexpr size_t Count = std::size(Methods);
+    RenderStats best[Count];
+    for (int round = 0; round < opt.rounds; ++round) {
+        for (size_t i = 0; i < Count; ++i) {
+            RenderSettings s = base;
+            s.mapping = Methods[i].mode;
+            const RenderResult r = Render(scene, s);
+            if (round == 0 || r.stats.secondsTotal < best[i].secondsTotal) best[i] = r.stats;
+        }
+    }
+    const bool euler = base.trajectory.integrator == TrajectoryIntegrator::Euler;
+    char integrator[64];
+    if (euler)
+        std::snprintf(integrator, sizeof integrator, "Euler, δ = %g", base.trajectory.eulerStep);
+    else
+        std::snprintf(integrator, sizeof integrator, "Dormand-Prince 5(4)");
+    std::printf("Table 1, Figure 7's model: %dx%d, %d spp, %d thread(s), %s, fastest of %d\n\n",
+                base.width, base.height, base.spp, base.threads, integrator, opt.rounds);
+    std::printf(
+        "| method | seconds | t_texturing | t_texturing/t_rendering | t_textures/t_notextures | "
+        "trajectories | mean steps | paper (figure: t_tex/t_rend, t_tex/t_notex) |\n"
+        "|---|---|---|---|---|---|---|---|\n");
+    const double none = best[0].secondsThreads;
+    nlohmann::ordered_json json;
+    json["scene"] = "fig7a (mapping per method)";
+    json["width"] = base.width;
+    json["height"] = base.height;
+    json["spp"] = base.spp;
+    json["threads"] = base.threads;
+    json["integrator"] = euler ? "euler" : "rk45";
+    if (euler) json["euler_step"] = base.trajectory.eulerStep;
+    json["rounds"] = opt.rounds;
+    json["methods"] = nlohmann::ordered_json::array();
+    for (size_t i = 0; i < Count; ++i) {
+        const RenderStats& st = best[i];
+        const MappingCounters& m = st.mapping;
+        const Method& method = Methods[i];
+        char paper[96] = "";
+        if (method.paperFigure)
+            std::snprintf(paper, sizeof paper, "%s: %.2f, %.2f", method.paperFigure,
+                          method.paperTexturing, method.paperTextures);
+        std::printf("| %s | %.3f | %.3f | %.2f | %.2f | %llu | %.2f | %s |\n",
+                    MappingModeName(method.mode), st.secondsTotal, st.secondsTexturing,
+                    st.secondsThreads > 0 ? st.secondsTexturing / st.secondsThreads : 0.0,
+                    st.secondsThreads / none, static_cast<unsigned long long>(m.trajectories),
+                    m.trajectories ? static_cast<double>(m.trajectorySteps) /
+                                         static_cast<double>(m.trajectories)
+                                   : 0.0,
+                    paper);
+        json["methods"].push_back({{"name", MappingModeName(method.mode)},
+                                   {"seconds_total", st.secondsTotal},
+                                   {"seconds_threads", st.secondsThreads},
+                                   {"seconds_texturing", st.secondsTexturing},
+                                   {"trajectories", m.trajectories},
+                                   {"trajectory_steps", m.trajectorySteps},
+                                   {"closed_form", m.closedForm},
+                                   {"fallbacks", m.fallbacks}});
+    }
+    const double field = best[2].secondsTexturing, perPrimitive = best[3].secondsTexturing,
+                 global = best[4].secondsTexturing;
+    const bool ordered = global > perPrimitive && perPrimitive > field;
+    const double fieldRatio = best[2].secondsThreads / none;
+    std::printf(
+        "\n- ordering of t_texturing, global > per-primitive > field: %.3f, %.3f, %.3f s: %s\n",
+        global, perPrimitive, field, MetOrMissed(ordered));
+    std::printf("- zonenschein-global / field texturing time: %.1fx (target >= 5): %s\n",
+                global / field, MetOrMissed(global >= 5 * field));
+    std::printf("- field t_textures/t_notextures: %.2f (target <= 1.2%s): %s\n", fieldRatio,
+                euler ? ", set for Dormand-Prince" : "", MetOrMissed(fieldRatio <= 1.2));
+    std::printf(
+        "- t_rendering is the render's time in its tiles (summed over threads), t_texturing the "
+        "part of it in mappings and look-ups; both ratios use them. seconds: the whole render's "
+        "wall time, set-up included\n");
+    if (!opt.json.empty()) WriteFileAtomically(opt.json, json.dump(2) + "\n");
+}
+
+}  // namespace
+
+void RegisterTable1(CLI::App& bench) {
+    auto* cmd = bench.add_subcommand(
+        "table1",
+        "The paper's Table 1 on Figure 7's model: none, direct, field, zonenschein-per-primitive "
+        "and zonenschein-global in one run, beside the paper's numbers");
+    auto opt = std::make_shared<Table1Options>();
+    cmd->add_option("--json", opt->json, "Also write the results as JSON to FILE");
+    cmd->add_option("--width", opt->width, "Image width (default: the scene's, 480)")
+        ->check(CLI::Range(8, 4096));
+    cmd->add_option("--height", opt->height, "Image height (default: the scene's, 640)")
+        ->check(CLI::Range(8, 4096));
+    cmd->add_option("--spp", opt->spp, "Samples per pixel (default: the scene's, 4)")
+        ->check(CLI::Range(1, 256));
+    cmd->add_option("--threads", opt->threads, "Worker threads (times are then summed)")
+        ->check(CLI::Range(1, 1024))
+        ->capture_default_str();
+    cmd->add_option("--rounds", opt->rounds, "Rounds; each method keeps its fastest")
+        ->check(CLI::Range(1, 100))
+        ->capture_default_str();
+    AddMappingOptions(cmd, opt->mapping, /*withMapping=*/false);
+    cmd->callback([opt] { Run(*opt); });
+}
+
+}  // namespace blobtex::cli
