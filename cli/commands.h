@@ -16,5 +16,6 @@ void RegisterRender(CLI::App& app);
 void RegisterBench(CLI::App& app);
 void RegisterTable1(CLI::App& bench);  // `blobtex bench table1`, under `bench`
 void RegisterPlot(CLI::App& app);
+void RegisterFigure(CLI::App& app);
 
 }  // namespace blobtex::cli

@@ -24,6 +24,7 @@ int main(int argc, char** argv) {
     blobtex::cli::RegisterRender(app);
     blobtex::cli::RegisterBench(app);
     blobtex::cli::RegisterPlot(app);
+    blobtex::cli::RegisterFigure(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "blobtex/blobtree/sum_blend.h"
+#include "blobtex/math/frame.h"
 #include "blobtex/skeleton/line.h"
 #include "blobtex/skeleton/point.h"
 
@@ -18,9 +19,46 @@ std::string Pov(const Vec3& v) {  // left-handed
     return s.str();
 }
 
-void Components(const Node& n, std::ostringstream& out) {
+constexpr const char* Finish = "finish { ambient 0.15 diffuse 1 specular 0.3 }";
+
+// An image-mapped texture for a component, in the component's own mapping: spherical about a
+// point's centre; cylindrical (`once`) along a line from pole to pole of its lone surface.
+std::string ImageMap(const Primitive& prim, const std::string& png, double iso) {
+    std::ostringstream t;
+    t.precision(10);
+    t << " texture { pigment { image_map { png \"" << png << "\" ";
+    if (const auto* p = dynamic_cast<const PointSkeleton*>(&prim.GetSkeleton())) {
+        // POV-Ray's u runs the other way round the y axis from ours and starts half a turn
+        // away: mirrored in z, it matches.
+        t << "map_type 1 interpolate 2 } scale <1, 1, -1> translate " << Pov(p->Center());
+    } else {
+        const auto& l = dynamic_cast<const LineSkeleton&>(prim.GetSkeleton());
+        const double r = prim.SurfaceDistance(iso, l.MaxSupportRadius());
+        const Vec3 y = glm::normalize(l.To() - l.From());
+        const Vec3 x = SeamPerpendicular(y, prim.GetAttributes().mapping.seam);
+        const Vec3 z = glm::cross(x, y);
+        const double height = glm::length(l.To() - l.From()) + 2 * r;
+        // POV-Ray's cylindrical map spans local y in [0, 1]: its rows are the images of the
+        // local axes (left-handed: z negated), then the translation.
+        const auto row = [](const Vec3& v) {
+            std::ostringstream o;
+            o.precision(10);
+            o << v.x << ", " << v.y << ", " << -v.z;
+            return o.str();
+        };
+        // z not negated: POV-Ray's u runs the other way round the axis from ours and starts
+        // half a turn away; mirrored in z, it matches.
+        t << "map_type 2 once interpolate 2 } matrix <" << row(x) << ", " << row(height * y) << ", "
+          << row(z) << ", " << row(l.From() - r * y) << ">";
+    }
+    t << " } " << Finish << " }";
+    return t.str();
+}
+
+void Components(const Node& n, const std::map<std::string, std::string>* images, double iso,
+                std::ostringstream& out) {
     if (dynamic_cast<const SumBlend*>(&n)) {
-        n.ForEachChild([&](const Node& c) { Components(c, out); });
+        n.ForEachChild([&](const Node& c) { Components(c, images, iso, out); });
         return;
     }
     const auto* prim = dynamic_cast<const Primitive*>(&n);
@@ -30,7 +68,11 @@ void Components(const Node& n, std::ostringstream& out) {
             "'" +
             n.Kind() + "'");
     const Vec3& c = prim->GetAttributes().color;
-    const std::string pigment = " pigment { color rgb " + Pov(Vec3(c.x, c.y, -c.z)) + " }";
+    std::string pigment = " pigment { color rgb " + Pov(Vec3(c.x, c.y, -c.z)) + " }";
+    if (images) {
+        const auto it = images->find(prim->GetAttributes().texture);
+        if (it != images->end()) pigment = ImageMap(*prim, it->second, iso);
+    }
     if (const auto* p = dynamic_cast<const PointSkeleton*>(&prim->GetSkeleton())) {
         out << "  sphere { " << Pov(p->Center()) << ", " << p->MaxSupportRadius() << ", "
             << prim->Strength() << pigment << " }\n";
@@ -44,7 +86,8 @@ void Components(const Node& n, std::ostringstream& out) {
 
 }  // namespace
 
-std::string ExportPovRay(const Scene& scene, int width, int height) {
+std::string ExportPovRay(const Scene& scene, int width, int height,
+                         const std::map<std::string, std::string>* imageFiles) {
     std::ostringstream out;
     out.precision(10);
     const double aspect = static_cast<double>(width) / height;
@@ -62,8 +105,8 @@ std::string ExportPovRay(const Scene& scene, int width, int height) {
             << Pov(Vec3(l.color.x, l.color.y, -l.color.z)) << " }\n";
     if (scene.iso != 0.5) throw Error("POV-Ray export: the equivalence needs iso 0.5");
     out << "blob {\n  threshold 0.5625\n";
-    Components(*scene.model, out);
-    out << "  finish { ambient 0.15 diffuse 1 specular 0.3 }\n}\n";
+    Components(*scene.model, imageFiles, scene.iso, out);
+    out << "  " << Finish << "\n}\n";
     return out.str();
 }
 

@@ -5,6 +5,7 @@
 // caps cylinder components with hemispheres). POV-Ray is left-handed: z is negated.
 #pragma once
 
+#include <map>
 #include <string>
 
 #include "blobtex/io/scene.h"
@@ -12,7 +13,11 @@
 namespace blobtex {
 
 // Throws Error if the model is not a (nested) sum of point and line primitives with the
-// soft-object kernel.
-std::string ExportPovRay(const Scene& scene, int width, int height);
+// soft-object kernel. With `imageFiles` (texture name → PNG path), every component whose
+// texture is listed gets that image as its own map (spherical for points, cylindrical pole to
+// pole for lines): POV-Ray then blends the components' textures by field weight, which is
+// the ghosting in blends that Figure 7 compares against.
+std::string ExportPovRay(const Scene& scene, int width, int height,
+                         const std::map<std::string, std::string>* imageFiles = nullptr);
 
 }  // namespace blobtex
