@@ -4,7 +4,10 @@
 
 #include <cmath>
 
+#include "blobtex/blobtree/surface_projection.h"
+#include "blobtex/io/examples.h"
 #include "blobtex/io/scene.h"
+#include "testutil/testutil.h"
 
 namespace blobtex {
 namespace {
@@ -35,6 +38,53 @@ TEST(BumpMap, NoBumpLeavesTheNormal) {
                                MappingMode::Field);
     EXPECT_FALSE(mapper.HasBump());
     EXPECT_EQ(mapper.BumpNormal(*scene.model, {0, 0, 1}, {0, 0, 1}, 1e-5), Vec3(0, 0, 1));
+}
+
+TEST(ZonenscheinMapping, PerPrimitiveOnALonePointIsItsClosedForm) {
+    // A lone point: n_F and its sphere's n_G are both radial, so the path to the sphere is
+    // straight and G's (u, v) are the point's own.
+    const Scene s = ParseScene(
+        "textures: {t: {procedural: uv}}\n"
+        "model: {point: {name: p, center: [0.5, 0, 0], radius: 2, texture: t}}\n",
+        "<test>", ".");
+    const TextureMapper z(*s.model, s.primitives, s.textures, s.iso,
+                          MappingMode::ZonenscheinPerPrimitive);
+    const TextureMapper d(*s.model, s.primitives, s.textures, s.iso, MappingMode::Direct);
+    test::Rng rng(3);
+    for (int i = 0; i < 50; ++i) {
+        const Vec3 p = Vec3(0.5, 0, 0) + 1.0 * rng.UnitVector();  // on the lone surface r = R/2
+        std::vector<PrimitiveWeight> w;
+        s.model->AccumulateWeights(p, 1.0, w);
+        ASSERT_EQ(w.size(), 1u);
+        const PrimitiveMapping a = z.Map(w[0], p), b = d.Map(w[0], p);
+        EXPECT_EQ(a.method, MappingMethod::Trajectory);
+        EXPECT_NEAR(std::min(std::abs(a.uv.u - b.uv.u), 1 - std::abs(a.uv.u - b.uv.u)), 0, 1e-7);
+        EXPECT_NEAR(a.uv.v, b.uv.v, 1e-7);
+        EXPECT_NEAR(glm::length(a.end - Vec3(0.5, 0, 0)), 2, 1e-8);  // on the sphere of radius R
+    }
+}
+
+TEST(ZonenscheinMapping, GlobalColourIsTheAuxiliaryTextureWhereThePathCrossesG) {
+    const Scene s = LoadExample("fig7a");
+    const TextureMapper m(*s.model, s.primitives, s.textures, s.iso, MappingMode::ZonenscheinGlobal,
+                          {}, AuxiliaryMappingOf(s, AuxiliaryWeight::Linear));
+    ASSERT_TRUE(m.GlobalSurface());
+    const AuxiliarySurface& g = *m.GlobalSurface();
+    EXPECT_DOUBLE_EQ(g.radius, 2.0);  // the scene's cylinder, not a fitted one
+    test::Rng rng(6);
+    int checked = 0;
+    while (checked < 20) {
+        const auto proj =
+            ProjectOntoSurface(*s.model, s.iso, rng.InBox(s.model->SupportBox()), 0.1);
+        if (!proj.point) continue;
+        const Vec3 p = *proj.point;
+        std::vector<PrimitiveWeight> w;
+        s.model->AccumulateWeights(p, 1.0, w);
+        const AuxiliaryTrace t = TraceToAuxiliarySurface(*s.model, s.iso, g, p);
+        const Vec3 expected = SampleTexture(s.textures.at("fig7"), g.Map(t.end));
+        EXPECT_LT(glm::length(m.Color(w, p) - expected), 1e-12) << p;
+        ++checked;
+    }
 }
 
 }  // namespace
