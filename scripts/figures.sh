@@ -1,0 +1,14 @@
+#!/usr/bin/env bash
+# Remakes docs/figures/fig7.png (Figure 7: zonenschein-global, zonenschein-per-primitive, the
+# paper's field mapping, direct, and POV-Ray 3.7's image-mapped blob of the same model):
+# installs POV-Ray from Debian when missing, builds blobtex (Release) and runs
+# `blobtex figure fig7`. Extra arguments go to it (e.g. --width 360 --height 480).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+SUDO=""
+if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
+command -v povray >/dev/null || { $SUDO apt-get update && $SUDO apt-get install -y --no-install-recommends povray; }
+cmake -S . -B build/release -G Ninja -DCMAKE_BUILD_TYPE=Release
+cmake --build build/release
+mkdir -p docs/figures
+./build/release/blobtex figure fig7 -o docs/figures/fig7.png "$@"
