@@ -63,6 +63,7 @@ TextureMapper::TextureMapper(const Node& root, const std::vector<const Primitive
                              MappingMode mode, const TrajectorySettings& trajectory,
                              const AuxiliaryMapping& auxiliary)
     : root_(root),
+      rootSampler_(root),
       iso_(iso),
       mode_(mode),
       trajectory_(trajectory),
@@ -98,7 +99,7 @@ TextureMapper::TextureMapper(const Node& root, const std::vector<const Primitive
 PrimitiveMapping TextureMapper::MapOnAuxiliary(const AuxiliarySurface& g,
                                                const Vec3& pWorld) const {
     const AuxiliaryTrace t =
-        TraceToAuxiliarySurface(root_, iso_, g, pWorld, trajectory_, auxiliaryWeight_);
+        TraceToAuxiliarySurface(rootSampler_, iso_, g, pWorld, trajectory_, auxiliaryWeight_);
     PrimitiveMapping m;
     m.uv = g.Map(t.end);
     m.steps = t.steps;

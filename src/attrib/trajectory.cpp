@@ -101,6 +101,8 @@ struct Walker {
         for (const Primitive* p : all)
             if (p != &prim) c.partners.push_back(p);
         c.partnersExact = exact && c.blendToPrimitive.empty();
+        c.sampler = PrimitiveSampler(prim);
+        for (const Primitive* j : c.partners) c.partnerSamplers.emplace_back(*j);
         if (iso > 0 && c.partnersExact && c.partners.size() <= 64)
             for (const Primitive* j : c.partners)
                 if (ProvablyBelow(*c.blend, j->SupportBox(), iso, 4)) c.hidden.push_back(j);
@@ -116,6 +118,10 @@ class BlendSpace {
   public:
     BlendSpace(const PrimitiveContext& ctx, bool ignoreHidden)
         : ctx_(ctx), ignored_(ignoreHidden ? &ctx.hidden : nullptr) {}
+    // The inline samples are counted as field evaluations once, at the end.
+    ~BlendSpace() { ThreadEvaluationCounters().fields += samples_; }
+    BlendSpace(const BlendSpace&) = delete;
+    BlendSpace& operator=(const BlendSpace&) = delete;
     bool Ignored(const blobtex::Primitive* j) const {
         return ignored_ && std::find(ignored_->begin(), ignored_->end(), j) != ignored_->end();
     }
@@ -132,7 +138,9 @@ class BlendSpace {
     // is accurate instead of rejected (its stages would otherwise see V = 0 past the event).
     FieldSample Primitive(const Vec3& pS) const {
         if (ctx_.blendToPrimitive.empty()) {  // the common case: C lives in S's space
-            FieldSample s = ctx_.primitive->Sample(pS);
+            ++samples_;
+            FieldSample s =
+                ctx_.sampler.primitive() ? ctx_.sampler.Sample(pS) : ctx_.primitive->Sample(pS);
             if (s.gradient == Vec3(0)) s.gradient = OutsideGradient(pS);
             return s;
         }
@@ -179,9 +187,10 @@ class BlendSpace {
             // (leaving out the hidden ones when asked).
             s = c;
             double rest = 0;
-            for (const blobtex::Primitive* j : ctx_.partners) {
-                if (Ignored(j)) continue;
-                const FieldSample js = j->Sample(pS);
+            for (size_t i = 0; i < ctx_.partners.size(); ++i) {
+                if (Ignored(ctx_.partners[i])) continue;
+                ++samples_;
+                const FieldSample js = ctx_.partnerSamplers[i].Sample(pS);
                 rest += js.value;
                 s.gradient += js.gradient;
             }
@@ -265,6 +274,7 @@ class BlendSpace {
   private:
     const PrimitiveContext& ctx_;
     const std::vector<const blobtex::Primitive*>* ignored_;
+    mutable uint64_t samples_ = 0;
 };
 
 }  // namespace

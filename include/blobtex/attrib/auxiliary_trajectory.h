@@ -10,6 +10,7 @@
 
 #include "blobtex/attrib/auxiliary_surface.h"
 #include "blobtex/attrib/trajectory.h"
+#include "blobtex/blobtree/primitive_sampler.h"
 
 namespace blobtex {
 
@@ -29,9 +30,18 @@ struct AuxiliaryTrace {
 // tolerance and step cap of `settings` are fractions of it); the path is guarded at
 // settings.maxLengthScale × G.Reach(). Never loops unbounded, never returns NaN. If `path` is
 // given, it receives the accepted points.
-AuxiliaryTrace TraceToAuxiliarySurface(const Node& model, double iso, const AuxiliarySurface& g,
-                                       const Vec3& p, const TrajectorySettings& settings = {},
+AuxiliaryTrace TraceToAuxiliarySurface(const NodeSampler& model, double iso,
+                                       const AuxiliarySurface& g, const Vec3& p,
+                                       const TrajectorySettings& settings = {},
                                        AuxiliaryWeight weight = AuxiliaryWeight::Linear,
                                        std::vector<Vec3>* path = nullptr);
+// The same for a model given as its node (builds its sampler each call).
+inline AuxiliaryTrace TraceToAuxiliarySurface(const Node& model, double iso,
+                                              const AuxiliarySurface& g, const Vec3& p,
+                                              const TrajectorySettings& settings = {},
+                                              AuxiliaryWeight weight = AuxiliaryWeight::Linear,
+                                              std::vector<Vec3>* path = nullptr) {
+    return TraceToAuxiliarySurface(NodeSampler(model), iso, g, p, settings, weight, path);
+}
 
 }  // namespace blobtex

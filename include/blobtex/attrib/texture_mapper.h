@@ -95,6 +95,7 @@ class TextureMapper {
     PrimitiveMapping MapUv(const Entry& e, const PrimitiveWeight& w, const Vec3& pWorld) const;
 
     const Node& root_;
+    NodeSampler rootSampler_;  // the Zonenschein flows sample the model through it
     double iso_;
     MappingMode mode_;
     bool hasBump_ = false;

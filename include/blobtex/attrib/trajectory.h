@@ -16,6 +16,7 @@
 #include "blobtex/attrib/mapping.h"
 #include "blobtex/attrib/straight_path_cull.h"
 #include "blobtex/blobtree/node.h"
+#include "blobtex/blobtree/primitive_sampler.h"
 
 namespace blobtex {
 
@@ -44,6 +45,9 @@ struct PrimitiveContext {
     std::vector<const Primitive*> hidden;
     // The §4.2 cull over the other subtrees between S and C (shared: contexts are copied).
     std::shared_ptr<const StraightPathCull> cull;
+    // C and its partners, sampled inline (partnerSamplers[i] is partners[i]).
+    PrimitiveSampler sampler;
+    std::vector<PrimitiveSampler> partnerSamplers;
 };
 
 // The contexts of every primitive of the tree. With an iso value, also the hidden partners
