@@ -78,6 +78,7 @@ struct Walker {
     PrimitiveContext Context(const Primitive& prim) const {
         PrimitiveContext c;
         c.primitive = &prim;
+        c.sampler = PrimitiveSampler(prim);
         long s = static_cast<long>(stack.size()) - 1;
         while (s >= 0 && !IsBlend(*stack[s])) --s;
         for (long j = s - 1; s >= 0 && j >= 0; --j) {
@@ -101,7 +102,6 @@ struct Walker {
         for (const Primitive* p : all)
             if (p != &prim) c.partners.push_back(p);
         c.partnersExact = exact && c.blendToPrimitive.empty();
-        c.sampler = PrimitiveSampler(prim);
         for (const Primitive* j : c.partners) c.partnerSamplers.emplace_back(*j);
         if (iso > 0 && c.partnersExact && c.partners.size() <= 64)
             for (const Primitive* j : c.partners)
@@ -166,14 +166,19 @@ class BlendSpace {
         }
         return s;
     }
+    // C's skeleton query at pC (C's space).
+    SkeletonQuery Closest(const Vec3& pC) const {
+        return ctx_.sampler.primitive() ? ctx_.sampler.Closest(pC)
+                                        : ctx_.primitive->GetSkeleton().Closest(pC);
+    }
     // ∇(-dist_C) at pC (C's space): where ∇f_C vanishes, its direction in the limit.
     Vec3 OutsideGradient(const Vec3& pC) const {
-        const SkeletonQuery q = ctx_.primitive->GetSkeleton().Closest(pC);
+        const SkeletonQuery q = Closest(pC);
         return q.distance > 0 ? (q.closest - pC) / q.distance : Vec3(0);
     }
     // dist_C - R_C: negative inside C's support, 0 on its L = 0 surface.
     double Event(const Vec3& pS) const {
-        const SkeletonQuery q = ctx_.primitive->GetSkeleton().Closest(ToPrimitive(pS));
+        const SkeletonQuery q = Closest(ToPrimitive(pS));
         return q.distance - q.supportRadius;
     }
     // -V/|V| (unit), or zero where V vanishes. `others` receives Σ_{j≠C} c_j f_j when S is an
@@ -209,7 +214,7 @@ class BlendSpace {
     bool StraightFrom(const Vec3& pS) const {
         if (!ctx_.cull || !ctx_.cull->Usable() || !ctx_.rigid) return false;
         const Vec3 pC = ToPrimitive(pS);
-        const SkeletonQuery q = ctx_.primitive->GetSkeleton().Closest(pC);
+        const SkeletonQuery q = Closest(pC);
         if (!(q.distance > 0)) return false;
         Vec3 end = q.closest + (q.supportRadius / q.distance) * (pC - q.closest);
         // Back to S's space: affine maps keep the path a segment.
@@ -228,8 +233,7 @@ class BlendSpace {
     double DistanceToNextBoundary(const Vec3& pS, const Vec3& dir) const {
         double best = std::numeric_limits<double>::infinity();
         if (!ctx_.blendToPrimitive.empty()) return best;
-        const auto consider = [&](const Skeleton& sk, bool primitive) {
-            const SkeletonQuery q = sk.Closest(pS);
+        const auto consider = [&](const SkeletonQuery& q, bool primitive) {
             if (!(q.distance > 0)) return;
             const double e = q.distance - q.supportRadius;  // < 0 inside
             const double rate =
@@ -237,10 +241,11 @@ class BlendSpace {
             if (e < 0 && rate > 0.05) best = std::min(best, -e / rate);
             if (!primitive && e > 0 && rate < -0.05) best = std::min(best, e / -rate);
         };
-        consider(ctx_.primitive->GetSkeleton(), true);
+        consider(Closest(pS), true);
         if (ctx_.partnersExact)
-            for (const blobtex::Primitive* j : ctx_.partners)
-                if (!Ignored(j)) consider(j->GetSkeleton(), false);
+            for (size_t i = 0; i < ctx_.partners.size(); ++i)
+                if (!Ignored(ctx_.partners[i]))
+                    consider(ctx_.partnerSamplers[i].Closest(pS), false);
         return best;
     }
 
@@ -254,9 +259,9 @@ class BlendSpace {
     double FirstSupportCrossing(const Vec3& a, const Vec3& b, const Curve& curve) const {
         if (!ctx_.partnersExact) return 1;
         double first = 1;
-        for (const blobtex::Primitive* j : ctx_.partners) {
-            if (Ignored(j)) continue;
-            const Skeleton& sk = j->GetSkeleton();
+        for (size_t i = 0; i < ctx_.partners.size(); ++i) {
+            if (Ignored(ctx_.partners[i])) continue;
+            const PrimitiveSampler& sk = ctx_.partnerSamplers[i];
             const auto outside = [&](const Vec3& p) {
                 const SkeletonQuery q = sk.Closest(p);
                 return q.distance - q.supportRadius;
@@ -264,9 +269,10 @@ class BlendSpace {
             const double ea = outside(a), eb = outside(b);
             if ((ea < 0) == (eb < 0)) continue;
             const double sign = ea < 0 ? 1 : -1;  // LocateEvent wants a rising function
-            first =
-                std::min(first, LocateEvent(sign * ea, sign * eb, 1e-9 * sk.MaxSupportRadius(),
-                                            [&](double t) { return sign * outside(curve(t)); }));
+            first = std::min(first,
+                             LocateEvent(sign * ea, sign * eb,
+                                         1e-9 * ctx_.partners[i]->GetSkeleton().MaxSupportRadius(),
+                                         [&](double t) { return sign * outside(curve(t)); }));
         }
         return first;
     }

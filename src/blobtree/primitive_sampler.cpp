@@ -10,6 +10,7 @@ PrimitiveSampler::PrimitiveSampler(const Primitive& primitive) : primitive_(&pri
     if (!primitive.GetKernel().CubicProfile(k_)) return;  // Kind::Other
     const Skeleton& s = primitive.GetSkeleton();
     const double R = s.MaxSupportRadius();
+    radius_ = R;
     invRSq_ = 1 / (R * R);
     strength_ = primitive.Strength();
     if (const auto* p = dynamic_cast<const PointSkeleton*>(&s)) {

@@ -28,6 +28,11 @@ TEST(PrimitiveSampler, AgreesWithPrimitiveSampleForEveryKernelAndSkeleton) {
             const FieldSample a = sampler.Sample(x), b = p->Sample(x);
             ASSERT_NEAR(a.value, b.value, 1e-13) << p->Kind() << " " << x;
             ASSERT_LT(glm::length(a.gradient - b.gradient), 1e-12) << p->Kind() << " " << x;
+            const SkeletonQuery qa = sampler.Closest(x), qb = p->GetSkeleton().Closest(x);
+            ASSERT_LT(glm::length(qa.closest - qb.closest), 1e-12) << p->Kind() << " " << x;
+            ASSERT_NEAR(qa.distance, qb.distance, 1e-12);
+            ASSERT_NEAR(qa.param, qb.param, 1e-12);
+            ASSERT_EQ(qa.supportRadius, qb.supportRadius);
         }
     }
     const NodeSampler sum(*s.model);

@@ -41,12 +41,31 @@ class PrimitiveSampler {
         return {strength_ * value, (strength_ * slope * 2 * invRSq_) * offset};
     }
 
+    // The skeleton query at p (the primitive's own space), as Skeleton::Closest gives it.
+    SkeletonQuery Closest(const Vec3& p) const noexcept {
+        SkeletonQuery q;
+        switch (kind_) {
+            case Kind::Point:
+                q.closest = a_;
+                break;
+            case Kind::Line:
+                q.param = std::clamp(glm::dot(p - a_, ab_) * invAbLengthSq_, 0.0, 1.0);
+                q.closest = a_ + q.param * ab_;
+                break;
+            default:
+                return primitive_->GetSkeleton().Closest(p);
+        }
+        q.distance = glm::length(p - q.closest);
+        q.supportRadius = radius_;
+        return q;
+    }
+
   private:
     enum class Kind { Point, Line, Other };
     Kind kind_ = Kind::Other;
     const Primitive* primitive_ = nullptr;
     Vec3 a_{0}, ab_{0};
-    double invAbLengthSq_ = 0, invRSq_ = 0, strength_ = 0;
+    double invAbLengthSq_ = 0, invRSq_ = 0, strength_ = 0, radius_ = 0;
     double k_[4] = {0, 0, 0, 0};
 };
 
