@@ -4,9 +4,5 @@
 # and with POV-Ray in the same run. Results: stdout (Markdown) and build/bench-render.json.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-SUDO=""
-if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
-command -v povray >/dev/null || { $SUDO apt-get update && $SUDO apt-get install -y --no-install-recommends povray; }
-cmake -S . -B build/release -G Ninja -DCMAKE_BUILD_TYPE=Release
-cmake --build build/release
+source scripts/povray-build.sh
 ./build/release/blobtex bench render --povray --json build/bench-render.json "$@"

@@ -5,10 +5,6 @@
 # `blobtex figure fig7`. Extra arguments go to it (e.g. --width 360 --height 480).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-SUDO=""
-if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
-command -v povray >/dev/null || { $SUDO apt-get update && $SUDO apt-get install -y --no-install-recommends povray; }
-cmake -S . -B build/release -G Ninja -DCMAKE_BUILD_TYPE=Release
-cmake --build build/release
+source scripts/povray-build.sh
 mkdir -p docs/figures
 ./build/release/blobtex figure fig7 -o docs/figures/fig7.png "$@"

@@ -28,6 +28,11 @@ std::optional<AuxiliarySurface> WorldAuxiliary(AuxiliarySurface g, const Primiti
     g.radius *= SpectralNorm(worldFromLocal.linear);
     return g;
 }
+MappingMethod MethodOf(TrajectoryStatus s) {
+    return s == TrajectoryStatus::Straight    ? MappingMethod::ClosedForm
+           : s == TrajectoryStatus::Converged ? MappingMethod::Trajectory
+                                              : MappingMethod::Fallback;
+}
 }  // namespace
 
 const char* MappingModeName(MappingMode m) {
@@ -104,9 +109,7 @@ PrimitiveMapping TextureMapper::MapOnAuxiliary(const AuxiliarySurface& g,
     m.uv = g.Map(t.end);
     m.steps = t.steps;
     m.end = t.end;
-    m.method = t.status == TrajectoryStatus::Straight    ? MappingMethod::ClosedForm
-               : t.status == TrajectoryStatus::Converged ? MappingMethod::Trajectory
-                                                         : MappingMethod::Fallback;
+    m.method = MethodOf(t.status);
     return m;
 }
 
@@ -131,9 +134,7 @@ PrimitiveMapping TextureMapper::MapUv(const Entry& e, const PrimitiveWeight& w,
         const TrajectoryResult t = TraceToSkeletonSurface(e.context, pWorld, trajectory_);
         p = t.endLocal;
         m.steps = t.steps;
-        m.method = t.status == TrajectoryStatus::Straight    ? MappingMethod::ClosedForm
-                   : t.status == TrajectoryStatus::Converged ? MappingMethod::Trajectory
-                                                             : MappingMethod::Fallback;
+        m.method = MethodOf(t.status);
     }
     m.uv = e.parametrization->Map(p);
     m.end = p;  // where the mapping was taken; Map() carries it out to L = 0

@@ -318,14 +318,14 @@ TrajectoryResult TraceToSkeletonSurface(const PrimitiveContext& ctx, const Vec3&
         r.endLocal = startLocal;
         return r;
     };
-    // After a step p → p1 along curve(t), t ∈ [0, 1] (the integrator's dense output), and
-    // exact(t) the point at t computed afresh (a shorter step): end on the event
-    // dist_C = R_C (located on the curve, the point then computed exactly: C's field is only C¹
-    // there, which spoils the dense output of a step across it), fall back if f_C rose (the
-    // path turned inward), or end early where the rest of the path is straight (the exact
-    // early exit). True when done.
-    // A boundary met within `slack` of a step's end is taken from the dense output: the part
-    // of the step beyond it is too short to spoil it (the error grows as its length squared).
+    // After a step p → p1 of length stepLength along curve(t), t ∈ [0, 1] (the integrator's
+    // dense output), with exact(t) the point at t computed afresh by a shorter step: end on
+    // the event dist_C = R_C, fall back if f_C rose (the path turned inward), or end early
+    // where the rest of the path is straight (the exact early exit). True when done.
+    // The event is located on the curve. C's field is only C¹ there, which spoils the dense
+    // output of a step across it, so the point is computed exactly — unless the event lies
+    // within `slack` of the step's end: the part beyond is then too short to matter (the error
+    // grows as its length squared). Support crossings below use the same slack.
     const double slack = 1e-3 * R;
     auto advance = [&](const Vec3& p1, const Vec3& f1, double k1, const auto& curve,
                        const auto& exact, double stepLength) {
@@ -384,7 +384,7 @@ TrajectoryResult TraceToSkeletonSurface(const PrimitiveContext& ctx, const Vec3&
         // h is the error-controlled step; a boundary predicted closer shortens this one step.
         const double ahead = space.DistanceToNextBoundary(p, f0);
         const bool aimed = ahead < h;
-        const double len = aimed ? std::max(ahead * (1 + 1e-3) + 1e-6 * R, 1e-6 * R) : h;
+        const double len = aimed ? ahead * (1 + 1e-3) + 1e-6 * R : h;  // just past it
         const DormandPrinceStep<Vec3> step = TakeDormandPrinceStep(direction, p, f0, len);
         const double endK = lastK;  // the step's last evaluation is at its end
         const double err = glm::length(step.error);
