@@ -32,11 +32,11 @@ AuxiliaryTrace TraceToAuxiliarySurface(const NodeSampler& model, double iso,
         samples += model.UncountedPerSample();
         const FieldSample s = model.Sample(x);
         const double len = glm::length(s.gradient);
-        const Vec3 nF = len > 0 ? -s.gradient / len : Vec3(0);
+        const Vec3 nF = len > 0 ? s.gradient * (-1 / len) : Vec3(0);  // one division
         const double w = AuxiliaryWeightAt(weight, s.value, iso);
         const Vec3 v = (1 - w) * nF + w * g.Outward(x);
         const double vl = glm::length(v);
-        return vl > 1e-300 ? v / vl : Vec3(0);
+        return vl > 1e-300 ? v * (1 / vl) : Vec3(0);
     };
     const auto fallback = [&] {
         r.status = TrajectoryStatus::Fallback;  // G's (u, v) at the start itself

@@ -208,7 +208,7 @@ class BlendSpace {
         const Vec3 v = (1 - k) * c.gradient + k * s.gradient;  // eq. 7, DESIGN.md §1
         const double len = glm::length(v);
         if (kOut) *kOut = c.value;
-        return len > 1e-300 ? -v / len : Vec3(0);
+        return len > 1e-300 ? v * (-1 / len) : Vec3(0);  // one division, not three
     }
     // §4.2: does the straight radial path from pS to C's L = 0 surface meet nothing but C?
     bool StraightFrom(const Vec3& pS) const {
@@ -327,6 +327,10 @@ TrajectoryResult TraceToSkeletonSurface(const PrimitiveContext& ctx, const Vec3&
     // within `slack` of the step's end: the part beyond is then too short to matter (the error
     // grows as its length squared). Support crossings below use the same slack.
     const double slack = 1e-3 * R;
+    // Every `exitEvery`-th step tests the early exit. Testing later loses nothing: once the
+    // radial path from a point misses the partners, so does that from every later point of
+    // it. Euler's tiny steps test once per 0.02 R of path (the test costs about a step).
+    int exitEvery = 1, sinceExitTest = 0;
     auto advance = [&](const Vec3& p1, const Vec3& f1, double k1, const auto& curve,
                        const auto& exact, double stepLength) {
         ++r.steps;
@@ -355,15 +359,19 @@ TrajectoryResult TraceToSkeletonSurface(const PrimitiveContext& ctx, const Vec3&
         f0 = f1;
         k0 = k1;
         if (path) path->push_back(p);
-        if (space.StraightFrom(p)) {
-            r.status = TrajectoryStatus::Converged;
-            r.endLocal = space.ToPrimitive(p);
-            return true;
+        if (++sinceExitTest >= exitEvery) {
+            sinceExitTest = 0;
+            if (space.StraightFrom(p)) {
+                r.status = TrajectoryStatus::Converged;
+                r.endLocal = space.ToPrimitive(p);
+                return true;
+            }
         }
         return false;
     };
     if (settings.integrator == TrajectoryIntegrator::Euler) {
         const double delta = settings.eulerStep;
+        exitEvery = std::clamp(static_cast<int>(0.02 * R / delta), 1, 1000);
         const int maxSteps =
             std::max(settings.maxSteps, static_cast<int>(settings.maxLengthScale * R / delta) + 1);
         while (r.steps < maxSteps) {
