@@ -60,6 +60,19 @@ void PrintSummary(const Scene& scene) {
         tex += ")";
     }
     std::printf("textures: %zu%s%s\n", scene.textures.size(), tex.empty() ? "" : ": ", tex.c_str());
+    std::printf("mapping: %s%s\n", MappingModeName(scene.mapping.value_or(MappingMode::Field)),
+                scene.mapping ? "" : " (default)");
+    if (const auto& g = scene.auxiliary.surface) {
+        char buf[256];
+        if (g->kind == AuxiliarySurface::Kind::Cylinder)
+            std::snprintf(buf, sizeof buf, "cylinder [%g, %g, %g] .. [%g, %g, %g], radius %g",
+                          g->from.x, g->from.y, g->from.z, g->to.x, g->to.y, g->to.z, g->radius);
+        else
+            std::snprintf(buf, sizeof buf, "sphere [%g, %g, %g], radius %g", g->center.x,
+                          g->center.y, g->center.z, g->radius);
+        std::printf("auxiliary: %s%s%s\n", buf, scene.auxiliary.texture.empty() ? "" : ", texture ",
+                    scene.auxiliary.texture.c_str());
+    }
     std::printf("ok\n");
 }
 

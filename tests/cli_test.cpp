@@ -25,6 +25,16 @@ TEST(CheckCommand, SummarisesTheDefaultScene) {
     EXPECT_NE(r.out.find("scene: <builtin:fig7c>"), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("primitives: 2 (line 1, point 1)"), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("support bounds:"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("mapping: field\n"), std::string::npos) << r.out;
+}
+
+TEST(CheckCommand, ShowsTheSceneMappingAndItsAuxiliarySurface) {
+    const test::CommandResult r = test::RunBlobtex("check fig7a");
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_NE(r.out.find("mapping: zonenschein-global\n"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("auxiliary: cylinder [0, -3.8, 0] .. [0, 3.2, 0], radius 2, texture fig7"),
+              std::string::npos)
+        << r.out;
 }
 
 TEST(ExamplesCommand, ListsAndPrintsParsableYaml) {
