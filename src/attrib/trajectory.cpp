@@ -138,9 +138,9 @@ class BlendSpace {
     // is accurate instead of rejected (its stages would otherwise see V = 0 past the event).
     FieldSample Primitive(const Vec3& pS) const {
         if (ctx_.blendToPrimitive.empty()) {  // the common case: C lives in S's space
-            ++samples_;
-            FieldSample s =
-                ctx_.sampler.primitive() ? ctx_.sampler.Sample(pS) : ctx_.primitive->Sample(pS);
+            const bool inlined = ctx_.sampler.primitive() && ctx_.sampler.Inline();
+            samples_ += inlined;  // Primitive::Sample counts itself
+            FieldSample s = inlined ? ctx_.sampler.Sample(pS) : ctx_.primitive->Sample(pS);
             if (s.gradient == Vec3(0)) s.gradient = OutsideGradient(pS);
             return s;
         }
@@ -194,7 +194,7 @@ class BlendSpace {
             double rest = 0;
             for (size_t i = 0; i < ctx_.partners.size(); ++i) {
                 if (Ignored(ctx_.partners[i])) continue;
-                ++samples_;
+                samples_ += ctx_.partnerSamplers[i].Inline();
                 const FieldSample js = ctx_.partnerSamplers[i].Sample(pS);
                 rest += js.value;
                 s.gradient += js.gradient;

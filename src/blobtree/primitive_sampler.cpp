@@ -39,6 +39,7 @@ void CollectTerms(const Node& n, std::vector<PrimitiveSampler>& out, bool& exact
 NodeSampler::NodeSampler(const Node& node) : node_(&node) {
     CollectTerms(node, terms_, inline_);
     if (!inline_) terms_.clear();
+    for (const PrimitiveSampler& t : terms_) uncounted_ += t.Inline();
 }
 
 }  // namespace blobtex

@@ -35,8 +35,14 @@ TEST(PrimitiveSampler, AgreesWithPrimitiveSampleForEveryKernelAndSkeleton) {
             ASSERT_EQ(qa.supportRadius, qb.supportRadius);
         }
     }
+    // Points and lines with cubic profiles are inline; the Blinn point and the cone are not
+    // (their Primitive::Sample counts itself).
+    EXPECT_TRUE(PrimitiveSampler(*s.primitives[0]).Inline());
+    EXPECT_TRUE(PrimitiveSampler(*s.primitives[2]).Inline());
+    EXPECT_FALSE(PrimitiveSampler(*s.primitives[3]).Inline());
+    EXPECT_FALSE(PrimitiveSampler(*s.primitives[4]).Inline());
     const NodeSampler sum(*s.model);
-    EXPECT_EQ(sum.UncountedPerSample(), 5u);
+    EXPECT_EQ(sum.UncountedPerSample(), 3u);
     for (int i = 0; i < 500; ++i) {
         const Vec3 x = rng.InBox(box);
         const FieldSample a = sum.Sample(x), b = s.model->Sample(x);

@@ -17,6 +17,8 @@ class PrimitiveSampler {
     explicit PrimitiveSampler(const Primitive& primitive);
 
     const Primitive* primitive() const { return primitive_; }
+    // Whether Sample is computed here (else it is Primitive::Sample, which counts itself).
+    bool Inline() const { return kind_ != Kind::Other; }
 
     // c·f and its gradient at p (the primitive's own space). Does not count evaluations.
     FieldSample Sample(const Vec3& p) const noexcept {
@@ -87,12 +89,13 @@ class NodeSampler {
     }
     // Primitive evaluations one Sample makes that Primitive::Sample does not count itself
     // (so that callers can add them to ThreadEvaluationCounters in one go).
-    size_t UncountedPerSample() const { return inline_ ? terms_.size() : 0; }
+    size_t UncountedPerSample() const { return uncounted_; }
 
   private:
     const Node* node_;
     bool inline_ = true;
     std::vector<PrimitiveSampler> terms_;
+    size_t uncounted_ = 0;  // the inline terms
 };
 
 }  // namespace blobtex
