@@ -17,11 +17,7 @@ constexpr size_t BvhThreshold = 8;
 
 // The box around `box` (in some local space) seen from the space `localFromOuter` maps out of.
 Box OuterBox(const Box& box, const Affine& localFromOuter) {
-    if (box.IsEmpty()) return box;
-    const Affine outerFromLocal = localFromOuter.Inverse();
-    Box out;
-    for (int i = 0; i < 8; ++i) out.Extend(outerFromLocal.Apply(box.Corner(i)));
-    return out;
+    return TransformBox(box, localFromOuter.Inverse());
 }
 
 }  // namespace

@@ -44,12 +44,15 @@ RegionBound TransformNode::BoundAlong(const Vec3& a, const Vec3& b) const noexce
     return r;
 }
 
-Box TransformNode::SupportBox() const {
-    const Box local = child_->SupportBox();
-    if (local.IsEmpty()) return local;
+Box TransformBox(const Box& box, const Affine& outerFromLocal) {
+    if (box.IsEmpty()) return box;
     Box b;
-    for (int i = 0; i < 8; ++i) b.Extend(worldFromLocal_.Apply(local.Corner(i)));
+    for (int i = 0; i < 8; ++i) b.Extend(outerFromLocal.Apply(box.Corner(i)));
     return b;
+}
+
+Box TransformNode::SupportBox() const {
+    return TransformBox(child_->SupportBox(), worldFromLocal_);
 }
 
 }  // namespace blobtex

@@ -4,8 +4,6 @@
 #include <cmath>
 
 #include "blobtex/blobtree/primitive.h"
-#include "blobtex/skeleton/line.h"
-#include "blobtex/skeleton/point.h"
 
 namespace blobtex {
 
@@ -107,34 +105,12 @@ std::optional<double> FirstRootBernstein(const Poly g, const double b[Degree + 1
 
 }  // namespace
 
-PolynomialSpans::PolynomialSpans(const SceneField& field)
-    : iso_(field.Iso()), tolerance_(1e-7 * field.Size()) {
-    terms_.resize(field.ItemCount());
-    polynomial_.assign(field.ItemCount(), 0);
-    for (uint32_t i = 0; i < field.ItemCount(); ++i) {
-        const auto* prim = dynamic_cast<const Primitive*>(&field.Item(i));
-        if (!prim) continue;
-        Term& t = terms_[i];
-        if (!prim->GetKernel().CubicProfile(t.k)) continue;
-        t.strength = prim->Strength();
-        if (const auto* p = dynamic_cast<const PointSkeleton*>(&prim->GetSkeleton())) {
-            t.a = t.b = p->Center();
-        } else if (const auto* l = dynamic_cast<const LineSkeleton*>(&prim->GetSkeleton())) {
-            t.line = true;
-            t.a = l->From();
-            t.b = l->To();
-        } else {
-            continue;
-        }
-        t.radiusSq =
-            prim->GetSkeleton().MaxSupportRadius() * prim->GetSkeleton().MaxSupportRadius();
-        polynomial_[i] = 1;
-    }
-}
+PolynomialSpans::PolynomialSpans(const CompiledField& field)
+    : field_(field), iso_(field.Iso()), tolerance_(1e-7 * field.Size()) {}
 
 bool PolynomialSpans::Applies(const std::vector<uint32_t>& active) const noexcept {
     for (uint32_t i : active)
-        if (!polynomial_[i]) return false;
+        if (!field_.Capsule(i)) return false;
     return true;
 }
 
@@ -147,9 +123,9 @@ std::optional<double> PolynomialSpans::FirstRoot(const Ray& ray, double a, doubl
     cuts_.push_back(a);
     cuts_.push_back(b);
     for (uint32_t i : active) {
-        const Term& t = terms_[i];
-        if (!t.line) continue;
-        const Vec3 axis = t.b - t.a;
+        const CompiledField::CapsuleTerm& t = *field_.Capsule(i);
+        if (t.IsPoint()) continue;
+        const Vec3& axis = t.ab;
         const double ll = glm::dot(axis, axis);
         const double du = glm::dot(d, axis) / ll, u0 = glm::dot(ray.origin - t.a, axis) / ll;
         if (du == 0) continue;
@@ -165,25 +141,25 @@ std::optional<double> PolynomialSpans::FirstRoot(const Ray& ray, double a, doubl
         const double tm = 0.5 * (t0 + t1);
         Poly g = {-iso_, 0, 0, 0, 0, 0, 0};
         for (uint32_t i : active) {
-            const Term& t = terms_[i];
+            const CompiledField::CapsuleTerm& t = *field_.Capsule(i);
             ++counters.fields;
             // r²(u) = |w + u d'|² with w, d' the offset and direction relative to the skeleton.
             Vec3 w = o - t.a, dd = d;
-            if (t.line) {
-                const Vec3 axis = t.b - t.a;
+            if (!t.IsPoint()) {
+                const Vec3& axis = t.ab;
                 const double ll = glm::dot(axis, axis);
                 const double proj = glm::dot(ray.At(tm) - t.a, axis) / ll;
                 if (proj > 1) {
-                    w = o - t.b;
+                    w = o - (t.a + t.ab);
                 } else if (proj >= 0) {  // perpendicular part only
                     const Vec3 u = axis / std::sqrt(ll);
                     w -= glm::dot(w, u) * u;
                     dd -= glm::dot(dd, u) * u;
                 }
             }
-            const double q[3] = {glm::dot(w, w) / t.radiusSq, 2 * glm::dot(w, dd) / t.radiusSq,
-                                 glm::dot(dd, dd) / t.radiusSq};
-            AddComposed(g, q, t.k, t.strength);
+            const double q[3] = {glm::dot(w, w) * t.invRSq, 2 * glm::dot(w, dd) * t.invRSq,
+                                 glm::dot(dd, dd) * t.invRSq};
+            AddComposed(g, q, t.k, 1.0);  // the strength is folded into k
         }
         double bern[Degree + 1];
         ToBernstein(g, t1 - t0, bern);

@@ -60,7 +60,7 @@ TEST(RayTracer, ThinLineIsNotSkippedAlongItsLength) {
     // centre's ray passes within the surface radius, and must hit.
     const double pixel = 2 * 10 * std::tan(20 * Pi / 180) / 300;
     const Scene scene = SceneFromYaml(ThinLineScene(2 * 0.6 * pixel));
-    const SceneField field(*scene.model, scene.iso);
+    const CompiledField field(*scene.model, scene.iso);
     const PinholeCamera camera(scene.camera, 300, 300);
     RayTracer tracer(field, Intersector::Segment);
     const int first = static_cast<int>(150 - 3 / pixel) + 2,
@@ -93,7 +93,7 @@ TEST(Renderer, ThinLineIsNotSkippedWithJitteredSamples) {
 
 TEST(RayTracer, GrazingRaysAtTheRimAgreeWithTheClosedForm) {
     const Scene scene = SceneFromYaml("model: {point: {center: [0, 0, 0], radius: 2}}");
-    const SceneField field(*scene.model, scene.iso);
+    const CompiledField field(*scene.model, scene.iso);
     for (Intersector mode : {Intersector::Segment, Intersector::Sphere}) {
         RayTracer tracer(field, mode);
         for (double rel : {1e-2, 1e-3, 1e-4}) {
@@ -115,7 +115,7 @@ class TracerAgreement : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(TracerAgreement, SegmentAndSphereTracingFindTheSameFirstHit) {
     const Scene scene = SceneFromYaml(GetParam());
-    const SceneField field(*scene.model, scene.iso);
+    const CompiledField field(*scene.model, scene.iso);
     RayTracer segment(field, Intersector::Segment), sphere(field, Intersector::Sphere);
     const uint64_t seed = 77;
     test::Rng rng(seed);
@@ -160,7 +160,7 @@ TEST(RayTracer, PolynomialFastPathAgreesWithSegmentTracing) {
                         "kernel: cubic}\n"
                         "    - point: {center: [-0.8, 0.9, -0.4], radius: 1.2}\n") +
             extra);
-        const SceneField field(*scene.model, scene.iso);
+        const CompiledField field(*scene.model, scene.iso);
         const PolynomialSpans polynomial(field);
         RayTracer segment(field, Intersector::Segment),
             exact(field, Intersector::Polynomial, &polynomial);

@@ -28,7 +28,7 @@ double Seconds(Clock::duration d) { return std::chrono::duration<double>(d).coun
 constexpr int TileSize = 16;
 
 struct ThreadState {
-    ThreadState(const SceneField& field, Intersector mode, const PolynomialSpans* polynomial)
+    ThreadState(const CompiledField& field, Intersector mode, const PolynomialSpans* polynomial)
         : tracer(field, mode, polynomial) {}
     RayTracer tracer;
     std::vector<PrimitiveWeight> weights;
@@ -45,7 +45,7 @@ struct SampleValue {
 
 class Integrator {
   public:
-    Integrator(const Scene& scene, const RenderSettings& settings, const SceneField& field)
+    Integrator(const Scene& scene, const RenderSettings& settings, const CompiledField& field)
         : scene_(scene),
           settings_(settings),
           field_(field),
@@ -143,7 +143,7 @@ class Integrator {
   private:
     const Scene& scene_;
     const RenderSettings& settings_;
-    const SceneField& field_;
+    const CompiledField& field_;
     TextureMapper mapper_;
     std::unordered_map<const Primitive*, size_t> index_;
     double epsilon_;
@@ -213,7 +213,7 @@ RenderResult Render(const Scene& scene, const RenderSettings& settings) {
     if (settings.threads > 0)
         limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
                                                       static_cast<size_t>(settings.threads));
-    const SceneField field(*scene.model, scene.iso);
+    const CompiledField field(*scene.model, scene.iso, settings.evaluator);
     const PolynomialSpans polynomial(field);
     const PinholeCamera camera(scene.camera, settings.width, settings.height);
     const Integrator integrator(scene, settings, field);

@@ -4,7 +4,9 @@
 // max(F_i, 0) / Σ max(F_j, 0), so for primitives w_i = c_i f_i / Σ c_j f_j.
 // Paper note: eq. 3 divides by the iso level L, which normalises only on the surface of a sum
 // of unit-strength primitives; dividing by the sum is identical there and exact everywhere.
-// Negative-strength children carve the surface but lend no attributes.
+// Negative-strength children carve the surface but lend no attributes. Nested sums are one
+// sum, for the shares too: the terms are those of the sum flattened through nested sums and
+// affine transforms (as the compiled field flattens it).
 #pragma once
 
 #include "blobtex/blobtree/composite.h"

@@ -20,6 +20,9 @@ inline Affine Compose(const Affine& a, const Affine& b) {
     return {a.linear * b.linear, a.linear * b.offset + a.offset};
 }
 
+// The box around `box` after the map `outerFromLocal` (the hull of its eight corners' images).
+Box TransformBox(const Box& box, const Affine& outerFromLocal);
+
 class TransformNode final : public Node {
   public:
     // Precondition: worldFromLocal is invertible.

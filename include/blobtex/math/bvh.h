@@ -11,6 +11,7 @@ namespace blobtex {
 
 class Bvh {
   public:
+    Bvh() = default;  // no items
     // Items are the indices of `boxes`; empty boxes are never returned.
     explicit Bvh(const std::vector<Box>& boxes);
 
@@ -24,6 +25,11 @@ class Bvh {
     // The smallest t ≥ tMin at which the ray is inside some item's box (within tMax), or
     // +infinity.
     double NextEntry(const Ray& ray, const Vec3& invDirection, double tMin, double tMax) const;
+
+    // Appends every item whose (closed) box contains p.
+    void Containing(const Vec3& p, std::vector<uint32_t>& out) const;
+    // Appends every item whose (closed) box overlaps `box`.
+    void Overlapping(const Box& box, std::vector<uint32_t>& out) const;
 
     const Box& Bounds() const;
 

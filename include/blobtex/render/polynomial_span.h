@@ -10,14 +10,14 @@
 #include <optional>
 #include <vector>
 
+#include "blobtex/blobtree/compiled_field.h"
 #include "blobtex/math/ray.h"
-#include "blobtex/render/scene_field.h"
 
 namespace blobtex {
 
 class PolynomialSpans {
   public:
-    explicit PolynomialSpans(const SceneField& field);
+    explicit PolynomialSpans(const CompiledField& field);
 
     // Whether every item in `active` has a polynomial form along rays.
     bool Applies(const std::vector<uint32_t>& active) const noexcept;
@@ -29,15 +29,7 @@ class PolynomialSpans {
                                     std::vector<double>& cuts) const;
 
   private:
-    struct Term {
-        bool line = false;
-        Vec3 a{0}, b{0};
-        double radiusSq = 1;
-        double strength = 1;
-        double k[4] = {0, 0, 0, 0};
-    };
-    std::vector<Term> terms_;  // per item (unused where not polynomial)
-    std::vector<uint8_t> polynomial_;
+    const CompiledField& field_;  // its capsule terms are the polynomial items
     double iso_, tolerance_;
 };
 

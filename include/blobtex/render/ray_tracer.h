@@ -16,9 +16,9 @@
 #include <optional>
 #include <vector>
 
+#include "blobtex/blobtree/compiled_field.h"
 #include "blobtex/math/ray.h"
 #include "blobtex/render/polynomial_span.h"
-#include "blobtex/render/scene_field.h"
 
 namespace blobtex {
 
@@ -35,7 +35,7 @@ class RayTracer {
   public:
     // `polynomial` is needed for Intersector::Polynomial (spans it does not apply to fall back
     // to segment tracing).
-    RayTracer(const SceneField& field, Intersector mode,
+    RayTracer(const CompiledField& field, Intersector mode,
               const PolynomialSpans* polynomial = nullptr)
         : field_(field), mode_(mode), polynomial_(polynomial) {}
 
@@ -52,7 +52,7 @@ class RayTracer {
     double Refine(const Ray& ray, double ta, double fa, double tb, double fb,
                   const std::vector<uint32_t>& active);
 
-    const SceneField& field_;
+    const CompiledField& field_;
     Intersector mode_;
     const PolynomialSpans* polynomial_;
     std::vector<Bvh::Crossing> crossings_;

@@ -25,6 +25,8 @@ struct RenderSettings {
     int threads = 0;  // 0: all cores
     uint64_t seed = 0;
     Intersector intersector = Intersector::Segment;
+    // Compiled (default) or Tree: the reference the compiled field is tested against.
+    FieldEvaluator evaluator = FieldEvaluator::Compiled;
     Filter filter = Filter::Box;
     Aov aov = Aov::None;
     MappingMode mapping = MappingMode::Field;

@@ -1,0 +1,131 @@
+// The BlobTree compiled once into a flat form for the hot loops: the ray tracer, the eq.-7
+// trajectories, probes and (later) the mesher all evaluate this, not the tree.
+//
+// Compilation walks the tree once. Every maximal sum (eq. 1 is associative, and so are the
+// eq.-3 shares) is flattened into one list of *items* whose values add up to F. Affine
+// transforms on the way are folded into the items below them:
+// - a point or line primitive with a polynomial profile (soft, cubic kernels) under rigid or
+//   uniformly scaled transforms becomes a *capsule term* in world space — centre or end points
+//   moved, support radius scaled — stored with its kernel coefficients (strength folded in) in
+//   one contiguous array, and evaluated inline: no virtual call, no allocation;
+// - any other primitive is a *primitive item* evaluated through its own skeleton, with the
+//   folded affine map applied to the query point (and the chain rule to the gradient);
+// - a node the flat form cannot express (CSG, Ricci, warps, controlled blends) is a *subtree
+//   item*, evaluated through the tree below it.
+// A BVH over the items' support boxes gives, for a ray or a point, the few items that can be
+// non-zero there; items whose field can be non-zero outside their box (intersection,
+// difference) are always active.
+//
+// One evaluator gives value, gradient and eq.-3 shares in one pass (Shade); one gives value and
+// Lipschitz bounds along a segment (BoundAlong); PolynomialSpans reads the capsule terms. All of
+// them count primitive evaluations in ThreadEvaluationCounters(), the one counter.
+//
+// FieldEvaluator::Tree builds the same items without folding anything (every item is a node of
+// the tree, evaluated through it): the reference the compiled form is tested against.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "blobtex/blobtree/node.h"
+#include "blobtex/blobtree/transform.h"
+#include "blobtex/math/bvh.h"
+
+namespace blobtex {
+
+enum class FieldEvaluator { Compiled, Tree };
+
+class CompiledField {
+  public:
+    CompiledField(const Node& root, double iso,
+                  FieldEvaluator evaluator = FieldEvaluator::Compiled);
+
+    enum class ItemKind : uint8_t { Capsule, Primitive, Subtree };
+
+    // A point (a == b) or line primitive in world space with a cubic profile in s = r²/R²:
+    // c·f = Σ k_i s^i for s < 1 (strength c folded into k).
+    struct CapsuleTerm {
+        Vec3 a{0}, ab{0};          // from, to - from (ab = 0 for a point)
+        double invAbLengthSq = 0;  // 1/|ab|² (0 for a point: the projection is then a)
+        double radius = 0, invRSq = 0;
+        double k[4] = {0, 0, 0, 0};
+        double peak = 0;       // the distance where |df/dr| peaks
+        double lipschitz = 0;  // |c| max |df/dr|
+        bool IsPoint() const { return invAbLengthSq == 0; }
+    };
+
+    double Iso() const { return iso_; }
+    FieldEvaluator Evaluator() const { return evaluator_; }
+    const Box& Bounds() const { return bounds_; }
+    // The diagonal of the bounds: the scale for tolerances.
+    double Size() const { return size_; }
+    size_t ItemCount() const { return items_.size(); }
+    ItemKind Kind(uint32_t i) const { return items_[i].kind; }
+    // The tree node an item stands for (a primitive or a subtree, below the folded transforms).
+    const Node& ItemNode(uint32_t i) const { return *items_[i].node; }
+    // The capsule term of item i, or null when it is not one.
+    const CapsuleTerm* Capsule(uint32_t i) const {
+        return items_[i].kind == ItemKind::Capsule ? &capsules_[items_[i].index] : nullptr;
+    }
+    size_t CapsuleCount() const { return capsules_.size(); }
+    const Bvh& GetBvh() const { return bvh_; }
+    // Items that are active everywhere (not in the BVH).
+    const std::vector<uint32_t>& AlwaysActive() const { return alwaysActive_; }
+    // A bound of |∇F| everywhere: Σ of the items' bounds over the whole scene (sphere tracing).
+    double GlobalLipschitz() const { return globalLipschitz_; }
+    // A typical item support size (median box diagonal), for the ray marcher's windows.
+    double TypicalItemSize() const { return typicalItemSize_; }
+
+    // --- over a given active set (exact where the other items are zero) ----------------
+    double Value(const Vec3& p, const std::vector<uint32_t>& active) const noexcept;
+    RegionBound BoundAlong(const Vec3& a, const Vec3& b,
+                           const std::vector<uint32_t>& active) const noexcept;
+    // F, ∇F and the eq.-3 weights at p (the same as AttributeWeights(root, p)) in one pass.
+    FieldSample Shade(const Vec3& p, const std::vector<uint32_t>& active,
+                      std::vector<PrimitiveWeight>& weights) const;
+
+    // --- anywhere: the active set from the BVH ------------------------------------------
+    // The items that can be non-zero at p.
+    void ActiveAt(const Vec3& p, std::vector<uint32_t>& active) const;
+    double Value(const Vec3& p) const;
+    FieldSample Sample(const Vec3& p) const;
+    FieldSample Shade(const Vec3& p, std::vector<PrimitiveWeight>& weights) const;
+
+    // The ray's parameter interval inside item i's support, tightened from its box to the
+    // exact sphere or capsule for capsule terms; false if the ray misses it.
+    bool ClipToSupport(uint32_t i, const Ray& ray, double* t0, double* t1) const noexcept;
+
+  private:
+    struct Item {
+        ItemKind kind = ItemKind::Subtree;
+        uint32_t index = 0;   // into capsules_ for capsule terms
+        uint32_t affine = 0;  // into affines_: world to the node's own space (0: identity)
+        const Node* node = nullptr;
+        const Primitive* primitive = nullptr;  // the node, when it is a primitive
+    };
+    struct FoldedAffine {
+        Affine localFromWorld;
+        double stretch = 1;  // ‖linear part‖₂
+    };
+    void Flatten(const Node& n, uint32_t affine);
+    void AddItem(const Node& n, uint32_t affine);
+    FieldSample SampleItem(const Item& item, const Vec3& p) const noexcept;
+    double ValueItem(const Item& item, const Vec3& p) const noexcept;
+    RegionBound BoundItem(const Item& item, const Vec3& a, const Vec3& b) const noexcept;
+    Box ItemBox(const Item& item) const;
+
+    double iso_;
+    FieldEvaluator evaluator_;
+    bool rootIsSum_ = false;  // else the one item is the root (below its transforms)
+    std::vector<Item> items_;
+    std::vector<CapsuleTerm> capsules_;
+    std::vector<FoldedAffine> affines_;
+    std::vector<uint32_t> alwaysActive_;
+    Bvh bvh_;
+    Box bounds_;
+    double size_ = 1;
+    double globalLipschitz_ = 0;
+    double typicalItemSize_ = 1;
+};
+
+}  // namespace blobtex

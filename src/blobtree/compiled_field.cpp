@@ -1,0 +1,377 @@
+#include "blobtex/blobtree/compiled_field.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "blobtex/blobtree/primitive.h"
+#include "blobtex/blobtree/sum_blend.h"
+#include "blobtex/skeleton/line.h"
+#include "blobtex/skeleton/point.h"
+#include "blobtex/skeleton/segment_geometry.h"
+
+namespace blobtex {
+
+namespace {
+
+// The uniform scale σ of a similarity (Aᵀ A = σ² I), or 0 when A is not one. Folding a
+// capsule needs distances to scale uniformly: r_world = r_local / σ.
+double SimilarityScale(const Mat3& a) {
+    const Mat3 ata = glm::transpose(a) * a;
+    const double s2 = (ata[0][0] + ata[1][1] + ata[2][2]) / 3;
+    if (!(s2 > 0)) return 0;
+    for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j)
+            if (std::abs(ata[i][j] - (i == j ? s2 : 0.0)) > 1e-12 * s2) return 0;
+    return std::sqrt(s2);
+}
+
+// c·f and its gradient for a capsule term: the closest point of the segment (the point itself
+// when ab = 0), then the cubic profile in s.
+inline FieldSample CapsuleSample(const CompiledField::CapsuleTerm& c, const Vec3& p) noexcept {
+    const Vec3 d = p - c.a;
+    const double t = std::clamp(glm::dot(d, c.ab) * c.invAbLengthSq, 0.0, 1.0);
+    const Vec3 offset = d - t * c.ab;
+    const double s = LengthSquared(offset) * c.invRSq;
+    if (s >= 1) return {};
+    const double value = c.k[0] + s * (c.k[1] + s * (c.k[2] + s * c.k[3]));
+    const double slope = c.k[1] + s * (2 * c.k[2] + s * (3 * c.k[3]));
+    return {value, (slope * 2 * c.invRSq) * offset};
+}
+
+inline double CapsuleValue(const CompiledField::CapsuleTerm& c, const Vec3& p) noexcept {
+    const Vec3 d = p - c.a;
+    const double t = std::clamp(glm::dot(d, c.ab) * c.invAbLengthSq, 0.0, 1.0);
+    const double s = LengthSquared(d - t * c.ab) * c.invRSq;
+    return s >= 1 ? 0.0 : c.k[0] + s * (c.k[1] + s * (c.k[2] + s * c.k[3]));
+}
+
+// Distance from p to the capsule's skeleton.
+inline double CapsuleDistance(const CompiledField::CapsuleTerm& c, const Vec3& p) noexcept {
+    const Vec3 d = p - c.a;
+    const double t = std::clamp(glm::dot(d, c.ab) * c.invAbLengthSq, 0.0, 1.0);
+    return glm::length(d - t * c.ab);
+}
+
+// Value and Lipschitz bounds of a capsule term along [a, b], from the exact range of distances
+// (the distance to a convex skeleton is convex along a segment: its maximum is at an end).
+RegionBound CapsuleBound(const CompiledField::CapsuleTerm& c, const Vec3& a,
+                         const Vec3& b) noexcept {
+    const double dLo = detail::SegmentSegmentDistance(a, b, c.a, c.a + c.ab);
+    if (dLo >= c.radius) return {Interval(0), 0};
+    const double dHi = std::max(CapsuleDistance(c, a), CapsuleDistance(c, b));
+    const auto value = [&](double r) {
+        const double s = r * r * c.invRSq;
+        return s >= 1 ? 0.0 : c.k[0] + s * (c.k[1] + s * (c.k[2] + s * c.k[3]));
+    };
+    const auto slope = [&](double r) {  // |d(c f)/dr| = |h'(s)| 2r/R²
+        const double s = r * r * c.invRSq;
+        if (s >= 1) return 0.0;
+        return std::abs((c.k[1] + s * (2 * c.k[2] + s * (3 * c.k[3]))) * 2 * r * c.invRSq);
+    };
+    const double v0 = value(dHi), v1 = value(dLo);  // f decreases with r; c < 0 flips it
+    RegionBound out{Interval(std::min(v0, v1), std::max(v0, v1)), c.lipschitz};
+    // |f'| rises up to the peak distance and falls after it.
+    if (dHi <= c.peak) out.lipschitz = std::min(c.lipschitz, slope(dHi) * (1 + 1e-12));
+    if (dLo >= c.peak) out.lipschitz = std::min(c.lipschitz, slope(dLo) * (1 + 1e-12));
+    return out;
+}
+
+}  // namespace
+
+CompiledField::CompiledField(const Node& root, double iso, FieldEvaluator evaluator)
+    : iso_(iso), evaluator_(evaluator) {
+    affines_.push_back({});  // index 0: the identity
+    Flatten(root, 0);
+    std::vector<Box> boxes;
+    boxes.reserve(items_.size());
+    std::vector<double> sizes;
+    sizes.reserve(items_.size());
+    for (uint32_t i = 0; i < items_.size(); ++i) {
+        const Box b = ItemBox(items_[i]);
+        bounds_.Extend(b);
+        if (!b.IsEmpty()) sizes.push_back(2 * b.HalfDiagonal());
+        if (items_[i].node->VanishesOutsideSupport()) {
+            boxes.push_back(b);
+        } else {
+            alwaysActive_.push_back(i);
+            boxes.push_back(Box::Empty());  // the BVH skips empty boxes
+        }
+    }
+    bvh_ = Bvh(boxes);
+    size_ = bounds_.IsEmpty() ? 1.0 : std::max(2 * bounds_.HalfDiagonal(), 1e-12);
+    if (!sizes.empty()) {
+        std::nth_element(sizes.begin(), sizes.begin() + static_cast<long>(sizes.size() / 2),
+                         sizes.end());
+        typicalItemSize_ = sizes[sizes.size() / 2];
+    }
+    const Vec3 all = bounds_.IsEmpty() ? Vec3(0) : bounds_.Center();
+    const double allRadius = bounds_.IsEmpty() ? 0 : bounds_.HalfDiagonal();
+    for (const Item& item : items_) {
+        if (item.kind == ItemKind::Capsule) {
+            globalLipschitz_ += capsules_[item.index].lipschitz;
+        } else {
+            const FoldedAffine& f = affines_[item.affine];
+            globalLipschitz_ +=
+                f.stretch *
+                item.node->LipschitzBound(Ball{f.localFromWorld.Apply(all), allRadius * f.stretch});
+        }
+    }
+}
+
+void CompiledField::Flatten(const Node& n, uint32_t affine) {
+    if (dynamic_cast<const SumBlend*>(&n)) {  // nested sums are one sum (eq. 1)
+        rootIsSum_ = true;
+        n.ForEachChild([&](const Node& c) { Flatten(c, affine); });
+        return;
+    }
+    if (evaluator_ == FieldEvaluator::Compiled) {
+        if (const auto* t = dynamic_cast<const TransformNode*>(&n)) {
+            // F(p) = G(A p): the child's items see the composed map.
+            const Affine composed = Compose(t->LocalFromWorld(), affines_[affine].localFromWorld);
+            affines_.push_back({composed, SpectralNorm(composed.linear)});
+            const uint32_t index = static_cast<uint32_t>(affines_.size() - 1);
+            n.ForEachChild([&](const Node& c) { Flatten(c, index); });
+            return;
+        }
+    }
+    AddItem(n, affine);
+}
+
+void CompiledField::AddItem(const Node& n, uint32_t affine) {
+    Item item;
+    item.node = &n;
+    item.affine = affine;
+    item.primitive = dynamic_cast<const Primitive*>(&n);
+    item.kind = item.primitive ? ItemKind::Primitive : ItemKind::Subtree;
+    double k[4];
+    if (evaluator_ == FieldEvaluator::Compiled && item.primitive &&
+        item.primitive->GetKernel().CubicProfile(k)) {
+        const Skeleton& sk = item.primitive->GetSkeleton();
+        const auto* point = dynamic_cast<const PointSkeleton*>(&sk);
+        const auto* line = dynamic_cast<const LineSkeleton*>(&sk);
+        const FoldedAffine& f = affines_[affine];
+        const double sigma = SimilarityScale(f.localFromWorld.linear);
+        if ((point || line) && sigma > 0) {
+            const Affine worldFromLocal = f.localFromWorld.Inverse();
+            CapsuleTerm c;
+            c.a = worldFromLocal.Apply(point ? point->Center() : line->From());
+            c.ab = point ? Vec3(0) : worldFromLocal.Apply(line->To()) - c.a;
+            c.invAbLengthSq = point ? 0.0 : 1 / glm::dot(c.ab, c.ab);
+            const double Rlocal = sk.MaxSupportRadius();
+            c.radius = Rlocal / sigma;  // r_world = r_local / σ
+            c.invRSq = 1 / (c.radius * c.radius);
+            const double strength = item.primitive->Strength();
+            for (int i = 0; i < 4; ++i) c.k[i] = strength * k[i];
+            const Kernel& kernel = item.primitive->GetKernel();
+            c.peak = kernel.PeakSlopeDistance(c.radius);
+            c.lipschitz = std::abs(strength) * kernel.Lipschitz(c.radius);
+            item.kind = ItemKind::Capsule;
+            item.index = static_cast<uint32_t>(capsules_.size());
+            capsules_.push_back(c);
+        }
+    }
+    items_.push_back(item);
+}
+
+Box CompiledField::ItemBox(const Item& item) const {
+    if (item.kind == ItemKind::Capsule) {
+        const CapsuleTerm& c = capsules_[item.index];
+        Box b;
+        b.Extend(c.a);
+        b.Extend(c.a + c.ab);
+        return b.Expanded(c.radius);
+    }
+    const Box local = item.node->SupportBox();
+    if (item.affine == 0 || local.IsEmpty()) return local;
+    return TransformBox(local, affines_[item.affine].localFromWorld.Inverse());
+}
+
+FieldSample CompiledField::SampleItem(const Item& item, const Vec3& p) const noexcept {
+    if (item.kind == ItemKind::Capsule) return CapsuleSample(capsules_[item.index], p);
+    if (item.affine == 0) return item.node->Sample(p);
+    const FoldedAffine& f = affines_[item.affine];
+    FieldSample s = item.node->Sample(f.localFromWorld.Apply(p));
+    s.gradient = glm::transpose(f.localFromWorld.linear) * s.gradient;  // chain rule
+    return s;
+}
+
+double CompiledField::ValueItem(const Item& item, const Vec3& p) const noexcept {
+    if (item.kind == ItemKind::Capsule) return CapsuleValue(capsules_[item.index], p);
+    if (item.affine == 0) return item.node->Value(p);
+    return item.node->Value(affines_[item.affine].localFromWorld.Apply(p));
+}
+
+RegionBound CompiledField::BoundItem(const Item& item, const Vec3& a,
+                                     const Vec3& b) const noexcept {
+    if (item.kind == ItemKind::Capsule) return CapsuleBound(capsules_[item.index], a, b);
+    if (item.affine == 0) return item.node->BoundAlong(a, b);
+    // Affine maps keep a segment a segment; |∇F| = |Aᵀ ∇G| ≤ ‖A‖₂ |∇G|.
+    const FoldedAffine& f = affines_[item.affine];
+    RegionBound r = item.node->BoundAlong(f.localFromWorld.Apply(a), f.localFromWorld.Apply(b));
+    r.lipschitz *= f.stretch;
+    return r;
+}
+
+double CompiledField::Value(const Vec3& p, const std::vector<uint32_t>& active) const noexcept {
+    double f = 0;
+    uint64_t inlined = 0;
+    for (uint32_t i : active) {
+        const Item& item = items_[i];
+        inlined += item.kind == ItemKind::Capsule;
+        f += ValueItem(item, p);
+    }
+    ThreadEvaluationCounters().fields += inlined;  // the others count themselves
+    return f;
+}
+
+RegionBound CompiledField::BoundAlong(const Vec3& a, const Vec3& b,
+                                      const std::vector<uint32_t>& active) const noexcept {
+    RegionBound sum;
+    uint64_t inlined = 0;
+    for (uint32_t i : active) {
+        const Item& item = items_[i];
+        inlined += item.kind == ItemKind::Capsule;
+        const RegionBound bound = BoundItem(item, a, b);
+        sum.value += bound.value;
+        sum.lipschitz += bound.lipschitz;
+    }
+    ThreadEvaluationCounters().bounds += inlined;
+    return sum;
+}
+
+FieldSample CompiledField::Shade(const Vec3& p, const std::vector<uint32_t>& active,
+                                 std::vector<PrimitiveWeight>& weights) const {
+    weights.clear();
+    FieldSample sum;
+    double total = 0;
+    thread_local std::vector<double> values;
+    values.clear();
+    uint64_t inlined = 0;
+    for (uint32_t i : active) {
+        const Item& item = items_[i];
+        inlined += item.kind == ItemKind::Capsule;
+        const FieldSample s = SampleItem(item, p);
+        sum.value += s.value;
+        sum.gradient += s.gradient;
+        values.push_back(s.value);
+        total += std::max(0.0, s.value);
+    }
+    ThreadEvaluationCounters().fields += inlined;
+    if (!rootIsSum_) {  // one item, the root itself: it hands out its own weights
+        if (!active.empty()) {
+            const Item& item = items_[active[0]];
+            const Vec3 local = item.affine == 0 ? p : affines_[item.affine].localFromWorld.Apply(p);
+            item.node->AccumulateWeights(local, 1.0, weights);
+        }
+        return sum;
+    }
+    if (!(total > 0)) return sum;
+    // eq. 3: shares c_i f_i / Σ c_j f_j over the positive terms; a subtree splits its share.
+    for (size_t k = 0; k < active.size(); ++k) {
+        if (!(values[k] > 0)) continue;
+        const Item& item = items_[active[k]];
+        const Vec3 local = item.affine == 0 ? p : affines_[item.affine].localFromWorld.Apply(p);
+        if (item.primitive) {
+            weights.push_back({item.primitive, values[k] / total, local});
+        } else {
+            item.node->AccumulateWeights(local, values[k] / total, weights);
+        }
+    }
+    return sum;
+}
+
+void CompiledField::ActiveAt(const Vec3& p, std::vector<uint32_t>& active) const {
+    active = alwaysActive_;
+    bvh_.Containing(p, active);
+}
+
+double CompiledField::Value(const Vec3& p) const {
+    thread_local std::vector<uint32_t> active;
+    ActiveAt(p, active);
+    return Value(p, active);
+}
+
+FieldSample CompiledField::Sample(const Vec3& p) const {
+    thread_local std::vector<uint32_t> active;
+    ActiveAt(p, active);
+    FieldSample sum;
+    uint64_t inlined = 0;
+    for (uint32_t i : active) {
+        inlined += items_[i].kind == ItemKind::Capsule;
+        const FieldSample s = SampleItem(items_[i], p);
+        sum.value += s.value;
+        sum.gradient += s.gradient;
+    }
+    ThreadEvaluationCounters().fields += inlined;
+    return sum;
+}
+
+FieldSample CompiledField::Shade(const Vec3& p, std::vector<PrimitiveWeight>& weights) const {
+    thread_local std::vector<uint32_t> active;
+    ActiveAt(p, active);
+    return Shade(p, active, weights);
+}
+
+namespace {
+// The ray's interval inside the ball |x - c| < R, if any.
+bool RayBall(const Ray& ray, const Vec3& c, double R, double* t0, double* t1) {
+    const Vec3 oc = ray.origin - c;
+    const double b = glm::dot(oc, ray.direction);
+    const double disc = b * b - (glm::dot(oc, oc) - R * R);
+    if (disc <= 0) return false;
+    const double h = std::sqrt(disc);
+    *t0 = -b - h;
+    *t1 = -b + h;
+    return true;
+}
+}  // namespace
+
+bool CompiledField::ClipToSupport(uint32_t i, const Ray& ray, double* t0,
+                                  double* t1) const noexcept {
+    const CapsuleTerm* c = Capsule(i);
+    if (!c) return true;
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo, s0, s1;
+    // A capsule is convex: its interval is the hull of those of its parts.
+    if (RayBall(ray, c->a, c->radius, &s0, &s1)) lo = std::min(lo, s0), hi = std::max(hi, s1);
+    if (!c->IsPoint()) {
+        const Vec3 b = c->a + c->ab;
+        if (RayBall(ray, b, c->radius, &s0, &s1)) lo = std::min(lo, s0), hi = std::max(hi, s1);
+        // The finite cylinder: |w - (w·u)u| < R with w = x - a, and 0 < w·u < l.
+        const double l = glm::length(c->ab);
+        const Vec3 u = c->ab / l;
+        const Vec3 w0 = ray.origin - c->a;
+        const double du = glm::dot(ray.direction, u), wu = glm::dot(w0, u);
+        const Vec3 dp = ray.direction - du * u, wp = w0 - wu * u;
+        const double A = glm::dot(dp, dp), B = glm::dot(wp, dp),
+                     C = glm::dot(wp, wp) - c->radius * c->radius;
+        double c0 = -std::numeric_limits<double>::infinity(), c1 = -c0;
+        bool ok = true;
+        if (A > 1e-300) {
+            const double disc = B * B - A * C;
+            if (disc <= 0) {
+                ok = false;
+            } else {
+                const double h = std::sqrt(disc);
+                c0 = (-B - h) / A;
+                c1 = (-B + h) / A;
+            }
+        } else if (C >= 0) {
+            ok = false;  // parallel to the axis, outside the cylinder
+        }
+        if (ok && du != 0) {
+            double e0 = -wu / du, e1 = (l - wu) / du;
+            if (e0 > e1) std::swap(e0, e1);
+            c0 = std::max(c0, e0);
+            c1 = std::min(c1, e1);
+        } else if (ok && (wu <= 0 || wu >= l)) {
+            ok = false;
+        }
+        if (ok && c0 < c1) lo = std::min(lo, c0), hi = std::max(hi, c1);
+    }
+    *t0 = std::max(*t0, lo);
+    *t1 = std::min(*t1, hi);
+    return *t0 < *t1;
+}
+
+}  // namespace blobtex
