@@ -13,24 +13,17 @@ double AuxiliaryWeightAt(AuxiliaryWeight policy, double F, double iso) noexcept 
     return policy == AuxiliaryWeight::Linear ? w : w * w * (3 - 2 * w);
 }
 
-AuxiliaryTrace TraceToAuxiliarySurface(const NodeSampler& model, double iso,
+AuxiliaryTrace TraceToAuxiliarySurface(const CompiledField& model, double iso,
                                        const AuxiliarySurface& g, const Vec3& start,
                                        const TrajectorySettings& settings, AuxiliaryWeight weight,
                                        std::vector<Vec3>* path) {
-    // Inline samples are counted as field evaluations once, when the trace returns.
-    uint64_t samples = 0;
-    struct Count {
-        uint64_t& n;
-        ~Count() { ThreadEvaluationCounters().fields += n; }
-    } count{samples};
     AuxiliaryTrace r;
     r.end = start;
     if (path) path->assign(1, start);
     if (!(g.Event(start) < 0)) return r;  // already on or outside G
     // dp/ds = normalize((1 - w) n_F + w n_G) (DESIGN.md §2); zero where both vanish.
     const auto direction = [&](const Vec3& x) {
-        samples += model.UncountedPerSample();
-        const FieldSample s = model.Sample(x);
+        const FieldSample s = model.Sample(x);  // counts its evaluations
         const double len = glm::length(s.gradient);
         const Vec3 nF = len > 0 ? s.gradient * (-1 / len) : Vec3(0);  // one division
         const double w = AuxiliaryWeightAt(weight, s.value, iso);

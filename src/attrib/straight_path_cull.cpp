@@ -22,63 +22,44 @@ Box OuterBox(const Box& box, const Affine& localFromOuter) {
 
 }  // namespace
 
-StraightPathCull::StraightPathCull(const std::vector<const Node*>& pathFromBlend) {
-    const auto* c = dynamic_cast<const Primitive*>(pathFromBlend.back());
-    usable_ = c && c->Strength() > 0;
-    Affine localFromBlend;
-    bool identity = true;
+StraightPathCull::Siblings::Siblings(const Node& node, const Affine& localFromBlend,
+                                     bool inBlendSpace)
+    : localFromBlend_(localFromBlend), inBlendSpace_(inBlendSpace) {
     std::vector<Box> boxes;
     std::vector<Other> bounded, unbounded;
-    for (size_t k = 0; k + 1 < pathFromBlend.size() && usable_; ++k) {
-        const Node* n = pathFromBlend[k];
-        const Node* next = pathFromBlend[k + 1];
-        if (const auto* t = dynamic_cast<const TransformNode*>(n)) {
-            localFromBlend = Compose(t->LocalFromWorld(), localFromBlend);
-            identity = false;
-            continue;
+    node.ForEachChild([&](const Node& child) {
+        const Other o{&child, dynamic_cast<const Primitive*>(&child)};
+        if (child.VanishesOutsideSupport()) {
+            bounded.push_back(o);
+            boxes.push_back(OuterBox(child.SupportBox(), localFromBlend));
+        } else {
+            unbounded.push_back(o);  // may be negative anywhere: always asked
         }
-        const auto* csg = dynamic_cast<const CsgNode*>(n);
-        const bool passes =
-            dynamic_cast<const SumBlend*>(n) || dynamic_cast<const RicciBlend*>(n) ||
-            dynamic_cast<const ControlledBlend*>(n) || (csg && csg->Op() == CsgOp::Union);
-        if (!passes) {  // intersection, difference, warp
-            usable_ = false;
-            break;
-        }
-        n->ForEachChild([&](const Node& child) {
-            if (&child == next) return;
-            Other o{&child, dynamic_cast<const Primitive*>(&child), localFromBlend, identity};
-            if (child.VanishesOutsideSupport()) {
-                bounded.push_back(o);
-                boxes.push_back(OuterBox(child.SupportBox(), localFromBlend));
-            } else {
-                unbounded.push_back(o);  // may be negative anywhere: always asked
-            }
-        });
-    }
-    // Others with supports first (indices match `boxes`), then the rest.
+    });
+    // Children with supports first (indices match `boxes`), then the rest.
     others_ = std::move(bounded);
     if (others_.size() > BvhThreshold) bvh_ = std::make_unique<Bvh>(boxes);
     boundedCount_ = others_.size();
     others_.insert(others_.end(), unbounded.begin(), unbounded.end());
 }
 
-bool StraightPathCull::OtherMisses(const Other& o, const Vec3& a, const Vec3& b) const {
-    const Vec3 la = o.inBlendSpace ? a : o.localFromBlend.Apply(a);
-    const Vec3 lb = o.inBlendSpace ? b : o.localFromBlend.Apply(b);
+bool StraightPathCull::Siblings::OtherMisses(const Other& o, const Vec3& a, const Vec3& b) const {
+    const Vec3 la = inBlendSpace_ ? a : localFromBlend_.Apply(a);
+    const Vec3 lb = inBlendSpace_ ? b : localFromBlend_.Apply(b);
     if (o.primitive) return !o.primitive->GetSkeleton().SegmentMeetsSupport(la, lb);
     const Interval v = o.node->BoundAlong(la, lb).value;
     return v.lo >= 0 && v.hi <= 0;  // exactly zero all along
 }
 
-bool StraightPathCull::Misses(const Vec3& a, const Vec3& b,
-                              const std::vector<const Primitive*>* ignored) const {
+bool StraightPathCull::Siblings::Miss(const Vec3& a, const Vec3& b, const Node* skip,
+                                      const std::vector<const Primitive*>* ignored) const {
     const auto skipped = [&](const Other& o) {
-        return ignored && o.primitive &&
-               std::find(ignored->begin(), ignored->end(), o.primitive) != ignored->end();
+        return o.node == skip ||
+               (ignored && o.primitive &&
+                std::find(ignored->begin(), ignored->end(), o.primitive) != ignored->end());
     };
     for (size_t i = boundedCount_; i < others_.size(); ++i)
-        if (!OtherMisses(others_[i], a, b)) return false;
+        if (!skipped(others_[i]) && !OtherMisses(others_[i], a, b)) return false;
     const double length = glm::length(b - a);
     if (!bvh_ || !(length > 0)) {
         for (size_t i = 0; i < boundedCount_; ++i)
@@ -93,6 +74,51 @@ bool StraightPathCull::Misses(const Vec3& a, const Vec3& b,
         const Other& o = others_[c.item];
         if (!skipped(o) && !OtherMisses(o, a, b)) return false;
     }
+    return true;
+}
+
+StraightPathCull::StraightPathCull(const std::vector<const Node*>& pathFromBlend) {
+    SiblingCache cache;
+    *this = StraightPathCull(pathFromBlend, cache);
+}
+
+StraightPathCull::StraightPathCull(const std::vector<const Node*>& pathFromBlend,
+                                   SiblingCache& cache) {
+    const auto* c = dynamic_cast<const Primitive*>(pathFromBlend.back());
+    usable_ = c && c->Strength() > 0;
+    Affine localFromBlend;
+    bool identity = true;
+    for (size_t k = 0; k + 1 < pathFromBlend.size() && usable_; ++k) {
+        const Node* n = pathFromBlend[k];
+        if (const auto* t = dynamic_cast<const TransformNode*>(n)) {
+            localFromBlend = Compose(t->LocalFromWorld(), localFromBlend);
+            identity = false;
+            continue;
+        }
+        const auto* csg = dynamic_cast<const CsgNode*>(n);
+        const bool passes =
+            dynamic_cast<const SumBlend*>(n) || dynamic_cast<const RicciBlend*>(n) ||
+            dynamic_cast<const ControlledBlend*>(n) || (csg && csg->Op() == CsgOp::Union);
+        if (!passes) {  // intersection, difference, warp
+            usable_ = false;
+            break;
+        }
+        std::shared_ptr<const Siblings>& shared = cache[{pathFromBlend.front(), n}];
+        if (!shared) shared = std::make_shared<const Siblings>(*n, localFromBlend, identity);
+        levels_.push_back({shared, pathFromBlend[k + 1]});
+    }
+}
+
+size_t StraightPathCull::OtherCount() const {
+    size_t n = 0;
+    for (const Level& l : levels_) n += l.siblings->Count() - 1;
+    return n;
+}
+
+bool StraightPathCull::Misses(const Vec3& a, const Vec3& b,
+                              const std::vector<const Primitive*>* ignored) const {
+    for (const Level& l : levels_)
+        if (!l.siblings->Miss(a, b, l.skip, ignored)) return false;
     return true;
 }
 

@@ -66,45 +66,71 @@ const char* MappingMethodName(MappingMethod m) {
 TextureMapper::TextureMapper(const Node& root, const std::vector<const Primitive*>& primitives,
                              const std::map<std::string, TextureSpec>& textures, double iso,
                              MappingMode mode, const TrajectorySettings& trajectory,
-                             const AuxiliaryMapping& auxiliary)
+                             const AuxiliaryMapping& auxiliary, const CompiledField* field)
     : root_(root),
-      rootSampler_(root),
+      field_(field),
+      textures_(textures),
       iso_(iso),
       mode_(mode),
       trajectory_(trajectory),
       auxiliaryWeight_(auxiliary.weight) {
-    std::unordered_map<const Primitive*, PrimitiveContext> contexts;
-    for (PrimitiveContext& c :
-         BuildPrimitiveContexts(root, trajectory.ignoreHiddenPartners ? iso : -1))
-        contexts[c.primitive] = std::move(c);
+    for (const Primitive* p : primitives) hasBump_ |= !p->GetAttributes().bump.empty();
+    const bool zonenschein =
+        mode == MappingMode::ZonenscheinGlobal || mode == MappingMode::ZonenscheinPerPrimitive;
+    if (!field_ && (zonenschein || hasBump_)) {
+        ownField_ = std::make_unique<CompiledField>(root, iso);
+        field_ = ownField_.get();
+    }
+    if (mode == MappingMode::Field || mode == MappingMode::ZonenscheinPerPrimitive)
+        contexts_ =
+            std::make_unique<PrimitiveContexts>(root, trajectory.ignoreHiddenPartners ? iso : -1);
     for (const Primitive* p : primitives) {
-        Entry e;
-        if (auto it = contexts.find(p); it != contexts.end()) e.context = it->second;
-        e.context.primitive = p;
-        e.parametrization = MakeParametrization(*p, iso);
-        const std::string& name = p->GetAttributes().texture;
-        if (!name.empty()) e.texture = &textures.at(name);
-        const std::string& bump = p->GetAttributes().bump;
-        if (!bump.empty()) {
-            e.bump = &textures.at(bump);
-            hasBump_ = true;
-        }
-        if (mode == MappingMode::ZonenscheinPerPrimitive)
-            e.auxiliary = WorldAuxiliary(TightAuxiliarySurface(*p), e.context);
-        entries_.emplace(p, std::move(e));
+        const Attributes& a = p->GetAttributes();
+        if (a.texture.empty() && a.bump.empty()) continue;
+        entries_.emplace(p, MakeEntry(*p));
     }
     if (mode == MappingMode::ZonenscheinGlobal) {
         global_ = auxiliary.global ? *auxiliary.global : FitAuxiliaryCylinder(root, iso);
         globalTexture_ = auxiliary.globalTexture;
         for (const Primitive* p : primitives)
-            if (!globalTexture_ && entries_.at(p).texture) globalTexture_ = entries_.at(p).texture;
+            if (const Entry* e = Textured(p); !globalTexture_ && e && e->texture)
+                globalTexture_ = e->texture;
     }
+}
+
+TextureMapper::~TextureMapper() = default;
+
+TextureMapper::Entry TextureMapper::MakeEntry(const Primitive& p) const {
+    Entry e;
+    if (contexts_) e.context = contexts_->Of(p);
+    e.context.primitive = &p;
+    e.parametrization = MakeParametrization(p, iso_);
+    const std::string& name = p.GetAttributes().texture;
+    if (!name.empty()) e.texture = &textures_.at(name);
+    const std::string& bump = p.GetAttributes().bump;
+    if (!bump.empty()) e.bump = &textures_.at(bump);
+    if (mode_ == MappingMode::ZonenscheinPerPrimitive)
+        e.auxiliary = WorldAuxiliary(TightAuxiliarySurface(p), e.context);
+    return e;
+}
+
+const TextureMapper::Entry& TextureMapper::Find(const Primitive* p) const {
+    if (const Entry* e = Textured(p)) return *e;
+    std::lock_guard<std::mutex> lock(lazyMutex_);
+    std::unique_ptr<Entry>& e = lazy_[p];
+    if (!e) e = std::make_unique<Entry>(MakeEntry(*p));
+    return *e;
+}
+
+size_t TextureMapper::EntryCount() const {
+    std::lock_guard<std::mutex> lock(lazyMutex_);
+    return entries_.size() + lazy_.size();
 }
 
 PrimitiveMapping TextureMapper::MapOnAuxiliary(const AuxiliarySurface& g,
                                                const Vec3& pWorld) const {
     const AuxiliaryTrace t =
-        TraceToAuxiliarySurface(rootSampler_, iso_, g, pWorld, trajectory_, auxiliaryWeight_);
+        TraceToAuxiliarySurface(*field_, iso_, g, pWorld, trajectory_, auxiliaryWeight_);
     PrimitiveMapping m;
     m.uv = g.Map(t.end);
     m.steps = t.steps;
@@ -164,11 +190,12 @@ Vec3 TextureMapper::Color(const std::vector<PrimitiveWeight>& weights, const Vec
         for (const PrimitiveWeight& w : weights) {  // eq. 3 over looked-up colours
             const Attributes& a = w.primitive->GetAttributes();
             Vec3 c = a.color;
-            const Entry& e = Find(w.primitive);
-            if (mode_ != MappingMode::None && mode_ != MappingMode::ZonenscheinGlobal &&
-                e.texture) {
+            const Entry* e = mode_ != MappingMode::None && mode_ != MappingMode::ZonenscheinGlobal
+                                 ? Textured(w.primitive)
+                                 : nullptr;
+            if (e && e->texture) {
                 if (counters && !start) start = Clock::now();
-                const Vec3 t = lookUp(*e.texture, MapUv(e, w, pWorld));
+                const Vec3 t = lookUp(*e->texture, MapUv(*e, w, pWorld));
                 c = a.modulate ? c * t : t;
             }
             color += w.weight * c;
@@ -178,28 +205,27 @@ Vec3 TextureMapper::Color(const std::vector<PrimitiveWeight>& weights, const Vec
     return color;
 }
 
-double TextureMapper::Height(const Node& root, const Vec3& pWorld) const {
+double TextureMapper::Height(const Vec3& pWorld) const {
+    if (!hasBump_) return 0;  // (and no field was compiled)
     thread_local std::vector<PrimitiveWeight> weights;
-    weights.clear();
-    root.AccumulateWeights(pWorld, 1.0, weights);
+    field_->Shade(pWorld, weights);
     double h = 0;
     for (const PrimitiveWeight& w : weights) {  // eq. 3 over the heights
-        const Entry& e = Find(w.primitive);
-        if (!e.bump) continue;
-        const Vec3 t = SampleTexture(*e.bump, MapUv(e, w, pWorld).uv);
+        const Entry* e = Textured(w.primitive);
+        if (!e || !e->bump) continue;
+        const Vec3 t = SampleTexture(*e->bump, MapUv(*e, w, pWorld).uv);
         h += w.weight * w.primitive->GetAttributes().bumpScale *
              (0.2126 * t.x + 0.7152 * t.y + 0.0722 * t.z);
     }
     return h;
 }
 
-Vec3 TextureMapper::BumpNormal(const Node& root, const Vec3& pWorld, const Vec3& n,
-                               double epsilon) const {
+Vec3 TextureMapper::BumpNormal(const Vec3& pWorld, const Vec3& n, double epsilon) const {
     const Vec3 t1 = AnyPerpendicular(n), t2 = glm::cross(n, t1);
     const double d1 =
-        (Height(root, pWorld + epsilon * t1) - Height(root, pWorld - epsilon * t1)) / (2 * epsilon);
+        (Height(pWorld + epsilon * t1) - Height(pWorld - epsilon * t1)) / (2 * epsilon);
     const double d2 =
-        (Height(root, pWorld + epsilon * t2) - Height(root, pWorld - epsilon * t2)) / (2 * epsilon);
+        (Height(pWorld + epsilon * t2) - Height(pWorld - epsilon * t2)) / (2 * epsilon);
     const Vec3 bumped = n - (d1 * t1 + d2 * t2);
     const double len = glm::length(bumped);
     return len > 0 && IsFinite(bumped) ? bumped / len : n;

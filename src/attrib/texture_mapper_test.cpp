@@ -26,7 +26,7 @@ TEST(BumpMap, NormalTiltsByTheClosedFormHeightGradient) {
         const Vec3 p(0, 0, 1), n(0, 0, 1);
         const Vec3 grad(s * 0.2126 * (-1 / (2 * Pi)), s * 0.7152 / Pi, 0);
         const Vec3 expected = glm::normalize(n - grad);
-        const Vec3 bumped = mapper.BumpNormal(*scene.model, p, n, 1e-5);
+        const Vec3 bumped = mapper.BumpNormal(p, n, 1e-5);
         EXPECT_NEAR(glm::length(bumped - expected), 0, 1e-6) << bumped;
         EXPECT_NEAR(glm::length(bumped), 1, 1e-12);
     }
@@ -37,7 +37,7 @@ TEST(BumpMap, NoBumpLeavesTheNormal) {
     const TextureMapper mapper(*scene.model, scene.primitives, scene.textures, scene.iso,
                                MappingMode::Field);
     EXPECT_FALSE(mapper.HasBump());
-    EXPECT_EQ(mapper.BumpNormal(*scene.model, {0, 0, 1}, {0, 0, 1}, 1e-5), Vec3(0, 0, 1));
+    EXPECT_EQ(mapper.BumpNormal({0, 0, 1}, {0, 0, 1}, 1e-5), Vec3(0, 0, 1));
 }
 
 TEST(ZonenscheinMapping, PerPrimitiveOnALonePointIsItsClosedForm) {

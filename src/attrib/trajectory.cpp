@@ -2,7 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
+#include <mutex>
+#include <unordered_map>
 
 #include "blobtex/blobtree/controlled_blend.h"
 #include "blobtex/blobtree/primitive.h"
@@ -42,8 +45,37 @@ void SumPartners(const Node& n, std::vector<const Primitive*>& out, bool& exact)
     }
 }
 
+// What the primitives of one blend S share: its primitives reached through sums (in S's
+// space) with a BVH over their support boxes, and its compiled field.
+struct BlendIndex {
+    explicit BlendIndex(const Node& blend) {
+        exact = dynamic_cast<const SumBlend*>(&blend) != nullptr;
+        SumPartners(blend, primitives, exact);
+        // A plain sum is sampled from C and its partners; anything else from its compiled field.
+        if (!exact) field = std::make_shared<const CompiledField>(blend, 0.5);
+        std::vector<Box> boxes;
+        boxes.reserve(primitives.size());
+        for (const Primitive* p : primitives) boxes.push_back(p->SupportBox());
+        bvh = Bvh(boxes);
+    }
+    // A bound of F_S over the box when S is a plain sum: only the primitives whose support
+    // box meets it can be non-zero there.
+    Interval ValueBound(const Box& box) const {
+        thread_local std::vector<uint32_t> hits;
+        hits.clear();
+        bvh.Overlapping(box, hits);
+        Interval sum(0);
+        for (uint32_t i : hits) sum += primitives[i]->ValueBound(Ball::Bounding(box));
+        return sum;
+    }
+    std::vector<const Primitive*> primitives;
+    bool exact = true;
+    Bvh bvh;
+    std::shared_ptr<const CompiledField> field;  // when not exact
+};
+
 // Whether F < T holds on all of the box, proved by interval bounds (subdividing up to depth).
-bool ProvablyBelow(const Node& s, const Box& box, double T, int depth) {
+bool ProvablyBelow(const BlendIndex& s, const Box& box, double T, int depth) {
     if (s.ValueBound(box).hi < T) return true;
     if (depth == 0) return false;
     const Vec3 mid = box.Center();
@@ -56,26 +88,31 @@ bool ProvablyBelow(const Node& s, const Box& box, double T, int depth) {
     return true;
 }
 
-// Builds each primitive's context from its chain of ancestors. S is found by walking up from
+}  // namespace
+
+// Each primitive's context comes from its chain of ancestors. S is found by walking up from
 // C: past anything (CSG, transforms, warps) up to the nearest blend, then on through blends,
 // transforms and warps — nested blends are one surface — and no further than a CSG node above
 // a blend (union(sum(C, D), E): E is another object, not a partner).
-struct Walker {
+struct PrimitiveContexts::Impl {
     double iso = -1;
-    std::vector<PrimitiveContext> out;
-    std::vector<const Node*> stack;  // root first
+    std::unordered_map<const Node*, const Node*> parent;
+    std::mutex mutex;  // guards the shared parts below
+    std::unordered_map<const Node*, std::shared_ptr<const BlendIndex>> blends;
+    StraightPathCull::SiblingCache siblings;
 
-    void Visit(const Node& n) {
-        if (const auto* prim = dynamic_cast<const Primitive*>(&n)) {
-            out.push_back(Context(*prim));
-            return;
-        }
-        stack.push_back(&n);
-        n.ForEachChild([&](const Node& ch) { Visit(ch); });
-        stack.pop_back();
+    void Link(const Node& n) {
+        n.ForEachChild([&](const Node& c) {
+            parent[&c] = &n;
+            Link(c);
+        });
     }
 
-    PrimitiveContext Context(const Primitive& prim) const {
+    PrimitiveContext Context(const Primitive& prim) {
+        std::vector<const Node*> stack;  // root first, C's parent last
+        for (auto it = parent.find(&prim); it != parent.end(); it = parent.find(it->second))
+            stack.push_back(it->second);
+        std::reverse(stack.begin(), stack.end());
         PrimitiveContext c;
         c.primitive = &prim;
         c.sampler = PrimitiveSampler(prim);
@@ -96,22 +133,31 @@ struct Walker {
         c.blend = stack[top];
         for (const Node* n : c.blendToPrimitive)
             c.rigid &= dynamic_cast<const TransformNode*>(n) != nullptr;
-        std::vector<const Primitive*> all;
-        bool exact = dynamic_cast<const SumBlend*>(c.blend) != nullptr;
-        SumPartners(*c.blend, all, exact);
-        for (const Primitive* p : all)
-            if (p != &prim) c.partners.push_back(p);
-        c.partnersExact = exact && c.blendToPrimitive.empty();
-        for (const Primitive* j : c.partners) c.partnerSamplers.emplace_back(*j);
-        if (iso > 0 && c.partnersExact && c.partners.size() <= 64)
-            for (const Primitive* j : c.partners)
-                if (ProvablyBelow(*c.blend, j->SupportBox(), iso, 4)) c.hidden.push_back(j);
+
+        std::lock_guard<std::mutex> lock(mutex);
+        std::shared_ptr<const BlendIndex>& index = blends[c.blend];
+        if (!index) index = std::make_shared<const BlendIndex>(*c.blend);
+        c.blendField = index->field;
+        c.partnersExact = index->exact && c.blendToPrimitive.empty();
+        if (c.partnersExact) {
+            std::vector<uint32_t> hits;
+            index->bvh.Overlapping(prim.SupportBox(), hits);
+            std::sort(hits.begin(), hits.end());  // in the blend's order, whatever the BVH's
+            for (uint32_t i : hits)
+                if (index->primitives[i] != &prim) c.partners.push_back(index->primitives[i]);
+            for (const Primitive* j : c.partners) c.partnerSamplers.emplace_back(*j);
+            if (iso > 0 && c.partners.size() <= 64)
+                for (const Primitive* j : c.partners)
+                    if (ProvablyBelow(*index, j->SupportBox(), iso, 4)) c.hidden.push_back(j);
+        }
         std::vector<const Node*> path(stack.begin() + s, stack.end());
         path.push_back(&prim);
-        c.cull = std::make_shared<const StraightPathCull>(path);
+        c.cull = std::make_shared<const StraightPathCull>(path, siblings);
         return c;
     }
 };
+
+namespace {
 
 // Evaluation of the pieces of eq. 7 in S's space.
 class BlendSpace {
@@ -202,7 +248,7 @@ class BlendSpace {
             s.value += rest;
             if (others) *others = rest;
         } else {
-            s = ctx_.blend->Sample(pS);
+            s = ctx_.blendField->Sample(pS);
         }
         const double k = std::clamp(c.value, 0.0, 1.0);
         const Vec3 v = (1 - k) * c.gradient + k * s.gradient;  // eq. 7, DESIGN.md §1
@@ -285,11 +331,27 @@ class BlendSpace {
 
 }  // namespace
 
+PrimitiveContexts::PrimitiveContexts(const Node& root, double iso)
+    : impl_(std::make_unique<Impl>()) {
+    impl_->iso = iso;
+    impl_->Link(root);
+}
+
+PrimitiveContexts::~PrimitiveContexts() = default;
+
+PrimitiveContext PrimitiveContexts::Of(const Primitive& primitive) const {
+    return impl_->Context(primitive);
+}
+
 std::vector<PrimitiveContext> BuildPrimitiveContexts(const Node& root, double iso) {
-    Walker w;
-    w.iso = iso;
-    w.Visit(root);
-    return std::move(w.out);
+    const PrimitiveContexts contexts(root, iso);
+    std::vector<PrimitiveContext> out;
+    std::function<void(const Node&)> visit = [&](const Node& n) {
+        if (const auto* p = dynamic_cast<const Primitive*>(&n)) out.push_back(contexts.Of(*p));
+        n.ForEachChild(visit);
+    };
+    visit(root);
+    return out;
 }
 
 TrajectoryResult TraceToSkeletonSurface(const PrimitiveContext& ctx, const Vec3& pWorld,

@@ -1,6 +1,5 @@
 #include "blobtex/blobtree/primitive_sampler.h"
 
-#include "blobtex/blobtree/sum_blend.h"
 #include "blobtex/skeleton/line.h"
 #include "blobtex/skeleton/point.h"
 
@@ -22,24 +21,6 @@ PrimitiveSampler::PrimitiveSampler(const Primitive& primitive) : primitive_(&pri
         ab_ = l->To() - l->From();
         invAbLengthSq_ = 1 / glm::dot(ab_, ab_);
     }
-}
-
-namespace {
-void CollectTerms(const Node& n, std::vector<PrimitiveSampler>& out, bool& exact) {
-    if (const auto* p = dynamic_cast<const Primitive*>(&n)) {
-        out.emplace_back(*p);
-    } else if (dynamic_cast<const SumBlend*>(&n)) {
-        n.ForEachChild([&](const Node& c) { CollectTerms(c, out, exact); });
-    } else {
-        exact = false;
-    }
-}
-}  // namespace
-
-NodeSampler::NodeSampler(const Node& node) : node_(&node) {
-    CollectTerms(node, terms_, inline_);
-    if (!inline_) terms_.clear();
-    for (const PrimitiveSampler& t : terms_) uncounted_ += t.Inline();
 }
 
 }  // namespace blobtex

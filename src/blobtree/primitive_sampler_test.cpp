@@ -41,25 +41,6 @@ TEST(PrimitiveSampler, AgreesWithPrimitiveSampleForEveryKernelAndSkeleton) {
     EXPECT_TRUE(PrimitiveSampler(*s.primitives[2]).Inline());
     EXPECT_FALSE(PrimitiveSampler(*s.primitives[3]).Inline());
     EXPECT_FALSE(PrimitiveSampler(*s.primitives[4]).Inline());
-    const NodeSampler sum(*s.model);
-    EXPECT_EQ(sum.UncountedPerSample(), 3u);
-    for (int i = 0; i < 500; ++i) {
-        const Vec3 x = rng.InBox(box);
-        const FieldSample a = sum.Sample(x), b = s.model->Sample(x);
-        ASSERT_NEAR(a.value, b.value, 1e-12) << x;
-        ASSERT_LT(glm::length(a.gradient - b.gradient), 1e-11) << x;
-    }
-}
-
-TEST(NodeSampler, AnythingButSumsOfPrimitivesIsTheNodeItself) {
-    const Scene s = ParseScene(
-        "model:\n  union:\n    - point: {center: [0, 0, 0], radius: 1}\n"
-        "    - point: {center: [0.5, 0, 0], radius: 1}\n",
-        "<test>", ".");
-    const NodeSampler n(*s.model);
-    EXPECT_EQ(n.UncountedPerSample(), 0u);
-    const Vec3 x(0.3, 0.2, 0.1);
-    EXPECT_EQ(n.Sample(x).value, s.model->Sample(x).value);
 }
 
 }  // namespace

@@ -50,7 +50,8 @@ class Integrator {
           settings_(settings),
           field_(field),
           mapper_(*scene.model, scene.primitives, scene.textures, scene.iso, settings.mapping,
-                  settings.trajectory, AuxiliaryMappingOf(scene, settings.auxiliaryWeight)) {
+                  settings.trajectory, AuxiliaryMappingOf(scene, settings.auxiliaryWeight),
+                  &field) {
         for (size_t i = 0; i < scene.primitives.size(); ++i) index_[scene.primitives[i]] = i;
         epsilon_ = 1e-5 * field.Size();
     }
@@ -113,7 +114,7 @@ class Integrator {
         // Rays leave along the geometric normal; shading uses the bumped one.
         const Vec3 origin = p + epsilon_ * n;
         if (mapper_.HasBump() && settings_.mapping != MappingMode::None)
-            n = mapper_.BumpNormal(*scene_.model, p, n, 1e-4 * field_.Size());
+            n = mapper_.BumpNormal(p, n, 1e-4 * field_.Size());
         Attributes a = InterpolateAttributes(ts.weights);  // eq. 3
         a.color =
             mapper_.Color(ts.weights, p, &ts.mapping);  // textures looked up, then blended by eq. 3

@@ -10,7 +10,7 @@
 
 #include "blobtex/attrib/auxiliary_surface.h"
 #include "blobtex/attrib/trajectory.h"
-#include "blobtex/blobtree/primitive_sampler.h"
+#include "blobtex/blobtree/compiled_field.h"
 
 namespace blobtex {
 
@@ -30,18 +30,18 @@ struct AuxiliaryTrace {
 // tolerance and step cap of `settings` are fractions of it); the path is guarded at
 // settings.maxLengthScale × G.Reach(). Never loops unbounded, never returns NaN. If `path` is
 // given, it receives the accepted points.
-AuxiliaryTrace TraceToAuxiliarySurface(const NodeSampler& model, double iso,
+AuxiliaryTrace TraceToAuxiliarySurface(const CompiledField& model, double iso,
                                        const AuxiliarySurface& g, const Vec3& p,
                                        const TrajectorySettings& settings = {},
                                        AuxiliaryWeight weight = AuxiliaryWeight::Linear,
                                        std::vector<Vec3>* path = nullptr);
-// The same for a model given as its node (builds its sampler each call).
+// The same for a model given as its node (compiles it each call).
 inline AuxiliaryTrace TraceToAuxiliarySurface(const Node& model, double iso,
                                               const AuxiliarySurface& g, const Vec3& p,
                                               const TrajectorySettings& settings = {},
                                               AuxiliaryWeight weight = AuxiliaryWeight::Linear,
                                               std::vector<Vec3>* path = nullptr) {
-    return TraceToAuxiliarySurface(NodeSampler(model), iso, g, p, settings, weight, path);
+    return TraceToAuxiliarySurface(CompiledField(model, iso), iso, g, p, settings, weight, path);
 }
 
 }  // namespace blobtex

@@ -7,7 +7,9 @@
 // supports picks the few that σ can reach.
 #pragma once
 
+#include <map>
 #include <memory>
+#include <utility>
 #include <vector>
 
 #include "blobtex/blobtree/transform.h"
@@ -17,7 +19,38 @@ namespace blobtex {
 
 class StraightPathCull {
   public:
-    // `pathFromBlend` is the chain of nodes from S (first) down to C (last).
+    // The children of one node on the path, seen from S's space, with a BVH over those that
+    // vanish outside their support. Built once per node and shared by every primitive whose
+    // path passes it, so the cull of n primitives costs O(n) memory, not O(n²).
+    class Siblings {
+      public:
+        Siblings(const Node& node, const Affine& localFromBlend, bool inBlendSpace);
+        // Whether every child but `skip` is identically zero on [a, b] (S's space), leaving
+        // out the primitives in `ignored`.
+        bool Miss(const Vec3& a, const Vec3& b, const Node* skip,
+                  const std::vector<const Primitive*>* ignored) const;
+        size_t Count() const { return others_.size(); }
+
+      private:
+        struct Other {
+            const Node* node = nullptr;
+            const Primitive* primitive = nullptr;  // when the node is one
+        };
+        bool OtherMisses(const Other& o, const Vec3& a, const Vec3& b) const;
+
+        Affine localFromBlend_;      // S's space to the node's (its children's parent's) space
+        bool inBlendSpace_;          // localFromBlend_ is the identity
+        std::vector<Other> others_;  // those that vanish outside their support box first
+        size_t boundedCount_ = 0;
+        std::unique_ptr<Bvh> bvh_;  // over the bounded children's supports (S's space)
+    };
+    // Siblings per (S, node): primitives of one blend share them.
+    using SiblingCache =
+        std::map<std::pair<const Node*, const Node*>, std::shared_ptr<const Siblings>>;
+
+    // `pathFromBlend` is the chain of nodes from S (first) down to C (last). The siblings of
+    // each node on it come from (and go into) `cache`.
+    StraightPathCull(const std::vector<const Node*>& pathFromBlend, SiblingCache& cache);
     explicit StraightPathCull(const std::vector<const Node*>& pathFromBlend);
 
     // False when "the others vanish" does not make F_S = f_C along σ: the path from S to C
@@ -30,21 +63,15 @@ class StraightPathCull {
     bool Misses(const Vec3& a, const Vec3& b,
                 const std::vector<const Primitive*>* ignored = nullptr) const;
 
-    size_t OtherCount() const { return others_.size(); }
+    size_t OtherCount() const;
 
   private:
-    struct Other {
-        const Node* node = nullptr;
-        const Primitive* primitive = nullptr;  // when the node is one
-        Affine localFromBlend;                 // S's space to the node's parent's space
-        bool inBlendSpace = true;              // localFromBlend is the identity
+    struct Level {
+        std::shared_ptr<const Siblings> siblings;
+        const Node* skip = nullptr;  // the next node on the path (C's side)
     };
-    bool OtherMisses(const Other& o, const Vec3& a, const Vec3& b) const;
-
     bool usable_ = true;
-    std::vector<Other> others_;  // those that vanish outside their support box first
-    size_t boundedCount_ = 0;
-    std::unique_ptr<Bvh> bvh_;  // over the others' supports (S's space), when there are many
+    std::vector<Level> levels_;
 };
 
 }  // namespace blobtex

@@ -5,6 +5,8 @@
 #pragma once
 
 #include <map>
+#include <memory>
+#include <mutex>
 #include <optional>
 #include <string>
 #include <unordered_map>
@@ -53,12 +55,18 @@ struct MappingCounters {
     double seconds = 0;  // in texture mappings and look-ups (monotonic clock)
 };
 
+// Set-up is linear in the textured primitives: the mapping state of a primitive (its
+// parametrization, texture, trajectory context, auxiliary surface) is built up front only for
+// primitives with a texture or a bump map, and on first use (probes, the uv AOV) for the rest.
 class TextureMapper {
   public:
+    // `field` is the model's compiled field, for the Zonenschein flows and bump weights; when
+    // null, the mapper compiles one itself if it needs it.
     TextureMapper(const Node& root, const std::vector<const Primitive*>& primitives,
                   const std::map<std::string, TextureSpec>& textures, double iso, MappingMode mode,
-                  const TrajectorySettings& trajectory = {},
-                  const AuxiliaryMapping& auxiliary = {});
+                  const TrajectorySettings& trajectory = {}, const AuxiliaryMapping& auxiliary = {},
+                  const CompiledField* field = nullptr);
+    ~TextureMapper();
 
     MappingMode Mode() const { return mode_; }
     // The mapping of one weighted primitive at the surface point pWorld (for
@@ -73,11 +81,13 @@ class TextureMapper {
     // Whether any primitive has a bump map.
     bool HasBump() const { return hasBump_; }
     // The bump height at pWorld: eq. 3 over the primitives' bump heights (scale × luminance of
-    // their bump texture at their (u, v)); `root` gives the weights there.
-    double Height(const Node& root, const Vec3& pWorld) const;
+    // their bump texture at their (u, v)), with the weights of the compiled field there.
+    double Height(const Vec3& pWorld) const;
     // The shading normal perturbed by the tangential gradient of the height (central
     // differences over `epsilon` along two tangents): n' = normalize(n - ∇_t H).
-    Vec3 BumpNormal(const Node& root, const Vec3& pWorld, const Vec3& n, double epsilon) const;
+    Vec3 BumpNormal(const Vec3& pWorld, const Vec3& n, double epsilon) const;
+    // How many primitives have mapping state (textured ones, and those asked for since).
+    size_t EntryCount() const;
 
   private:
     struct Entry {
@@ -90,12 +100,22 @@ class TextureMapper {
         std::optional<AuxiliarySurface> auxiliary;
     };
     PrimitiveMapping MapOnAuxiliary(const AuxiliarySurface& g, const Vec3& pWorld) const;
-    const Entry& Find(const Primitive* p) const { return entries_.at(p); }
+    Entry MakeEntry(const Primitive& p) const;
+    // The textured primitive's entry, or null for untextured ones.
+    const Entry* Textured(const Primitive* p) const {
+        const auto it = entries_.find(p);
+        return it == entries_.end() ? nullptr : &it->second;
+    }
+    // Any primitive's entry, built on first use for the untextured ones.
+    const Entry& Find(const Primitive* p) const;
     // Map() without carrying the end point out to L = 0 (`end` is where (u, v) was taken).
     PrimitiveMapping MapUv(const Entry& e, const PrimitiveWeight& w, const Vec3& pWorld) const;
 
     const Node& root_;
-    NodeSampler rootSampler_;  // the Zonenschein flows sample the model through it
+    const CompiledField* field_ = nullptr;  // the Zonenschein flows and bump weights use it
+    std::unique_ptr<CompiledField> ownField_;
+    std::unique_ptr<PrimitiveContexts> contexts_;  // Field and per-primitive modes
+    const std::map<std::string, TextureSpec>& textures_;
     double iso_;
     MappingMode mode_;
     bool hasBump_ = false;
@@ -103,7 +123,9 @@ class TextureMapper {
     AuxiliaryWeight auxiliaryWeight_;
     std::optional<AuxiliarySurface> global_;
     const TextureSpec* globalTexture_ = nullptr;
-    std::unordered_map<const Primitive*, Entry> entries_;
+    std::unordered_map<const Primitive*, Entry> entries_;  // textured primitives
+    mutable std::mutex lazyMutex_;
+    mutable std::unordered_map<const Primitive*, std::unique_ptr<Entry>> lazy_;  // the others
 };
 
 }  // namespace blobtex

@@ -15,6 +15,7 @@
 
 #include "blobtex/attrib/mapping.h"
 #include "blobtex/attrib/straight_path_cull.h"
+#include "blobtex/blobtree/compiled_field.h"
 #include "blobtex/blobtree/node.h"
 #include "blobtex/blobtree/primitive_sampler.h"
 
@@ -38,8 +39,12 @@ struct PrimitiveContext {
     std::vector<const Node*> rootToBlend;       // transform and warp nodes, outermost first
     std::vector<const Node*> blendToPrimitive;  // likewise, from S down to C
     bool rigid = true;                          // blendToPrimitive are affine transforms only
-    std::vector<const Primitive*> partners;     // S's other primitives, in S's own space
-    bool partnersExact = true;                  // S is a sum of exactly those and C
+    // S's other primitives reached through sums (so in S's own space) whose support box
+    // overlaps C's: all that can bend C's trajectories when S is a plain sum.
+    std::vector<const Primitive*> partners;
+    bool partnersExact = true;  // S is a sum of primitives only, C among them
+    // S's compiled field (when S is not a plain sum of primitives, ∇F_S comes from it).
+    std::shared_ptr<const CompiledField> blendField;
     // Partners whose support provably holds no point of the surface (F_S < T on all of it):
     // a blob hidden inside C's support. Filled by BuildPrimitiveContexts(root, iso).
     std::vector<const Primitive*> hidden;
@@ -50,8 +55,31 @@ struct PrimitiveContext {
     std::vector<PrimitiveSampler> partnerSamplers;
 };
 
-// The contexts of every primitive of the tree. With an iso value, also the hidden partners
-// (proved by interval bounds of S over each partner's support box, subdivided a few times).
+// Builds primitives' contexts on demand, in time and memory linear in what is asked for. The
+// tree is walked once (parent links); what the primitives of one blend S share is built once
+// per S, on first use: the index of S's primitives with a BVH over their supports (a
+// primitive's partners are those whose support box overlaps its own, found through the BVH:
+// only they can be non-zero on C's trajectories, which stay inside C's support, where k =
+// c_C f_C > 0 is what lets ∇F_S bend them), S's compiled field, and the siblings of each node
+// for the §4.2 cull. Safe to call from several threads.
+class PrimitiveContexts {
+  public:
+    // With an iso value, contexts also carry their hidden partners.
+    explicit PrimitiveContexts(const Node& root, double iso = -1);
+    ~PrimitiveContexts();
+    PrimitiveContexts(const PrimitiveContexts&) = delete;
+    PrimitiveContexts& operator=(const PrimitiveContexts&) = delete;
+
+    // The context of a primitive of the tree.
+    PrimitiveContext Of(const Primitive& primitive) const;
+
+  private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
+
+// The contexts of every primitive of the tree (tests and plots; renders ask PrimitiveContexts
+// for the textured ones only).
 std::vector<PrimitiveContext> BuildPrimitiveContexts(const Node& root, double iso = -1);
 
 enum class TrajectoryIntegrator { DormandPrince, Euler };

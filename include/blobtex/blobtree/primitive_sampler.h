@@ -71,31 +71,4 @@ class PrimitiveSampler {
     double k_[4] = {0, 0, 0, 0};
 };
 
-// A node's field for the inner loops of mappings: a sum (nested sums) of primitives is summed
-// inline from their samplers; anything else is the node's own Sample.
-class NodeSampler {
-  public:
-    explicit NodeSampler(const Node& node);
-
-    FieldSample Sample(const Vec3& p) const noexcept {
-        if (!inline_) return node_->Sample(p);
-        FieldSample sum;
-        for (const PrimitiveSampler& t : terms_) {
-            const FieldSample s = t.Sample(p);
-            sum.value += s.value;
-            sum.gradient += s.gradient;
-        }
-        return sum;
-    }
-    // Primitive evaluations one Sample makes that Primitive::Sample does not count itself
-    // (so that callers can add them to ThreadEvaluationCounters in one go).
-    size_t UncountedPerSample() const { return uncounted_; }
-
-  private:
-    const Node* node_;
-    bool inline_ = true;
-    std::vector<PrimitiveSampler> terms_;
-    size_t uncounted_ = 0;  // the inline terms
-};
-
 }  // namespace blobtex
