@@ -323,3 +323,59 @@ TEST(TextureMapper, BlendedColourIsContinuousAcrossTheBlend) {
 
 }  // namespace
 }  // namespace blobtex
+
+namespace blobtex {
+namespace {
+
+// The number of overlapping primitive pairs the contexts hold (each pair is in two contexts).
+size_t PartnerPairs(const Scene& s) {
+    size_t n = 0;
+    for (const PrimitiveContext& c : BuildPrimitiveContexts(*s.model)) n += c.partners.size();
+    return n / 2;
+}
+
+std::string PointRow(int count, double spacing) {
+    std::string yaml = "model:\n  blend:\n";
+    for (int i = 0; i < count; ++i)
+        yaml += "    - point: {center: [" + std::to_string(i * spacing) + ", 0, 0], radius: 1}\n";
+    return yaml;
+}
+
+TEST(PrimitiveContexts, PartnersAreOverlappingPairsOnly) {
+    // Supports of radius 1 three apart never overlap: no partners at all.
+    EXPECT_EQ(PartnerPairs(Yaml(PointRow(400, 3.0))), 0u);
+    // 1.5 apart: each overlaps its neighbours only (a chain), n − 1 pairs, not n².
+    EXPECT_EQ(PartnerPairs(Yaml(PointRow(400, 1.5))), 399u);
+    // The cull shares one set of siblings per node: each context sees n − 1 others through it.
+    const Scene chain = Yaml(PointRow(50, 1.5));
+    for (const PrimitiveContext& c : BuildPrimitiveContexts(*chain.model))
+        EXPECT_EQ(c.cull->OtherCount(), 49u);
+}
+
+TEST(PrimitiveContexts, BvhPartnersTraceLikeTheWholeBlend) {
+    // A partner whose support misses C's cannot bend C's paths: the trajectories through the
+    // BVH's partners equal those of a blend whose far partners are gone.
+    const std::string c = "    - point: {name: C, center: [0, 0, 0], radius: 2}\n";
+    const std::string d = "    - point: {name: D, center: [1.4, 0, 0], radius: 1.6}\n";
+    std::string far;
+    for (int i = 0; i < 30; ++i)
+        far += "    - point: {center: [" + std::to_string(8 + 1.5 * i) + ", 0, 0], radius: 1}\n";
+    const Scene with = Yaml("model:\n  blend:\n" + c + d + far);
+    const Scene without = Yaml("model:\n  blend:\n" + c + d);
+    const auto wc = BuildPrimitiveContexts(*with.model);
+    const auto oc = BuildPrimitiveContexts(*without.model);
+    EXPECT_EQ(ContextOf(wc, "C").partners.size(), 1u);
+    int bent = 0;
+    for (const Vec3& p : SurfacePoints(without, 60, 3)) {
+        if (without.primitives[0]->Value(p) <= 0) continue;
+        const TrajectoryResult a = TraceToSkeletonSurface(ContextOf(wc, "C"), p);
+        const TrajectoryResult b = TraceToSkeletonSurface(ContextOf(oc, "C"), p);
+        EXPECT_EQ(a.status, b.status) << p;
+        EXPECT_EQ(a.endLocal, b.endLocal) << p;
+        bent += a.status == TrajectoryStatus::Converged;
+    }
+    EXPECT_GT(bent, 5);
+}
+
+}  // namespace
+}  // namespace blobtex

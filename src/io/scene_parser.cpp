@@ -7,6 +7,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -16,6 +17,7 @@
 #include "blobtex/blobtree/sum_blend.h"
 #include "blobtex/blobtree/transform.h"
 #include "blobtex/blobtree/warp.h"
+#include "blobtex/io/bulk_skeletons.h"
 #include "blobtex/io/embedded_files.h"
 #include "blobtex/io/image.h"
 #include "blobtex/io/scene.h"
@@ -81,6 +83,7 @@ class SceneParser {
             if (!n.IsDefined()) p_.Fail(node_, "missing key '" + key + "' in " + what_);
             return n;
         }
+        const YAML::Node& Map() const { return node_; }
         void Finish() const {
             for (auto it = node_.begin(); it != node_.end(); ++it) {
                 if (!it->first.IsScalar()) p_.Fail(it->first, "expected a key name in " + what_);
@@ -183,6 +186,13 @@ class SceneParser {
     MappingMode ParseMapping(const YAML::Node& n);
     std::unique_ptr<Node> ParseNode(const YAML::Node& n, int depth);
     std::unique_ptr<Node> ParsePrimitive(const std::string& type, const YAML::Node& body);
+    struct Appearance {
+        double strength = 1;
+        std::shared_ptr<const Kernel> kernel;
+        Attributes attributes;
+    };
+    Appearance ParseAppearance(Fields& f, const std::string& type);
+    std::unique_ptr<Node> ParseBulk(const std::string& type, const YAML::Node& body);
     std::unique_ptr<Node> ParseTransform(const YAML::Node& body, int depth);
     std::unique_ptr<Node> ParseWarp(const std::string& type, const YAML::Node& body, int depth);
     std::unique_ptr<Node> ParseControlled(const YAML::Node& body, int depth);
@@ -413,6 +423,7 @@ std::unique_ptr<Node> SceneParser::ParseNode(const YAML::Node& n, int depth) {
     if (type == "point" || type == "line" || type == "cone" || type == "circle" ||
         type == "polyline")
         return ParsePrimitive(type, body);
+    if (type == "points" || type == "lines") return ParseBulk(type, body);
     if (type == "blend" || type == "union" || type == "intersection" || type == "difference") {
         YAML::Node list = body;
         if (body.IsMap()) {
@@ -442,9 +453,10 @@ std::unique_ptr<Node> SceneParser::ParseNode(const YAML::Node& n, int depth) {
     if (type == "transform") return ParseTransform(body, depth);
     if (type == "twist" || type == "taper" || type == "bend") return ParseWarp(type, body, depth);
     if (type == "controlled") return ParseControlled(body, depth);
-    Fail(key, "unknown node type '" + type +
-                  "'; expected point, line, cone, circle, polyline, blend, ricci, union, "
-                  "intersection, difference, transform, twist, taper, bend or controlled");
+    Fail(key,
+         "unknown node type '" + type +
+             "'; expected point, line, cone, circle, polyline, points, lines, blend, ricci, union, "
+             "intersection, difference, transform, twist, taper, bend or controlled");
 }
 
 std::unique_ptr<Node> SceneParser::ParsePrimitive(const std::string& type, const YAML::Node& body) {
@@ -510,6 +522,17 @@ std::unique_ptr<Node> SceneParser::ParsePrimitive(const std::string& type, const
         name = type + "#" + std::to_string(++autoNameCount_[type]);
     }
 
+    Appearance look = ParseAppearance(f, type);
+    f.Finish();
+
+    auto prim = std::make_unique<Primitive>(name, std::move(skeleton), std::move(look.kernel),
+                                            look.strength, std::move(look.attributes));
+    primitives_.push_back(prim.get());
+    return prim;
+}
+
+// The keys every primitive (and every bulk-file row) shares: strength, kernel, attributes.
+SceneParser::Appearance SceneParser::ParseAppearance(Fields& f, const std::string& type) {
     double strength = 1;
     if (YAML::Node s = f.Optional("strength"); s.IsDefined()) {
         strength = Number(s, "'strength'");
@@ -523,11 +546,12 @@ std::unique_ptr<Node> SceneParser::ParsePrimitive(const std::string& type, const
         if (kernelName != "blinn") Fail(b, "'blobbiness' applies only to kernel: blinn");
         blobbiness = Positive(b, "'blobbiness'");
     }
-    auto kernel = MakeKernel(kernelName, blobbiness);
+    std::shared_ptr<const Kernel> kernel = MakeKernel(kernelName, blobbiness);
     if (!kernel)
         Fail(kernelNode, "unknown kernel '" + kernelName + "'; expected soft, cubic or blinn");
 
-    Attributes attr;
+    Appearance look;
+    Attributes& attr = look.attributes;
     if (YAML::Node c = f.Optional("color"); c.IsDefined()) attr.color = Color(c, "'color'");
     attr.specular = NumberOr(f, "specular", attr.specular, "'specular'");
     attr.shininess = NumberOr(f, "shininess", attr.shininess, "'shininess'");
@@ -535,7 +559,7 @@ std::unique_ptr<Node> SceneParser::ParsePrimitive(const std::string& type, const
     attr.reflection = NumberOr(f, "reflection", attr.reflection, "'reflection'");
     if (attr.specular < 0 || attr.shininess < 0 || attr.transparency < 0 || attr.transparency > 1 ||
         attr.reflection < 0 || attr.reflection > 1)
-        Fail(body, "expected specular, shininess ≥ 0 and transparency, reflection in [0, 1]");
+        Fail(f.Map(), "expected specular, shininess ≥ 0 and transparency, reflection in [0, 1]");
     if (YAML::Node t = f.Optional("texture"); t.IsDefined()) {
         attr.texture = String(t, "'texture'");
         if (!textures_->count(attr.texture))
@@ -562,12 +586,68 @@ std::unique_ptr<Node> SceneParser::ParsePrimitive(const std::string& type, const
         if (type != "cone") Fail(a, "'arc_length' applies only to cones");
         attr.mapping.coneArcLength = Bool(a, "'arc_length'");
     }
+    look.strength = strength;
+    look.kernel = std::move(kernel);
+    return look;
+}
+
+// `points: {file: ..., radius: ...}` and `lines:`: a blend of one primitive per row of a data
+// file (io/bulk_skeletons.h), all sharing the node's kernel, strength and attributes; a row's
+// radius and colour, when the file has them, override the node's.
+std::unique_ptr<Node> SceneParser::ParseBulk(const std::string& type, const YAML::Node& body) {
+    Fields f(*this, body, "'" + type + "'");
+    const YAML::Node fileNode = f.Required("file");
+    const std::filesystem::path rel(String(fileNode, "'" + type + "' 'file'"));
+    const std::filesystem::path path =
+        rel.is_absolute() ? rel : std::filesystem::path(baseDir_) / rel;
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(path, ec))
+        Fail(fileNode, "data file '" + path.string() + "' does not exist or is not a file");
+    std::optional<double> radius;
+    const YAML::Node radiusNode = f.Optional("radius");
+    if (radiusNode.IsDefined()) radius = Positive(radiusNode, "'" + type + "' 'radius'");
+    std::string prefix = type == "points" ? "point" : "line";
+    if (YAML::Node n = f.Optional("name"); n.IsDefined()) {
+        prefix = String(n, "'name'");
+        if (prefix.empty() ||
+            prefix.find_first_not_of(
+                "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789_.-") !=
+                std::string::npos)
+            Fail(n, "expected a 'name' of letters, digits, '_', '.' or '-'");
+        if (auto it = names_.find(prefix); it != names_.end())
+            Fail(n,
+                 "duplicate name '" + prefix + "' (first used at " + it->second.ToString() + ")");
+        names_[prefix] = Loc(n);
+    }
+    const Appearance look = ParseAppearance(f, type);
     f.Finish();
 
-    auto prim = std::make_unique<Primitive>(name, std::move(skeleton), std::move(kernel), strength,
-                                            std::move(attr));
-    primitives_.push_back(prim.get());
-    return prim;
+    const BulkSkeletons rows =
+        ReadBulkSkeletons(path.string(), type == "points" ? BulkKind::Points : BulkKind::Lines);
+    if (rows.radius.empty() && !radius)
+        Fail(body, "the data file '" + path.string() + "' has no radius column: give '" + type +
+                       "' a 'radius'");
+    std::vector<std::unique_ptr<Node>> children;
+    children.reserve(rows.Count());
+    const bool numbered = prefix == "point" || prefix == "line";
+    for (size_t i = 0; i < rows.Count(); ++i) {
+        const double R = rows.radius.empty() ? *radius : rows.radius[i];
+        std::unique_ptr<Skeleton> skeleton;
+        if (type == "points") {
+            skeleton = std::make_unique<PointSkeleton>(rows.from[i], R);
+        } else {
+            skeleton = std::make_unique<LineSkeleton>(rows.from[i], rows.to[i], R);
+        }
+        Attributes attr = look.attributes;
+        if (!rows.color.empty()) attr.color = rows.color[i];
+        std::string name = numbered ? prefix + "#" + std::to_string(++autoNameCount_[prefix])
+                                    : prefix + "#" + std::to_string(i + 1);
+        auto prim = std::make_unique<Primitive>(std::move(name), std::move(skeleton), look.kernel,
+                                                look.strength, std::move(attr));
+        primitives_.push_back(prim.get());
+        children.push_back(std::move(prim));
+    }
+    return std::make_unique<SumBlend>(std::move(children));
 }
 
 std::unique_ptr<Node> SceneParser::ParseTransform(const YAML::Node& body, int depth) {

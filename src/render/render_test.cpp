@@ -269,3 +269,48 @@ TEST(PinholeCamera, CentreRayLooksAtTheTarget) {
 
 }  // namespace
 }  // namespace blobtex
+
+namespace blobtex {
+namespace {
+
+TEST(Renderer, CompiledFieldAndTreeRenderTheSameImage) {
+    // Transforms folded into capsules, nested sums flattened, a subtree kept: the image through
+    // the compiled field is the tree's (hit points agree to the refinement tolerance, so colours
+    // agree far below one 8-bit step).
+    const Scene scene = SceneFromYaml(R"(camera: {eye: [0, 0, 7], target: [0, 0, 0], fov: 40}
+model:
+  blend:
+    - point: {center: [-1, 0, 0], radius: 1.6, color: [0.9, 0.2, 0.1]}
+    - transform:
+        rotate: {axis: [0, 0, 1], degrees: 35}
+        scale: 1.2
+        child: {blend: [{line: {from: [0, -1, 0], to: [0, 1, 0], radius: 1.1, color: [0.1, 0.3, 0.9]}}]}
+    - transform:
+        scale: [1.5, 0.7, 1]
+        child: {point: {center: [1, 1, 0], radius: 1.2, kernel: cubic}}
+    - union:
+        - point: {center: [1.5, -1, 0], radius: 1.2, color: [0.2, 0.8, 0.2]}
+        - line: {from: [1, -1.5, 0], to: [2, -1.5, 0.5], radius: 0.8}
+)");
+    for (Intersector mode : {Intersector::Segment, Intersector::Polynomial}) {
+        RenderSettings s = Small(64, 64, 1);
+        s.intersector = mode;
+        const RenderResult compiled = Render(scene, s);
+        s.evaluator = FieldEvaluator::Tree;
+        const RenderResult tree = Render(scene, s);
+        ASSERT_EQ(compiled.rgb.size(), tree.rgb.size());
+        double worst = 0;
+        int covered = 0;
+        for (size_t i = 0; i < tree.rgb.size(); ++i) {
+            worst = std::max(worst, static_cast<double>(std::abs(compiled.rgb[i] - tree.rgb[i])));
+            covered += tree.rgb[i] != static_cast<float>(scene.background[i % 3]);
+        }
+        EXPECT_LT(worst, 1e-4) << static_cast<int>(mode);
+        EXPECT_GT(covered, 1000);
+        // The compiled field evaluates no more primitives per ray than the tree.
+        EXPECT_LE(compiled.stats.fieldEvaluations, tree.stats.fieldEvaluations);
+    }
+}
+
+}  // namespace
+}  // namespace blobtex
