@@ -189,6 +189,7 @@ void RegisterBench(CLI::App& app) {
     render->add_option("--json", opt->json, "Write the results as JSON to FILE");
     render->callback([opt] { Run(*opt); });
     RegisterTable1(*bench);
+    RegisterBenchScale(*bench);
 }
 
 }  // namespace blobtex::cli

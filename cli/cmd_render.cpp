@@ -1,4 +1,5 @@
 // `blobtex render [SCENE] [-o OUT.png|.exr] ...`: ray-trace a scene to an image.
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -20,7 +21,7 @@ struct RenderOptions {
     std::string scene, output = "blobtex.png", stats;
     int width = 0, height = 0, spp = 0, threads = 0;
     uint64_t seed = 0;
-    Intersector intersector = Intersector::Segment;
+    Intersector intersector = Intersector::Polynomial;
     Filter filter = Filter::Box;
     Aov aov = Aov::None;
     MappingOptions mapping;
@@ -49,6 +50,7 @@ class ProgressBar {
 nlohmann::ordered_json StatsJson(const RenderStats& s) {
     nlohmann::ordered_json j;
     j["seconds_total"] = s.secondsTotal;
+    j["seconds_setup"] = s.secondsSetup;
     j["seconds_threads"] = s.secondsThreads;
     j["seconds_texturing"] = s.secondsTexturing;
     j["rays"] = s.Rays();
@@ -66,7 +68,10 @@ nlohmann::ordered_json StatsJson(const RenderStats& s) {
 }
 
 void Run(const RenderOptions& opt) {
+    const auto parseStart = std::chrono::steady_clock::now();
     const Scene scene = LoadSceneArgument(opt.scene);
+    const double secondsParse =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - parseStart).count();
     RenderSettings settings;
     settings.width = opt.width > 0 ? opt.width : scene.image.width;
     settings.height = opt.height > 0 ? opt.height : scene.image.height;
@@ -89,7 +94,14 @@ void Run(const RenderOptions& opt) {
     const RenderResult result = Render(scene, settings);
     bar.reset();
     WriteImage(opt.output, result.width, result.height, result.rgb);
-    if (!opt.stats.empty()) WriteFileAtomically(opt.stats, StatsJson(result.stats).dump(2) + "\n");
+    if (!opt.stats.empty()) {
+        nlohmann::ordered_json j = StatsJson(result.stats);
+        j["seconds_parse"] = secondsParse;  // reading the scene, before Render
+        rusage usage{};
+        getrusage(RUSAGE_SELF, &usage);
+        j["peak_resident_mb"] = static_cast<double>(usage.ru_maxrss) / 1024;  // so far
+        WriteFileAtomically(opt.stats, j.dump(2) + "\n");
+    }
     if (!opt.quiet && isatty(STDERR_FILENO))  // on a terminal only, like the bar
         std::fprintf(stderr,
                      "blobtex: wrote %s (%dx%d, %d spp) in %.2fs, %.1f field evaluations per ray\n",
@@ -116,9 +128,9 @@ void RegisterRender(CLI::App& app) {
         ->check(CLI::Range(0, 1024));
     cmd->add_option("--seed", opt->seed, "Sampling seed");
     cmd->add_option("--intersector", opt->intersector,
-                    "segment (local Lipschitz bounds), sphere (global bound) or polynomial (exact "
-                    "for point and "
-                    "line blobs, segment elsewhere)")
+                    "polynomial (default: exact roots where every active term is a point or line "
+                    "blob, segment tracing elsewhere), segment (local Lipschitz bounds) or sphere "
+                    "(global bound)")
         ->transform(CLI::CheckedTransformer(
             std::map<std::string, Intersector>{{"segment", Intersector::Segment},
                                                {"sphere", Intersector::Sphere},

@@ -14,7 +14,8 @@ void RegisterProbe(CLI::App& app);
 void RegisterExamples(CLI::App& app);
 void RegisterRender(CLI::App& app);
 void RegisterBench(CLI::App& app);
-void RegisterTable1(CLI::App& bench);  // `blobtex bench table1`, under `bench`
+void RegisterTable1(CLI::App& bench);      // `blobtex bench table1`, under `bench`
+void RegisterBenchScale(CLI::App& bench);  // `blobtex bench scale`
 void RegisterPlot(CLI::App& app);
 void RegisterFigure(CLI::App& app);
 

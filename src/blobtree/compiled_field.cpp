@@ -83,6 +83,7 @@ CompiledField::CompiledField(const Node& root, double iso, FieldEvaluator evalua
     : iso_(iso), evaluator_(evaluator) {
     affines_.push_back({});  // index 0: the identity
     Flatten(root, 0);
+    SortSpatially();
     std::vector<Box> boxes;
     boxes.reserve(items_.size());
     std::vector<double> sizes;
@@ -117,6 +118,33 @@ CompiledField::CompiledField(const Node& root, double iso, FieldEvaluator evalua
                 item.node->LipschitzBound(Ball{f.localFromWorld.Apply(all), allRadius * f.stretch});
         }
     }
+}
+
+void CompiledField::SortSpatially() {
+    // Items in the order of a BVH's leaves: the items one ray or point meets are then close in
+    // memory (in file order, each would be a cache miss: the cost per ray grew with n).
+    std::vector<Box> boxes;
+    boxes.reserve(items_.size());
+    for (const Item& item : items_) boxes.push_back(ItemBox(item));
+    std::vector<uint32_t> order = Bvh(boxes).LeafOrder();
+    std::vector<uint8_t> placed(items_.size(), 0);
+    for (uint32_t i : order) placed[i] = 1;
+    for (uint32_t i = 0; i < items_.size(); ++i)
+        if (!placed[i]) order.push_back(i);  // empty boxes: kept, at the end
+    std::vector<Item> items;
+    std::vector<CapsuleTerm> capsules;
+    items.reserve(items_.size());
+    capsules.reserve(capsules_.size());
+    for (uint32_t i : order) {
+        Item item = items_[i];
+        if (item.kind == ItemKind::Capsule) {
+            capsules.push_back(capsules_[item.index]);
+            item.index = static_cast<uint32_t>(capsules.size() - 1);
+        }
+        items.push_back(item);
+    }
+    items_ = std::move(items);
+    capsules_ = std::move(capsules);
 }
 
 void CompiledField::Flatten(const Node& n, uint32_t affine) {

@@ -199,16 +199,28 @@ TEST(CompiledField, FoldsRigidAndUniformTransformsIntoCapsules) {
                                    "<test>", ".");
     const CompiledField field(*scene.model, scene.iso);
     ASSERT_EQ(field.ItemCount(), 4u);
-    EXPECT_EQ(field.Kind(0), CompiledField::ItemKind::Capsule);
-    EXPECT_EQ(field.Kind(1), CompiledField::ItemKind::Capsule);
-    EXPECT_EQ(field.Kind(2), CompiledField::ItemKind::Primitive);  // not a similarity
-    EXPECT_EQ(field.Kind(3), CompiledField::ItemKind::Subtree);
+    // Items are in spatial order: tell them by the node each stands for.
+    int points = 0, scaledPoints = 0, lines = 0, subtrees = 0;
+    uint32_t line = 0;
+    for (uint32_t i = 0; i < field.ItemCount(); ++i) {
+        const std::string kind = field.ItemNode(i).Kind();
+        if (kind == "point" && field.Kind(i) == CompiledField::ItemKind::Capsule) ++points;
+        if (kind == "point" && field.Kind(i) == CompiledField::ItemKind::Primitive)
+            ++scaledPoints;  // [1, 2, 1] is not a similarity
+        if (kind == "line" && field.Kind(i) == CompiledField::ItemKind::Capsule) ++lines, line = i;
+        if (kind == "union" && field.Kind(i) == CompiledField::ItemKind::Subtree) ++subtrees;
+    }
+    EXPECT_EQ(points, 1);
+    EXPECT_EQ(scaledPoints, 1);
+    EXPECT_EQ(lines, 1);
+    EXPECT_EQ(subtrees, 1);
+    EXPECT_EQ(field.CapsuleCount(), 2u);
     // The line, scaled by 2: from (1, 0, 0), length 2 along (−sin 30°, cos 30°), radius 1.
-    const CompiledField::CapsuleTerm& line = *field.Capsule(1);
-    EXPECT_NEAR(line.a.x, 1, 1e-15);
-    EXPECT_NEAR(line.ab.x, -1, 1e-12);
-    EXPECT_NEAR(line.ab.y, std::sqrt(3.0), 1e-12);
-    EXPECT_NEAR(line.radius, 1, 1e-12);
+    const CompiledField::CapsuleTerm& c = *field.Capsule(line);
+    EXPECT_NEAR(c.a.x, 1, 1e-15);
+    EXPECT_NEAR(c.ab.x, -1, 1e-12);
+    EXPECT_NEAR(c.ab.y, std::sqrt(3.0), 1e-12);
+    EXPECT_NEAR(c.radius, 1, 1e-12);
     // The tree mode folds nothing.
     const CompiledField tree(*scene.model, scene.iso, FieldEvaluator::Tree);
     EXPECT_EQ(tree.ItemCount(), 4u);

@@ -250,12 +250,20 @@ TEST(Renderer, RandomScenesNeverProduceNonFiniteValues) {
 
 TEST(Renderer, StatisticsCountRays) {
     const Scene scene = SceneFromYaml("model: {point: {center: [0, 0, 0], radius: 2}}");
-    const RenderResult r = Render(scene, Small(32, 24, 2));
+    RenderSettings s = Small(32, 24, 2);
+    s.intersector = Intersector::Segment;
+    const RenderResult r = Render(scene, s);
     EXPECT_EQ(r.stats.cameraRays, 32u * 24u * 2u);
     EXPECT_GT(r.stats.shadowRays, 0u);
     EXPECT_EQ(r.stats.Rays(), r.stats.cameraRays + r.stats.shadowRays);
-    EXPECT_GT(r.stats.FieldEvaluationsPerRay(), 1.0);
+    EXPECT_GT(r.stats.FieldEvaluationsPerRay(), 1.0);  // tracing steps plus refinement
     EXPECT_GE(r.stats.secondsTotal, 0.0);
+    EXPECT_LE(r.stats.secondsSetup, r.stats.secondsTotal);
+    // The default, polynomial, evaluates each active term once per span (rays that miss the
+    // support evaluate nothing), far fewer than segment tracing.
+    const RenderResult p = Render(scene, Small(32, 24, 2));
+    EXPECT_GT(p.stats.FieldEvaluationsPerRay(), 0.0);
+    EXPECT_LT(p.stats.FieldEvaluationsPerRay(), r.stats.FieldEvaluationsPerRay());
 }
 
 TEST(PinholeCamera, CentreRayLooksAtTheTarget) {

@@ -220,6 +220,7 @@ RenderResult Render(const Scene& scene, const RenderSettings& settings) {
     const Integrator integrator(scene, settings, field);
     tbb::enumerable_thread_specific<ThreadState> states(
         [&] { return ThreadState(field, settings.intersector, &polynomial); });
+    result.stats.secondsSetup = Seconds(Clock::now() - start);
 
     const int tilesX = (settings.width + TileSize - 1) / TileSize;
     const int tilesY = (settings.height + TileSize - 1) / TileSize;

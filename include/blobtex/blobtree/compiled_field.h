@@ -108,6 +108,7 @@ class CompiledField {
         double stretch = 1;  // ‖linear part‖₂
     };
     void Flatten(const Node& n, uint32_t affine);
+    void SortSpatially();
     void AddItem(const Node& n, uint32_t affine);
     FieldSample SampleItem(const Item& item, const Vec3& p) const noexcept;
     double ValueItem(const Item& item, const Vec3& p) const noexcept;

@@ -32,6 +32,9 @@ class Bvh {
     void Overlapping(const Box& box, std::vector<uint32_t>& out) const;
 
     const Box& Bounds() const;
+    // The items in leaf order (nearby items are neighbours): reordering data by it makes the
+    // items a query returns close in memory too.
+    const std::vector<uint32_t>& LeafOrder() const { return order_; }
 
   private:
     struct BvhNode {

@@ -24,7 +24,7 @@ struct RenderSettings {
     int spp = 4;
     int threads = 0;  // 0: all cores
     uint64_t seed = 0;
-    Intersector intersector = Intersector::Segment;
+    Intersector intersector = Intersector::Polynomial;
     // Compiled (default) or Tree: the reference the compiled field is tested against.
     FieldEvaluator evaluator = FieldEvaluator::Compiled;
     Filter filter = Filter::Box;
@@ -39,6 +39,7 @@ struct RenderSettings {
 
 struct RenderStats {
     double secondsTotal = 0;
+    double secondsSetup = 0;      // compiling the field, mapper and tracer set-up: before any ray
     double secondsThreads = 0;    // the tiles' wall time, summed over threads
     double secondsTexturing = 0;  // within that: mappings and texture look-ups, summed
     uint64_t cameraRays = 0, shadowRays = 0, reflectionRays = 0;
