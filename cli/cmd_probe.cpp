@@ -30,13 +30,14 @@ nlohmann::ordered_json Json(const Vec3& v) {
     return nlohmann::ordered_json::array({v.x, v.y, v.z});
 }
 
-nlohmann::ordered_json Describe(const Scene& scene, const TextureMapper& mapper, const Vec3& p) {
+nlohmann::ordered_json Describe(const CompiledField& field, const TextureMapper& mapper,
+                                const Vec3& p) {
     nlohmann::ordered_json out;
-    const FieldSample s = scene.model->Sample(p);
+    std::vector<PrimitiveWeight> weights;
+    const FieldSample s = field.Shade(p, weights);  // F, ∇F and the eq.-3 weights in one pass
     out["point"] = Json(p);
     out["field"] = s.value;
     out["gradient"] = Json(s.gradient);
-    const std::vector<PrimitiveWeight> weights = AttributeWeights(*scene.model, p);
     out["primitives"] = nlohmann::ordered_json::array();
     for (const PrimitiveWeight& w : weights) {
         nlohmann::ordered_json j = {{"name", w.primitive->Name()}, {"weight", w.weight}};
@@ -56,9 +57,10 @@ nlohmann::ordered_json Describe(const Scene& scene, const TextureMapper& mapper,
 
 void Run(const ProbeOptions& opt) {
     const Scene scene = LoadSceneArgument(opt.scene);
+    const CompiledField field(*scene.model, scene.iso);
     const TextureMapper mapper(*scene.model, scene.primitives, scene.textures, scene.iso,
                                opt.mapping.ModeFor(scene), opt.mapping.trajectory,
-                               AuxiliaryMappingOf(scene, opt.mapping.auxiliaryWeight));
+                               AuxiliaryMappingOf(scene, opt.mapping.auxiliaryWeight), &field);
     std::ifstream file;
     std::istream* in = &std::cin;
     const std::string inName = opt.points.empty() ? "<stdin>" : opt.points;
@@ -87,11 +89,11 @@ void Run(const ProbeOptions& opt) {
         if (opt.ontoSurface) {
             const SurfaceProjection proj =
                 ProjectOntoSurface(*scene.model, scene.iso, p, 0.25 * minRadius);
-            out = Describe(scene, mapper, proj.point.value_or(p));
+            out = Describe(field, mapper, proj.point.value_or(p));
             out["input"] = Json(p);
             if (!proj.point) out["error"] = proj.error;
         } else {
-            out = Describe(scene, mapper, p);
+            out = Describe(field, mapper, p);
         }
         std::printf("%s\n", out.dump().c_str());
         std::fflush(stdout);

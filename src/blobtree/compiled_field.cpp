@@ -83,23 +83,30 @@ CompiledField::CompiledField(const Node& root, double iso, FieldEvaluator evalua
     : iso_(iso), evaluator_(evaluator) {
     affines_.push_back({});  // index 0: the identity
     Flatten(root, 0);
-    SortSpatially();
     std::vector<Box> boxes;
     boxes.reserve(items_.size());
-    std::vector<double> sizes;
-    sizes.reserve(items_.size());
-    for (uint32_t i = 0; i < items_.size(); ++i) {
-        const Box b = ItemBox(items_[i]);
+    for (const Item& item : items_) {
+        const Box b = ItemBox(item);
         bounds_.Extend(b);
-        if (!b.IsEmpty()) sizes.push_back(2 * b.HalfDiagonal());
-        if (items_[i].node->VanishesOutsideSupport()) {
-            boxes.push_back(b);
-        } else {
-            alwaysActive_.push_back(i);
-            boxes.push_back(Box::Empty());  // the BVH skips empty boxes
-        }
+        // Items that can be non-zero outside their box are always active, not in the BVH.
+        boxes.push_back(item.node->VanishesOutsideSupport() ? b : Box::Empty());
     }
     bvh_ = Bvh(boxes);
+    // Items in the order of the BVH's leaves: the items one ray or point meets are then close
+    // in memory (in file order each would be a cache miss, and the cost per ray grew with n).
+    std::vector<uint32_t> order = bvh_.LeafOrder();
+    for (uint32_t i = 0; i < items_.size(); ++i)
+        if (boxes[i].IsEmpty()) order.push_back(i);  // the always-active ones, at the end
+    Reorder(order);
+    bvh_.RenumberInLeafOrder();
+    std::vector<double> sizes;
+    sizes.reserve(items_.size());
+    const size_t inBvh = bvh_.LeafOrder().size();
+    for (uint32_t i = 0; i < items_.size(); ++i) {
+        if (i >= inBvh && !items_[i].node->VanishesOutsideSupport()) alwaysActive_.push_back(i);
+        const Box b = ItemBox(items_[i]);
+        if (!b.IsEmpty()) sizes.push_back(2 * b.HalfDiagonal());
+    }
     size_ = bounds_.IsEmpty() ? 1.0 : std::max(2 * bounds_.HalfDiagonal(), 1e-12);
     if (!sizes.empty()) {
         std::nth_element(sizes.begin(), sizes.begin() + static_cast<long>(sizes.size() / 2),
@@ -120,17 +127,7 @@ CompiledField::CompiledField(const Node& root, double iso, FieldEvaluator evalua
     }
 }
 
-void CompiledField::SortSpatially() {
-    // Items in the order of a BVH's leaves: the items one ray or point meets are then close in
-    // memory (in file order, each would be a cache miss: the cost per ray grew with n).
-    std::vector<Box> boxes;
-    boxes.reserve(items_.size());
-    for (const Item& item : items_) boxes.push_back(ItemBox(item));
-    std::vector<uint32_t> order = Bvh(boxes).LeafOrder();
-    std::vector<uint8_t> placed(items_.size(), 0);
-    for (uint32_t i : order) placed[i] = 1;
-    for (uint32_t i = 0; i < items_.size(); ++i)
-        if (!placed[i]) order.push_back(i);  // empty boxes: kept, at the end
+void CompiledField::Reorder(const std::vector<uint32_t>& order) {
     std::vector<Item> items;
     std::vector<CapsuleTerm> capsules;
     items.reserve(items_.size());
@@ -157,7 +154,8 @@ void CompiledField::Flatten(const Node& n, uint32_t affine) {
         if (const auto* t = dynamic_cast<const TransformNode*>(&n)) {
             // F(p) = G(A p): the child's items see the composed map.
             const Affine composed = Compose(t->LocalFromWorld(), affines_[affine].localFromWorld);
-            affines_.push_back({composed, SpectralNorm(composed.linear)});
+            affines_.push_back({composed, composed.Inverse(), SpectralNorm(composed.linear),
+                                SimilarityScale(composed.linear)});
             const uint32_t index = static_cast<uint32_t>(affines_.size() - 1);
             n.ForEachChild([&](const Node& c) { Flatten(c, index); });
             return;
@@ -179,9 +177,9 @@ void CompiledField::AddItem(const Node& n, uint32_t affine) {
         const auto* point = dynamic_cast<const PointSkeleton*>(&sk);
         const auto* line = dynamic_cast<const LineSkeleton*>(&sk);
         const FoldedAffine& f = affines_[affine];
-        const double sigma = SimilarityScale(f.localFromWorld.linear);
+        const double sigma = f.similarity;
         if ((point || line) && sigma > 0) {
-            const Affine worldFromLocal = f.localFromWorld.Inverse();
+            const Affine& worldFromLocal = f.worldFromLocal;
             CapsuleTerm c;
             c.a = worldFromLocal.Apply(point ? point->Center() : line->From());
             c.ab = point ? Vec3(0) : worldFromLocal.Apply(line->To()) - c.a;
@@ -212,7 +210,7 @@ Box CompiledField::ItemBox(const Item& item) const {
     }
     const Box local = item.node->SupportBox();
     if (item.affine == 0 || local.IsEmpty()) return local;
-    return TransformBox(local, affines_[item.affine].localFromWorld.Inverse());
+    return TransformBox(local, affines_[item.affine].worldFromLocal);
 }
 
 FieldSample CompiledField::SampleItem(const Item& item, const Vec3& p) const noexcept {

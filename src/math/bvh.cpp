@@ -10,28 +10,27 @@ constexpr uint32_t LeafSize = 4;
 }
 
 Bvh::Bvh(const std::vector<Box>& boxes) : boxes_(boxes) {
-    std::vector<uint32_t> items;  // empty boxes are left out: no ray can cross them
-    std::vector<Vec3> centers(boxes.size());
-    for (uint32_t i = 0; i < boxes.size(); ++i) {
-        if (boxes[i].IsEmpty()) continue;
-        items.push_back(i);
-        centers[i] = boxes[i].Center();
-    }
-    nodes_.reserve(2 * boxes.size() / LeafSize + 2);
-    if (!items.empty()) Build(items, 0, items.size(), boxes, centers);
-    order_ = std::move(items);
+    // The build works on contiguous entries (box, centre, index), partitioned in place, so each
+    // level reads memory in order instead of jumping through the boxes by index.
+    std::vector<BuildEntry> entries;  // empty boxes are left out: no query can meet them
+    entries.reserve(boxes.size());
+    for (uint32_t i = 0; i < boxes.size(); ++i)
+        if (!boxes[i].IsEmpty()) entries.push_back({boxes[i], boxes[i].Center(), i});
+    nodes_.reserve(2 * entries.size() / LeafSize + 2);
+    if (!entries.empty()) Build(entries, 0, entries.size());
+    order_.reserve(entries.size());
+    for (const BuildEntry& e : entries) order_.push_back(e.index);
 }
 
 // Median split on the longest axis of the centres' bounds: O(n log n), balanced, and good
 // enough for blob supports, which are similar in size.
-uint32_t Bvh::Build(std::vector<uint32_t>& items, size_t begin, size_t end,
-                    const std::vector<Box>& boxes, const std::vector<Vec3>& centers) {
+uint32_t Bvh::Build(std::vector<BuildEntry>& entries, size_t begin, size_t end) {
     const uint32_t index = static_cast<uint32_t>(nodes_.size());
     nodes_.push_back({});
     Box bounds, centerBounds;
     for (size_t i = begin; i < end; ++i) {
-        bounds.Extend(boxes[items[i]]);
-        centerBounds.Extend(centers[items[i]]);
+        bounds.Extend(entries[i].box);
+        centerBounds.Extend(entries[i].center);
     }
     nodes_[index].box = bounds;
     if (end - begin <= LeafSize) {
@@ -43,13 +42,25 @@ uint32_t Bvh::Build(std::vector<uint32_t>& items, size_t begin, size_t end,
     const int axis =
         extent.x >= extent.y && extent.x >= extent.z ? 0 : (extent.y >= extent.z ? 1 : 2);
     const size_t mid = (begin + end) / 2;
-    std::nth_element(items.begin() + static_cast<long>(begin),
-                     items.begin() + static_cast<long>(mid), items.begin() + static_cast<long>(end),
-                     [&](uint32_t a, uint32_t b) { return centers[a][axis] < centers[b][axis]; });
-    Build(items, begin, mid, boxes, centers);  // the left child is index + 1
-    const uint32_t right = Build(items, mid, end, boxes, centers);
+    std::nth_element(
+        entries.begin() + static_cast<long>(begin), entries.begin() + static_cast<long>(mid),
+        entries.begin() + static_cast<long>(end), [axis](const BuildEntry& a, const BuildEntry& b) {
+            return a.center[axis] < b.center[axis];
+        });
+    Build(entries, begin, mid);  // the left child is index + 1
+    const uint32_t right = Build(entries, mid, end);
     nodes_[index].first = right;
     return index;
+}
+
+void Bvh::RenumberInLeafOrder() {
+    std::vector<Box> boxes;
+    boxes.reserve(boxes_.size());
+    for (uint32_t item : order_) boxes.push_back(boxes_[item]);
+    for (size_t i = 0; i < boxes_.size(); ++i)
+        if (boxes_[i].IsEmpty()) boxes.push_back(boxes_[i]);
+    boxes_ = std::move(boxes);
+    for (uint32_t i = 0; i < order_.size(); ++i) order_[i] = i;
 }
 
 const Box& Bvh::Bounds() const {

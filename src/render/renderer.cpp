@@ -52,7 +52,9 @@ class Integrator {
           mapper_(*scene.model, scene.primitives, scene.textures, scene.iso, settings.mapping,
                   settings.trajectory, AuxiliaryMappingOf(scene, settings.auxiliaryWeight),
                   &field) {
-        for (size_t i = 0; i < scene.primitives.size(); ++i) index_[scene.primitives[i]] = i;
+        // Primitive indices for the false-colour AOVs only (a hash map of every primitive).
+        if (settings.aov == Aov::Weights || settings.aov == Aov::Primitive)
+            for (size_t i = 0; i < scene.primitives.size(); ++i) index_[scene.primitives[i]] = i;
         epsilon_ = 1e-5 * field.Size();
     }
 

@@ -104,11 +104,12 @@ class CompiledField {
         const Primitive* primitive = nullptr;  // the node, when it is a primitive
     };
     struct FoldedAffine {
-        Affine localFromWorld;
-        double stretch = 1;  // ‖linear part‖₂
+        Affine localFromWorld, worldFromLocal;
+        double stretch = 1;     // ‖linear part of localFromWorld‖₂
+        double similarity = 1;  // its uniform scale when it is a similarity, else 0
     };
     void Flatten(const Node& n, uint32_t affine);
-    void SortSpatially();
+    void Reorder(const std::vector<uint32_t>& order);
     void AddItem(const Node& n, uint32_t affine);
     FieldSample SampleItem(const Item& item, const Vec3& p) const noexcept;
     double ValueItem(const Item& item, const Vec3& p) const noexcept;

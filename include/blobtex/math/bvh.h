@@ -32,9 +32,12 @@ class Bvh {
     void Overlapping(const Box& box, std::vector<uint32_t>& out) const;
 
     const Box& Bounds() const;
-    // The items in leaf order (nearby items are neighbours): reordering data by it makes the
-    // items a query returns close in memory too.
+    // The items with non-empty boxes in leaf order (nearby items are neighbours): reordering
+    // data by it makes the items a query returns close in memory too.
     const std::vector<uint32_t>& LeafOrder() const { return order_; }
+    // Renames the items so that item k is LeafOrder()[k] (the empty ones follow, in their
+    // order): for a caller that has reordered its data the same way.
+    void RenumberInLeafOrder();
 
   private:
     struct BvhNode {
@@ -42,8 +45,12 @@ class Bvh {
         uint32_t first = 0;  // leaf: first index into order_; inner: right child
         uint32_t count = 0;  // leaf: item count; inner: 0
     };
-    uint32_t Build(std::vector<uint32_t>& items, size_t begin, size_t end,
-                   const std::vector<Box>& boxes, const std::vector<Vec3>& centers);
+    struct BuildEntry {
+        Box box;
+        Vec3 center;
+        uint32_t index;
+    };
+    uint32_t Build(std::vector<BuildEntry>& entries, size_t begin, size_t end);
 
     std::vector<BvhNode> nodes_;
     std::vector<uint32_t> order_;
