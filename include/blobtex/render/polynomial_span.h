@@ -1,5 +1,6 @@
-// The exact fast path of DESIGN.md §4 (what POV-Ray does for its blobs): where every active
-// item is a point or line primitive with a polynomial kernel (soft, cubic) and the ray is
+// The exact fast path (what POV-Ray does for its blobs), the default intersector: where every
+// active item is a capsule term of the compiled field — a point or line primitive with a
+// polynomial kernel (soft, cubic), transforms folded in — and the ray is
 // inside each one's support, r_i²(t) is a quadratic in t (for a line, piecewise: three pieces
 // where the projection is clamped), so F(t) - T is a polynomial of degree ≤ 6. Its first root
 // is isolated by Bernstein subdivision (the convex hull property proves pieces root-free;
