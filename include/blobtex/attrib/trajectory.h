@@ -46,7 +46,7 @@ struct PrimitiveContext {
     // S's compiled field (when S is not a plain sum of primitives, ∇F_S comes from it).
     std::shared_ptr<const CompiledField> blendField;
     // Partners whose support provably holds no point of the surface (F_S < T on all of it):
-    // a blob hidden inside C's support. Filled by BuildPrimitiveContexts(root, iso).
+    // a blob hidden inside C's support. Filled when the contexts are built with an iso value.
     std::vector<const Primitive*> hidden;
     // The §4.2 cull over the other subtrees between S and C (shared: contexts are copied).
     std::shared_ptr<const StraightPathCull> cull;
