@@ -22,6 +22,7 @@ struct RenderOptions {
     int width = 0, height = 0, spp = 0, threads = 0;
     uint64_t seed = 0;
     Intersector intersector = Intersector::Polynomial;
+    FieldEvaluator evaluator = FieldEvaluator::Compiled;
     Filter filter = Filter::Box;
     Aov aov = Aov::None;
     MappingOptions mapping;
@@ -79,6 +80,7 @@ void Run(const RenderOptions& opt) {
     settings.threads = opt.threads;
     settings.seed = opt.seed;
     settings.intersector = opt.intersector;
+    settings.evaluator = opt.evaluator;
     settings.filter = opt.filter;
     settings.aov = opt.aov;
     settings.mapping = opt.mapping.ModeFor(scene);
@@ -135,6 +137,11 @@ void RegisterRender(CLI::App& app) {
             std::map<std::string, Intersector>{{"segment", Intersector::Segment},
                                                {"sphere", Intersector::Sphere},
                                                {"polynomial", Intersector::Polynomial}}));
+    cmd->add_option("--evaluator", opt->evaluator,
+                    "compiled (default: the flat compiled field) or tree (every item through the "
+                    "tree: the reference, for comparisons)")
+        ->transform(CLI::CheckedTransformer(std::map<std::string, FieldEvaluator>{
+            {"compiled", FieldEvaluator::Compiled}, {"tree", FieldEvaluator::Tree}}));
     cmd->add_option("--filter", opt->filter, "Pixel filter: box or gaussian")
         ->transform(CLI::CheckedTransformer(
             std::map<std::string, Filter>{{"box", Filter::Box}, {"gaussian", Filter::Gaussian}}));

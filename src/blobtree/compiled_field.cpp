@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "blobtex/blobtree/compiled_sum.h"
+#include "blobtex/blobtree/node_ref.h"
 #include "blobtex/blobtree/primitive.h"
 #include "blobtex/blobtree/sum_blend.h"
 #include "blobtex/skeleton/line.h"
@@ -13,6 +15,55 @@
 namespace blobtex {
 
 namespace {
+
+// Per-thread scratch lists, one per nesting level: a compiled sum below a CSG item evaluates
+// its own field while the outer field is still iterating its lists. No allocation once warm.
+template <class T>
+class Scratch {
+  public:
+    Scratch() {
+        Levels& l = Pool();
+        if (l.depth == l.lists.size()) l.lists.push_back(std::make_unique<std::vector<T>>());
+        list_ = l.lists[l.depth++].get();
+        list_->clear();
+    }
+    ~Scratch() { --Pool().depth; }
+    Scratch(const Scratch&) = delete;
+    Scratch& operator=(const Scratch&) = delete;
+    std::vector<T>& operator*() { return *list_; }
+
+  private:
+    struct Levels {
+        std::vector<std::unique_ptr<std::vector<T>>> lists;
+        size_t depth = 0;
+    };
+    static Levels& Pool() {
+        thread_local Levels levels;
+        return levels;
+    }
+    std::vector<T>* list_;
+};
+
+// A sum below a node the flat form cannot express is compiled into a group of its own once it
+// has this many terms (below that, its plain loop is as fast as a BVH query).
+constexpr size_t GroupThreshold = 8;
+
+// Whether the node is a sum (through affine transforms), and its flattened term count.
+bool IsSum(const Node& n) {
+    const Node* m = &n;
+    while (const auto* t = dynamic_cast<const TransformNode*>(m)) {
+        const Node* child = nullptr;
+        t->ForEachChild([&](const Node& c) { child = &c; });
+        m = child;
+    }
+    return dynamic_cast<const SumBlend*>(m) != nullptr;
+}
+size_t SumTermCount(const Node& n) {
+    if (!dynamic_cast<const SumBlend*>(&n) && !dynamic_cast<const TransformNode*>(&n)) return 1;
+    size_t count = 0;
+    n.ForEachChild([&](const Node& c) { count += SumTermCount(c); });
+    return count;
+}
 
 // The uniform scale σ of a similarity (Aᵀ A = σ² I), or 0 when A is not one. Folding a
 // capsule needs distances to scale uniformly: r_world = r_local / σ.
@@ -55,11 +106,9 @@ inline double CapsuleDistance(const CompiledField::CapsuleTerm& c, const Vec3& p
 
 // Value and Lipschitz bounds of a capsule term along [a, b], from the exact range of distances
 // (the distance to a convex skeleton is convex along a segment: its maximum is at an end).
-RegionBound CapsuleBound(const CompiledField::CapsuleTerm& c, const Vec3& a,
-                         const Vec3& b) noexcept {
-    const double dLo = detail::SegmentSegmentDistance(a, b, c.a, c.a + c.ab);
+RegionBound CapsuleBoundOverDistances(const CompiledField::CapsuleTerm& c, double dLo,
+                                      double dHi) noexcept {
     if (dLo >= c.radius) return {Interval(0), 0};
-    const double dHi = std::max(CapsuleDistance(c, a), CapsuleDistance(c, b));
     const auto value = [&](double r) {
         const double s = r * r * c.invRSq;
         return s >= 1 ? 0.0 : c.k[0] + s * (c.k[1] + s * (c.k[2] + s * c.k[3]));
@@ -75,6 +124,14 @@ RegionBound CapsuleBound(const CompiledField::CapsuleTerm& c, const Vec3& a,
     if (dHi <= c.peak) out.lipschitz = std::min(c.lipschitz, slope(dHi) * (1 + 1e-12));
     if (dLo >= c.peak) out.lipschitz = std::min(c.lipschitz, slope(dLo) * (1 + 1e-12));
     return out;
+}
+
+RegionBound CapsuleBound(const CompiledField::CapsuleTerm& c, const Vec3& a,
+                         const Vec3& b) noexcept {
+    const double dLo = detail::SegmentSegmentDistance(a, b, c.a, c.a + c.ab);
+    if (dLo >= c.radius) return {Interval(0), 0};
+    return CapsuleBoundOverDistances(c, dLo,
+                                     std::max(CapsuleDistance(c, a), CapsuleDistance(c, b)));
 }
 
 }  // namespace
@@ -164,9 +221,32 @@ void CompiledField::Flatten(const Node& n, uint32_t affine) {
     AddItem(n, affine);
 }
 
+std::unique_ptr<Node> CompiledField::CompileSubtree(const Node& n) const {
+    if (dynamic_cast<const Primitive*>(&n)) return nullptr;
+    if (IsSum(n)) {
+        if (SumTermCount(n) < GroupThreshold) return nullptr;
+        return std::make_unique<CompiledSum>(n, iso_);
+    }
+    std::vector<std::unique_ptr<Node>> children;
+    bool compiled = false;
+    n.ForEachChild([&](const Node& c) {
+        std::unique_ptr<Node> k = CompileSubtree(c);
+        compiled |= k != nullptr;
+        children.push_back(k ? std::move(k) : std::make_unique<NodeRef>(c));
+    });
+    return compiled ? n.WithChildren(std::move(children)) : nullptr;
+}
+
 void CompiledField::AddItem(const Node& n, uint32_t affine) {
     Item item;
     item.node = &n;
+    if (evaluator_ == FieldEvaluator::Compiled) {
+        // A subtree keeps its structure; its large sums become compiled groups.
+        if (std::unique_ptr<Node> compiled = CompileSubtree(n)) {
+            item.node = compiled.get();
+            subtrees_.push_back(std::move(compiled));
+        }
+    }
     item.affine = affine;
     item.primitive = dynamic_cast<const Primitive*>(&n);
     item.kind = item.primitive ? ItemKind::Primitive : ItemKind::Subtree;
@@ -271,8 +351,8 @@ FieldSample CompiledField::Shade(const Vec3& p, const std::vector<uint32_t>& act
     weights.clear();
     FieldSample sum;
     double total = 0;
-    thread_local std::vector<double> values;
-    values.clear();
+    Scratch<double> scratch;
+    std::vector<double>& values = *scratch;
     uint64_t inlined = 0;
     for (uint32_t i : active) {
         const Item& item = items_[i];
@@ -313,14 +393,15 @@ void CompiledField::ActiveAt(const Vec3& p, std::vector<uint32_t>& active) const
 }
 
 double CompiledField::Value(const Vec3& p) const {
-    thread_local std::vector<uint32_t> active;
-    ActiveAt(p, active);
-    return Value(p, active);
+    Scratch<uint32_t> scratch;
+    ActiveAt(p, *scratch);
+    return Value(p, *scratch);
 }
 
 FieldSample CompiledField::Sample(const Vec3& p) const {
-    thread_local std::vector<uint32_t> active;
-    ActiveAt(p, active);
+    Scratch<uint32_t> scratch;
+    const std::vector<uint32_t>& active = *scratch;
+    ActiveAt(p, *scratch);
     FieldSample sum;
     uint64_t inlined = 0;
     for (uint32_t i : active) {
@@ -334,9 +415,52 @@ FieldSample CompiledField::Sample(const Vec3& p) const {
 }
 
 FieldSample CompiledField::Shade(const Vec3& p, std::vector<PrimitiveWeight>& weights) const {
-    thread_local std::vector<uint32_t> active;
-    ActiveAt(p, active);
-    return Shade(p, active, weights);
+    Scratch<uint32_t> scratch;
+    ActiveAt(p, *scratch);
+    return Shade(p, *scratch, weights);
+}
+
+void CompiledField::ActiveOver(const Box& box, std::vector<uint32_t>& active) const {
+    active = alwaysActive_;
+    bvh_.Overlapping(box, active);
+}
+
+RegionBound CompiledField::BoundAlong(const Vec3& a, const Vec3& b) const {
+    Scratch<uint32_t> scratch;
+    Box box;
+    box.Extend(a);
+    box.Extend(b);
+    ActiveOver(box, *scratch);
+    return BoundAlong(a, b, *scratch);
+}
+
+RegionBound CompiledField::Bound(const Ball& region) const {
+    Scratch<uint32_t> scratch;
+    ActiveOver(Box::Around(region.center, region.radius), *scratch);
+    RegionBound sum;
+    uint64_t inlined = 0;
+    for (uint32_t i : *scratch) {
+        const Item& item = items_[i];
+        RegionBound b;
+        if (item.kind == ItemKind::Capsule) {
+            // The distance is 1-Lipschitz: over the ball it is within ρ of the centre's.
+            const CapsuleTerm& c = capsules_[item.index];
+            const double d = CapsuleDistance(c, region.center);
+            b = CapsuleBoundOverDistances(c, std::max(0.0, d - region.radius), d + region.radius);
+            ++inlined;
+        } else if (item.affine == 0) {
+            b = item.node->Bound(region);
+        } else {
+            const FoldedAffine& f = affines_[item.affine];
+            b = item.node->Bound(
+                Ball{f.localFromWorld.Apply(region.center), region.radius * f.stretch});
+            b.lipschitz *= f.stretch;
+        }
+        sum.value += b.value;
+        sum.lipschitz += b.lipschitz;
+    }
+    ThreadEvaluationCounters().bounds += inlined;
+    return sum;
 }
 
 namespace {

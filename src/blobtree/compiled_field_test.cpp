@@ -64,7 +64,7 @@ class RandomTree {
     std::string Node(int depth, bool root) {
         if (depth <= 0) return Primitive();
         const int n = 2 + Pick(3);
-        switch (Pick(root ? 8 : 10)) {
+        switch (Pick(root ? 8 : 11)) {
             case 0:
             case 1:
                 return "{blend: " + Children(depth, n) + "}";
@@ -95,6 +95,8 @@ class RandomTree {
             }
             case 7:
                 return "{controlled: {edges: [[0, 1]], children: " + Children(depth, n) + "}}";
+            case 10:  // a blend large enough to become a compiled group below a subtree
+                return "{blend: " + Children(1, 8 + Pick(6)) + "}";
             default:
                 return Primitive();
         }
@@ -112,7 +114,7 @@ void ExpectSameSample(const FieldSample& a, const FieldSample& b, const std::str
 }
 
 TEST(CompiledField, AgreesWithTheTreeOnRandomTrees) {
-    int compared = 0, weighted = 0;
+    int compared = 0, weighted = 0, withGroups = 0;
     for (uint64_t seed = 1; seed <= 60; ++seed) {
         const std::string yaml = RandomTree(seed).Model(3);
         Scene scene;
@@ -122,6 +124,7 @@ TEST(CompiledField, AgreesWithTheTreeOnRandomTrees) {
             FAIL() << "seed " << seed << ": " << e.what() << "\n" << yaml;
         }
         const CompiledField field(*scene.model, scene.iso);
+        withGroups += field.CompiledSubtreeCount() > 0;
         const Box box = scene.model->SupportBox().Expanded(0.2);
         test::Rng rng(seed * 7919);
         std::vector<PrimitiveWeight> weights;
@@ -151,6 +154,7 @@ TEST(CompiledField, AgreesWithTheTreeOnRandomTrees) {
     }
     EXPECT_EQ(compared, 60 * 300);
     EXPECT_GT(weighted, 1500);  // the points do land where primitives contribute
+    EXPECT_GE(withGroups, 5);   // subtrees over compiled groups were compared too
 }
 
 TEST(CompiledField, SegmentBoundsHoldOnRandomTrees) {
@@ -225,6 +229,54 @@ TEST(CompiledField, FoldsRigidAndUniformTransformsIntoCapsules) {
     const CompiledField tree(*scene.model, scene.iso, FieldEvaluator::Tree);
     EXPECT_EQ(tree.ItemCount(), 4u);
     EXPECT_EQ(tree.CapsuleCount(), 0u);
+}
+
+TEST(CompiledField, SubtreesOverLargeBlendsEvaluateOnlyNearbyTerms) {
+    // union(blend of 40 points, blend of 40 points): the union stays a node, its blends become
+    // compiled groups. Same field and weights as the tree, and a point evaluates the few
+    // terms near it, not all 80.
+    std::string yaml = "model:\n  union:\n";
+    for (int b = 0; b < 2; ++b) {
+        yaml += "    - blend:\n";
+        for (int i = 0; i < 40; ++i)
+            yaml += "        - point: {center: [" + std::to_string(0.5 * i) + ", " +
+                    std::to_string(2.0 * b) + ", 0], radius: 1}\n";
+    }
+    const Scene scene = ParseScene(yaml, "<test>", ".");
+    const CompiledField field(*scene.model, scene.iso);
+    ASSERT_EQ(field.ItemCount(), 1u);
+    EXPECT_EQ(field.CompiledSubtreeCount(), 1u);
+    EXPECT_EQ(field.ItemNode(0).Kind(), "union");
+    test::Rng rng(11);
+    std::vector<PrimitiveWeight> weights;
+    uint64_t compiledEvaluations = 0, treeEvaluations = 0;
+    for (int trial = 0; trial < 500; ++trial) {
+        const Vec3 p = rng.InBox(field.Bounds());
+        const uint64_t before = ThreadEvaluationCounters().fields;
+        const FieldSample c = field.Shade(p, weights);
+        const uint64_t between = ThreadEvaluationCounters().fields;
+        const FieldSample t = scene.model->Sample(p);
+        const auto expected = AttributeWeights(*scene.model, p);
+        treeEvaluations += ThreadEvaluationCounters().fields - between;
+        compiledEvaluations += between - before;
+        ExpectSameSample(c, t, "trial " + std::to_string(trial));
+        ASSERT_EQ(weights.size(), expected.size());
+        for (const PrimitiveWeight& e : expected) {
+            const auto it = std::find_if(weights.begin(), weights.end(),
+                                         [&](const auto& w) { return w.primitive == e.primitive; });
+            ASSERT_NE(it, weights.end());
+            EXPECT_NEAR(it->weight, e.weight, 1e-12);
+        }
+        // Bounds over a ball and along a segment hold.
+        const Ball ball{p, 0.3};
+        const RegionBound b = field.ItemNode(0).Bound(ball);
+        for (int k = 0; k < 10; ++k) {
+            const double v = scene.model->Value(rng.InBall(p, 0.3));
+            EXPECT_GE(v, b.value.lo - 1e-12);
+            EXPECT_LE(v, b.value.hi + 1e-12);
+        }
+    }
+    EXPECT_LT(compiledEvaluations * 4, treeEvaluations);
 }
 
 }  // namespace

@@ -25,6 +25,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "blobtex/blobtree/node.h"
@@ -68,6 +69,8 @@ class CompiledField {
         return items_[i].kind == ItemKind::Capsule ? &capsules_[items_[i].index] : nullptr;
     }
     size_t CapsuleCount() const { return capsules_.size(); }
+    // Subtree items rebuilt over compiled groups.
+    size_t CompiledSubtreeCount() const { return subtrees_.size(); }
     const Bvh& GetBvh() const { return bvh_; }
     // Items that are active everywhere (not in the BVH).
     const std::vector<uint32_t>& AlwaysActive() const { return alwaysActive_; }
@@ -90,6 +93,13 @@ class CompiledField {
     double Value(const Vec3& p) const;
     FieldSample Sample(const Vec3& p) const;
     FieldSample Shade(const Vec3& p, std::vector<PrimitiveWeight>& weights) const;
+    // The items that can be non-zero somewhere in the box.
+    void ActiveOver(const Box& box, std::vector<uint32_t>& active) const;
+    // Bounds of F along [a, b] and over a ball, from the items that can reach them.
+    RegionBound BoundAlong(const Vec3& a, const Vec3& b) const;
+    RegionBound Bound(const Ball& region) const;
+    // Whether F is exactly 0 outside Bounds() (no item is always active).
+    bool VanishesOutsideBounds() const { return alwaysActive_.empty(); }
 
     // The ray's parameter interval inside item i's support, tightened from its box to the
     // exact sphere or capsule for capsule terms; false if the ray misses it.
@@ -110,6 +120,9 @@ class CompiledField {
     };
     void Flatten(const Node& n, uint32_t affine);
     void Reorder(const std::vector<uint32_t>& order);
+    // A copy of a subtree whose large sums are compiled groups (CompiledSum), or null when it
+    // has none: the item then evaluates the tree itself.
+    std::unique_ptr<Node> CompileSubtree(const Node& n) const;
     void AddItem(const Node& n, uint32_t affine);
     FieldSample SampleItem(const Item& item, const Vec3& p) const noexcept;
     double ValueItem(const Item& item, const Vec3& p) const noexcept;
@@ -121,6 +134,7 @@ class CompiledField {
     bool rootIsSum_ = false;  // else the one item is the root (below its transforms)
     std::vector<Item> items_;
     std::vector<CapsuleTerm> capsules_;
+    std::vector<std::unique_ptr<Node>> subtrees_;  // the compiled copies items point to
     std::vector<FoldedAffine> affines_;
     std::vector<uint32_t> alwaysActive_;
     Bvh bvh_;

@@ -27,8 +27,12 @@ class ControlledBlend final : public CompositeNode {
     Interval ValueBound(const Ball& region) const noexcept override;
     double LipschitzBound(const Ball& region) const noexcept override;
     const std::vector<std::vector<size_t>>& Cliques() const { return cliques_; }
+    std::unique_ptr<Node> WithChildren(std::vector<std::unique_ptr<Node>> children) const override {
+        return std::make_unique<ControlledBlend>(std::move(children), edges_);
+    }
 
   private:
+    std::vector<std::pair<size_t, size_t>> edges_;
     size_t ActiveClique(const std::vector<double>& values) const noexcept;
     std::vector<std::vector<size_t>> cliques_;
 };

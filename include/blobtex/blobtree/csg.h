@@ -27,6 +27,9 @@ class CsgNode final : public CompositeNode {
         return op_ == CsgOp::Union && CompositeNode::VanishesOutsideSupport();
     }
     CsgOp Op() const { return op_; }
+    std::unique_ptr<Node> WithChildren(std::vector<std::unique_ptr<Node>> children) const override {
+        return std::make_unique<CsgNode>(op_, std::move(children));
+    }
 
   private:
     // The child that sets F at p, and whether its field enters negated (1 - F_2).

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -64,6 +65,11 @@ class Node {
     // child there. False for intersection and difference, whose value can be negative.
     virtual bool VanishesOutsideSupport() const = 0;
     virtual void ForEachChild(const std::function<void(const Node&)>& visit) const = 0;
+    // A node of the same type and parameters over other children (as many, in ForEachChild's
+    // order), or null for nodes without children. The compiled field rebuilds the nodes it
+    // cannot flatten over compiled children with it.
+    virtual std::unique_ptr<Node> WithChildren(
+        std::vector<std::unique_ptr<Node>> children) const = 0;
 
     Interval ValueBound(const Box& box) const noexcept { return ValueBound(Ball::Bounding(box)); }
     double LipschitzBound(const Vec3& a, const Vec3& b) const noexcept {

@@ -38,6 +38,9 @@ class Primitive final : public Node {
     Box SupportBox() const override { return skeleton_->SupportBox(); }
     bool VanishesOutsideSupport() const override { return true; }
     void ForEachChild(const std::function<void(const Node&)>&) const override {}
+    std::unique_ptr<Node> WithChildren(std::vector<std::unique_ptr<Node>>) const override {
+        return nullptr;
+    }
 
     const std::string& Name() const { return name_; }
     const Skeleton& GetSkeleton() const { return *skeleton_; }

@@ -19,6 +19,9 @@ class RicciBlend final : public CompositeNode {
     // The n-norm has a gradient of dual-norm 1 in the children, so |∇F| ≤ Σ L_i.
     double LipschitzBound(const Ball& region) const noexcept override;
     double Exponent() const { return n_; }
+    std::unique_ptr<Node> WithChildren(std::vector<std::unique_ptr<Node>> children) const override {
+        return std::make_unique<RicciBlend>(n_, std::move(children));
+    }
 
   private:
     double n_;

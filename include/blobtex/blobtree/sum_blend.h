@@ -17,6 +17,9 @@ class SumBlend final : public CompositeNode {
   public:
     using CompositeNode::CompositeNode;
     std::string Kind() const override { return "blend"; }
+    std::unique_ptr<Node> WithChildren(std::vector<std::unique_ptr<Node>> children) const override {
+        return std::make_unique<SumBlend>(std::move(children));
+    }
     double Value(const Vec3& p) const noexcept override;
     FieldSample Sample(const Vec3& p) const noexcept override;
     void AccumulateWeights(const Vec3& p, double scale,

@@ -42,6 +42,9 @@ class TransformNode final : public Node {
         visit(*child_);
     }
     const Affine& WorldFromLocal() const { return worldFromLocal_; }
+    std::unique_ptr<Node> WithChildren(std::vector<std::unique_ptr<Node>> children) const override {
+        return std::make_unique<TransformNode>(worldFromLocal_, std::move(children.at(0)));
+    }
     const Affine& LocalFromWorld() const { return localFromWorld_; }
 
   private:

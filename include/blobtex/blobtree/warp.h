@@ -77,7 +77,7 @@ class BendWarp final : public Warp {
 
 class WarpNode final : public Node {
   public:
-    WarpNode(std::unique_ptr<Warp> warp, std::unique_ptr<Node> child)
+    WarpNode(std::shared_ptr<const Warp> warp, std::unique_ptr<Node> child)
         : warp_(std::move(warp)), child_(std::move(child)) {}
     std::string Kind() const override { return warp_->Kind(); }
     double Value(const Vec3& p) const noexcept override;
@@ -92,9 +92,12 @@ class WarpNode final : public Node {
         visit(*child_);
     }
     const Warp& GetWarp() const { return *warp_; }
+    std::unique_ptr<Node> WithChildren(std::vector<std::unique_ptr<Node>> children) const override {
+        return std::make_unique<WarpNode>(warp_, std::move(children.at(0)));
+    }
 
   private:
-    std::unique_ptr<Warp> warp_;
+    std::shared_ptr<const Warp> warp_;  // shared with rebuilt copies
     std::unique_ptr<Node> child_;
 };
 

@@ -1,0 +1,44 @@
+// A node that stands for another one it does not own: the compiled field rebuilds a subtree
+// (a union, a warp, ...) over compiled children, and the children it leaves alone are
+// referenced from the original tree through this.
+#pragma once
+
+#include "blobtex/blobtree/node.h"
+
+namespace blobtex {
+
+class NodeRef final : public Node {
+  public:
+    explicit NodeRef(const Node& target) : target_(target) {}
+
+    std::string Kind() const override { return target_.Kind(); }
+    double Value(const Vec3& p) const noexcept override { return target_.Value(p); }
+    FieldSample Sample(const Vec3& p) const noexcept override { return target_.Sample(p); }
+    void AccumulateWeights(const Vec3& p, double scale,
+                           std::vector<PrimitiveWeight>& out) const override {
+        target_.AccumulateWeights(p, scale, out);
+    }
+    Interval ValueBound(const Ball& region) const noexcept override {
+        return target_.ValueBound(region);
+    }
+    double LipschitzBound(const Ball& region) const noexcept override {
+        return target_.LipschitzBound(region);
+    }
+    RegionBound Bound(const Ball& region) const noexcept override { return target_.Bound(region); }
+    RegionBound BoundAlong(const Vec3& a, const Vec3& b) const noexcept override {
+        return target_.BoundAlong(a, b);
+    }
+    Box SupportBox() const override { return target_.SupportBox(); }
+    bool VanishesOutsideSupport() const override { return target_.VanishesOutsideSupport(); }
+    void ForEachChild(const std::function<void(const Node&)>& visit) const override {
+        target_.ForEachChild(visit);
+    }
+    std::unique_ptr<Node> WithChildren(std::vector<std::unique_ptr<Node>> children) const override {
+        return target_.WithChildren(std::move(children));
+    }
+
+  private:
+    const Node& target_;
+};
+
+}  // namespace blobtex
