@@ -11,7 +11,8 @@
 // - any other primitive is a *primitive item* evaluated through its own skeleton, with the
 //   folded affine map applied to the query point (and the chain rule to the gradient);
 // - a node the flat form cannot express (CSG, Ricci, warps, controlled blends) is a *subtree
-//   item*, evaluated through the tree below it.
+//   item*: the node rebuilt over compiled children, its blends of 8 or more terms each a
+//   CompiledSum (a compiled field of its own), the rest referenced from the tree.
 // A BVH over the items' support boxes gives, for a ray or a point, the few items that can be
 // non-zero there; items whose field can be non-zero outside their box (intersection,
 // difference) are always active.
