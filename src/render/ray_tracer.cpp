@@ -17,9 +17,11 @@ std::optional<Hit> RayTracer::Intersect(const Ray& ray, double tMin, double tMax
     const Vec3 inv = Reciprocal(ray.direction);
     double t0, t1;
     if (!IntersectBox(field_.Bounds(), ray.origin, inv, tMin, tMax, &t0, &t1)) return std::nullopt;
-    // Windows a few supports long keep each BVH query local, so the cost per ray follows the
-    // density of supports along it, not the number of primitives.
-    const double window = 4 * field_.TypicalItemSize();
+    // Windows about two supports long keep each BVH query local, so the cost per ray follows
+    // the density of supports along it, not the number of primitives. Longer windows gather
+    // crossings that a ray hitting early never reaches (four supports long cost 7-13% more
+    // instructions on the scale scenes); shorter ones query more often.
+    const double window = 2 * field_.TypicalItemSize();
     const std::vector<uint32_t>& always = field_.AlwaysActive();
     double t = t0;
     while (t < t1) {
@@ -44,6 +46,14 @@ std::optional<Hit> RayTracer::Intersect(const Ray& ray, double tMin, double tMax
             if (c.t1 > t && c.t1 < end) cuts_.push_back(c.t1);
         }
         std::sort(cuts_.begin(), cuts_.end());
+        // The span that reaches the window's end is left to the next window, which starts
+        // where it starts: a window's end is no change of the active set, and cutting a span
+        // there would evaluate its terms twice.
+        double stop = end;
+        if (end < t1 && cuts_.size() > 2 && cuts_[cuts_.size() - 2] > t) {
+            stop = cuts_[cuts_.size() - 2];
+            cuts_.pop_back();
+        }
         for (size_t k = 0; k + 1 < cuts_.size(); ++k) {
             const double a = cuts_[k], b = cuts_[k + 1];
             if (!(b > a)) continue;
@@ -69,7 +79,7 @@ std::optional<Hit> RayTracer::Intersect(const Ray& ray, double tMin, double tMax
                 return hit_;
             }
         }
-        t = end;
+        t = stop;
     }
     lastSteps_ = hit_.steps;
     return std::nullopt;
