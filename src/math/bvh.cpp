@@ -95,24 +95,43 @@ void Bvh::Query(const Ray& ray, const Vec3& inv, double tMin, double tMax,
 double Bvh::NextEntry(const Ray& ray, const Vec3& inv, double tMin, double tMax) const {
     double best = std::numeric_limits<double>::infinity();
     if (nodes_.empty()) return best;
-    uint32_t stack[64];
+    double t0, t1;
+    if (!IntersectBox(nodes_[0].box, ray.origin, inv, tMin, tMax, &t0, &t1)) return best;
+    // Front to back: of two children the nearer is taken first, so the first box found is
+    // already close and prunes the farther subtrees by their entry.
+    struct Entry {
+        uint32_t node;
+        double t0;
+    };
+    Entry stack[64];
     int top = 0;
-    stack[top++] = 0;
+    stack[top++] = {0, t0};
     while (top > 0) {
-        const BvhNode& node = nodes_[stack[--top]];
-        double t0, t1;
-        if (!IntersectBox(node.box, ray.origin, inv, tMin, std::min(tMax, best), &t0, &t1))
-            continue;
-        if (t0 >= best) continue;
+        const Entry e = stack[--top];
+        if (e.t0 >= best) continue;
+        const BvhNode& node = nodes_[e.node];
         if (node.count > 0) {
             for (uint32_t i = node.first; i < node.first + node.count; ++i)
                 if (IntersectBox(boxes_[order_[i]], ray.origin, inv, tMin, std::min(tMax, best),
                                  &t0, &t1))
                     best = std::min(best, t0);
-        } else {
-            const uint32_t self = static_cast<uint32_t>(&node - nodes_.data());
-            stack[top++] = node.first;
-            stack[top++] = self + 1;
+            if (best <= tMin) return best;  // inside a box already: nothing comes earlier
+            continue;
+        }
+        const uint32_t left = e.node + 1, right = node.first;
+        double l0, r0;
+        const double limit = std::min(tMax, best);
+        const bool hitLeft = IntersectBox(nodes_[left].box, ray.origin, inv, tMin, limit, &l0, &t1);
+        const bool hitRight =
+            IntersectBox(nodes_[right].box, ray.origin, inv, tMin, limit, &r0, &t1);
+        if (hitLeft && hitRight) {
+            const bool leftFirst = l0 <= r0;
+            stack[top++] = leftFirst ? Entry{right, r0} : Entry{left, l0};  // the farther
+            stack[top++] = leftFirst ? Entry{left, l0} : Entry{right, r0};
+        } else if (hitLeft) {
+            stack[top++] = {left, l0};
+        } else if (hitRight) {
+            stack[top++] = {right, r0};
         }
     }
     return best;

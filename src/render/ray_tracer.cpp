@@ -24,8 +24,9 @@ std::optional<Hit> RayTracer::Intersect(const Ray& ray, double tMin, double tMax
     const double window = 2 * field_.TypicalItemSize();
     const std::vector<uint32_t>& always = field_.AlwaysActive();
     double t = t0;
+    bool inside = false;  // whether t is known to be inside a crossing of the last window
     while (t < t1) {
-        if (always.empty()) {
+        if (always.empty() && !inside) {
             t = std::max(t, field_.GetBvh().NextEntry(ray, inv, t, t1));
             if (!(t < t1)) break;
         }
@@ -80,6 +81,9 @@ std::optional<Hit> RayTracer::Intersect(const Ray& ray, double tMin, double tMax
             }
         }
         t = stop;
+        inside = false;
+        for (const Bvh::Crossing& c : crossings_)
+            if (c.t0 <= t && t < c.t1) inside = true;
     }
     lastSteps_ = hit_.steps;
     return std::nullopt;
