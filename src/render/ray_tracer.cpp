@@ -24,9 +24,12 @@ std::optional<Hit> RayTracer::Intersect(const Ray& ray, double tMin, double tMax
     const double window = 2 * field_.TypicalItemSize();
     const std::vector<uint32_t>& always = field_.AlwaysActive();
     double t = t0;
-    bool inside = false;  // whether t is known to be inside a crossing of the last window
+    // Empty space is skipped with a search for the next support (NextEntry) only after a
+    // window that met none: where supports are dense, a ray is nearly always inside one, and
+    // the window's own query is all it needs.
+    bool seek = false;
     while (t < t1) {
-        if (always.empty() && !inside) {
+        if (always.empty() && seek) {
             t = std::max(t, field_.GetBvh().NextEntry(ray, inv, t, t1));
             if (!(t < t1)) break;
         }
@@ -81,9 +84,7 @@ std::optional<Hit> RayTracer::Intersect(const Ray& ray, double tMin, double tMax
             }
         }
         t = stop;
-        inside = false;
-        for (const Bvh::Crossing& c : crossings_)
-            if (c.t0 <= t && t < c.t1) inside = true;
+        seek = crossings_.empty();
     }
     lastSteps_ = hit_.steps;
     return std::nullopt;
