@@ -2,10 +2,10 @@
 // (support radius 0.1857, about 20 overlapping supports each) for n = 10³, 10⁴, 10⁵ written as
 // YAML and 10⁶ as a bulk .xyz file; each scene is written to a file and rendered by a separate
 // `blobtex render FILE` process — the code path a user runs, parsing and set-up included —
-// with 1 and 2 threads. Reported: the process's wall time and peak resident memory (wait4),
-// and from its --stats: parse, set-up (after parsing, before the first ray) and render
-// seconds, field evaluations per ray. With --povray, POV-Ray 3.7 renders the same blobs in the
-// same run (its own trace time, as the renderer benchmark reports it).
+// with 1 and 2 threads, the fastest of --rounds runs (3) kept. Reported: the process's wall time
+// and peak resident memory (wait4), and from its --stats: parse, set-up (after parsing, before the
+// first ray) and render seconds, field evaluations per ray. With --povray, POV-Ray 3.7 renders the
+// same blobs in the same run (its own trace time, as the renderer benchmark reports it).
 #include <fcntl.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
@@ -34,6 +34,7 @@ struct ScaleOptions {
     int size = 512;
     bool povray = false;
     size_t maxCount = 1000000;
+    int rounds = 3;  // each configuration runs this often; the fastest run is reported
     std::string json;
 };
 
@@ -203,11 +204,17 @@ void Run(const ScaleOptions& opt) {
             r.n = n;
             r.format = bulk ? "bulk .xyz" : "YAML";
             r.threads = threads;
-            r.process = RunProcess(argv, log);
-            if (r.process.exitCode != 0)
-                throw std::runtime_error("blobtex render failed (see " + log + ")");
-            std::ifstream in(stats);
-            r.stats = nlohmann::json::parse(in);
+            // The machine is shared: the fastest of a few runs is the least disturbed one —
+            // the fastest process for the wall time, the fastest render for its statistics.
+            for (int round = 0; round < opt.rounds; ++round) {
+                const ProcessRun run = RunProcess(argv, log);
+                if (run.exitCode != 0)
+                    throw std::runtime_error("blobtex render failed (see " + log + ")");
+                if (round == 0 || run.seconds < r.process.seconds) r.process = run;
+                std::ifstream in(stats);
+                const nlohmann::json s = nlohmann::json::parse(in);
+                if (round == 0 || s.value("seconds_total", 0.0) < r.RenderSeconds()) r.stats = s;
+            }
             r.povrayTrace = threads == 2 ? povTrace : 0;
             r.povraySeconds = threads == 2 ? povSeconds : 0;
             r.povrayPeakMb = threads == 2 ? povPeak : 0;
@@ -315,6 +322,9 @@ void RegisterBenchScale(CLI::App& bench) {
     scale->add_flag("--povray", opt->povray,
                     "Also render the YAML scenes with POV-Ray 3.7 (povray on PATH)");
     scale->add_option("--max-count", opt->maxCount, "Largest point count to run")
+        ->capture_default_str();
+    scale->add_option("--rounds", opt->rounds, "Runs per configuration (the fastest is kept)")
+        ->check(CLI::Range(1, 100))
         ->capture_default_str();
     scale->add_option("--json", opt->json, "Write the results as JSON to FILE");
     scale->callback([opt] { Run(*opt); });

@@ -1,5 +1,5 @@
 // blobtex: modelling, texturing and rendering skeletal implicit surfaces.
-// Exit codes (DESIGN.md §5): 0 success; 2 bad usage or bad input; 1 anything else.
+// Exit codes: 0 success; 2 bad usage or bad input; 1 anything else.
 #include <cstdio>
 #include <exception>
 
@@ -14,6 +14,7 @@ int& ExitCode() {
 }  // namespace blobtex::cli
 
 int main(int argc, char** argv) {
+    blobtex::cli::ReexecWithHugePages(argv);
     CLI::App app{
         "blobtex: skeletal implicit surfaces with field-interpolated texture mapping\n"
         "(Tigges & Wyvill). Run `blobtex COMMAND --help` for a command's options."};

@@ -1,5 +1,7 @@
 #include "blobtex/math/bvh.h"
 
+#include <tbb/parallel_invoke.h>
+
 #include <algorithm>
 #include <limits>
 
@@ -7,7 +9,9 @@ namespace blobtex {
 
 namespace {
 constexpr uint32_t LeafSize = 4;
-}
+// Subtrees at least this large are built in parallel with their sibling.
+constexpr size_t ParallelBuildSize = 16384;
+}  // namespace
 
 Bvh::Bvh(const std::vector<Box>& boxes) : boxes_(boxes) {
     // The build works on contiguous entries (box, centre, index), partitioned in place, so each
@@ -16,17 +20,25 @@ Bvh::Bvh(const std::vector<Box>& boxes) : boxes_(boxes) {
     entries.reserve(boxes.size());
     for (uint32_t i = 0; i < boxes.size(); ++i)
         if (!boxes[i].IsEmpty()) entries.push_back({boxes[i], boxes[i].Center(), i});
-    nodes_.reserve(2 * entries.size() / LeafSize + 2);
-    if (!entries.empty()) Build(entries, 0, entries.size());
+    if (!entries.empty()) {
+        nodes_.resize(NodeCount(entries.size()));
+        Build(entries, 0, entries.size(), 0);
+    }
     order_.reserve(entries.size());
     for (const BuildEntry& e : entries) order_.push_back(e.index);
 }
 
+// The number of nodes the build makes for n entries: the median split fixes the tree's shape,
+// so each subtree's nodes can be placed before it is built (and the halves built in parallel).
+size_t Bvh::NodeCount(size_t n) {
+    if (n <= LeafSize) return 1;
+    return 1 + NodeCount(n / 2) + NodeCount(n - n / 2);
+}
+
 // Median split on the longest axis of the centres' bounds: O(n log n), balanced, and good
-// enough for blob supports, which are similar in size.
-uint32_t Bvh::Build(std::vector<BuildEntry>& entries, size_t begin, size_t end) {
-    const uint32_t index = static_cast<uint32_t>(nodes_.size());
-    nodes_.push_back({});
+// enough for blob supports, which are similar in size. Node `index` and its subtree occupy
+// nodes_[index, index + NodeCount(end - begin)).
+void Bvh::Build(std::vector<BuildEntry>& entries, size_t begin, size_t end, uint32_t index) {
     Box bounds, centerBounds;
     for (size_t i = begin; i < end; ++i) {
         bounds.Extend(entries[i].box);
@@ -36,7 +48,7 @@ uint32_t Bvh::Build(std::vector<BuildEntry>& entries, size_t begin, size_t end) 
     if (end - begin <= LeafSize) {
         nodes_[index].first = static_cast<uint32_t>(begin);
         nodes_[index].count = static_cast<uint32_t>(end - begin);
-        return index;
+        return;
     }
     const Vec3 extent = centerBounds.Extent();
     const int axis =
@@ -47,10 +59,17 @@ uint32_t Bvh::Build(std::vector<BuildEntry>& entries, size_t begin, size_t end) 
         entries.begin() + static_cast<long>(end), [axis](const BuildEntry& a, const BuildEntry& b) {
             return a.center[axis] < b.center[axis];
         });
-    Build(entries, begin, mid);  // the left child is index + 1
-    const uint32_t right = Build(entries, mid, end);
+    const uint32_t left = index + 1;  // the left child follows its parent
+    const uint32_t right = left + static_cast<uint32_t>(NodeCount(mid - begin));
     nodes_[index].first = right;
-    return index;
+    nodes_[index].count = 0;
+    if (end - begin >= ParallelBuildSize) {
+        tbb::parallel_invoke([&] { Build(entries, begin, mid, left); },
+                             [&] { Build(entries, mid, end, right); });
+    } else {
+        Build(entries, begin, mid, left);
+        Build(entries, mid, end, right);
+    }
 }
 
 void Bvh::RenumberInLeafOrder() {

@@ -50,7 +50,8 @@ class Bvh {
         Vec3 center;
         uint32_t index;
     };
-    uint32_t Build(std::vector<BuildEntry>& entries, size_t begin, size_t end);
+    static size_t NodeCount(size_t n);
+    void Build(std::vector<BuildEntry>& entries, size_t begin, size_t end, uint32_t index);
 
     std::vector<BvhNode> nodes_;
     std::vector<uint32_t> order_;
