@@ -178,6 +178,22 @@ class SceneParser {
         return out;
     }
 
+    // A primitive's (or bulk node's) explicit name: [A-Za-z0-9_.-]+, so the automatic
+    // "type#n" never collides, and not used before.
+    std::string UniqueName(const YAML::Node& n) {
+        const std::string name = String(n, "'name'");
+        if (name.empty() ||
+            name.find_first_not_of(
+                "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789_.-") !=
+                std::string::npos)
+            Fail(n, "expected a primitive 'name' of letters, digits, '_', '.' or '-'");
+        if (auto it = names_.find(name); it != names_.end())
+            Fail(n, "duplicate primitive name '" + name + "' (first used at " +
+                        it->second.ToString() + ")");
+        names_[name] = Loc(n);
+        return name;
+    }
+
     // --- sections ----------------------------------------------------------------------
     void ParseCamera(const YAML::Node& n, Camera& cam);
     void ParseImage(const YAML::Node& n, ImageSettings& img);
@@ -508,16 +524,7 @@ std::unique_ptr<Node> SceneParser::ParsePrimitive(const std::string& type, const
     std::string name;
     const YAML::Node nameNode = f.Optional("name");
     if (nameNode.IsDefined()) {
-        name = String(nameNode, "'name'");
-        if (name.empty() ||
-            name.find_first_not_of(
-                "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789_.-") !=
-                std::string::npos)
-            Fail(nameNode, "expected a primitive 'name' of letters, digits, '_', '.' or '-'");
-        if (auto it = names_.find(name); it != names_.end())
-            Fail(nameNode, "duplicate primitive name '" + name + "' (first used at " +
-                               it->second.ToString() + ")");
-        names_[name] = Loc(nameNode);
+        name = UniqueName(nameNode);
     } else {
         name = type + "#" + std::to_string(++autoNameCount_[type]);
     }
@@ -607,18 +614,7 @@ std::unique_ptr<Node> SceneParser::ParseBulk(const std::string& type, const YAML
     const YAML::Node radiusNode = f.Optional("radius");
     if (radiusNode.IsDefined()) radius = Positive(radiusNode, "'" + type + "' 'radius'");
     std::string prefix = type == "points" ? "point" : "line";
-    if (YAML::Node n = f.Optional("name"); n.IsDefined()) {
-        prefix = String(n, "'name'");
-        if (prefix.empty() ||
-            prefix.find_first_not_of(
-                "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789_.-") !=
-                std::string::npos)
-            Fail(n, "expected a 'name' of letters, digits, '_', '.' or '-'");
-        if (auto it = names_.find(prefix); it != names_.end())
-            Fail(n,
-                 "duplicate name '" + prefix + "' (first used at " + it->second.ToString() + ")");
-        names_[prefix] = Loc(n);
-    }
+    if (YAML::Node n = f.Optional("name"); n.IsDefined()) prefix = UniqueName(n);
     const Appearance look = ParseAppearance(f, type);
     f.Finish();
 
