@@ -1,5 +1,6 @@
 #include "blobtex/attrib/texture_mapper.h"
 
+#include <algorithm>
 #include <chrono>
 #include <optional>
 
@@ -28,6 +29,35 @@ std::optional<AuxiliarySurface> WorldAuxiliary(AuxiliarySurface g, const Primiti
     g.radius *= SpectralNorm(worldFromLocal.linear);
     return g;
 }
+// Sorts primitives along a Morton (Z-order) curve through their support boxes' centres.
+void SortSpatially(std::vector<const Primitive*>& primitives) {
+    if (primitives.size() < 2) return;
+    Box bounds;
+    for (const Primitive* p : primitives) bounds.Extend(p->SupportBox().Center());
+    const Vec3 extent = glm::max(bounds.Extent(), Vec3(1e-300));
+    const auto spread = [](uint64_t v) {  // 21 bits to every third bit of 63
+        v &= 0x1fffff;
+        v = (v | v << 32) & 0x1f00000000ffffULL;
+        v = (v | v << 16) & 0x1f0000ff0000ffULL;
+        v = (v | v << 8) & 0x100f00f00f00f00fULL;
+        v = (v | v << 4) & 0x10c30c30c30c30c3ULL;
+        v = (v | v << 2) & 0x1249249249249249ULL;
+        return v;
+    };
+    std::vector<std::pair<uint64_t, const Primitive*>> keyed;
+    keyed.reserve(primitives.size());
+    for (const Primitive* p : primitives) {
+        const Vec3 u = (p->SupportBox().Center() - bounds.lo) / extent;
+        uint64_t key = 0;
+        for (int a = 0; a < 3; ++a)
+            key |= spread(static_cast<uint64_t>(std::clamp(u[a], 0.0, 1.0) * 2097151)) << a;
+        keyed.emplace_back(key, p);
+    }
+    std::sort(keyed.begin(), keyed.end(),
+              [](const auto& x, const auto& y) { return x.first < y.first; });
+    for (size_t i = 0; i < keyed.size(); ++i) primitives[i] = keyed[i].second;
+}
+
 MappingMethod MethodOf(TrajectoryStatus s) {
     return s == TrajectoryStatus::Straight    ? MappingMethod::ClosedForm
            : s == TrajectoryStatus::Converged ? MappingMethod::Trajectory
@@ -84,11 +114,15 @@ TextureMapper::TextureMapper(const Node& root, const std::vector<const Primitive
     if (mode == MappingMode::Field || mode == MappingMode::ZonenscheinPerPrimitive)
         contexts_ =
             std::make_unique<PrimitiveContexts>(root, trajectory.ignoreHiddenPartners ? iso : -1);
+    std::vector<const Primitive*> textured;
     for (const Primitive* p : primitives) {
         const Attributes& a = p->GetAttributes();
-        if (a.texture.empty() && a.bump.empty()) continue;
-        entries_.emplace(p, MakeEntry(*p));
+        if (!a.texture.empty() || !a.bump.empty()) textured.push_back(p);
     }
+    // Built in spatial order: consecutive partner queries then meet the same BVH nodes.
+    SortSpatially(textured);
+    entries_.reserve(textured.size());
+    for (const Primitive* p : textured) entries_.emplace(p, MakeEntry(*p));
     if (mode == MappingMode::ZonenscheinGlobal) {
         global_ = auxiliary.global ? *auxiliary.global : FitAuxiliaryCylinder(root, iso);
         globalTexture_ = auxiliary.globalTexture;

@@ -57,6 +57,10 @@ struct BlendIndex {
         boxes.reserve(primitives.size());
         for (const Primitive* p : primitives) boxes.push_back(p->SupportBox());
         bvh = Bvh(boxes);
+        if (exact) {
+            samplers.reserve(primitives.size());
+            for (const Primitive* p : primitives) samplers.emplace_back(*p);
+        }
     }
     // A bound of F_S over the box when S is a plain sum: only the primitives whose support
     // box meets it can be non-zero there.
@@ -69,6 +73,7 @@ struct BlendIndex {
         return sum;
     }
     std::vector<const Primitive*> primitives;
+    std::vector<PrimitiveSampler> samplers;  // primitives[i]'s, when exact
     bool exact = true;
     Bvh bvh;
     std::shared_ptr<const CompiledField> field;  // when not exact
@@ -143,9 +148,14 @@ struct PrimitiveContexts::Impl {
             std::vector<uint32_t> hits;
             index->bvh.Overlapping(prim.SupportBox(), hits);
             std::sort(hits.begin(), hits.end());  // in the blend's order, whatever the BVH's
-            for (uint32_t i : hits)
-                if (index->primitives[i] != &prim) c.partners.push_back(index->primitives[i]);
-            for (const Primitive* j : c.partners) c.partnerSamplers.emplace_back(*j);
+            c.partners.reserve(hits.size());
+            c.partnerSamplers.reserve(hits.size());
+            for (uint32_t i : hits) {
+                if (index->primitives[i] == &prim) continue;
+                c.partners.push_back(index->primitives[i]);
+                c.partnerSamplers.push_back(&index->samplers[i]);
+            }
+            c.blendIndex = index;
             if (iso > 0 && c.partners.size() <= 64)
                 for (const Primitive* j : c.partners)
                     if (ProvablyBelow(*index, j->SupportBox(), iso, 4)) c.hidden.push_back(j);
@@ -240,8 +250,8 @@ class BlendSpace {
             double rest = 0;
             for (size_t i = 0; i < ctx_.partners.size(); ++i) {
                 if (Ignored(ctx_.partners[i])) continue;
-                samples_ += ctx_.partnerSamplers[i].Inline();
-                const FieldSample js = ctx_.partnerSamplers[i].Sample(pS);
+                samples_ += ctx_.partnerSamplers[i]->Inline();
+                const FieldSample js = ctx_.partnerSamplers[i]->Sample(pS);
                 rest += js.value;
                 s.gradient += js.gradient;
             }
@@ -291,7 +301,7 @@ class BlendSpace {
         if (ctx_.partnersExact)
             for (size_t i = 0; i < ctx_.partners.size(); ++i)
                 if (!Ignored(ctx_.partners[i]))
-                    consider(ctx_.partnerSamplers[i].Closest(pS), false);
+                    consider(ctx_.partnerSamplers[i]->Closest(pS), false);
         return best;
     }
 
@@ -307,7 +317,7 @@ class BlendSpace {
         double first = 1;
         for (size_t i = 0; i < ctx_.partners.size(); ++i) {
             if (Ignored(ctx_.partners[i])) continue;
-            const PrimitiveSampler& sk = ctx_.partnerSamplers[i];
+            const PrimitiveSampler& sk = *ctx_.partnerSamplers[i];
             const auto outside = [&](const Vec3& p) {
                 const SkeletonQuery q = sk.Closest(p);
                 return q.distance - q.supportRadius;

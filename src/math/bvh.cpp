@@ -13,7 +13,7 @@ constexpr uint32_t LeafSize = 4;
 constexpr size_t ParallelBuildSize = 16384;
 }  // namespace
 
-Bvh::Bvh(const std::vector<Box>& boxes) : boxes_(boxes) {
+Bvh::Bvh(const std::vector<Box>& boxes) {
     // The build works on contiguous entries (box, centre, index), partitioned in place, so each
     // level reads memory in order instead of jumping through the boxes by index.
     std::vector<BuildEntry> entries;  // empty boxes are left out: no query can meet them
@@ -24,8 +24,13 @@ Bvh::Bvh(const std::vector<Box>& boxes) : boxes_(boxes) {
         nodes_.resize(NodeCount(entries.size()));
         Build(entries, 0, entries.size(), 0);
     }
+    // The boxes in leaf order beside the item indices: a leaf's boxes are read in sequence.
     order_.reserve(entries.size());
-    for (const BuildEntry& e : entries) order_.push_back(e.index);
+    leafBoxes_.reserve(entries.size());
+    for (const BuildEntry& e : entries) {
+        order_.push_back(e.index);
+        leafBoxes_.push_back(e.box);
+    }
 }
 
 // The number of nodes the build makes for n entries: the median split fixes the tree's shape,
@@ -73,12 +78,6 @@ void Bvh::Build(std::vector<BuildEntry>& entries, size_t begin, size_t end, uint
 }
 
 void Bvh::RenumberInLeafOrder() {
-    std::vector<Box> boxes;
-    boxes.reserve(boxes_.size());
-    for (uint32_t item : order_) boxes.push_back(boxes_[item]);
-    for (size_t i = 0; i < boxes_.size(); ++i)
-        if (boxes_[i].IsEmpty()) boxes.push_back(boxes_[i]);
-    boxes_ = std::move(boxes);
     for (uint32_t i = 0; i < order_.size(); ++i) order_[i] = i;
 }
 
@@ -100,7 +99,7 @@ void Bvh::Query(const Ray& ray, const Vec3& inv, double tMin, double tMax,
         if (node.count > 0) {
             for (uint32_t i = node.first; i < node.first + node.count; ++i) {
                 const uint32_t item = order_[i];
-                if (IntersectBox(boxes_[item], ray.origin, inv, tMin, tMax, &t0, &t1))
+                if (IntersectBox(leafBoxes_[i], ray.origin, inv, tMin, tMax, &t0, &t1))
                     out.push_back({item, t0, t1});
             }
         } else {
@@ -131,8 +130,8 @@ double Bvh::NextEntry(const Ray& ray, const Vec3& inv, double tMin, double tMax)
         const BvhNode& node = nodes_[e.node];
         if (node.count > 0) {
             for (uint32_t i = node.first; i < node.first + node.count; ++i)
-                if (IntersectBox(boxes_[order_[i]], ray.origin, inv, tMin, std::min(tMax, best),
-                                 &t0, &t1))
+                if (IntersectBox(leafBoxes_[i], ray.origin, inv, tMin, std::min(tMax, best), &t0,
+                                 &t1))
                     best = std::min(best, t0);
             if (best <= tMin) return best;  // inside a box already: nothing comes earlier
             continue;
@@ -170,7 +169,7 @@ void Bvh::Overlapping(const Box& box, std::vector<uint32_t>& out) const {
         if (!overlaps(node.box)) continue;
         if (node.count > 0) {
             for (uint32_t i = node.first; i < node.first + node.count; ++i)
-                if (overlaps(boxes_[order_[i]])) out.push_back(order_[i]);
+                if (overlaps(leafBoxes_[i])) out.push_back(order_[i]);
         } else {
             const uint32_t self = static_cast<uint32_t>(&node - nodes_.data());
             stack[top++] = node.first;

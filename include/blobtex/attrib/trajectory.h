@@ -50,9 +50,12 @@ struct PrimitiveContext {
     std::vector<const Primitive*> hidden;
     // The §4.2 cull over the other subtrees between S and C (shared: contexts are copied).
     std::shared_ptr<const StraightPathCull> cull;
-    // C and its partners, sampled inline (partnerSamplers[i] is partners[i]).
+    // C and its partners, sampled inline (partnerSamplers[i] is partners[i]); the partners'
+    // samplers belong to S's index, shared by every context of S (one per primitive, not one
+    // per pair), which `blendIndex` keeps alive.
     PrimitiveSampler sampler;
-    std::vector<PrimitiveSampler> partnerSamplers;
+    std::vector<const PrimitiveSampler*> partnerSamplers;
+    std::shared_ptr<const void> blendIndex;
 };
 
 // Builds primitives' contexts on demand, in time and memory linear in what is asked for. The

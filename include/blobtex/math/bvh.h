@@ -55,7 +55,7 @@ class Bvh {
 
     std::vector<BvhNode> nodes_;
     std::vector<uint32_t> order_;
-    std::vector<Box> boxes_;
+    std::vector<Box> leafBoxes_;  // leafBoxes_[i] is the box of item order_[i]
 };
 
 }  // namespace blobtex
