@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "blobtex/attrib/attribute.h"
+#include "blobtex/blobtree/compiled_sum.h"
 #include "blobtex/field/soft_object_kernel.h"
 #include "blobtex/io/examples.h"
 #include "blobtex/io/scene.h"
@@ -19,7 +20,8 @@ Scene ModelScene(const std::string& model) { return ParseScene("model:\n" + mode
 
 struct NodeCase {
     std::string label;
-    std::string model;  // YAML under `model:`, indented by two spaces
+    std::string model;      // YAML under `model:`, indented by two spaces
+    bool compiled = false;  // run the suite over the case compiled (CompiledSum) instead
 };
 void PrintTo(const NodeCase& c, std::ostream* os) { *os << c.label; }
 
@@ -73,14 +75,35 @@ std::vector<NodeCase> Cases() {
     };
 }
 
+// Every case again, compiled: the compiled field (capsule terms, folded transforms, subtrees
+// over compiled groups) must meet the same properties as the tree. Plus blends large enough
+// to become compiled groups, alone and below a union.
+std::vector<NodeCase> CompiledCases() {
+    std::vector<NodeCase> cases = Cases();
+    std::string big = "  blend:\n", underUnion = "  union:\n    - blend:\n";
+    for (int i = 0; i < 12; ++i) {
+        const std::string point = "point: {center: [" + std::to_string(0.4 * i - 2) + ", " +
+                                  std::to_string(0.3 * (i % 3)) + ", 0], radius: 1.1}";
+        big += "    - " + point + "\n";
+        underUnion += "        - " + point + "\n";
+    }
+    underUnion += "    - line: {from: [0, -1, 0], to: [0, 1.5, 0.5], radius: 0.9}";
+    cases.push_back({"large_blend", big});
+    cases.push_back({"union_of_large_blend", underUnion});
+    for (NodeCase& c : cases) c.compiled = true;
+    return cases;
+}
+
 class AnyNode : public ::testing::TestWithParam<NodeCase> {
   protected:
     void SetUp() override {
         scene = ModelScene(GetParam().model);
-        box = scene.model->SupportBox();
+        if (GetParam().compiled) compiled = std::make_unique<CompiledSum>(*scene.model, scene.iso);
+        box = model().SupportBox();
     }
-    const Node& model() const { return *scene.model; }
+    const Node& model() const { return compiled ? *compiled : *scene.model; }
     Scene scene;
+    std::unique_ptr<Node> compiled;
     Box box;
 };
 
@@ -203,6 +226,8 @@ TEST_P(AnyNode, AttributeWeightsSumToOne) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Nodes, AnyNode, ::testing::ValuesIn(Cases()),
+                         [](const auto& testInfo) { return testInfo.param.label; });
+INSTANTIATE_TEST_SUITE_P(Compiled, AnyNode, ::testing::ValuesIn(CompiledCases()),
                          [](const auto& testInfo) { return testInfo.param.label; });
 
 // --- closed forms --------------------------------------------------------------------------
