@@ -1,5 +1,5 @@
 // `blobtex probe SCENE [--points FILE] [--onto-surface]`: evaluate the model at points read
-// as `x y z` lines and write one JSON object per line (DESIGN.md §5).
+// as `x y z` lines and write one JSON object per line (README.md).
 #include <cmath>
 #include <cstdio>
 #include <fstream>

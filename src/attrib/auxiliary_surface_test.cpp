@@ -48,7 +48,7 @@ TEST(AuxiliarySurface, TightSurfacesEncloseEachPrimitiveSupport) {
         "<test>", ".");
     const AuxiliarySurface line = TightAuxiliarySurface(*s.primitives[0]);
     EXPECT_EQ(line.kind, AuxiliarySurface::Kind::Cylinder);
-    EXPECT_EQ(line.from, Vec3(0, -1, 0));  // DESIGN.md §2: radius R, height l + 2R
+    EXPECT_EQ(line.from, Vec3(0, -1, 0));  // docs/maths.md, baselines: radius R, height l + 2R
     EXPECT_EQ(line.to, Vec3(0, 3, 0));
     EXPECT_DOUBLE_EQ(line.radius, 1);
     const AuxiliarySurface point = TightAuxiliarySurface(*s.primitives[1]);

@@ -21,7 +21,7 @@ AuxiliaryTrace TraceToAuxiliarySurface(const CompiledField& model, double iso,
     r.end = start;
     if (path) path->assign(1, start);
     if (!(g.Event(start) < 0)) return r;  // already on or outside G
-    // dp/ds = normalize((1 - w) n_F + w n_G) (DESIGN.md §2); zero where both vanish.
+    // dp/ds = normalize((1 - w) n_F + w n_G) (docs/maths.md, baselines); zero where both vanish.
     const auto direction = [&](const Vec3& x) {
         const FieldSample s = model.Sample(x);  // counts its evaluations
         const double len = glm::length(s.gradient);

@@ -192,7 +192,7 @@ std::unique_ptr<Parametrization> MakeParametrization(const Primitive& prim, doub
         return std::make_unique<PointMapping>(p->Center());
     if (const auto* l = dynamic_cast<const LineSkeleton*>(&sk)) {
         // Paper note: eq. 5 prints d = (π/2 r)/(1 + π r); the meridian has length l + π r, so
-        // d = (π/2 r)/(l + π r) makes v uniform in arc length (DESIGN.md §1).
+        // d = (π/2 r)/(l + π r) makes v uniform in arc length (docs/maths.md).
         const double len = glm::length(l->To() - l->From()), r = radius(l->MaxSupportRadius());
         const double d = (Pi / 2 * r) / (len + Pi * r);
         return std::make_unique<CapsuleMapping>(l->From(), l->To(), opt.seam, d, d);

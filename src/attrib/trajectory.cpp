@@ -261,7 +261,7 @@ class BlendSpace {
             s = ctx_.blendField->Sample(pS);
         }
         const double k = std::clamp(c.value, 0.0, 1.0);
-        const Vec3 v = (1 - k) * c.gradient + k * s.gradient;  // eq. 7, DESIGN.md §1
+        const Vec3 v = (1 - k) * c.gradient + k * s.gradient;  // eq. 7, docs/maths.md
         const double len = glm::length(v);
         if (kOut) *kOut = c.value;
         return len > 1e-300 ? v * (-1 / len) : Vec3(0);  // one division, not three

@@ -244,7 +244,7 @@ TEST(Trajectory, Rk45AndTinyStepEulerAgree) {
     EXPECT_GT(compared, 10);
 }
 
-// DESIGN.md §1's known weakness: a weak blob D inside C's support, beyond C's surface and never
+// docs/maths.md's known weakness: a weak blob D inside C's support, beyond C's surface and never
 // reaching it, bends the trajectories of surface points that belong to C alone, distorting C's
 // texture where the radial (closed-form) mapping is the right one. Ignoring hidden partners
 // mends it: those points map straight again.

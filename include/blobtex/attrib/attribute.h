@@ -1,4 +1,4 @@
-// Eq. 3: surface attributes interpolated by field weight, as corrected in DESIGN.md §1:
+// Eq. 3: surface attributes interpolated by field weight, as corrected in docs/maths.md:
 // a = Σ w_i a_i / Σ w_i with w_i = c_i f_i(m), passed through CSG nodes from the active child.
 #pragma once
 

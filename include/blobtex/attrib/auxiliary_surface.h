@@ -1,4 +1,4 @@
-// The auxiliary parametric surfaces of Zonenschein et al.'s method (DESIGN.md §2, the
+// The auxiliary parametric surfaces of Zonenschein et al.'s method (docs/maths.md, baselines, the
 // baseline of Figure 7 (a) and (b)): a closed cylinder or a sphere that encloses the surface,
 // with its own (u, v). Shading points flow out to it (auxiliary_trajectory.h) and take the
 // (u, v) where they cross it.
@@ -47,7 +47,7 @@ struct AuxiliarySurface {
 // from samples on a 24³ grid over the support box; the extent is padded by half a cell.
 AuxiliarySurface FitAuxiliaryCylinder(const Node& model, double iso);
 
-// Zonenschein (b): the tight auxiliary surface of one primitive (DESIGN.md §2; in the
+// Zonenschein (b): the tight auxiliary surface of one primitive (docs/maths.md, baselines; in the
 // primitive's own space). Line: a cylinder of radius R from `from` - R·y to `to` + R·y. Cone:
 // radius max(R1, R2), extended by R1 and R2. Point: a sphere of radius R. Circle: a sphere of
 // radius a + R. Poly-line: a cylinder along first → last point enclosing every vertex's

@@ -1,4 +1,4 @@
-// Zonenschein et al.'s trajectories (DESIGN.md §2): from a surface point, follow
+// Zonenschein et al.'s trajectories (docs/maths.md, baselines): from a surface point, follow
 // dp/ds = normalize((1 - w) n_F + w n_G) — n_F = -∇F/|∇F| the outward normal of the model's
 // field, n_G the outward direction of the auxiliary surface G — until the path crosses G, and
 // take G's (u, v) there. The same integrators as eq. 7 (Dormand–Prince 5(4) with error control
@@ -14,8 +14,8 @@
 
 namespace blobtex {
 
-// The weight w of n_G. The 1998 paper's exact weights are not available (DESIGN.md §2), so
-// the policy is a choice: Linear w = clamp(1 - F/T, 0, 1) (DESIGN.md's), Smooth its smoothstep
+// The weight w of n_G. The 1998 paper's exact weights are not available (docs/maths.md, baselines),
+// so the policy is a choice: Linear w = clamp(1 - F/T, 0, 1) (the default), Smooth its smoothstep
 // 3w² - 2w³ (leaves the surface normal more slowly, turns to G more gently).
 enum class AuxiliaryWeight { Linear, Smooth };
 double AuxiliaryWeightAt(AuxiliaryWeight policy, double F, double iso) noexcept;

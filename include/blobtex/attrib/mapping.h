@@ -1,4 +1,4 @@
-// Per-primitive parametrizations (§4.1, eqs. 4-6, corrected in DESIGN.md §1): every skeleton
+// Per-primitive parametrizations (§4.1, eqs. 4-6, corrected in docs/maths.md): every skeleton
 // type maps a point near it to texture coordinates (u, v) in [0, 1)×[0, 1]. The mapping depends
 // only on the direction from the skeleton (θ, φ, y), so a point maps like its radial projection
 // onto the primitive's own L = 0 surface. Points are given in the primitive's own space.

@@ -1,4 +1,4 @@
-// The §4.2 cull ("interval analysis", DESIGN.md §1): the trajectory of a point of primitive C
+// The §4.2 cull ("interval analysis", docs/maths.md): the trajectory of a point of primitive C
 // is the straight radial path σ to C's L = 0 surface exactly when nothing but C contributes
 // to its blend S along σ — then ∇F_S = ∇f_C there. "Nothing else" is the other subtrees
 // hanging off the path from S down to C: each must vanish identically on σ. Primitives

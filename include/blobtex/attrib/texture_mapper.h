@@ -1,7 +1,7 @@
 // Texture coordinates and colours at a surface point: for each primitive with an eq.-3 weight,
 // its (u, v) (closed form on its own parametrization, or, in blends, through the eq.-7
 // trajectory), its texture looked up there, and the colours blended by eq. 3 — the looked-up
-// colours, never the (u, v) themselves (DESIGN.md §1).
+// colours, never the (u, v) themselves (docs/maths.md).
 #pragma once
 
 #include <map>
@@ -23,8 +23,8 @@ enum class MappingMode {
     None,    // colours only
     Direct,  // closed form everywhere (Sherstyuk-style baseline)
     Field,   // the paper's method: closed form where the §4.2 cull allows, else eq. 7
-    // Zonenschein et al. (DESIGN.md §2): one auxiliary surface around the whole model and one
-    // texture for it (Figure 7(a)), or a tight one per primitive, colours blended by eq. 3
+    // Zonenschein et al. (docs/maths.md, baselines): one auxiliary surface around the whole model
+    // and one texture for it (Figure 7(a)), or a tight one per primitive, colours blended by eq. 3
     // (Figure 7(b)). Every shading point follows a trajectory.
     ZonenscheinGlobal,
     ZonenscheinPerPrimitive,

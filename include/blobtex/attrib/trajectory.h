@@ -1,4 +1,4 @@
-// Eq. 7, the field-interpolated mapping of blends (§4.2, corrected in DESIGN.md §1): a surface
+// Eq. 7, the field-interpolated mapping of blends (§4.2, corrected in docs/maths.md): a surface
 // point p0 of the blend S is carried to the L = 0 surface of its primitive C (dist_C = R_C)
 // along dp/ds = -V/|V|, V = (1 - k)∇f_C + k∇F_S, k = clamp(c_C f_C, 0, 1), integrated in arc
 // length by Dormand–Prince 5(4) with error control and located on the event dist_C = R_C by
@@ -97,7 +97,7 @@ struct TrajectorySettings {
     double maxStepScale = 0.25;    // step cap, × R_C (see FirstSupportCrossing for kinks)
     double maxLengthScale = 3;     // arc length guard, × R_C
     int maxSteps = 400;
-    // Beyond the paper (DESIGN.md §1, "tear"): hidden partners do not bend the trajectory, so a
+    // Beyond the paper (docs/maths.md, "tear"): hidden partners do not bend the trajectory, so a
     // small blob inside C's support that never reaches the surface cannot tear C's texture.
     bool ignoreHiddenPartners = false;
 };

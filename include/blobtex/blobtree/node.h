@@ -1,4 +1,4 @@
-// The BlobTree node interface (DESIGN.md §3). A node is a scalar field F over space with
+// The BlobTree node interface (docs/architecture.md). A node is a scalar field F over space with
 // inside F > T. Every node answers, for a point: value, analytic gradient and attribute
 // weights; for a region (a ball, so boxes and segments too): an interval bound of its value
 // and a Lipschitz bound of its field; and it has a box outside which F ≤ 0.
@@ -27,7 +27,7 @@ struct RegionBound {
     double lipschitz = 0;
 };
 
-// One primitive's share in an attribute blend (eq. 3 as corrected in DESIGN.md §1).
+// One primitive's share in an attribute blend (eq. 3 as corrected in docs/maths.md).
 struct PrimitiveWeight {
     const Primitive* primitive = nullptr;
     double weight = 0;

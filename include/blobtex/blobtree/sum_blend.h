@@ -1,6 +1,6 @@
 // Eq. 1: the sum blend F = Σ F_i of its children (for primitives, Σ c_i f_i(r_i)).
 //
-// Attribute weights (eq. 3, corrected in DESIGN.md §1): child i's share is
+// Attribute weights (eq. 3, corrected in docs/maths.md): child i's share is
 // max(F_i, 0) / Σ max(F_j, 0), so for primitives w_i = c_i f_i / Σ c_j f_j.
 // Paper note: eq. 3 divides by the iso level L, which normalises only on the surface of a sum
 // of unit-strength primitives; dividing by the sum is identical there and exact everywhere.

@@ -1,7 +1,7 @@
 // Errors at the boundaries (scene files, command line) and invariant checks.
 //
 // Bad input throws blobtex::Error carrying a FileLoc; the CLI catches it once and prints
-// `blobtex: FILE:LINE:COL: what was expected`, exiting with 2 (DESIGN.md §5). The hot path
+// `blobtex: FILE:LINE:COL: what was expected`, exiting with 2 (README.md). The hot path
 // (fields, bounds, roots) never throws.
 #pragma once
 

@@ -1,5 +1,5 @@
 // Field kernels: the falloff f(r) of a primitive at distance r from its skeleton, with finite
-// support R (f = 0 for r >= R), f(0) = 1, decreasing. DESIGN.md §1.
+// support R (f = 0 for r >= R), f(0) = 1, decreasing. docs/maths.md.
 //
 // Every kernel here is a function of s = r²/R², its *profile* h(s), so the gradient of
 // f(|m - q|) is (2/R²) h'(s) (m - q): no division by r, safe on the skeleton itself.

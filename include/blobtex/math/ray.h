@@ -17,8 +17,8 @@ struct Ray {
 // The parameter interval where the ray is inside the box, clipped to [tMin, tMax]; false if
 // empty. Slab test with the reciprocal direction (infinities handle axis-parallel rays). Inline:
 // it is the inner loop of every BVH query.
-inline bool IntersectBox(const Box& box, const Vec3& origin, const Vec3& invDirection,
-                         double tMin, double tMax, double* t0, double* t1) noexcept {
+inline bool IntersectBox(const Box& box, const Vec3& origin, const Vec3& invDirection, double tMin,
+                         double tMax, double* t0, double* t1) noexcept {
     for (int a = 0; a < 3; ++a) {
         double tNear = (box.lo[a] - origin[a]) * invDirection[a];
         double tFar = (box.hi[a] - origin[a]) * invDirection[a];

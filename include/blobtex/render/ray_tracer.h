@@ -1,4 +1,4 @@
-// Ray–surface intersection with F = iso, exact up to stated tolerances (DESIGN.md §4).
+// Ray–surface intersection with F = iso, exact up to stated tolerances (docs/architecture.md).
 //
 // With Intersector::Polynomial, spans whose active items are point and line primitives with a
 // polynomial kernel are solved exactly instead (render/polynomial_span.h).
