@@ -6,8 +6,6 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <regex>
-#include <sstream>
 
 #include "blobtex/bench/bench_scenes.h"
 #include "blobtex/io/atomic_file.h"
@@ -15,6 +13,7 @@
 #include "blobtex/io/povray_export.h"
 #include "blobtex/render/renderer.h"
 #include "commands.h"
+#include "povray_log.h"
 
 namespace blobtex::cli {
 
@@ -63,14 +62,7 @@ double RunPovray(const Scene& scene, int size, int threads, const std::string& d
                std::to_string(size) + " -D -A +WT" + std::to_string(threads);
     const int rc = std::system((*command + " >" + log + " 2>&1").c_str());
     if (rc != 0) throw std::runtime_error("povray failed (see " + log + ")");
-    std::ifstream in(log);
-    std::stringstream text;
-    text << in.rdbuf();
-    std::smatch m;
-    const std::string s = text.str();
-    if (!std::regex_search(s, m, std::regex(R"(Trace Time:[^(]*\(([0-9.]+) seconds\))")))
-        throw std::runtime_error("no trace time in " + log);
-    return std::stod(m[1]);
+    return PovrayTraceSeconds(log);
 }
 
 void Run(const BenchOptions& opt) {

@@ -17,7 +17,6 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <regex>
 #include <sstream>
 
 #include "blobtex/io/atomic_file.h"
@@ -25,6 +24,7 @@
 #include "blobtex/io/scene.h"
 #include "blobtex/math/rng.h"
 #include "commands.h"
+#include "povray_log.h"
 
 namespace blobtex::cli {
 
@@ -168,15 +168,8 @@ void Run(const ScaleOptions& opt) {
                                                    "+WT2"};
             for (const auto& a : argv) povCommand += (povCommand.empty() ? "" : " ") + a;
             const ProcessRun p = RunProcess(argv, log);
-            std::ifstream in(log);
-            std::stringstream text;
-            text << in.rdbuf();
-            std::smatch m;
-            const std::string t = text.str();
-            if (p.exitCode != 0 ||
-                !std::regex_search(t, m, std::regex(R"(Trace Time:[^(]*\(([0-9.]+) seconds\))")))
-                throw std::runtime_error("povray failed (see " + log + ")");
-            povTrace = std::stod(m[1]);
+            if (p.exitCode != 0) throw std::runtime_error("povray failed (see " + log + ")");
+            povTrace = PovrayTraceSeconds(log);
             povSeconds = p.seconds;
             povPeak = p.peakMb;
         }
