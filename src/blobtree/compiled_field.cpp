@@ -223,10 +223,9 @@ void CompiledField::Flatten(const Node& n, uint32_t affine) {
 
 std::unique_ptr<Node> CompiledField::CompileSubtree(const Node& n) const {
     if (dynamic_cast<const Primitive*>(&n)) return nullptr;
-    if (IsSum(n)) {
-        if (SumTermCount(n) < GroupThreshold) return nullptr;
+    if (IsSum(n) && SumTermCount(n) >= GroupThreshold)
         return std::make_unique<CompiledSum>(n, iso_);
-    }
+    // Anything else — a small sum too — is rebuilt only if something below it compiles.
     std::vector<std::unique_ptr<Node>> children;
     bool compiled = false;
     n.ForEachChild([&](const Node& c) {

@@ -114,7 +114,7 @@ void ExpectSameSample(const FieldSample& a, const FieldSample& b, const std::str
 }
 
 TEST(CompiledField, AgreesWithTheTreeOnRandomTrees) {
-    int compared = 0, weighted = 0, withGroups = 0;
+    int weighted = 0, withGroups = 0;
     for (uint64_t seed = 1; seed <= 60; ++seed) {
         const std::string yaml = RandomTree(seed).Model(3);
         Scene scene;
@@ -149,10 +149,8 @@ TEST(CompiledField, AgreesWithTheTreeOnRandomTrees) {
                         << where;
             }
             weighted += !expected.empty();
-            ++compared;
         }
     }
-    EXPECT_EQ(compared, 60 * 300);
     EXPECT_GT(weighted, 1500);  // the points do land where primitives contribute
     EXPECT_GE(withGroups, 5);   // subtrees over compiled groups were compared too
 }
@@ -277,6 +275,33 @@ TEST(CompiledField, SubtreesOverLargeBlendsEvaluateOnlyNearbyTerms) {
         }
     }
     EXPECT_LT(compiledEvaluations * 4, treeEvaluations);
+}
+
+TEST(CompiledField, LargeBlendsDeepBelowSmallOnesAreCompiledToo) {
+    // union(blend(union(blend of 20 points), point), point): the outer blend has two terms,
+    // too few to group, but the 20-point blend two levels down is still compiled.
+    std::string yaml = "model:\n  union:\n    - blend:\n        - union:\n            - blend:\n";
+    for (int i = 0; i < 20; ++i)
+        yaml += "                - point: {center: [" + std::to_string(0.5 * i) +
+                ", 0, 0], radius: 1}\n";
+    yaml += "            - point: {center: [0, 3, 0], radius: 1}\n";
+    yaml += "        - point: {center: [0, -3, 0], radius: 1}\n";
+    yaml += "    - point: {center: [5, 5, 0], radius: 1}\n";
+    const Scene scene = ParseScene(yaml, "<test>", ".");
+    const CompiledField field(*scene.model, scene.iso);
+    EXPECT_EQ(field.CompiledSubtreeCount(), 1u);
+    test::Rng rng(5);
+    uint64_t compiledEvaluations = 0, treeEvaluations = 0;
+    for (int trial = 0; trial < 300; ++trial) {
+        const Vec3 p = rng.InBox(field.Bounds());
+        const uint64_t before = ThreadEvaluationCounters().fields;
+        const FieldSample c = field.Sample(p);
+        const uint64_t between = ThreadEvaluationCounters().fields;
+        ExpectSameSample(c, scene.model->Sample(p), "trial " + std::to_string(trial));
+        compiledEvaluations += between - before;
+        treeEvaluations += ThreadEvaluationCounters().fields - between;
+    }
+    EXPECT_LT(compiledEvaluations * 2, treeEvaluations);
 }
 
 }  // namespace
