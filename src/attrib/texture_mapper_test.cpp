@@ -89,3 +89,26 @@ TEST(ZonenscheinMapping, GlobalColourIsTheAuxiliaryTextureWhereThePathCrossesG) 
 
 }  // namespace
 }  // namespace blobtex
+
+namespace blobtex {
+namespace {
+
+TEST(TextureMapper, KeepsStateOnlyForTexturedPrimitives) {
+    // 200 blending points, one textured: the mapper holds one entry up front; a probe of an
+    // untextured point builds that one on first use, and only that one.
+    std::string yaml = "textures: {chk: {procedural: checker}}\nmodel:\n  blend:\n";
+    for (int i = 0; i < 200; ++i)
+        yaml += "    - point: {center: [" + std::to_string(0.8 * i) + ", 0, 0], radius: 1" +
+                (i == 7 ? ", texture: chk" : "") + "}\n";
+    const Scene s = ParseScene(yaml, "<test>", ".");
+    const TextureMapper mapper(*s.model, s.primitives, s.textures, s.iso, MappingMode::Field);
+    EXPECT_EQ(mapper.EntryCount(), 1u);
+    const Vec3 p(0.8 * 3, 0.45, 0);  // near point 3, untextured
+    const PrimitiveWeight w{s.primitives[3], 1.0, p};
+    mapper.Map(w, p);
+    mapper.Map(w, p);
+    EXPECT_EQ(mapper.EntryCount(), 2u);
+}
+
+}  // namespace
+}  // namespace blobtex

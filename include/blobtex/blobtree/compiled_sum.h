@@ -37,7 +37,6 @@ class CompiledSum final : public Node {
     std::unique_ptr<Node> WithChildren(std::vector<std::unique_ptr<Node>>) const override {
         return nullptr;  // a compiled leaf
     }
-    const CompiledField& Field() const { return field_; }
 
   private:
     const Node& sum_;
