@@ -3,12 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "blobtex/skeleton/circle.h"
-#include "blobtex/skeleton/cone.h"
-#include "blobtex/skeleton/line.h"
-#include "blobtex/skeleton/point.h"
-#include "blobtex/skeleton/polyline.h"
-
 namespace blobtex {
 
 namespace {
@@ -88,12 +82,7 @@ Vec3 AuxiliarySurface::Outward(const Vec3& p) const noexcept {
 }
 
 Uv AuxiliarySurface::Map(const Vec3& p) const noexcept {
-    if (kind == Kind::Sphere) {
-        const Vec3 d = p - center;
-        const double len = glm::length(d);
-        if (!(len > 0)) return {0, 0.5};
-        return {detail::AngleU(d.x, d.z), std::acos(std::clamp(-d.y / len, -1.0, 1.0)) / Pi};
-    }
+    if (kind == Kind::Sphere) return detail::SphericalUv(p - center);
     const detail::Frame f = detail::AxisFrame(to - from, seam);
     const Vec3 w = p - from;
     return {detail::AngleU(glm::dot(w, f.x), glm::dot(w, f.z)),
@@ -142,36 +131,10 @@ AuxiliarySurface FitAuxiliaryCylinder(const Node& model, double iso) {
 }
 
 AuxiliarySurface TightAuxiliarySurface(const Primitive& primitive) {
-    const Skeleton& s = primitive.GetSkeleton();
-    const Vec3& seam = primitive.GetAttributes().mapping.seam;
-    if (const auto* p = dynamic_cast<const PointSkeleton*>(&s))
-        return AuxiliarySurface::Sphere(p->Center(), p->MaxSupportRadius());
-    if (const auto* l = dynamic_cast<const LineSkeleton*>(&s)) {
-        const Vec3 y = glm::normalize(l->To() - l->From());
-        const double R = l->MaxSupportRadius();
-        return AuxiliarySurface::Cylinder(l->From() - R * y, l->To() + R * y, R, seam);
-    }
-    if (const auto* c = dynamic_cast<const ConeSkeleton*>(&s)) {
-        const Vec3 y = glm::normalize(c->To() - c->From());
-        return AuxiliarySurface::Cylinder(c->From() - c->RadiusFrom() * y,
-                                          c->To() + c->RadiusTo() * y,
-                                          std::max(c->RadiusFrom(), c->RadiusTo()), seam);
-    }
-    if (const auto* c = dynamic_cast<const CircleSkeleton*>(&s))
-        return AuxiliarySurface::Sphere(c->Center(), c->CircleRadius() + c->MaxSupportRadius());
-    const auto& poly = dynamic_cast<const PolylineSkeleton&>(s);
-    const std::vector<Vec3>& v = poly.Vertices();
-    const double R = poly.MaxSupportRadius();
-    const Vec3 y = glm::normalize(v.back() - v.front());
-    double lo = 0, hi = 0, radius = 0;
-    for (const Vec3& p : v) {
-        const double h = glm::dot(p - v.front(), y);
-        lo = std::min(lo, h);
-        hi = std::max(hi, h);
-        radius = std::max(radius, glm::length((p - v.front()) - h * y));
-    }
-    return AuxiliarySurface::Cylinder(v.front() + (lo - R) * y, v.front() + (hi + R) * y,
-                                      radius + R, seam);
+    const EnclosingShape e = primitive.GetSkeleton().Enclosure();
+    if (e.sphere) return AuxiliarySurface::Sphere(e.center, e.radius);
+    return AuxiliarySurface::Cylinder(e.from, e.to, e.radius,
+                                      primitive.GetAttributes().mapping.seam);
 }
 
 }  // namespace blobtex

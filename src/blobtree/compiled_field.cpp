@@ -8,8 +8,6 @@
 #include "blobtex/blobtree/node_ref.h"
 #include "blobtex/blobtree/primitive.h"
 #include "blobtex/blobtree/sum_blend.h"
-#include "blobtex/skeleton/line.h"
-#include "blobtex/skeleton/point.h"
 #include "blobtex/skeleton/segment_geometry.h"
 
 namespace blobtex {
@@ -252,19 +250,16 @@ void CompiledField::AddItem(const Node& n, uint32_t affine) {
     double k[4];
     if (evaluator_ == FieldEvaluator::Compiled && item.primitive &&
         item.primitive->GetKernel().CubicProfile(k)) {
-        const Skeleton& sk = item.primitive->GetSkeleton();
-        const auto* point = dynamic_cast<const PointSkeleton*>(&sk);
-        const auto* line = dynamic_cast<const LineSkeleton*>(&sk);
+        const std::optional<CapsuleForm> capsule = item.primitive->GetSkeleton().Capsule();
         const FoldedAffine& f = affines_[affine];
         const double sigma = f.similarity;
-        if ((point || line) && sigma > 0) {
+        if (capsule && sigma > 0) {
             const Affine& worldFromLocal = f.worldFromLocal;
             CapsuleTerm c;
-            c.a = worldFromLocal.Apply(point ? point->Center() : line->From());
-            c.ab = point ? Vec3(0) : worldFromLocal.Apply(line->To()) - c.a;
-            c.invAbLengthSq = point ? 0.0 : 1 / glm::dot(c.ab, c.ab);
-            const double Rlocal = sk.MaxSupportRadius();
-            c.radius = Rlocal / sigma;  // r_world = r_local / σ
+            c.a = worldFromLocal.Apply(capsule->from);
+            c.ab = capsule->IsPoint() ? Vec3(0) : worldFromLocal.Apply(capsule->to) - c.a;
+            c.invAbLengthSq = capsule->IsPoint() ? 0.0 : 1 / glm::dot(c.ab, c.ab);
+            c.radius = capsule->radius / sigma;  // r_world = r_local / σ
             c.invRSq = 1 / (c.radius * c.radius);
             const double strength = item.primitive->Strength();
             for (int i = 0; i < 4; ++i) c.k[i] = strength * k[i];

@@ -1,8 +1,5 @@
 #include "blobtex/blobtree/primitive_sampler.h"
 
-#include "blobtex/skeleton/line.h"
-#include "blobtex/skeleton/point.h"
-
 namespace blobtex {
 
 PrimitiveSampler::PrimitiveSampler(const Primitive& primitive) : primitive_(&primitive) {
@@ -12,14 +9,15 @@ PrimitiveSampler::PrimitiveSampler(const Primitive& primitive) : primitive_(&pri
     radius_ = R;
     invRSq_ = 1 / (R * R);
     strength_ = primitive.Strength();
-    if (const auto* p = dynamic_cast<const PointSkeleton*>(&s)) {
-        kind_ = Kind::Point;
-        a_ = p->Center();
-    } else if (const auto* l = dynamic_cast<const LineSkeleton*>(&s)) {
-        kind_ = Kind::Line;
-        a_ = l->From();
-        ab_ = l->To() - l->From();
-        invAbLengthSq_ = 1 / glm::dot(ab_, ab_);
+    if (const std::optional<CapsuleForm> c = s.Capsule()) {
+        a_ = c->from;
+        if (c->IsPoint()) {
+            kind_ = Kind::Point;
+        } else {
+            kind_ = Kind::Line;
+            ab_ = c->to - c->from;
+            invAbLengthSq_ = 1 / glm::dot(ab_, ab_);
+        }
     }
 }
 

@@ -5,8 +5,6 @@
 
 #include "blobtex/blobtree/sum_blend.h"
 #include "blobtex/math/frame.h"
-#include "blobtex/skeleton/line.h"
-#include "blobtex/skeleton/point.h"
 
 namespace blobtex {
 
@@ -23,21 +21,21 @@ constexpr const char* Finish = "finish { ambient 0.15 diffuse 1 specular 0.3 }";
 
 // An image-mapped texture for a component, in the component's own mapping: spherical about a
 // point's centre; cylindrical (`once`) along a line from pole to pole of its lone surface.
-std::string ImageMap(const Primitive& prim, const std::string& png, double iso) {
+std::string ImageMap(const Primitive& prim, const CapsuleForm& l, const std::string& png,
+                     double iso) {
     std::ostringstream t;
     t.precision(10);
     t << " texture { pigment { image_map { png \"" << png << "\" ";
-    if (const auto* p = dynamic_cast<const PointSkeleton*>(&prim.GetSkeleton())) {
+    if (l.IsPoint()) {
         // POV-Ray's u runs the other way round the y axis from ours and starts half a turn
         // away: mirrored in z, it matches.
-        t << "map_type 1 interpolate 2 } scale <1, 1, -1> translate " << Pov(p->Center());
+        t << "map_type 1 interpolate 2 } scale <1, 1, -1> translate " << Pov(l.from);
     } else {
-        const auto& l = dynamic_cast<const LineSkeleton&>(prim.GetSkeleton());
-        const double r = prim.SurfaceDistance(iso, l.MaxSupportRadius());
-        const Vec3 y = glm::normalize(l.To() - l.From());
+        const double r = prim.SurfaceDistance(iso, l.radius);
+        const Vec3 y = glm::normalize(l.to - l.from);
         const Vec3 x = SeamPerpendicular(y, prim.GetAttributes().mapping.seam);
         const Vec3 z = glm::cross(x, y);
-        const double height = glm::length(l.To() - l.From()) + 2 * r;
+        const double height = glm::length(l.to - l.from) + 2 * r;
         // POV-Ray's cylindrical map spans local y in [0, 1]: its rows are the images of the
         // local axes (left-handed: z negated), then the translation.
         const auto row = [](const Vec3& v) {
@@ -49,7 +47,7 @@ std::string ImageMap(const Primitive& prim, const std::string& png, double iso) 
         // z not negated: POV-Ray's u runs the other way round the axis from ours and starts
         // half a turn away; mirrored in z, it matches.
         t << "map_type 2 once interpolate 2 } matrix <" << row(x) << ", " << row(height * y) << ", "
-          << row(z) << ", " << row(l.From() - r * y) << ">";
+          << row(z) << ", " << row(l.from - r * y) << ">";
     }
     t << " } " << Finish << " }";
     return t.str();
@@ -67,20 +65,22 @@ void Components(const Node& n, const std::map<std::string, std::string>* images,
             "POV-Ray export: only sums of soft-kernel point and line primitives are supported, not "
             "'" +
             n.Kind() + "'");
+    const std::optional<CapsuleForm> capsule = prim->GetSkeleton().Capsule();
+    if (!capsule)
+        throw Error("POV-Ray export: a '" + prim->Kind() +
+                    "' skeleton has no blob component (only point and line do)");
     const Vec3& c = prim->GetAttributes().color;
     std::string pigment = " pigment { color rgb " + Pov(Vec3(c.x, c.y, -c.z)) + " }";
     if (images) {
         const auto it = images->find(prim->GetAttributes().texture);
-        if (it != images->end()) pigment = ImageMap(*prim, it->second, iso);
+        if (it != images->end()) pigment = ImageMap(*prim, *capsule, it->second, iso);
     }
-    if (const auto* p = dynamic_cast<const PointSkeleton*>(&prim->GetSkeleton())) {
-        out << "  sphere { " << Pov(p->Center()) << ", " << p->MaxSupportRadius() << ", "
+    if (capsule->IsPoint()) {
+        out << "  sphere { " << Pov(capsule->from) << ", " << capsule->radius << ", "
             << prim->Strength() << pigment << " }\n";
-    } else if (const auto* l = dynamic_cast<const LineSkeleton*>(&prim->GetSkeleton())) {
-        out << "  cylinder { " << Pov(l->From()) << ", " << Pov(l->To()) << ", "
-            << l->MaxSupportRadius() << ", " << prim->Strength() << pigment << " }\n";
     } else {
-        throw Error("POV-Ray export: unsupported skeleton '" + prim->Kind() + "'");
+        out << "  cylinder { " << Pov(capsule->from) << ", " << Pov(capsule->to) << ", "
+            << capsule->radius << ", " << prim->Strength() << pigment << " }\n";
     }
 }
 

@@ -21,11 +21,9 @@
 #include "blobtex/io/embedded_files.h"
 #include "blobtex/io/image.h"
 #include "blobtex/io/scene.h"
-#include "blobtex/skeleton/circle.h"
-#include "blobtex/skeleton/cone.h"
 #include "blobtex/skeleton/line.h"
 #include "blobtex/skeleton/point.h"
-#include "blobtex/skeleton/polyline.h"
+#include "blobtex/skeleton/skeleton_type.h"
 
 namespace blobtex {
 
@@ -201,13 +199,14 @@ class SceneParser {
     void ParseAuxiliary(const YAML::Node& n, Scene& scene);
     MappingMode ParseMapping(const YAML::Node& n);
     std::unique_ptr<Node> ParseNode(const YAML::Node& n, int depth);
-    std::unique_ptr<Node> ParsePrimitive(const std::string& type, const YAML::Node& body);
+    std::unique_ptr<Node> ParsePrimitive(const SkeletonType& type, const YAML::Node& body);
+    std::unique_ptr<Skeleton> ParseSkeleton(const SkeletonType& type, Fields& f);
     struct Appearance {
         double strength = 1;
         std::shared_ptr<const Kernel> kernel;
         Attributes attributes;
     };
-    Appearance ParseAppearance(Fields& f, const std::string& type);
+    Appearance ParseAppearance(Fields& f);
     std::unique_ptr<Node> ParseBulk(const std::string& type, const YAML::Node& body);
     std::unique_ptr<Node> ParseTransform(const YAML::Node& body, int depth);
     std::unique_ptr<Node> ParseWarp(const std::string& type, const YAML::Node& body, int depth);
@@ -436,9 +435,8 @@ std::unique_ptr<Node> SceneParser::ParseNode(const YAML::Node& n, int depth) {
     const YAML::Node key = n.begin()->first;
     const YAML::Node body = n.begin()->second;
     const std::string type = String(key, "a node type");
-    if (type == "point" || type == "line" || type == "cone" || type == "circle" ||
-        type == "polyline")
-        return ParsePrimitive(type, body);
+    if (const SkeletonType* skeleton = FindSkeletonType(type))
+        return ParsePrimitive(*skeleton, body);
     if (type == "points" || type == "lines") return ParseBulk(type, body);
     if (type == "blend" || type == "union" || type == "intersection" || type == "difference") {
         YAML::Node list = body;
@@ -469,67 +467,27 @@ std::unique_ptr<Node> SceneParser::ParseNode(const YAML::Node& n, int depth) {
     if (type == "transform") return ParseTransform(body, depth);
     if (type == "twist" || type == "taper" || type == "bend") return ParseWarp(type, body, depth);
     if (type == "controlled") return ParseControlled(body, depth);
-    Fail(key,
-         "unknown node type '" + type +
-             "'; expected point, line, cone, circle, polyline, points, lines, blend, ricci, union, "
-             "intersection, difference, transform, twist, taper, bend or controlled");
+    std::string expected;
+    for (const SkeletonType* t : SkeletonTypes()) expected += t->name + ", ";
+    Fail(key, "unknown node type '" + type + "'; expected " + expected +
+                  "points, lines, blend, ricci, union, intersection, difference, transform, twist, "
+                  "taper, bend or controlled");
 }
 
-std::unique_ptr<Node> SceneParser::ParsePrimitive(const std::string& type, const YAML::Node& body) {
-    Fields f(*this, body, "'" + type + "'");
-    std::unique_ptr<Skeleton> skeleton;
-    if (type == "point") {
-        skeleton =
-            std::make_unique<PointSkeleton>(Vector3(f.Required("center"), "point 'center'"),
-                                            Positive(f.Required("radius"), "point 'radius'"));
-    } else if (type == "line" || type == "cone") {
-        const YAML::Node to = f.Required("to");
-        const Vec3 a = Vector3(f.Required("from"), type + " 'from'");
-        const Vec3 b = Vector3(to, type + " 'to'");
-        if (!(glm::length(b - a) > 1e-9 * std::max(1.0, glm::length(a))))
-            Fail(to, "degenerate " + type + ": 'from' and 'to' must differ");
-        if (type == "line") {
-            skeleton = std::make_unique<LineSkeleton>(
-                a, b, Positive(f.Required("radius"), "line 'radius'"));
-        } else {
-            skeleton = std::make_unique<ConeSkeleton>(
-                a, b, Positive(f.Required("radius_from"), "cone 'radius_from'"),
-                Positive(f.Required("radius_to"), "cone 'radius_to'"));
-        }
-    } else if (type == "circle") {
-        const Vec3 c = Vector3(f.Required("center"), "circle 'center'");
-        const Vec3 normal = NonZero(f.Required("normal"), "circle 'normal'");
-        Vec3 seam(1, 0, 0);
-        if (YAML::Node s = f.Optional("seam"); s.IsDefined()) seam = NonZero(s, "circle 'seam'");
-        skeleton = std::make_unique<CircleSkeleton>(
-            c, normal, Positive(f.Required("circle_radius"), "circle 'circle_radius'"),
-            Positive(f.Required("radius"), "circle 'radius'"), seam);
-    } else {  // polyline
-        const YAML::Node pts = f.Required("points");
-        Visit(pts);
-        if (!pts.IsSequence() || pts.size() < 2)
-            Fail(pts, "expected polyline 'points' as a list of at least 2 points");
-        std::vector<Vec3> vertices;
-        for (const YAML::Node& p : pts) {
-            vertices.push_back(Vector3(p, "a polyline point"));
-            if (vertices.size() > 1 &&
-                !(glm::length(vertices.back() - vertices[vertices.size() - 2]) > 1e-9))
-                Fail(p, "degenerate polyline: consecutive points must differ");
-        }
-        skeleton = std::make_unique<PolylineSkeleton>(
-            std::move(vertices), Positive(f.Required("radius"), "polyline 'radius'"));
-    }
-
+std::unique_ptr<Node> SceneParser::ParsePrimitive(const SkeletonType& type,
+                                                  const YAML::Node& body) {
+    Fields f(*this, body, "'" + type.name + "'");
+    std::unique_ptr<Skeleton> skeleton = ParseSkeleton(type, f);
     // Name: explicit ones are [A-Za-z0-9_.-]+, so the automatic "type#n" never collides.
     std::string name;
     const YAML::Node nameNode = f.Optional("name");
     if (nameNode.IsDefined()) {
         name = UniqueName(nameNode);
     } else {
-        name = type + "#" + std::to_string(++autoNameCount_[type]);
+        name = type.name + "#" + std::to_string(++autoNameCount_[type.name]);
     }
 
-    Appearance look = ParseAppearance(f, type);
+    Appearance look = ParseAppearance(f);
     f.Finish();
 
     auto prim = std::make_unique<Primitive>(name, std::move(skeleton), std::move(look.kernel),
@@ -538,8 +496,45 @@ std::unique_ptr<Node> SceneParser::ParsePrimitive(const std::string& type, const
     return prim;
 }
 
+// A registered skeleton type's keys, read by their kinds; the type builds itself from them.
+std::unique_ptr<Skeleton> SceneParser::ParseSkeleton(const SkeletonType& type, Fields& f) {
+    SkeletonArgs args;
+    for (const SkeletonKey& key : type.keys) {
+        const YAML::Node n = key.required ? f.Required(key.name) : f.Optional(key.name);
+        if (!n.IsDefined()) continue;
+        const std::string what = type.name + " '" + key.name + "'";
+        SkeletonArgs::Value v;
+        v.loc = Loc(n);
+        switch (key.kind) {
+            case KeyKind::Point:
+                v.vectors = {Vector3(n, what)};
+                break;
+            case KeyKind::Direction:
+                v.vectors = {NonZero(n, what)};
+                break;
+            case KeyKind::Positive:
+                v.number = Positive(n, what);
+                break;
+            case KeyKind::Flag:
+                v.flag = Bool(n, what);
+                break;
+            case KeyKind::Points:
+                Visit(n);
+                if (!n.IsSequence() || n.size() < 2)
+                    Fail(n, "expected " + what + " as a list of at least 2 points");
+                for (const YAML::Node& e : n) {
+                    v.vectors.push_back(Vector3(e, "a point of " + what));
+                    v.elementLocs.push_back(Loc(e));
+                }
+                break;
+        }
+        args.Set(key.name, std::move(v));
+    }
+    return type.build(args);
+}
+
 // The keys every primitive (and every bulk-file row) shares: strength, kernel, attributes.
-SceneParser::Appearance SceneParser::ParseAppearance(Fields& f, const std::string& type) {
+SceneParser::Appearance SceneParser::ParseAppearance(Fields& f) {
     double strength = 1;
     if (YAML::Node s = f.Optional("strength"); s.IsDefined()) {
         strength = Number(s, "'strength'");
@@ -589,10 +584,6 @@ SceneParser::Appearance SceneParser::ParseAppearance(Fields& f, const std::strin
             Fail(c, "expected 'cap_radius' to be surface or support");
         }
     }
-    if (YAML::Node a = f.Optional("arc_length"); a.IsDefined()) {
-        if (type != "cone") Fail(a, "'arc_length' applies only to cones");
-        attr.mapping.coneArcLength = Bool(a, "'arc_length'");
-    }
     look.strength = strength;
     look.kernel = std::move(kernel);
     return look;
@@ -615,7 +606,7 @@ std::unique_ptr<Node> SceneParser::ParseBulk(const std::string& type, const YAML
     if (radiusNode.IsDefined()) radius = Positive(radiusNode, "'" + type + "' 'radius'");
     std::string prefix = type == "points" ? "point" : "line";
     if (YAML::Node n = f.Optional("name"); n.IsDefined()) prefix = UniqueName(n);
-    const Appearance look = ParseAppearance(f, type);
+    const Appearance look = ParseAppearance(f);
     f.Finish();
 
     const BulkSkeletons rows =

@@ -4,12 +4,6 @@
 #include <functional>
 #include <sstream>
 
-#include "blobtex/skeleton/circle.h"
-#include "blobtex/skeleton/cone.h"
-#include "blobtex/skeleton/line.h"
-#include "blobtex/skeleton/point.h"
-#include "blobtex/skeleton/polyline.h"
-
 namespace blobtex {
 
 namespace {
@@ -137,24 +131,12 @@ std::string PlotSlice(const Scene& scene, const PlotSettings& settings, PlotStat
         const Skeleton& sk = p->GetSkeleton();
         const char* style =
             p == c ? "stroke=\"#c0392b\" stroke-width=\"3\"" : "stroke=\"#555\" stroke-width=\"2\"";
-        if (const auto* pt = dynamic_cast<const PointSkeleton*>(&sk)) {
-            svg << "<circle cx=\"" << X(pt->Center()[sAxis]) << "\" cy=\"" << Y(pt->Center()[tAxis])
+        const std::vector<Vec3> outline = sk.Outline();
+        if (outline.size() == 1) {
+            svg << "<circle cx=\"" << X(outline[0][sAxis]) << "\" cy=\"" << Y(outline[0][tAxis])
                 << "\" r=\"4\" fill=\"" << (p == c ? "#c0392b" : "#555") << "\"/>\n";
-        } else if (const auto* l = dynamic_cast<const LineSkeleton*>(&sk)) {
-            polyline({l->From(), l->To()}, style);
-        } else if (const auto* k = dynamic_cast<const ConeSkeleton*>(&sk)) {
-            polyline({k->From(), k->To()}, style);
-        } else if (const auto* pl = dynamic_cast<const PolylineSkeleton*>(&sk)) {
-            polyline(pl->Vertices(), style);
-        } else if (const auto* ci = dynamic_cast<const CircleSkeleton*>(&sk)) {
-            std::vector<Vec3> pts;
-            const Vec3 e1 = AnyPerpendicular(ci->Normal()), e2 = glm::cross(ci->Normal(), e1);
-            for (int i = 0; i <= 64; ++i) {
-                const double ang = 2 * Pi * i / 64;
-                pts.push_back(ci->Center() +
-                              ci->CircleRadius() * (std::cos(ang) * e1 + std::sin(ang) * e2));
-            }
-            polyline(pts, style);
+        } else {
+            polyline(outline, style);
         }
     }
 

@@ -77,4 +77,64 @@ bool CircleSkeleton::SegmentMeetsSupport(const Vec3& a, const Vec3& b) const noe
     return false;
 }
 
+const SkeletonType& CircleSkeleton::Description() {
+    static const SkeletonType type{
+        .name = "circle",
+        .summary = "a circle; toroidal support",
+        .keys = {{"center", KeyKind::Point, true, "the circle's centre", ""},
+                 {"normal", KeyKind::Direction, true, "the normal of its plane", ""},
+                 {"circle_radius", KeyKind::Positive, true, "the circle's radius a", ""},
+                 {"radius", KeyKind::Positive, true, "the support radius R", ""},
+                 {"seam", KeyKind::Direction, false,
+                  "the in-plane angle's zero, made perpendicular to `normal`", "[1, 0, 0]"}},
+        .build = [](const SkeletonArgs& a) -> std::unique_ptr<Skeleton> {
+            return std::make_unique<CircleSkeleton>(a.Vector("center"), a.Vector("normal"),
+                                                    a.Number("circle_radius"), a.Number("radius"),
+                                                    a.VectorOr("seam", Vec3(1, 0, 0)));
+        }};
+    return type;
+}
+
+namespace {
+// y = normal, x from the seam, z = x × y: u = the in-plane angle from x / 2π, v = the
+// cross-section angle / 2π, 0 on the outer equator, increasing towards +y.
+class CircleMapping final : public Parametrization {
+  public:
+    CircleMapping(const Vec3& c, const Vec3& normal, double a, const Vec3& seam)
+        : c_(c), frame_(detail::AxisFrame(normal, seam)), a_(a) {}
+    Uv Map(const Vec3& p) const noexcept override {
+        const Vec3 w = p - c_;
+        const double x = glm::dot(w, frame_.x), y = glm::dot(w, frame_.y),
+                     z = glm::dot(w, frame_.z);
+        return {detail::AngleU(x, z),
+                detail::WrapUnit(std::atan2(y, std::hypot(x, z) - a_) / (2 * Pi))};
+    }
+
+  private:
+    Vec3 c_;
+    detail::Frame frame_;
+    double a_;
+};
+}  // namespace
+
+std::unique_ptr<Parametrization> CircleSkeleton::MakeParametrization(
+    const ParametrizationInputs& in) const {
+    return std::make_unique<CircleMapping>(center_, normal_, circleRadius_, in.seam);
+}
+
+// A sphere of radius a + R.
+EnclosingShape CircleSkeleton::Enclosure() const {
+    return {.sphere = true, .center = center_, .radius = circleRadius_ + radius_};
+}
+
+std::vector<Vec3> CircleSkeleton::Outline() const {
+    constexpr int Steps = 64;
+    std::vector<Vec3> pts;
+    for (int i = 0; i <= Steps; ++i) {
+        const double angle = 2 * Pi * i / Steps;
+        pts.push_back(center_ + circleRadius_ * (std::cos(angle) * e1_ + std::sin(angle) * e2_));
+    }
+    return pts;
+}
+
 }  // namespace blobtex

@@ -7,11 +7,13 @@
 
 namespace blobtex {
 
-ConeSkeleton::ConeSkeleton(const Vec3& from, const Vec3& to, double radiusFrom, double radiusTo)
+ConeSkeleton::ConeSkeleton(const Vec3& from, const Vec3& to, double radiusFrom, double radiusTo,
+                           bool arcLength)
     : from_(from),
       to_(to),
       radiusFrom_(radiusFrom),
       radiusTo_(radiusTo),
+      arcLength_(arcLength),
       length_(glm::length(to - from)),
       axis_((to - from) / glm::length(to - from)) {}
 
@@ -47,5 +49,51 @@ bool ConeSkeleton::SegmentMeetsSupport(const Vec3& a, const Vec3& b) const noexc
 Interval ConeSkeleton::DistanceRange(const Vec3& a, const Vec3& b) const noexcept {
     return {detail::SegmentSegmentDistance(a, b, from_, to_), std::max(Distance(a), Distance(b))};
 }
+
+const SkeletonType& ConeSkeleton::Description() {
+    static const SkeletonType type{
+        .name = "cone",
+        .summary =
+            "a segment whose support radius varies linearly along it; the field is "
+            "f(r; R(t)), t the clamped projection parameter",
+        .keys = {{"from", KeyKind::Point, true, "one end", ""},
+                 {"to", KeyKind::Point, true, "the other end (must differ)", ""},
+                 {"radius_from", KeyKind::Positive, true, "R at `from`", ""},
+                 {"radius_to", KeyKind::Positive, true, "R at `to`", ""},
+                 {"arc_length", KeyKind::Flag, false,
+                  "eq. 6's d_i over the mean meridian l + π(r1 + r2)/2, so that v is uniform "
+                  "in arc length",
+                  "false"}},
+        .build = [](const SkeletonArgs& a) -> std::unique_ptr<Skeleton> {
+            detail::RequireSegmentEndsApart(a, "cone");
+            return std::make_unique<ConeSkeleton>(a.Vector("from"), a.Vector("to"),
+                                                  a.Number("radius_from"), a.Number("radius_to"),
+                                                  a.FlagOr("arc_length", false));
+        }};
+    return type;
+}
+
+std::unique_ptr<Parametrization> ConeSkeleton::MakeParametrization(
+    const ParametrizationInputs& in) const {
+    const double r1 = in.capRadius(radiusFrom_), r2 = in.capRadius(radiusTo_);
+    double d1 = detail::CapFraction(r1, length_ + Pi * r1);  // eq. 6
+    double d2 = detail::CapFraction(r2, length_ + Pi * r2);
+    if (arcLength_) {
+        const double meridian = length_ + Pi * (r1 + r2) / 2;
+        d1 = detail::CapFraction(r1, meridian);
+        d2 = detail::CapFraction(r2, meridian);
+    }
+    return detail::MakeCapsuleMapping(from_, to_, in.seam, d1, d2);
+}
+
+// A cylinder of radius max(R1, R2), extended by R1 and R2 beyond the ends.
+EnclosingShape ConeSkeleton::Enclosure() const {
+    return {.sphere = false,
+            .from = from_ - radiusFrom_ * axis_,
+            .to = to_ + radiusTo_ * axis_,
+            .radius = std::max(radiusFrom_, radiusTo_)};
+}
+
+std::vector<Vec3> ConeSkeleton::Outline() const { return {from_, to_}; }
 
 }  // namespace blobtex

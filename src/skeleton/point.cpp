@@ -23,4 +23,43 @@ Interval PointSkeleton::DistanceRange(const Vec3& a, const Vec3& b) const noexce
             std::max(glm::length(a - center_), glm::length(b - center_))};
 }
 
+const SkeletonType& PointSkeleton::Description() {
+    static const SkeletonType type{
+        .name = "point",
+        .summary = "a point; spherical support",
+        .keys = {{"center", KeyKind::Point, true, "the point", ""},
+                 {"radius", KeyKind::Positive, true, "the support radius R", ""}},
+        .build = [](const SkeletonArgs& a) -> std::unique_ptr<Skeleton> {
+            return std::make_unique<PointSkeleton>(a.Vector("center"), a.Number("radius"));
+        }};
+    return type;
+}
+
+namespace {
+// World axes about the centre (§4.1.1): u = atan2(z, x)/2π, v = acos(-y/|d|)/π.
+class PointMapping final : public Parametrization {
+  public:
+    explicit PointMapping(const Vec3& c) : c_(c) {}
+    Uv Map(const Vec3& p) const noexcept override { return detail::SphericalUv(p - c_); }
+
+  private:
+    Vec3 c_;
+};
+}  // namespace
+
+std::unique_ptr<Parametrization> PointSkeleton::MakeParametrization(
+    const ParametrizationInputs&) const {
+    return std::make_unique<PointMapping>(center_);
+}
+
+EnclosingShape PointSkeleton::Enclosure() const {
+    return {.sphere = true, .center = center_, .radius = radius_};
+}
+
+std::vector<Vec3> PointSkeleton::Outline() const { return {center_}; }
+
+std::optional<CapsuleForm> PointSkeleton::Capsule() const {
+    return CapsuleForm{center_, center_, radius_};
+}
+
 }  // namespace blobtex

@@ -1,8 +1,10 @@
 #include "blobtex/skeleton/polyline.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
+#include "blobtex/math/frame.h"
 #include "blobtex/skeleton/segment_geometry.h"
 
 namespace blobtex {
@@ -48,5 +50,123 @@ bool PolylineSkeleton::SegmentMeetsSupport(const Vec3& a, const Vec3& b) const n
             return true;
     return false;
 }
+
+const SkeletonType& PolylineSkeleton::Description() {
+    static const SkeletonType type{
+        .name = "polyline",
+        .summary = "segments through the points; distance is the minimum over segments",
+        .keys = {{"points", KeyKind::Points, true, "the vertices (consecutive ones distinct)", ""},
+                 {"radius", KeyKind::Positive, true, "the support radius R", ""}},
+        .build = [](const SkeletonArgs& a) -> std::unique_ptr<Skeleton> {
+            const std::vector<Vec3>& v = a.Points("points");
+            for (size_t i = 1; i < v.size(); ++i)
+                if (!(glm::length(v[i] - v[i - 1]) > 1e-9))
+                    a.Fail("points", "degenerate polyline: consecutive points must differ", i);
+            return std::make_unique<PolylineSkeleton>(v, a.Number("radius"));
+        }};
+    return type;
+}
+
+namespace {
+
+// Rotates v about the unit axis by angle (Rodrigues).
+Vec3 Rotate(const Vec3& v, const Vec3& axis, double angle) {
+    const double c = std::cos(angle), s = std::sin(angle);
+    return c * v + s * glm::cross(axis, v) + (1 - c) * glm::dot(axis, v) * axis;
+}
+
+class PolylineMapping final : public Parametrization {
+  public:
+    PolylineMapping(const PolylineSkeleton& skel, const Vec3& seam, double r) : skel_(skel) {
+        const auto& p = skel.Vertices();
+        for (size_t i = 0; i + 1 < p.size(); ++i)
+            tangents_.push_back(glm::normalize(p[i + 1] - p[i]));
+        // Parallel transport: each segment's x is the previous one rotated by the minimal
+        // rotation taking the previous tangent to this one.
+        xs_.push_back(SeamPerpendicular(tangents_[0], seam));
+        for (size_t i = 1; i < tangents_.size(); ++i) {
+            const Vec3 b = glm::cross(tangents_[i - 1], tangents_[i]);
+            const double sinA = glm::length(b), cosA = glm::dot(tangents_[i - 1], tangents_[i]);
+            Vec3 x = xs_.back();
+            if (sinA > 1e-12) x = Rotate(x, b / sinA, std::atan2(sinA, cosA));
+            xs_.push_back(glm::normalize(x - glm::dot(x, tangents_[i]) * tangents_[i]));
+        }
+        const double L = skel.Length();
+        d_ = (Pi / 2 * r) / (L + Pi * r);  // eq. 5 with the corrected d, over the whole length
+    }
+
+    Uv Map(const Vec3& p) const noexcept override {
+        const SkeletonQuery q = skel_.Closest(p);
+        const auto& verts = skel_.Vertices();
+        const size_t i = static_cast<size_t>(q.segment);
+        const Vec3 d = p - q.closest;
+        const double L = skel_.Length();
+        Vec3 t = tangents_[i], x = xs_[i];
+        const double along = glm::dot(p - verts[i], t);
+        const double segLen = glm::length(verts[i + 1] - verts[i]);
+        // In the wedge beyond an interior joint both neighbours' closest point is the vertex:
+        // turn the frame from one segment's towards the next until d is perpendicular to the
+        // tangent, so u agrees with each neighbour on the wedge's faces.
+        if (along > segLen && i + 1 < tangents_.size()) {
+            const Vec3 b = glm::cross(tangents_[i], tangents_[i + 1]);
+            const double sinA = glm::length(b);
+            if (sinA > 1e-12) {
+                const Vec3 axis = b / sinA;
+                const double alpha = std::atan2(sinA, glm::dot(tangents_[i], tangents_[i + 1]));
+                // t(λ) = rotation of t_i by λα; d·t(λ) = A cos(λα) + B sin(λα) vanishes at λ*.
+                const Vec3 n = glm::cross(axis, tangents_[i]);
+                const double A = glm::dot(d, tangents_[i]), B = glm::dot(d, n);
+                double angle = std::atan2(A, -B);  // A cos θ + B sin θ = 0
+                if (angle < 0) angle += Pi;
+                angle = std::clamp(angle, 0.0, alpha);
+                t = Rotate(tangents_[i], axis, angle);
+                x = Rotate(xs_[i], axis, angle);
+            }
+        }
+        const Vec3 z = glm::cross(x, t);
+        const double u = detail::AngleU(glm::dot(d, x), glm::dot(d, z));
+        // v: eq.-5 caps at the two ends, arc length in between.
+        const double rho = glm::length(d - glm::dot(d, t) * t);
+        double v;
+        if (i == 0 && glm::dot(p - verts[0], tangents_[0]) < 0) {
+            v = detail::CapsuleV(glm::dot(p - verts[0], tangents_[0]), rho, L, d_, d_);
+        } else if (i + 1 == tangents_.size() && along > segLen) {
+            v = detail::CapsuleV(L + (along - segLen), rho, L, d_, d_);
+        } else {
+            v = d_ + (q.param / L) * (1 - 2 * d_);
+        }
+        return {u, v};
+    }
+
+  private:
+    const PolylineSkeleton& skel_;
+    std::vector<Vec3> tangents_, xs_;
+    double d_ = 0;
+};
+
+}  // namespace
+
+std::unique_ptr<Parametrization> PolylineSkeleton::MakeParametrization(
+    const ParametrizationInputs& in) const {
+    return std::make_unique<PolylineMapping>(*this, in.seam, in.capRadius(radius_));
+}
+
+// A cylinder along first → last vertex enclosing every vertex's support.
+EnclosingShape PolylineSkeleton::Enclosure() const {
+    const Vec3 y = glm::normalize(vertices_.back() - vertices_.front());
+    double lo = 0, hi = 0, radius = 0;
+    for (const Vec3& p : vertices_) {
+        const double h = glm::dot(p - vertices_.front(), y);
+        lo = std::min(lo, h);
+        hi = std::max(hi, h);
+        radius = std::max(radius, glm::length((p - vertices_.front()) - h * y));
+    }
+    return {.sphere = false,
+            .from = vertices_.front() + (lo - radius_) * y,
+            .to = vertices_.front() + (hi + radius_) * y,
+            .radius = radius + radius_};
+}
+
+std::vector<Vec3> PolylineSkeleton::Outline() const { return vertices_; }
 
 }  // namespace blobtex

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <functional>
 #include <memory>
 
@@ -91,6 +92,101 @@ TEST_P(AnySkeleton, SupportBoxContainsSupport) {
         }
     }
     EXPECT_GT(inside, 100);
+}
+
+// The enclosing shape (Zonenschein's tight auxiliary surface) holds the whole support.
+TEST_P(AnySkeleton, EnclosureContainsSupport) {
+    const auto skel = GetParam().make();
+    const EnclosingShape e = skel->Enclosure();
+    const uint64_t seed = 17;
+    test::Rng rng(seed);
+    int inside = 0;
+    for (int trial = 0; trial < 20000; ++trial) {
+        const Vec3 p = rng.InBox(skel->SupportBox());
+        if (!skel->InSupport(p)) continue;
+        ++inside;
+        if (e.sphere) {
+            ASSERT_LE(glm::length(p - e.center), e.radius * (1 + 1e-12)) << "trial " << trial;
+        } else {
+            const Vec3 axis = e.to - e.from;
+            const double t = glm::dot(p - e.from, axis) / glm::dot(axis, axis);
+            ASSERT_GE(t, -1e-12) << "trial " << trial;
+            ASSERT_LE(t, 1 + 1e-12) << "trial " << trial;
+            ASSERT_LE(glm::length(p - (e.from + t * axis)), e.radius * (1 + 1e-12))
+                << "trial " << trial;
+        }
+    }
+    EXPECT_GT(inside, 100);
+}
+
+// Every outline vertex lies on the skeleton, and the outline reaches its whole extent: every
+// skeleton point is near the outline (within the sampling of curved skeletons).
+TEST_P(AnySkeleton, OutlineDrawsTheSkeleton) {
+    const auto skel = GetParam().make();
+    const std::vector<Vec3> outline = skel->Outline();
+    ASSERT_FALSE(outline.empty());
+    for (const Vec3& v : outline) EXPECT_LT(skel->Distance(v), 1e-9);
+    for (int i = 0; i <= 200; ++i) {
+        const Vec3 q = GetParam().at(i / 200.0);
+        double best = glm::length(q - outline[0]);
+        for (size_t k = 0; k + 1 < outline.size(); ++k) {
+            const Vec3 a = outline[k], ab = outline[k + 1] - a;
+            const double t = std::clamp(glm::dot(q - a, ab) / glm::dot(ab, ab), 0.0, 1.0);
+            best = std::min(best, glm::length(q - (a + t * ab)));
+        }
+        EXPECT_LT(best, 0.01) << "skeleton point " << i << " is far from the outline";
+    }
+}
+
+// (u, v) lies in [0, 1) × [0, 1] everywhere in the support and depends only on the direction
+// from the skeleton: moving a point radially away from its closest point keeps its (u, v).
+TEST_P(AnySkeleton, ParametrizationIsInRangeAndRadial) {
+    const auto skel = GetParam().make();
+    const auto mapping = skel->MakeParametrization(ParametrizationInputs{});
+    const uint64_t seed = 19;
+    test::Rng rng(seed);
+    int checked = 0;
+    for (int trial = 0; trial < 5000; ++trial) {
+        const Vec3 p = rng.InBox(skel->SupportBox());
+        const SkeletonQuery q = skel->Closest(p);
+        if (!(q.distance > 1e-3 && q.distance < q.supportRadius)) continue;
+        const Uv uv = mapping->Map(p);
+        ASSERT_GE(uv.u, 0) << "trial " << trial;
+        ASSERT_LT(uv.u, 1) << "trial " << trial;
+        ASSERT_GE(uv.v, 0) << "trial " << trial;
+        ASSERT_LE(uv.v, 1) << "trial " << trial;
+        const Vec3 farther = q.closest + 0.5 * (p - q.closest);
+        if (glm::length(skel->Closest(farther).closest - q.closest) > 1e-9) continue;
+        const Uv uv2 = mapping->Map(farther);
+        const double du = std::min(std::abs(uv.u - uv2.u), 1 - std::abs(uv.u - uv2.u));
+        ASSERT_LT(du, 1e-9) << "trial " << trial;
+        ASSERT_NEAR(uv.v, uv2.v, 1e-9) << "trial " << trial;
+        ++checked;
+    }
+    EXPECT_GT(checked, 100);
+}
+
+// A capsule form, where a type has one, is the same skeleton: same distance, same radius.
+TEST_P(AnySkeleton, CapsuleFormIsTheSameSkeleton) {
+    const auto skel = GetParam().make();
+    const std::optional<CapsuleForm> c = skel->Capsule();
+    if (!c) GTEST_SKIP() << skel->TypeName() << " is not a capsule";
+    EXPECT_EQ(c->radius, skel->MaxSupportRadius());
+    EXPECT_EQ(c->radius, skel->MinSupportRadius());
+    test::Rng rng(23);
+    for (int trial = 0; trial < 1000; ++trial) {
+        const Vec3 p = rng.InBox(skel->SupportBox());
+        const Vec3 ab = c->to - c->from;
+        const double t =
+            c->IsPoint() ? 0 : std::clamp(glm::dot(p - c->from, ab) / glm::dot(ab, ab), 0.0, 1.0);
+        EXPECT_NEAR(glm::length(p - (c->from + t * ab)), skel->Distance(p), 1e-12);
+    }
+}
+
+// The type describes itself: registered under its name, building from its own keys.
+TEST_P(AnySkeleton, IsRegisteredUnderItsName) {
+    const auto skel = GetParam().make();
+    EXPECT_EQ(FindSkeletonType(skel->TypeName()), &skel->Type());
 }
 
 TEST_P(AnySkeleton, SegmentTestAgreesWithDenseSampling) {

@@ -48,10 +48,8 @@ struct AuxiliarySurface {
 AuxiliarySurface FitAuxiliaryCylinder(const Node& model, double iso);
 
 // Zonenschein (b): the tight auxiliary surface of one primitive (docs/maths.md, baselines; in the
-// primitive's own space). Line: a cylinder of radius R from `from` - R·y to `to` + R·y. Cone:
-// radius max(R1, R2), extended by R1 and R2. Point: a sphere of radius R. Circle: a sphere of
-// radius a + R. Poly-line: a cylinder along first → last point enclosing every vertex's
-// support.
+// primitive's own space): its skeleton's enclosing shape (Skeleton::Enclosure), with the
+// primitive's seam.
 AuxiliarySurface TightAuxiliarySurface(const Primitive& primitive);
 
 }  // namespace blobtex

@@ -14,7 +14,6 @@ enum class CapRadius { Surface, Support };
 struct MappingOptions {
     Vec3 seam{1, 0, 0};  // the u = 0 direction, made perpendicular to the axis
     CapRadius capRadius = CapRadius::Surface;  // r in eqs. 5-6: the lone surface radius, or R
-    bool coneArcLength = false;  // cone: d_i over the mean meridian (arc-length) instead of eq. 6
 };
 
 struct Attributes {

@@ -14,12 +14,17 @@ class CircleSkeleton final : public Skeleton {
     CircleSkeleton(const Vec3& center, const Vec3& normal, double circleRadius, double radius,
                    const Vec3& seam = Vec3(1, 0, 0));
 
-    std::string TypeName() const override { return "circle"; }
+    static const SkeletonType& Description();
+    const SkeletonType& Type() const override { return Description(); }
     SkeletonQuery Closest(const Vec3& p) const noexcept override;
     double MinSupportRadius() const noexcept override { return radius_; }
     double MaxSupportRadius() const noexcept override { return radius_; }
     Box SupportBox() const override;
     bool SegmentMeetsSupport(const Vec3& a, const Vec3& b) const noexcept override;
+    std::unique_ptr<Parametrization> MakeParametrization(
+        const ParametrizationInputs& inputs) const override;
+    EnclosingShape Enclosure() const override;
+    std::vector<Vec3> Outline() const override;
 
     const Vec3& Center() const { return center_; }
     const Vec3& Normal() const { return normal_; }

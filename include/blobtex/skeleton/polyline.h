@@ -15,12 +15,17 @@ class PolylineSkeleton final : public Skeleton {
     // Precondition: at least two vertices, no zero-length segment.
     PolylineSkeleton(std::vector<Vec3> vertices, double radius);
 
-    std::string TypeName() const override { return "polyline"; }
+    static const SkeletonType& Description();
+    const SkeletonType& Type() const override { return Description(); }
     SkeletonQuery Closest(const Vec3& p) const noexcept override;
     double MinSupportRadius() const noexcept override { return radius_; }
     double MaxSupportRadius() const noexcept override { return radius_; }
     Box SupportBox() const override;
     bool SegmentMeetsSupport(const Vec3& a, const Vec3& b) const noexcept override;
+    std::unique_ptr<Parametrization> MakeParametrization(
+        const ParametrizationInputs& inputs) const override;
+    EnclosingShape Enclosure() const override;
+    std::vector<Vec3> Outline() const override;
 
     const std::vector<Vec3>& Vertices() const { return vertices_; }
     double Length() const { return arcLength_.back(); }

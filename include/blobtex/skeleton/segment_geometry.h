@@ -1,7 +1,13 @@
 // Shared geometry of segment skeletons (line, cone, poly-line).
 #pragma once
 
+#include <string>
+
 #include "blobtex/math/vec.h"
+
+namespace blobtex {
+class SkeletonArgs;
+}
 
 namespace blobtex::detail {
 
@@ -18,5 +24,8 @@ bool SegmentMeetsSegmentSupport(const Vec3& p0, const Vec3& p1, const Vec3& a, c
 // The distance between the segments [p0, p1] and [q0, q1] (either may be a point).
 double SegmentSegmentDistance(const Vec3& p0, const Vec3& p1, const Vec3& q0,
                               const Vec3& q1) noexcept;
+
+// Scene input: a segment skeleton's `to` must be away from its `from`, relative to their size.
+void RequireSegmentEndsApart(const SkeletonArgs& args, const std::string& type);
 
 }  // namespace blobtex::detail

@@ -1,12 +1,20 @@
 // The skeleton interface: the geometric part of a primitive (where it is and how far its
-// support reaches). A primitive's field is f(r; R) with r the distance to the skeleton's
-// closest point and R the support radius there (constant except for the cone).
+// support reaches) and everything that depends on its type alone — its parametrization, the
+// shapes that enclose or draw it, its capsule form. A primitive's field is f(r; R) with r the
+// distance to the skeleton's closest point and R the support radius there (constant except for
+// the cone). A new type is one class with its description (skeleton_type.h) and one line in
+// src/skeleton/registry.cpp.
 #pragma once
 
+#include <memory>
+#include <optional>
 #include <string>
+#include <vector>
 
 #include "blobtex/math/box.h"
 #include "blobtex/math/interval.h"
+#include "blobtex/skeleton/parametrization.h"
+#include "blobtex/skeleton/skeleton_type.h"
 
 namespace blobtex {
 
@@ -19,11 +27,29 @@ struct SkeletonQuery {
     Vec3 supportRadiusGradient{0};  // ∇R(p): non-zero only for the cone (R'(t) ∇t)
 };
 
+// A segment (or, with from == to, a point) with one support radius: the skeletons whose field
+// the compiled field evaluates inline and POV-Ray's blob has components for.
+struct CapsuleForm {
+    Vec3 from{0}, to{0};
+    double radius = 0;
+    bool IsPoint() const { return from == to; }
+};
+
+// The smallest simple shape around the support, for Zonenschein's per-primitive auxiliary
+// surface: a sphere, or a cylinder (caps included) along an axis.
+struct EnclosingShape {
+    bool sphere = true;
+    Vec3 center{0};             // sphere
+    Vec3 from{0}, to{0, 1, 0};  // cylinder axis
+    double radius = 0;
+};
+
 class Skeleton {
   public:
     virtual ~Skeleton() = default;
 
-    virtual std::string TypeName() const = 0;
+    virtual const SkeletonType& Type() const = 0;
+    const std::string& TypeName() const { return Type().name; }
     // The closest skeleton point and the support radius there. ∇(r²) = 2 (p - q) for every
     // skeleton here (distance to a closed set, away from its medial axis).
     virtual SkeletonQuery Closest(const Vec3& p) const noexcept = 0;
@@ -40,6 +66,16 @@ class Skeleton {
     // default uses the segment's ball; convex skeletons (point, line, cone) are exact: the
     // distance to a convex set is convex along a segment, so its maximum is at an end.
     virtual Interval DistanceRange(const Vec3& a, const Vec3& b) const noexcept;
+
+    // The texture coordinates of the type (eqs. 4-6 and their kin), in the skeleton's space.
+    virtual std::unique_ptr<Parametrization> MakeParametrization(
+        const ParametrizationInputs& inputs) const = 0;
+    // Zonenschein (b)'s tight auxiliary surface (docs/maths.md, baselines).
+    virtual EnclosingShape Enclosure() const = 0;
+    // A polyline that draws the skeleton (one vertex: a dot), for plots.
+    virtual std::vector<Vec3> Outline() const = 0;
+    // The capsule this skeleton is, if it is one (points and lines).
+    virtual std::optional<CapsuleForm> Capsule() const { return std::nullopt; }
 
     double Distance(const Vec3& p) const noexcept { return Closest(p).distance; }
     bool InSupport(const Vec3& p) const noexcept {

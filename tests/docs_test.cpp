@@ -1,0 +1,33 @@
+// The documentation that is generated from code is current.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "blobtex/skeleton/skeleton_type.h"
+
+namespace blobtex {
+namespace {
+
+std::string ReadSourceFile(const std::string& relative) {
+    std::ifstream in(std::string(BLOBTEX_SOURCE_DIR) + "/" + relative);
+    std::ostringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+TEST(SceneFormatDoc, SkeletonReferenceMatchesTheRegistry) {
+    const std::string doc = ReadSourceFile("docs/scene-format.md");
+    const std::string begin = "<!-- skeleton reference: generated from the registry -->\n";
+    const std::string end = "<!-- end of skeleton reference -->";
+    const size_t b = doc.find(begin), e = doc.find(end);
+    ASSERT_NE(b, std::string::npos) << "docs/scene-format.md lacks the marker " << begin;
+    ASSERT_NE(e, std::string::npos) << "docs/scene-format.md lacks the marker " << end;
+    const std::string expected = "\n" + SkeletonReference(BuiltInSkeletonTypes());
+    EXPECT_EQ(doc.substr(b + begin.size(), e - b - begin.size()), expected)
+        << "replace the block between the markers with:\n"
+        << expected;
+}
+
+}  // namespace
+}  // namespace blobtex
