@@ -2,11 +2,7 @@
 
 #include <algorithm>
 
-#include "blobtex/blobtree/controlled_blend.h"
-#include "blobtex/blobtree/csg.h"
 #include "blobtex/blobtree/primitive.h"
-#include "blobtex/blobtree/ricci_blend.h"
-#include "blobtex/blobtree/sum_blend.h"
 
 namespace blobtex {
 
@@ -28,7 +24,7 @@ StraightPathCull::Siblings::Siblings(const Node& node, const Affine& localFromBl
     std::vector<Box> boxes;
     std::vector<Other> bounded, unbounded;
     node.ForEachChild([&](const Node& child) {
-        const Other o{&child, dynamic_cast<const Primitive*>(&child)};
+        const Other o{&child, child.AsPrimitive()};
         if (child.VanishesOutsideSupport()) {
             bounded.push_back(o);
             boxes.push_back(OuterBox(child.SupportBox(), localFromBlend));
@@ -84,21 +80,20 @@ StraightPathCull::StraightPathCull(const std::vector<const Node*>& pathFromBlend
 
 StraightPathCull::StraightPathCull(const std::vector<const Node*>& pathFromBlend,
                                    SiblingCache& cache) {
-    const auto* c = dynamic_cast<const Primitive*>(pathFromBlend.back());
+    const Primitive* c = pathFromBlend.back()->AsPrimitive();
     usable_ = c && c->Strength() > 0;
     Affine localFromBlend;
     bool identity = true;
     for (size_t k = 0; k + 1 < pathFromBlend.size() && usable_; ++k) {
         const Node* n = pathFromBlend[k];
-        if (const auto* t = dynamic_cast<const TransformNode*>(n)) {
-            localFromBlend = Compose(t->LocalFromWorld(), localFromBlend);
+        if (const Affine* down = n->AffineToChild()) {
+            localFromBlend = Compose(*down, localFromBlend);
             identity = false;
             continue;
         }
-        const auto* csg = dynamic_cast<const CsgNode*>(n);
+        const NodeRole role = n->Role();
         const bool passes =
-            dynamic_cast<const SumBlend*>(n) || dynamic_cast<const RicciBlend*>(n) ||
-            dynamic_cast<const ControlledBlend*>(n) || (csg && csg->Op() == CsgOp::Union);
+            role == NodeRole::Sum || role == NodeRole::Blend || role == NodeRole::Union;
         if (!passes) {  // intersection, difference, warp
             usable_ = false;
             break;

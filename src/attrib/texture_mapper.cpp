@@ -4,8 +4,6 @@
 #include <chrono>
 #include <optional>
 
-#include "blobtex/blobtree/transform.h"
-
 namespace blobtex {
 
 namespace {
@@ -17,9 +15,9 @@ std::optional<AuxiliarySurface> WorldAuxiliary(AuxiliarySurface g, const Primiti
     Affine localFromWorld;
     for (const auto* chain : {&c.rootToBlend, &c.blendToPrimitive})
         for (const Node* n : *chain) {
-            const auto* t = dynamic_cast<const TransformNode*>(n);
-            if (!t) return std::nullopt;
-            localFromWorld = Compose(t->LocalFromWorld(), localFromWorld);
+            const Affine* down = n->AffineToChild();
+            if (!down) return std::nullopt;
+            localFromWorld = Compose(*down, localFromWorld);
         }
     const Affine worldFromLocal = localFromWorld.Inverse();
     g.from = worldFromLocal.Apply(g.from);

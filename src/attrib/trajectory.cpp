@@ -7,12 +7,7 @@
 #include <mutex>
 #include <unordered_map>
 
-#include "blobtex/blobtree/controlled_blend.h"
 #include "blobtex/blobtree/primitive.h"
-#include "blobtex/blobtree/ricci_blend.h"
-#include "blobtex/blobtree/sum_blend.h"
-#include "blobtex/blobtree/transform.h"
-#include "blobtex/blobtree/warp.h"
 #include "blobtex/math/dormand_prince.h"
 #include "blobtex/math/event_location.h"
 
@@ -20,25 +15,14 @@ namespace blobtex {
 
 namespace {
 
-bool IsBlend(const Node& n) {
-    return dynamic_cast<const SumBlend*>(&n) || dynamic_cast<const RicciBlend*>(&n) ||
-           dynamic_cast<const ControlledBlend*>(&n);
-}
-bool IsSpaceChange(const Node& n) {
-    return dynamic_cast<const TransformNode*>(&n) || dynamic_cast<const WarpNode*>(&n);
-}
-
-// Maps a point one level down (into the child's space).
-Vec3 Down(const Node* n, const Vec3& p) {
-    if (const auto* t = dynamic_cast<const TransformNode*>(n)) return t->LocalFromWorld().Apply(p);
-    return static_cast<const WarpNode*>(n)->GetWarp().Inverse(p);
-}
+bool IsBlend(const Node& n) { return n.Role() == NodeRole::Sum || n.Role() == NodeRole::Blend; }
+bool IsSpaceChange(const Node& n) { return n.Role() == NodeRole::SpaceChange; }
 
 // The primitives under `n` reached through sum blends only, and whether that is all of them.
 void SumPartners(const Node& n, std::vector<const Primitive*>& out, bool& exact) {
-    if (const auto* p = dynamic_cast<const Primitive*>(&n)) {
+    if (const Primitive* p = n.AsPrimitive()) {
         out.push_back(p);
-    } else if (dynamic_cast<const SumBlend*>(&n)) {
+    } else if (n.Role() == NodeRole::Sum) {
         n.ForEachChild([&](const Node& c) { SumPartners(c, out, exact); });
     } else {
         exact = false;
@@ -49,7 +33,7 @@ void SumPartners(const Node& n, std::vector<const Primitive*>& out, bool& exact)
 // space) with a BVH over their support boxes, and its compiled field.
 struct BlendIndex {
     explicit BlendIndex(const Node& blend) {
-        exact = dynamic_cast<const SumBlend*>(&blend) != nullptr;
+        exact = blend.Role() == NodeRole::Sum;
         SumPartners(blend, primitives, exact);
         // A plain sum is sampled from C and its partners; anything else from its compiled field.
         if (!exact) field = std::make_shared<const CompiledField>(blend, 0.5);
@@ -136,8 +120,13 @@ struct PrimitiveContexts::Impl {
         }
         if (s < 0) return c;  // C blends with nothing
         c.blend = stack[top];
-        for (const Node* n : c.blendToPrimitive)
-            c.rigid &= dynamic_cast<const TransformNode*>(n) != nullptr;
+        Affine primitiveFromBlend;
+        for (const Node* n : c.blendToPrimitive) {
+            const Affine* down = n->AffineToChild();
+            c.rigid &= down != nullptr;
+            if (down) primitiveFromBlend = Compose(*down, primitiveFromBlend);
+        }
+        if (c.rigid) c.blendFromPrimitive = primitiveFromBlend.Inverse();
 
         std::lock_guard<std::mutex> lock(mutex);
         std::shared_ptr<const BlendIndex>& index = blends[c.blend];
@@ -184,7 +173,7 @@ class BlendSpace {
 
     Vec3 ToPrimitive(const Vec3& pS) const {
         Vec3 p = pS;
-        for (const Node* n : ctx_.blendToPrimitive) p = Down(n, p);
+        for (const Node* n : ctx_.blendToPrimitive) p = n->ToChild(p);
         return p;
     }
     // c_C f_C and its gradient in S's space (chain rule through the transforms and warps).
@@ -205,21 +194,12 @@ class BlendSpace {
         Vec3 p = pS;
         for (const Node* n : ctx_.blendToPrimitive) {
             levels.push_back(p);
-            p = Down(n, p);
+            p = n->ToChild(p);
         }
         FieldSample s = ctx_.primitive->Sample(p);
         if (s.gradient == Vec3(0)) s.gradient = OutsideGradient(p);
-        for (size_t i = ctx_.blendToPrimitive.size(); i-- > 0;) {
-            const Node* n = ctx_.blendToPrimitive[i];
-            if (const auto* t = dynamic_cast<const TransformNode*>(n)) {
-                s.gradient = glm::transpose(t->LocalFromWorld().linear) * s.gradient;
-            } else {
-                s.gradient =
-                    glm::transpose(
-                        static_cast<const WarpNode*>(n)->GetWarp().InverseJacobian(levels[i])) *
-                    s.gradient;
-            }
-        }
+        for (size_t i = ctx_.blendToPrimitive.size(); i-- > 0;)
+            s.gradient = ctx_.blendToPrimitive[i]->GradientFromChild(levels[i], s.gradient);
         return s;
     }
     // C's skeleton query at pC (C's space).
@@ -274,10 +254,7 @@ class BlendSpace {
         if (!(q.distance > 0)) return false;
         Vec3 end = q.closest + (q.supportRadius / q.distance) * (pC - q.closest);
         // Back to S's space: affine maps keep the path a segment.
-        for (size_t i = ctx_.blendToPrimitive.size(); i-- > 0;)
-            end = static_cast<const TransformNode*>(ctx_.blendToPrimitive[i])
-                      ->WorldFromLocal()
-                      .Apply(end);
+        end = ctx_.blendFromPrimitive.Apply(end);
         return ctx_.cull->Misses(pS, end, ignored_);
     }
 
@@ -357,7 +334,7 @@ std::vector<PrimitiveContext> BuildPrimitiveContexts(const Node& root, double is
     const PrimitiveContexts contexts(root, iso);
     std::vector<PrimitiveContext> out;
     std::function<void(const Node&)> visit = [&](const Node& n) {
-        if (const auto* p = dynamic_cast<const Primitive*>(&n)) out.push_back(contexts.Of(*p));
+        if (const Primitive* p = n.AsPrimitive()) out.push_back(contexts.Of(*p));
         n.ForEachChild(visit);
     };
     visit(root);
@@ -369,7 +346,7 @@ TrajectoryResult TraceToSkeletonSurface(const PrimitiveContext& ctx, const Vec3&
                                         std::vector<Vec3>* path) {
     TrajectoryResult r;
     Vec3 p = pWorld;
-    for (const Node* n : ctx.rootToBlend) p = Down(n, p);
+    for (const Node* n : ctx.rootToBlend) p = n->ToChild(p);
     if (path) path->assign(1, p);
     const BlendSpace space(ctx, settings.ignoreHiddenPartners);
     const Vec3 startLocal = space.ToPrimitive(p);

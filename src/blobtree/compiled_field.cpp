@@ -7,7 +7,7 @@
 #include "blobtex/blobtree/compiled_sum.h"
 #include "blobtex/blobtree/node_ref.h"
 #include "blobtex/blobtree/primitive.h"
-#include "blobtex/blobtree/sum_blend.h"
+#include "blobtex/blobtree/sum_terms.h"
 #include "blobtex/skeleton/segment_geometry.h"
 
 namespace blobtex {
@@ -46,21 +46,11 @@ class Scratch {
 // has this many terms (below that, its plain loop is as fast as a BVH query).
 constexpr size_t GroupThreshold = 8;
 
-// Whether the node is a sum (through affine transforms), and its flattened term count.
+// Whether the node is a sum (through affine transforms).
 bool IsSum(const Node& n) {
     const Node* m = &n;
-    while (const auto* t = dynamic_cast<const TransformNode*>(m)) {
-        const Node* child = nullptr;
-        t->ForEachChild([&](const Node& c) { child = &c; });
-        m = child;
-    }
-    return dynamic_cast<const SumBlend*>(m) != nullptr;
-}
-size_t SumTermCount(const Node& n) {
-    if (!dynamic_cast<const SumBlend*>(&n) && !dynamic_cast<const TransformNode*>(&n)) return 1;
-    size_t count = 0;
-    n.ForEachChild([&](const Node& c) { count += SumTermCount(c); });
-    return count;
+    while (m->AffineToChild()) m->ForEachChild([&](const Node& c) { m = &c; });
+    return m->Role() == NodeRole::Sum;
 }
 
 // The uniform scale σ of a similarity (Aᵀ A = σ² I), or 0 when A is not one. Folding a
@@ -137,7 +127,7 @@ RegionBound CapsuleBound(const CompiledField::CapsuleTerm& c, const Vec3& a,
 CompiledField::CompiledField(const Node& root, double iso, FieldEvaluator evaluator)
     : iso_(iso), evaluator_(evaluator) {
     affines_.push_back({});  // index 0: the identity
-    Flatten(root, 0);
+    Flatten(root);
     std::vector<Box> boxes;
     boxes.reserve(items_.size());
     for (const Item& item : items_) {
@@ -199,28 +189,25 @@ void CompiledField::Reorder(const std::vector<uint32_t>& order) {
     capsules_ = std::move(capsules);
 }
 
-void CompiledField::Flatten(const Node& n, uint32_t affine) {
-    if (dynamic_cast<const SumBlend*>(&n)) {  // nested sums are one sum (eq. 1)
-        rootIsSum_ = true;
-        n.ForEachChild([&](const Node& c) { Flatten(c, affine); });
-        return;
-    }
-    if (evaluator_ == FieldEvaluator::Compiled) {
-        if (const auto* t = dynamic_cast<const TransformNode*>(&n)) {
-            // F(p) = G(A p): the child's items see the composed map.
-            const Affine composed = Compose(t->LocalFromWorld(), affines_[affine].localFromWorld);
-            affines_.push_back({composed, composed.Inverse(), SpectralNorm(composed.linear),
-                                SimilarityScale(composed.linear)});
-            const uint32_t index = static_cast<uint32_t>(affines_.size() - 1);
-            n.ForEachChild([&](const Node& c) { Flatten(c, index); });
-            return;
+void CompiledField::Flatten(const Node& root) {
+    // Tree evaluation keeps transforms as items: the reference walks the tree as written.
+    const OpenTransforms open =
+        evaluator_ == FieldEvaluator::Compiled ? OpenTransforms::Yes : OpenTransforms::No;
+    std::vector<uint32_t> affineOfSpace = {0};  // space 0, the root's: the identity
+    rootIsSum_ = ForEachSumTerm(root, open, [&](const SumTerm& t) {
+        if (t.space >= affineOfSpace.size()) affineOfSpace.resize(t.space + 1, UINT32_MAX);
+        uint32_t& affine = affineOfSpace[t.space];
+        if (affine == UINT32_MAX) {  // F(p) = G(A p): the term's items see the composed map
+            const Affine& a = t.localFromSum;
+            affines_.push_back({a, a.Inverse(), SpectralNorm(a.linear), SimilarityScale(a.linear)});
+            affine = static_cast<uint32_t>(affines_.size() - 1);
         }
-    }
-    AddItem(n, affine);
+        AddItem(*t.node, affine);
+    });
 }
 
 std::unique_ptr<Node> CompiledField::CompileSubtree(const Node& n) const {
-    if (dynamic_cast<const Primitive*>(&n)) return nullptr;
+    if (n.AsPrimitive()) return nullptr;
     if (IsSum(n) && SumTermCount(n) >= GroupThreshold)
         return std::make_unique<CompiledSum>(n, iso_);
     // Anything else — a small sum too — is rebuilt only if something below it compiles.
@@ -245,7 +232,7 @@ void CompiledField::AddItem(const Node& n, uint32_t affine) {
         }
     }
     item.affine = affine;
-    item.primitive = dynamic_cast<const Primitive*>(&n);
+    item.primitive = n.AsPrimitive();
     item.kind = item.primitive ? ItemKind::Primitive : ItemKind::Subtree;
     double k[4];
     if (evaluator_ == FieldEvaluator::Compiled && item.primitive &&

@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "blobtex/blobtree/transform.h"
+#include "blobtex/blobtree/sum_terms.h"
 
 namespace blobtex {
 
@@ -22,32 +22,11 @@ FieldSample SumBlend::Sample(const Vec3& p) const noexcept {
     return sum;
 }
 
-namespace {
-// A term of the flattened sum and the map from the sum's space into its own.
-struct SumTerm {
-    const Node* node;
-    Affine localFromSum;
-};
-// The terms of a sum with nested sums opened, through affine transforms too: eq. 1 is
-// associative and F(p) = G(A p) is a term like any other, so the eq.-3 shares are taken over
-// the terms of the whole flattened sum and regrouping a blend never changes them.
-void SumTerms(const Node& n, const Affine& localFromSum, std::vector<SumTerm>& out) {
-    if (dynamic_cast<const SumBlend*>(&n)) {
-        n.ForEachChild([&](const Node& c) { SumTerms(c, localFromSum, out); });
-    } else if (const auto* t = dynamic_cast<const TransformNode*>(&n)) {
-        const Affine composed = Compose(t->LocalFromWorld(), localFromSum);
-        n.ForEachChild([&](const Node& c) { SumTerms(c, composed, out); });
-    } else {
-        out.push_back({&n, localFromSum});
-    }
-}
-}  // namespace
-
 void SumBlend::AccumulateWeights(const Vec3& p, double scale,
                                  std::vector<PrimitiveWeight>& out) const {
     // eq. 3 (corrected): shares c_i f_i / Σ c_j f_j, over positive contributions.
     std::vector<SumTerm> terms;
-    SumTerms(*this, Affine{}, terms);
+    ForEachSumTerm(*this, OpenTransforms::Yes, [&](const SumTerm& t) { terms.push_back(t); });
     std::vector<double> v(terms.size());
     std::vector<Vec3> local(terms.size());
     double total = 0;

@@ -2,11 +2,6 @@
 
 namespace blobtex {
 
-Affine Affine::Inverse() const {
-    const Mat3 inv = glm::inverse(linear);
-    return {inv, -(inv * offset)};
-}
-
 TransformNode::TransformNode(const Affine& worldFromLocal, std::unique_ptr<Node> child)
     : worldFromLocal_(worldFromLocal),
       localFromWorld_(worldFromLocal.Inverse()),
@@ -42,13 +37,6 @@ RegionBound TransformNode::BoundAlong(const Vec3& a, const Vec3& b) const noexce
     RegionBound r = child_->BoundAlong(localFromWorld_.Apply(a), localFromWorld_.Apply(b));
     r.lipschitz *= localStretch_;  // |∇F| = |Aᵀ ∇F_child| ≤ ‖A‖₂ |∇F_child|
     return r;
-}
-
-Box TransformBox(const Box& box, const Affine& outerFromLocal) {
-    if (box.IsEmpty()) return box;
-    Box b;
-    for (int i = 0; i < 8; ++i) b.Extend(outerFromLocal.Apply(box.Corner(i)));
-    return b;
 }
 
 Box TransformNode::SupportBox() const {

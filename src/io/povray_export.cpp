@@ -3,7 +3,8 @@
 #include <cmath>
 #include <sstream>
 
-#include "blobtex/blobtree/sum_blend.h"
+#include "blobtex/blobtree/primitive.h"
+#include "blobtex/blobtree/sum_terms.h"
 #include "blobtex/math/frame.h"
 
 namespace blobtex {
@@ -53,13 +54,10 @@ std::string ImageMap(const Primitive& prim, const CapsuleForm& l, const std::str
     return t.str();
 }
 
-void Components(const Node& n, const std::map<std::string, std::string>* images, double iso,
-                std::ostringstream& out) {
-    if (dynamic_cast<const SumBlend*>(&n)) {
-        n.ForEachChild([&](const Node& c) { Components(c, images, iso, out); });
-        return;
-    }
-    const auto* prim = dynamic_cast<const Primitive*>(&n);
+// One blob component per term of the model's sum.
+void Component(const Node& n, const std::map<std::string, std::string>* images, double iso,
+               std::ostringstream& out) {
+    const Primitive* prim = n.AsPrimitive();
     if (!prim || prim->GetKernel().Name() != "soft")
         throw Error(
             "POV-Ray export: only sums of soft-kernel point and line primitives are supported, not "
@@ -105,7 +103,8 @@ std::string ExportPovRay(const Scene& scene, int width, int height,
             << Pov(Vec3(l.color.x, l.color.y, -l.color.z)) << " }\n";
     if (scene.iso != 0.5) throw Error("POV-Ray export: the equivalence needs iso 0.5");
     out << "blob {\n  threshold 0.5625\n";
-    Components(*scene.model, imageFiles, scene.iso, out);
+    ForEachSumTerm(*scene.model, OpenTransforms::No,
+                   [&](const SumTerm& t) { Component(*t.node, imageFiles, scene.iso, out); });
     out << "  " << Finish << "\n}\n";
     return out.str();
 }

@@ -713,7 +713,7 @@ std::unique_ptr<Node> SceneParser::ParseControlled(const YAML::Node& body, int d
             Visit(n);
             if (!n.IsScalar()) Fail(n, "expected a child index or primitive name in 'edges'");
             for (size_t i = 0; i < children.size(); ++i) {
-                const auto* p = dynamic_cast<const Primitive*>(children[i].get());
+                const Primitive* p = children[i]->AsPrimitive();
                 if (p && p->Name() == n.Scalar()) return i;
             }
             return static_cast<size_t>(Integer(n, "an 'edges' child index", 0,

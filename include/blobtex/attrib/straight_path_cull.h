@@ -12,7 +12,7 @@
 #include <utility>
 #include <vector>
 
-#include "blobtex/blobtree/transform.h"
+#include "blobtex/blobtree/node.h"
 #include "blobtex/math/bvh.h"
 
 namespace blobtex {

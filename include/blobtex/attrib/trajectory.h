@@ -39,6 +39,7 @@ struct PrimitiveContext {
     std::vector<const Node*> rootToBlend;       // transform and warp nodes, outermost first
     std::vector<const Node*> blendToPrimitive;  // likewise, from S down to C
     bool rigid = true;                          // blendToPrimitive are affine transforms only
+    Affine blendFromPrimitive;                  // when rigid: their composed inverse
     // S's other primitives reached through sums (so in S's own space) whose support box
     // overlaps C's: all that can bend C's trajectories when S is a plain sum.
     std::vector<const Primitive*> partners;

@@ -119,7 +119,7 @@ class CompiledField {
         double stretch = 1;     // ‖linear part of localFromWorld‖₂
         double similarity = 1;  // its uniform scale when it is a similarity, else 0
     };
-    void Flatten(const Node& n, uint32_t affine);
+    void Flatten(const Node& root);
     void Reorder(const std::vector<uint32_t>& order);
     // A copy of a subtree whose large sums are compiled groups (CompiledSum), or null when it
     // has none: the item then evaluates the tree itself.

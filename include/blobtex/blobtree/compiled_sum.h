@@ -15,6 +15,7 @@ class CompiledSum final : public Node {
     CompiledSum(const Node& sum, double iso) : sum_(sum), field_(sum, iso) {}
 
     std::string Kind() const override { return sum_.Kind(); }
+    NodeRole Role() const override { return NodeRole::Compiled; }
     double Value(const Vec3& p) const noexcept override { return field_.Value(p); }
     FieldSample Sample(const Vec3& p) const noexcept override { return field_.Sample(p); }
     void AccumulateWeights(const Vec3& p, double scale,

@@ -20,6 +20,7 @@ class ControlledBlend final : public CompositeNode {
     ControlledBlend(std::vector<std::unique_ptr<Node>> children,
                     const std::vector<std::pair<size_t, size_t>>& edges);
     std::string Kind() const override { return "controlled"; }
+    NodeRole Role() const override { return NodeRole::Blend; }
     double Value(const Vec3& p) const noexcept override;
     FieldSample Sample(const Vec3& p) const noexcept override;
     void AccumulateWeights(const Vec3& p, double scale,

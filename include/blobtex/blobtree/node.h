@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "blobtex/math/affine.h"
 #include "blobtex/math/box.h"
 #include "blobtex/math/interval.h"
 
@@ -34,12 +35,36 @@ struct PrimitiveWeight {
     Vec3 localPoint{0};  // the query point in the primitive's own space (through transforms)
 };
 
+// What a node does with its children: the one fact about a node type that the algorithms
+// walking the tree (eq.-3 shares, the compiled field's flattening, the paths of eq. 7 and the
+// §4.2 cull) need, so that none of them asks for a concrete type.
+enum class NodeRole {
+    Primitive,    // a leaf: a skeleton with a kernel
+    Sum,          // F = Σ F_i (eq. 1); nested sums are one sum
+    Blend,        // another blend of its children's fields (Ricci, controlled)
+    Union,        // max(F_1, …): each child's field passes unchanged where it is the largest
+    Cut,          // intersection, difference: children bound each other
+    SpaceChange,  // one child, seen in its own space (transform, warp)
+    Compiled,     // a compiled group: opaque, evaluated as a whole
+};
+
 class Node {
   public:
     virtual ~Node() = default;
 
     // A short name of the node type, as in scene files ("blend", "point", ...).
     virtual std::string Kind() const = 0;
+    virtual NodeRole Role() const = 0;
+    // The primitive this node is (a primitive, or a reference to one), else null.
+    virtual const Primitive* AsPrimitive() const { return nullptr; }
+    // Space changes: the child's point for p; ∇F(p) from the child's gradient g there
+    // (Jᵀ g, J the Jacobian of p ↦ ToChild(p)); and that map when it is affine (transforms).
+    virtual Vec3 ToChild(const Vec3& p) const noexcept { return p; }
+    virtual Vec3 GradientFromChild(const Vec3& p, const Vec3& g) const noexcept {
+        (void)p;
+        return g;
+    }
+    virtual const Affine* AffineToChild() const noexcept { return nullptr; }
     virtual double Value(const Vec3& p) const noexcept = 0;
     virtual FieldSample Sample(const Vec3& p) const noexcept = 0;
     // Appends the primitives whose attributes are active at p with shares summing to `scale`

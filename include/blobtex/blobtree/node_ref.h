@@ -12,6 +12,13 @@ class NodeRef final : public Node {
     explicit NodeRef(const Node& target) : target_(target) {}
 
     std::string Kind() const override { return target_.Kind(); }
+    NodeRole Role() const override { return target_.Role(); }
+    const Primitive* AsPrimitive() const override { return target_.AsPrimitive(); }
+    Vec3 ToChild(const Vec3& p) const noexcept override { return target_.ToChild(p); }
+    Vec3 GradientFromChild(const Vec3& p, const Vec3& g) const noexcept override {
+        return target_.GradientFromChild(p, g);
+    }
+    const Affine* AffineToChild() const noexcept override { return target_.AffineToChild(); }
     double Value(const Vec3& p) const noexcept override { return target_.Value(p); }
     FieldSample Sample(const Vec3& p) const noexcept override { return target_.Sample(p); }
     void AccumulateWeights(const Vec3& p, double scale,

@@ -27,6 +27,8 @@ class Primitive final : public Node {
               std::shared_ptr<const Kernel> kernel, double strength, Attributes attributes);
 
     std::string Kind() const override { return skeleton_->TypeName(); }
+    NodeRole Role() const override { return NodeRole::Primitive; }
+    const Primitive* AsPrimitive() const override { return this; }
     double Value(const Vec3& p) const noexcept override;
     FieldSample Sample(const Vec3& p) const noexcept override;
     void AccumulateWeights(const Vec3& p, double scale,

@@ -11,6 +11,7 @@ class RicciBlend final : public CompositeNode {
     RicciBlend(double n, std::vector<std::unique_ptr<Node>> children)
         : CompositeNode(std::move(children)), n_(n) {}
     std::string Kind() const override { return "ricci"; }
+    NodeRole Role() const override { return NodeRole::Blend; }
     double Value(const Vec3& p) const noexcept override;
     FieldSample Sample(const Vec3& p) const noexcept override;
     void AccumulateWeights(const Vec3& p, double scale,

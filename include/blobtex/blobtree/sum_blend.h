@@ -17,6 +17,7 @@ class SumBlend final : public CompositeNode {
   public:
     using CompositeNode::CompositeNode;
     std::string Kind() const override { return "blend"; }
+    NodeRole Role() const override { return NodeRole::Sum; }
     std::unique_ptr<Node> WithChildren(std::vector<std::unique_ptr<Node>> children) const override {
         return std::make_unique<SumBlend>(std::move(children));
     }

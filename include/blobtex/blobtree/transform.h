@@ -8,26 +8,17 @@
 
 namespace blobtex {
 
-struct Affine {
-    Mat3 linear{1.0};
-    Vec3 offset{0};
-    Vec3 Apply(const Vec3& p) const { return linear * p + offset; }
-    Affine Inverse() const;
-};
-
-// a ∘ b: first b, then a.
-inline Affine Compose(const Affine& a, const Affine& b) {
-    return {a.linear * b.linear, a.linear * b.offset + a.offset};
-}
-
-// The box around `box` after the map `outerFromLocal` (the hull of its eight corners' images).
-Box TransformBox(const Box& box, const Affine& outerFromLocal);
-
 class TransformNode final : public Node {
   public:
     // Precondition: worldFromLocal is invertible.
     TransformNode(const Affine& worldFromLocal, std::unique_ptr<Node> child);
     std::string Kind() const override { return "transform"; }
+    NodeRole Role() const override { return NodeRole::SpaceChange; }
+    Vec3 ToChild(const Vec3& p) const noexcept override { return localFromWorld_.Apply(p); }
+    Vec3 GradientFromChild(const Vec3&, const Vec3& g) const noexcept override {
+        return glm::transpose(localFromWorld_.linear) * g;
+    }
+    const Affine* AffineToChild() const noexcept override { return &localFromWorld_; }
     double Value(const Vec3& p) const noexcept override;
     FieldSample Sample(const Vec3& p) const noexcept override;
     void AccumulateWeights(const Vec3& p, double scale,

@@ -80,6 +80,11 @@ class WarpNode final : public Node {
     WarpNode(std::shared_ptr<const Warp> warp, std::unique_ptr<Node> child)
         : warp_(std::move(warp)), child_(std::move(child)) {}
     std::string Kind() const override { return warp_->Kind(); }
+    NodeRole Role() const override { return NodeRole::SpaceChange; }
+    Vec3 ToChild(const Vec3& p) const noexcept override { return warp_->Inverse(p); }
+    Vec3 GradientFromChild(const Vec3& p, const Vec3& g) const noexcept override {
+        return glm::transpose(warp_->InverseJacobian(p)) * g;
+    }
     double Value(const Vec3& p) const noexcept override;
     FieldSample Sample(const Vec3& p) const noexcept override;
     void AccumulateWeights(const Vec3& p, double scale,
