@@ -2,6 +2,7 @@
 // scene, (b) 1 000 and (c) 100 000 random blending points at a fixed density, at 512×512 and
 // 1 spp, with segment and sphere tracing and 1 and 2 threads; with --povray, POV-Ray 3.7 renders
 // the same blobs in the same run and its own reported trace time is the peer figure.
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -182,6 +183,19 @@ void RegisterBench(CLI::App& app) {
     render->callback([opt] { Run(*opt); });
     RegisterTable1(*bench);
     RegisterBenchScale(*bench);
+    // One summary line when the benchmark is done; -q may follow the benchmark's name.
+    auto quiet = std::make_shared<bool>(false);
+    bench->add_flag("-q,--quiet", *quiet, "No summary line");
+    for (CLI::App* sub : bench->get_subcommands({})) sub->fallthrough();
+    const auto start = std::chrono::steady_clock::now();
+    bench->callback([bench, quiet, start] {
+        if (*quiet) return;
+        std::fflush(stdout);  // the tables first, then the summary
+        const double seconds =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        std::fprintf(stderr, "blobtex: bench %s done: %.2f s\n",
+                     bench->get_subcommands().at(0)->get_name().c_str(), seconds);
+    });
 }
 
 }  // namespace blobtex::cli

@@ -4,6 +4,7 @@
 // same model with one image map per component, which POV-Ray blends by field weight.
 #include <unistd.h>
 
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -25,7 +26,7 @@ namespace {
 struct FigureOptions {
     std::string name = "fig7", output = "fig7.png";
     int width = 0, height = 0, spp = 0, threads = 0;
-    bool noPovray = false;
+    bool noPovray = false, quiet = false;
 };
 
 // POV-Ray's render of the scene with the scene's textures as per-component image maps, or
@@ -66,6 +67,7 @@ std::optional<Image> PovRayPanel(const Scene& scene, int width, int height) {
 }
 
 void Run(const FigureOptions& opt) {
+    const auto start = std::chrono::steady_clock::now();
     if (opt.name != "fig7") throw Error("unknown figure '" + opt.name + "'; expected fig7");
     const Scene scene = LoadExample("fig7a");  // the model, its texture and the cylinder
     RenderSettings base;
@@ -91,8 +93,11 @@ void Run(const FigureOptions& opt) {
             figure.push_back({std::move(*pov), "POV-Ray blob, image maps"});
     const Image out = ComposePanels(figure, Vec3(1), 12, std::max(2, base.width / 160));
     WriteImage(opt.output, out.width, out.height, out.rgb);
-    std::fprintf(stderr, "blobtex: wrote %s (%dx%d, %zu panels)\n", opt.output.c_str(), out.width,
-                 out.height, figure.size());
+    if (!opt.quiet)
+        std::fprintf(
+            stderr, "blobtex: wrote %s: %d×%d, %zu panels, %d spp, %.2f s\n", opt.output.c_str(),
+            out.width, out.height, figure.size(), base.spp,
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
 }
 
 }  // namespace
@@ -113,6 +118,7 @@ void RegisterFigure(CLI::App& app) {
     cmd->add_option("--threads", opt->threads, "Worker threads (0: all cores)")
         ->check(CLI::Range(0, 1024));
     cmd->add_flag("--no-povray", opt->noPovray, "Leave out the POV-Ray panel");
+    cmd->add_flag("-q,--quiet", opt->quiet, "No summary line");
     cmd->callback([opt] { Run(*opt); });
 }
 

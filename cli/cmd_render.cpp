@@ -10,6 +10,7 @@
 #include "blobtex/io/examples.h"
 #include "blobtex/render/image_output.h"
 #include "blobtex/render/renderer.h"
+#include "choice_option.h"
 #include "commands.h"
 #include "mapping_options.h"
 
@@ -104,9 +105,9 @@ void Run(const RenderOptions& opt) {
         j["peak_resident_mb"] = static_cast<double>(usage.ru_maxrss) / 1024;  // so far
         WriteFileAtomically(opt.stats, j.dump(2) + "\n");
     }
-    if (!opt.quiet && isatty(STDERR_FILENO))  // on a terminal only, like the bar
+    if (!opt.quiet)
         std::fprintf(stderr,
-                     "blobtex: wrote %s (%dx%d, %d spp) in %.2fs, %.1f field evaluations per ray\n",
+                     "blobtex: wrote %s: %d×%d, %d spp, %.2f s, %.1f field evaluations/ray\n",
                      opt.output.c_str(), result.width, result.height, settings.spp,
                      result.stats.secondsTotal, result.stats.FieldEvaluationsPerRay());
 }
@@ -129,33 +130,30 @@ void RegisterRender(CLI::App& app) {
     cmd->add_option("--threads", opt->threads, "Worker threads (0: all cores)")
         ->check(CLI::Range(0, 1024));
     cmd->add_option("--seed", opt->seed, "Sampling seed");
-    cmd->add_option("--intersector", opt->intersector,
-                    "polynomial (default: exact roots where every active term is a point or line "
-                    "blob, segment tracing elsewhere), segment (local Lipschitz bounds) or sphere "
-                    "(global bound)")
-        ->transform(CLI::CheckedTransformer(
-            std::map<std::string, Intersector>{{"segment", Intersector::Segment},
-                                               {"sphere", Intersector::Sphere},
-                                               {"polynomial", Intersector::Polynomial}}));
-    cmd->add_option("--evaluator", opt->evaluator,
-                    "compiled (default: the flat compiled field) or tree (every item through the "
-                    "tree: the reference, for comparisons)")
-        ->transform(CLI::CheckedTransformer(std::map<std::string, FieldEvaluator>{
-            {"compiled", FieldEvaluator::Compiled}, {"tree", FieldEvaluator::Tree}}));
-    cmd->add_option("--filter", opt->filter, "Pixel filter: box or gaussian")
-        ->transform(CLI::CheckedTransformer(
-            std::map<std::string, Filter>{{"box", Filter::Box}, {"gaussian", Filter::Gaussian}}));
-    cmd->add_option("--aov", opt->aov,
-                    "Write a debugging image: normal, depth, weights, primitive, steps, uv or "
-                    "trajectory-steps")
-        ->transform(CLI::CheckedTransformer(
-            std::map<std::string, Aov>{{"normal", Aov::Normal},
-                                       {"depth", Aov::Depth},
-                                       {"weights", Aov::Weights},
-                                       {"primitive", Aov::Primitive},
-                                       {"steps", Aov::Steps},
-                                       {"uv", Aov::Uv},
-                                       {"trajectory-steps", Aov::TrajectorySteps}}));
+    AddChoice<Intersector>(cmd, "--intersector", opt->intersector,
+                           {{"polynomial", Intersector::Polynomial},
+                            {"segment", Intersector::Segment},
+                            {"sphere", Intersector::Sphere}},
+                           "polynomial (default: exact roots where every active term is a point or "
+                           "line blob, segment tracing elsewhere), segment (local Lipschitz "
+                           "bounds) or sphere (global bound)");
+    AddChoice<FieldEvaluator>(
+        cmd, "--evaluator", opt->evaluator,
+        {{"compiled", FieldEvaluator::Compiled}, {"tree", FieldEvaluator::Tree}},
+        "compiled (default: the flat compiled field) or tree (every item "
+        "through the tree: the reference, for comparisons)");
+    AddChoice<Filter>(cmd, "--filter", opt->filter,
+                      {{"box", Filter::Box}, {"gaussian", Filter::Gaussian}},
+                      "Pixel filter (default box)");
+    AddChoice<Aov>(cmd, "--aov", opt->aov,
+                   {{"normal", Aov::Normal},
+                    {"depth", Aov::Depth},
+                    {"weights", Aov::Weights},
+                    {"primitive", Aov::Primitive},
+                    {"steps", Aov::Steps},
+                    {"uv", Aov::Uv},
+                    {"trajectory-steps", Aov::TrajectorySteps}},
+                   "Write a debugging image instead of the shaded one");
     AddMappingOptions(cmd, opt->mapping);
     cmd->add_option("--stats", opt->stats, "Write render statistics as JSON to FILE");
     cmd->add_flag("-q,--quiet", opt->quiet, "No progress bar and no summary line");
