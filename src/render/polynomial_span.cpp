@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "blobtex/blobtree/primitive.h"
+#include "blobtex/math/bracketed_root.h"
 
 namespace blobtex {
 
@@ -49,26 +50,11 @@ void ToBernstein(const Poly p, double h, double b[Degree + 1]) {
     }
 }
 
-// Illinois on [x0, x1] (in u units) where g(x0) < 0 ≤ g(x1).
+// The root on [x0, x1] (in u units) where g(x0) < 0 ≤ g(x1).
 double Polish(const Poly g, double x0, double x1, double tolerance) {
-    double g0 = Horner(g, x0), g1 = Horner(g, x1);
-    int side = 0;
-    for (int i = 0; i < 100 && x1 - x0 > tolerance; ++i) {
-        double x = (x0 * g1 - x1 * g0) / (g1 - g0);
-        if (!(x > x0 && x < x1)) x = 0.5 * (x0 + x1);
-        const double gx = Horner(g, x);
-        if (std::abs(gx) < 1e-9) return x;
-        if (gx < 0) {
-            x0 = x, g0 = gx;
-            if (side == -1) g1 *= 0.5;
-            side = -1;
-        } else {
-            x1 = x, g1 = gx;
-            if (side == 1) g0 *= 0.5;
-            side = 1;
-        }
-    }
-    return x1;
+    return IllinoisRoot(
+        [&](double x) { return Horner(g, x); }, x0, x1, Horner(g, x0), Horner(g, x1),
+        {.width = tolerance, .maxIterations = 100, .zero = 1e-9, .eitherSide = true});
 }
 
 // The first root of g on [lo, hi] (u units) from its Bernstein coefficients b there.

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "blobtex/math/bracketed_root.h"
+
 namespace blobtex {
 
 namespace {
@@ -151,31 +153,15 @@ bool RayTracer::TraceSpan(const Ray& ray, double a, double b, const std::vector<
 
 double RayTracer::Refine(const Ray& ray, double ta, double fa, double tb, double fb,
                          const std::vector<uint32_t>& active) {
-    // Illinois (modified regula falsi) on F - T with F(ta) < T ≤ F(tb).
+    // F - T with F(ta) < T ≤ F(tb): the result is on or just inside the surface.
     const double T = field_.Iso();
-    const double tolerance = 1e-6 * field_.Size();
-    double ga = fa - T, gb = fb - T;
-    int side = 0;
-    double t = tb;
-    for (int i = 0; i < 100 && tb - ta > tolerance; ++i) {
-        t = (ta * gb - tb * ga) / (gb - ga);
-        if (!(t > ta && t < tb)) t = 0.5 * (ta + tb);
-        const double g = field_.Value(ray.At(t), active) - T;
+    const auto g = [&](double t) {
         ++hit_.steps;
-        if (std::abs(g) < 1e-7) return t;
-        if (g < 0) {
-            ta = t;
-            ga = g;
-            if (side == -1) gb *= 0.5;
-            side = -1;
-        } else {
-            tb = t;
-            gb = g;
-            if (side == 1) ga *= 0.5;
-            side = 1;
-        }
-    }
-    return tb;  // F(tb) ≥ T: on or just inside the surface
+        return field_.Value(ray.At(t), active) - T;
+    };
+    return IllinoisRoot(
+        g, ta, tb, fa - T, fb - T,
+        {.width = 1e-6 * field_.Size(), .maxIterations = 100, .zero = 1e-7, .eitherSide = true});
 }
 
 }  // namespace blobtex
