@@ -21,7 +21,7 @@ namespace {
 struct Table1Options {
     std::string json;
     int width = 0, height = 0, spp = 0, threads = 1, rounds = 3;
-    MappingOptions mapping;
+    MappingFlags mapping;
 };
 
 struct Method {

@@ -23,7 +23,7 @@ struct ProbeOptions {
     std::string scene;
     std::string points;  // empty: stdin
     bool ontoSurface = false;
-    MappingOptions mapping;
+    MappingFlags mapping;
 };
 
 nlohmann::ordered_json Json(const Vec3& v) {
@@ -34,7 +34,7 @@ nlohmann::ordered_json Describe(const CompiledField& field, const TextureMapper&
                                 const Vec3& p) {
     nlohmann::ordered_json out;
     std::vector<PrimitiveWeight> weights;
-    const FieldSample s = field.Shade(p, weights);  // F, ∇F and the eq.-3 weights in one pass
+    const FieldSample s = field.SampleWithShares(p, weights);  // F, ∇F and the eq.-3 weights in one pass
     out["point"] = Json(p);
     out["field"] = s.value;
     out["gradient"] = Json(s.gradient);

@@ -26,7 +26,7 @@ struct RenderOptions {
     FieldEvaluator evaluator = FieldEvaluator::Compiled;
     Filter filter = Filter::Box;
     Aov aov = Aov::None;
-    MappingOptions mapping;
+    MappingFlags mapping;
     bool quiet = false;
 };
 

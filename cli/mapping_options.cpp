@@ -4,7 +4,7 @@
 
 namespace blobtex::cli {
 
-void AddMappingOptions(CLI::App* cmd, MappingOptions& options, bool withMapping) {
+void AddMappingOptions(CLI::App* cmd, MappingFlags& options, bool withMapping) {
     if (withMapping) {
         std::vector<std::pair<std::string, MappingMode>> modes;
         for (MappingMode m : {MappingMode::Field, MappingMode::Direct, MappingMode::None,

@@ -10,7 +10,7 @@
 
 namespace blobtex::cli {
 
-struct MappingOptions {
+struct MappingFlags {
     std::optional<MappingMode> mapping;  // unset: the scene's `mapping`, else field
     TrajectorySettings trajectory;
     AuxiliaryWeight auxiliaryWeight = AuxiliaryWeight::Linear;
@@ -21,6 +21,6 @@ struct MappingOptions {
 };
 
 // Adds the options to `cmd`; `withMapping` false leaves --mapping out (bench table1 runs all).
-void AddMappingOptions(CLI::App* cmd, MappingOptions& options, bool withMapping = true);
+void AddMappingOptions(CLI::App* cmd, MappingFlags& options, bool withMapping = true);
 
 }  // namespace blobtex::cli

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <stb_image.h>
 
+#include <cstdlib>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
@@ -53,6 +54,27 @@ TEST(FigureCommand, Fig7PutsTheFourMappingsSideBySide) {
     ASSERT_NE(px, nullptr);
     EXPECT_EQ(w, 12 + 4 * (40 + 12));  // four panels and the gaps around them
     EXPECT_GT(h, 60);                  // and the captions below
+    // Each panel shows the model (pixels off the white page), and the four mappings differ:
+    // the same model and texture, laid on by four methods.
+    const auto panelPixel = [&](int panel, int x, int y, int c) {
+        return static_cast<int>(px[3 * ((12 + y) * w + 12 + panel * 52 + x) + c]);
+    };
+    for (int a = 0; a < 4; ++a) {
+        int model = 0;
+        for (int y = 0; y < 60; ++y)
+            for (int x = 0; x < 40; ++x) model += panelPixel(a, x, y, 0) < 200;
+        EXPECT_GT(model, 200) << "panel " << a << " is nearly empty";
+        for (int b = a + 1; b < 4; ++b) {
+            long diff = 0;
+            for (int y = 0; y < 60; ++y)
+                for (int x = 0; x < 40; ++x)
+                    for (int c = 0; c < 3; ++c)
+                        diff += std::abs(panelPixel(a, x, y, c) - panelPixel(b, x, y, c));
+            // Field and direct agree away from the blend: they differ least.
+            EXPECT_GT(diff, a == 2 && b == 3 ? 1500 : 40 * 60 * 3)
+                << "panels " << a << " and " << b << " are alike";
+        }
+    }
     stbi_image_free(px);
     EXPECT_NE(test::RunBlobtex("figure fig9 -o '" + out + "'").exitCode, 0);
 }

@@ -14,13 +14,12 @@ Attributes InterpolateAttributes(const std::vector<PrimitiveWeight>& weights) {
     if (weights.empty()) return {};
     Attributes a;
     a.color = Vec3(0);
-    a.specular = a.shininess = a.transparency = a.reflection = 0;
+    a.specular = a.shininess = a.reflection = 0;
     for (const PrimitiveWeight& w : weights) {  // eq. 3
         const Attributes& ai = w.primitive->GetAttributes();
         a.color += w.weight * ai.color;
         a.specular += w.weight * ai.specular;
         a.shininess += w.weight * ai.shininess;
-        a.transparency += w.weight * ai.transparency;
         a.reflection += w.weight * ai.reflection;
     }
     return a;

@@ -3,7 +3,7 @@
 namespace blobtex {
 
 std::unique_ptr<Parametrization> MakeParametrization(const Primitive& prim, double iso) {
-    const MappingOptions& opt = prim.GetAttributes().mapping;
+    const UvOptions& opt = prim.GetAttributes().mapping;
     ParametrizationInputs in;
     in.seam = opt.seam;
     // r: the lone primitive's surface radius where c·f(r; R) = T, or R itself.

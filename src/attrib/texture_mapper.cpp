@@ -240,7 +240,7 @@ Vec3 TextureMapper::Color(const std::vector<PrimitiveWeight>& weights, const Vec
 double TextureMapper::Height(const Vec3& pWorld) const {
     if (!hasBump_) return 0;  // (and no field was compiled)
     thread_local std::vector<PrimitiveWeight> weights;
-    field_->Shade(pWorld, weights);
+    field_->SampleWithShares(pWorld, weights);
     double h = 0;
     for (const PrimitiveWeight& w : weights) {  // eq. 3 over the heights
         const Entry* e = Textured(w.primitive);

@@ -327,7 +327,7 @@ RegionBound CompiledField::BoundAlong(const Vec3& a, const Vec3& b,
     return sum;
 }
 
-FieldSample CompiledField::Shade(const Vec3& p, const std::vector<uint32_t>& active,
+FieldSample CompiledField::SampleWithShares(const Vec3& p, const std::vector<uint32_t>& active,
                                  std::vector<PrimitiveWeight>& weights) const {
     weights.clear();
     FieldSample sum;
@@ -395,10 +395,10 @@ FieldSample CompiledField::Sample(const Vec3& p) const {
     return sum;
 }
 
-FieldSample CompiledField::Shade(const Vec3& p, std::vector<PrimitiveWeight>& weights) const {
+FieldSample CompiledField::SampleWithShares(const Vec3& p, std::vector<PrimitiveWeight>& weights) const {
     Scratch<uint32_t> scratch;
     ActiveAt(p, *scratch);
-    return Shade(p, *scratch, weights);
+    return SampleWithShares(p, *scratch, weights);
 }
 
 void CompiledField::ActiveOver(const Box& box, std::vector<uint32_t>& active) const {

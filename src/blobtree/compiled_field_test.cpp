@@ -134,7 +134,7 @@ TEST(CompiledField, AgreesWithTheTreeOnRandomTrees) {
                 "seed " + std::to_string(seed) + " trial " + std::to_string(trial) + "\n" + yaml;
             ExpectSameSample(field.Sample(p), scene.model->Sample(p), where);
             EXPECT_NEAR(field.Value(p), scene.model->Value(p), Tolerance(field.Value(p))) << where;
-            const FieldSample shaded = field.Shade(p, weights);
+            const FieldSample shaded = field.SampleWithShares(p, weights);
             ExpectSameSample(shaded, scene.model->Sample(p), where);
             const std::vector<PrimitiveWeight> expected = AttributeWeights(*scene.model, p);
             ASSERT_EQ(weights.size(), expected.size()) << where;
@@ -251,7 +251,7 @@ TEST(CompiledField, SubtreesOverLargeBlendsEvaluateOnlyNearbyTerms) {
     for (int trial = 0; trial < 500; ++trial) {
         const Vec3 p = rng.InBox(field.Bounds());
         const uint64_t before = ThreadEvaluationCounters().fields;
-        const FieldSample c = field.Shade(p, weights);
+        const FieldSample c = field.SampleWithShares(p, weights);
         const uint64_t between = ThreadEvaluationCounters().fields;
         const FieldSample t = scene.model->Sample(p);
         const auto expected = AttributeWeights(*scene.model, p);

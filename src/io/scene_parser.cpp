@@ -557,11 +557,9 @@ SceneParser::Appearance SceneParser::ParseAppearance(Fields& f) {
     if (YAML::Node c = f.Optional("color"); c.IsDefined()) attr.color = Color(c, "'color'");
     attr.specular = NumberOr(f, "specular", attr.specular, "'specular'");
     attr.shininess = NumberOr(f, "shininess", attr.shininess, "'shininess'");
-    attr.transparency = NumberOr(f, "transparency", attr.transparency, "'transparency'");
     attr.reflection = NumberOr(f, "reflection", attr.reflection, "'reflection'");
-    if (attr.specular < 0 || attr.shininess < 0 || attr.transparency < 0 || attr.transparency > 1 ||
-        attr.reflection < 0 || attr.reflection > 1)
-        Fail(f.Map(), "expected specular, shininess ≥ 0 and transparency, reflection in [0, 1]");
+    if (attr.specular < 0 || attr.shininess < 0 || attr.reflection < 0 || attr.reflection > 1)
+        Fail(f.Map(), "expected specular, shininess ≥ 0 and reflection in [0, 1]");
     if (YAML::Node t = f.Optional("texture"); t.IsDefined()) {
         attr.texture = String(t, "'texture'");
         if (!textures_->count(attr.texture))

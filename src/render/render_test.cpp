@@ -257,8 +257,13 @@ TEST(Renderer, StatisticsCountRays) {
     EXPECT_GT(r.stats.shadowRays, 0u);
     EXPECT_EQ(r.stats.Rays(), r.stats.cameraRays + r.stats.shadowRays);
     EXPECT_GT(r.stats.FieldEvaluationsPerRay(), 1.0);  // tracing steps plus refinement
-    EXPECT_GE(r.stats.secondsTotal, 0.0);
-    EXPECT_LE(r.stats.secondsSetup, r.stats.secondsTotal);
+    // The clocks ran: the whole render took time, set-up is part of it, and the tiles' time
+    // summed over threads is at least the shading part of it.
+    EXPECT_GT(r.stats.secondsTotal, 0.0);
+    EXPECT_GT(r.stats.secondsSetup, 0.0);
+    EXPECT_LT(r.stats.secondsSetup, r.stats.secondsTotal);
+    EXPECT_GT(r.stats.secondsThreads, 0.0);
+    EXPECT_EQ(r.stats.secondsTexturing, 0.0);  // nothing is textured
     // The default, polynomial, evaluates each active term once per span (rays that miss the
     // support evaluate nothing), far fewer than segment tracing.
     const RenderResult p = Render(scene, Small(32, 24, 2));

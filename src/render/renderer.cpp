@@ -43,9 +43,9 @@ struct SampleValue {
     bool hit = false;
 };
 
-class Integrator {
+class WhittedShader {
   public:
-    Integrator(const Scene& scene, const RenderSettings& settings, const CompiledField& field)
+    WhittedShader(const Scene& scene, const RenderSettings& settings, const CompiledField& field)
         : scene_(scene),
           settings_(settings),
           field_(field),
@@ -72,7 +72,7 @@ class Integrator {
         }
         out.hit = true;
         const Vec3 p = hit->point;
-        const FieldSample s = field_.Shade(p, hit->active, ts.weights);
+        const FieldSample s = field_.SampleWithShares(p, hit->active, ts.weights);
         const double g = glm::length(s.gradient);
         // The gradient points inward; the outward normal is its opposite.
         Vec3 n = g > 0 ? -s.gradient / g : -ray.direction;
@@ -219,7 +219,7 @@ RenderResult Render(const Scene& scene, const RenderSettings& settings) {
     const CompiledField field(*scene.model, scene.iso, settings.evaluator);
     const PolynomialSpans polynomial(field);
     const PinholeCamera camera(scene.camera, settings.width, settings.height);
-    const Integrator integrator(scene, settings, field);
+    const WhittedShader shader(scene, settings, field);
     tbb::enumerable_thread_specific<ThreadState> states(
         [&] { return ThreadState(field, settings.intersector, &polynomial); });
     result.stats.secondsSetup = Seconds(Clock::now() - start);
@@ -257,7 +257,7 @@ RenderResult Render(const Scene& scene, const RenderSettings& settings) {
                             }
                             ++ts.stats.cameraRays;
                             const SampleValue v =
-                                integrator.Trace(ts, camera.Generate(x + ox, y + oy), 0);
+                                shader.Trace(ts, camera.Generate(x + ox, y + oy), 0);
                             Vec3 rgb = v.rgb;
                             if (!IsFinite(rgb))
                                 rgb = Vec3(0);  // never happens; never reaches a pixel

@@ -14,7 +14,7 @@ namespace blobtex {
 std::vector<PrimitiveWeight> AttributeWeights(const Node& root, const Vec3& p);
 
 // The weighted blend of the primitives' linear attributes (colour, specular, shininess,
-// transparency, reflection); the texture fields are left empty. Empty weights give defaults.
+// reflection); the texture fields are left empty. Empty weights give defaults.
 Attributes InterpolateAttributes(const std::vector<PrimitiveWeight>& weights);
 
 }  // namespace blobtex

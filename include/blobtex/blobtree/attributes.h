@@ -11,7 +11,7 @@ namespace blobtex {
 // How a primitive's texture is laid on it (the parametrization contract, docs/scene-format.md).
 enum class CapRadius { Surface, Support };
 
-struct MappingOptions {
+struct UvOptions {
     Vec3 seam{1, 0, 0};  // the u = 0 direction, made perpendicular to the axis
     CapRadius capRadius = CapRadius::Surface;  // r in eqs. 5-6: the lone surface radius, or R
 };
@@ -20,13 +20,12 @@ struct Attributes {
     Vec3 color{0.8, 0.8, 0.8};  // light grey unless the scene says otherwise
     double specular = 0.3;      // Blinn–Phong specular weight
     double shininess = 40;      // Blinn–Phong exponent
-    double transparency = 0;    // 0 opaque .. 1 clear
     double reflection = 0;      // mirror weight (renderer issue)
     std::string texture;        // name in the scene's `textures`, empty for none
     std::string bump;           // a texture used as height (its luminance), empty for none
     double bumpScale = 0.05;    // height in scene units per unit of luminance
     bool modulate = false;      // texture multiplies the colour instead of replacing it
-    MappingOptions mapping;
+    UvOptions mapping;
 };
 
 }  // namespace blobtex

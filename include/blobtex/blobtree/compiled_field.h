@@ -17,7 +17,7 @@
 // non-zero there; items whose field can be non-zero outside their box (intersection,
 // difference) are always active.
 //
-// One evaluator gives value, gradient and eq.-3 shares in one pass (Shade); one gives value and
+// One evaluator gives value, gradient and eq.-3 shares in one pass (SampleWithShares); one gives value and
 // Lipschitz bounds along a segment (BoundAlong); PolynomialSpans reads the capsule terms. All of
 // them count primitive evaluations in ThreadEvaluationCounters(), the one counter.
 //
@@ -85,7 +85,7 @@ class CompiledField {
     RegionBound BoundAlong(const Vec3& a, const Vec3& b,
                            const std::vector<uint32_t>& active) const noexcept;
     // F, ∇F and the eq.-3 weights at p (the same as AttributeWeights(root, p)) in one pass.
-    FieldSample Shade(const Vec3& p, const std::vector<uint32_t>& active,
+    FieldSample SampleWithShares(const Vec3& p, const std::vector<uint32_t>& active,
                       std::vector<PrimitiveWeight>& weights) const;
 
     // --- anywhere: the active set from the BVH ------------------------------------------
@@ -93,7 +93,7 @@ class CompiledField {
     void ActiveAt(const Vec3& p, std::vector<uint32_t>& active) const;
     double Value(const Vec3& p) const;
     FieldSample Sample(const Vec3& p) const;
-    FieldSample Shade(const Vec3& p, std::vector<PrimitiveWeight>& weights) const;
+    FieldSample SampleWithShares(const Vec3& p, std::vector<PrimitiveWeight>& weights) const;
     // The items that can be non-zero somewhere in the box.
     void ActiveOver(const Box& box, std::vector<uint32_t>& active) const;
     // Bounds of F along [a, b] and over a ball, from the items that can reach them.

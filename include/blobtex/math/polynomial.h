@@ -1,6 +1,7 @@
 // Real roots of a polynomial in an interval, by recursive isolation between the roots of
-// its derivative and bisection: slow-ish but robust for the low degrees we use (≤ 8:
-// ray–torus and segment–torus quartics now; the renderer's degree-6 fast path later).
+// its derivative and bisection: slow-ish but robust for the low degrees it serves (≤ 8: the
+// ray–torus and segment–torus quartics). The renderer's degree-6 spans of point and line
+// blobs have their own Bernstein-based isolation (render/polynomial_span.h).
 #pragma once
 
 #include <vector>
