@@ -39,18 +39,40 @@ if(BLOBTEX_SANITIZE)
   target_link_options(blobtex_warnings INTERFACE -fsanitize=address,undefined)
 endif()
 
-file(GLOB_RECURSE BLOBTEX_SOURCES CONFIGURE_DEPENDS src/*.cpp)
-list(FILTER BLOBTEX_SOURCES EXCLUDE REGEX "_test\\.cpp$")
-# The example textures, built into the library for the built-in scenes.
+# One library per module, each linked only to the module below it, so that a call upwards
+# does not link (scripts/check-layers.sh also rejects the include):
+#   core ← math ← field ← skeleton ← blobtree ← attrib ← scene ← render | plot | bench ← io ← cli
+# blobtex_<module>(NAME BELOW [PRIVATE deps...]) builds src/NAME/*.cpp without the tests.
+function(blobtex_module name below)
+  file(GLOB sources CONFIGURE_DEPENDS src/${name}/*.cpp)
+  list(FILTER sources EXCLUDE REGEX "_test\\.cpp$")
+  add_library(blobtex_${name} STATIC ${sources} ${BLOBTEX_MODULE_EXTRA_SOURCES})
+  target_include_directories(blobtex_${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+  target_link_libraries(blobtex_${name} PUBLIC ${below} blobtex_warnings PRIVATE ${ARGN})
+endfunction()
+
+blobtex_module(core glm::glm)
+blobtex_module(math blobtex_core TBB::tbb)
+blobtex_module(field blobtex_math)
+blobtex_module(skeleton blobtex_field)
+blobtex_module(blobtree blobtex_skeleton)
+blobtex_module(attrib blobtex_blobtree)
+blobtex_module(scene blobtex_attrib)
+blobtex_module(render blobtex_scene TBB::tbb)
+blobtex_module(plot blobtex_scene)
+blobtex_module(bench blobtex_scene)
+# The example textures, built into io for the built-in scenes.
 include(cmake/EmbedFiles.cmake)
 file(GLOB BLOBTEX_EMBEDDED CONFIGURE_DEPENDS examples/textures/*.png)
 blobtex_embed_files(${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_files.cpp ${BLOBTEX_EMBEDDED})
-list(APPEND BLOBTEX_SOURCES ${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_files.cpp)
-add_library(blobtex ${BLOBTEX_SOURCES})
+set(BLOBTEX_MODULE_EXTRA_SOURCES ${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_files.cpp)
+blobtex_module(io "blobtex_render;blobtex_plot;blobtex_bench" yaml-cpp PkgConfig::STB
+               OpenEXR::OpenEXR)
+unset(BLOBTEX_MODULE_EXTRA_SOURCES)
+# The whole library.
+add_library(blobtex INTERFACE)
 add_library(blobtex::blobtex ALIAS blobtex)
-target_include_directories(blobtex PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(blobtex PUBLIC glm::glm blobtex_warnings
-                              PRIVATE yaml-cpp PkgConfig::STB TBB::tbb OpenEXR::OpenEXR)
+target_link_libraries(blobtex INTERFACE blobtex_io)
 
 file(GLOB BLOBTEX_CLI_SOURCES CONFIGURE_DEPENDS cli/*.cpp)
 add_executable(blobtex_cli ${BLOBTEX_CLI_SOURCES})

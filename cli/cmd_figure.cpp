@@ -15,7 +15,7 @@
 #include "blobtex/io/image.h"
 #include "blobtex/io/povray_export.h"
 #include "blobtex/plot/panels.h"
-#include "blobtex/render/image_output.h"
+#include "blobtex/io/image_output.h"
 #include "blobtex/render/renderer.h"
 #include "commands.h"
 

@@ -8,7 +8,7 @@
 
 #include "blobtex/io/atomic_file.h"
 #include "blobtex/io/examples.h"
-#include "blobtex/render/image_output.h"
+#include "blobtex/io/image_output.h"
 #include "blobtex/render/renderer.h"
 #include "choice_option.h"
 #include "commands.h"

@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
 # Builds blobtex twice (Release with warnings as errors; Debug with AddressSanitizer and
-# UndefinedBehaviorSanitizer) and runs the whole test suite in both.
+# UndefinedBehaviorSanitizer) and runs the whole test suite in both, after checking that no
+# library file includes a module above its own (scripts/check-layers.sh).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs="$(nproc 2>/dev/null || echo 2)"
+bash scripts/check-layers.sh
 for variant in release sanitize; do
   if [ "$variant" = release ]; then
     flags=(-DCMAKE_BUILD_TYPE=Release -DBLOBTEX_WERROR=ON)

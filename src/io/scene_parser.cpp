@@ -735,15 +735,6 @@ Scene ParseScene(const std::string& text, const std::string& source, const std::
     return SceneParser(source, baseDir).Parse(text);
 }
 
-AuxiliaryMapping AuxiliaryMappingOf(const Scene& scene, AuxiliaryWeight weight) {
-    AuxiliaryMapping a;
-    a.global = scene.auxiliary.surface;
-    if (!scene.auxiliary.texture.empty())
-        a.globalTexture = &scene.textures.at(scene.auxiliary.texture);
-    a.weight = weight;
-    return a;
-}
-
 Scene LoadScene(const std::string& path) {
     std::error_code ec;
     if (std::filesystem::is_directory(path, ec))

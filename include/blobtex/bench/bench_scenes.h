@@ -3,7 +3,7 @@
 
 #include <cstdint>
 
-#include "blobtex/io/scene.h"
+#include "blobtex/scene/scene.h"
 
 namespace blobtex {
 

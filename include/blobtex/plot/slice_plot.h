@@ -6,7 +6,7 @@
 #include <string>
 
 #include "blobtex/attrib/trajectory.h"
-#include "blobtex/io/scene.h"
+#include "blobtex/scene/scene.h"
 
 namespace blobtex {
 

@@ -1,7 +1,7 @@
 // A pinhole perspective camera from the scene's `camera` (vertical field of view).
 #pragma once
 
-#include "blobtex/io/scene.h"
+#include "blobtex/scene/scene.h"
 #include "blobtex/math/ray.h"
 
 namespace blobtex {

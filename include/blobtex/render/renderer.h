@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "blobtex/attrib/texture_mapper.h"
-#include "blobtex/io/scene.h"
+#include "blobtex/scene/scene.h"
 #include "blobtex/render/ray_tracer.h"
 
 namespace blobtex {

@@ -1,4 +1,4 @@
-#include "blobtex/render/image_output.h"
+#include "blobtex/io/image_output.h"
 
 #include <ImfRgbaFile.h>
 #include <stb_image_write.h>

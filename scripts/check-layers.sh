@@ -1,0 +1,32 @@
+#!/usr/bin/env bash
+# Fails when a library file includes a module above its own. The modules, lowest first
+# (docs/architecture.md): a module may include itself and modules of a lower rank only, so
+# render, plot and bench (one rank) never include each other.
+#   core ← math ← field ← skeleton ← blobtree ← attrib ← scene ← render | plot | bench ← io
+# Tests may include anything (they drive the whole program); the CLI sits above everything.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+declare -A rank=([core]=0 [math]=1 [field]=2 [skeleton]=3 [blobtree]=4 [attrib]=5 [scene]=6
+                 [render]=7 [plot]=7 [bench]=7 [mesh]=7 [io]=8)
+bad=0
+for dir in include/blobtex/* src/*; do
+  module="$(basename "$dir")"
+  if [ -z "${rank[$module]+x}" ]; then
+    echo "check-layers: $dir: module '$module' has no rank in scripts/check-layers.sh" >&2
+    bad=1
+    continue
+  fi
+  while IFS= read -r hit; do
+    file="${hit%%:*}"
+    rest="${hit#*:}"
+    line="${rest%%:*}"
+    used="$(sed -E 's|.*#include "blobtex/([a-z_]+)/.*|\1|' <<<"$rest")"
+    [ "$used" = "$module" ] && continue
+    if [ -z "${rank[$used]+x}" ] || [ "${rank[$used]}" -ge "${rank[$module]}" ]; then
+      echo "check-layers: $file:$line: $module includes $used, which is not below it" >&2
+      bad=1
+    fi
+  done < <(grep -Hn '#include "blobtex/' "$dir" -r --include='*.h' --include='*.cpp' \
+             | grep -v '_test\.cpp:' || true)
+done
+exit "$bad"
