@@ -52,140 +52,179 @@ std::vector<Segment2> Contour(const std::vector<std::vector<double>>& g, double 
     return out;
 }
 
-}  // namespace
-
-std::string PlotSlice(const Scene& scene, const PlotSettings& settings, PlotStats* stats) {
-    // Plot axes: z = c shows (x, y); x = c shows (y, z); y = c shows (x, z).
-    const int a = settings.axis;
-    const int sAxis = a == 0 ? 1 : 0, tAxis = a == 2 ? 1 : 2;
-    auto to3 = [&](double s, double t) {
-        Vec3 p(0);
-        p[a] = settings.offset;
-        p[sAxis] = s;
-        p[tAxis] = t;
-        return p;
-    };
-    // The chosen primitive C.
+// The primitive C of the plot: the named one, else the first textured one, else the first.
+const Primitive& ChoosePrimitive(const Scene& scene, const std::string& name) {
     const Primitive* c = nullptr;
     for (const Primitive* p : scene.primitives)
-        if (p->Name() == settings.primitive) c = p;
-    if (!settings.primitive.empty() && !c)
-        throw Error("unknown primitive '" + settings.primitive + "'");
+        if (p->Name() == name) c = p;
+    if (!name.empty() && !c) throw Error("unknown primitive '" + name + "'");
     if (!c)
         for (const Primitive* p : scene.primitives)
             if (!c && !p->GetAttributes().texture.empty()) c = p;
-    if (!c) c = scene.primitives.front();
-    const auto contexts = BuildPrimitiveContexts(*scene.model);
-    const PrimitiveContext* ctx = nullptr;
-    for (const PrimitiveContext& k : contexts)
-        if (k.primitive == c) ctx = &k;
-    const bool plain = ctx && ctx->rootToBlend.empty() && ctx->blendToPrimitive.empty();
+    return c ? *c : *scene.primitives.front();
+}
 
-    // The frame: the support box on the plane, with a margin.
-    const Box box = scene.model->SupportBox();
-    double s0 = box.lo[sAxis], s1 = box.hi[sAxis], t0 = box.lo[tAxis], t1 = box.hi[tAxis];
-    const double margin = 0.05 * std::max(s1 - s0, t1 - t0);
-    s0 -= margin, s1 += margin, t0 -= margin, t1 += margin;
-    const double h = std::max(s1 - s0, t1 - t0) / settings.resolution;
-    const int nx = static_cast<int>((s1 - s0) / h) + 2, ny = static_cast<int>((t1 - t0) / h) + 2;
-    std::vector<std::vector<double>> field(ny, std::vector<double>(nx)),
-        support(ny, std::vector<double>(nx));
-    for (int j = 0; j < ny; ++j) {
-        for (int i = 0; i < nx; ++i) {
-            const Vec3 p = to3(s0 + i * h, t0 + j * h);
-            field[j][i] = scene.model->Value(p) - scene.iso;
-            if (plain) {
-                const SkeletonQuery q = c->GetSkeleton().Closest(p);
-                support[j][i] = q.supportRadius - q.distance;
+// One plot: the plane's frame, the grids sampled on it and the SVG written from them.
+class SlicePlotter {
+  public:
+    SlicePlotter(const Scene& scene, const PlotSettings& settings)
+        : scene_(scene),
+          settings_(settings),
+          sAxis_(settings.axis == 0 ? 1 : 0),  // z = c shows (x, y); x = c: (y, z); y = c: (x, z)
+          tAxis_(settings.axis == 2 ? 1 : 2),
+          c_(ChoosePrimitive(scene, settings.primitive)),
+          contexts_(BuildPrimitiveContexts(*scene.model)) {
+        for (const PrimitiveContext& k : contexts_)
+            if (k.primitive == &c_) ctx_ = &k;
+        plain_ = ctx_ && ctx_->rootToBlend.empty() && ctx_->blendToPrimitive.empty();
+        // The frame: the support box on the plane, with a margin.
+        const Box box = scene.model->SupportBox();
+        s0_ = box.lo[sAxis_], s1_ = box.hi[sAxis_], t0_ = box.lo[tAxis_], t1_ = box.hi[tAxis_];
+        const double margin = 0.05 * std::max(s1_ - s0_, t1_ - t0_);
+        s0_ -= margin, s1_ += margin, t0_ -= margin, t1_ += margin;
+        h_ = std::max(s1_ - s0_, t1_ - t0_) / settings.resolution;
+        scale_ = Width / (s1_ - s0_);
+    }
+
+    std::string Write(PlotStats* stats) {
+        WriteContours();
+        WriteSkeletons();
+        const PlotStats st = WriteTrajectories();
+        svg_ << "</svg>\n";
+        if (stats) *stats = st;
+        return svg_.str();
+    }
+
+  private:
+    static constexpr double Width = 800;
+
+    Vec3 To3(double s, double t) const {
+        Vec3 p(0);
+        p[settings_.axis] = settings_.offset;
+        p[sAxis_] = s;
+        p[tAxis_] = t;
+        return p;
+    }
+    double X(double s) const { return (s - s0_) * scale_; }
+    double Y(double t) const { return (t1_ - t) * scale_; }
+    void Path(const std::vector<Segment2>& segs, const char* style) {
+        svg_ << "<path " << style << " fill=\"none\" d=\"";
+        for (const Segment2& g : segs)
+            svg_ << "M" << X(g.x0) << " " << Y(g.y0) << "L" << X(g.x1) << " " << Y(g.y1);
+        svg_ << "\"/>\n";
+    }
+    void Polyline(const std::vector<Vec3>& pts, const char* style) {
+        svg_ << "<polyline " << style << " fill=\"none\" points=\"";
+        for (const Vec3& p : pts) svg_ << X(p[sAxis_]) << "," << Y(p[tAxis_]) << " ";
+        svg_ << "\"/>\n";
+    }
+    void Dot(const Vec3& p, double r, const char* fill) {
+        svg_ << "<circle cx=\"" << X(p[sAxis_]) << "\" cy=\"" << Y(p[tAxis_]) << "\" r=\"" << r
+             << "\" fill=\"" << fill << "\"/>\n";
+    }
+
+    // The iso contour F = T and, where C's context is plain, C's L = 0 boundary.
+    void WriteContours() {
+        const int nx = static_cast<int>((s1_ - s0_) / h_) + 2;
+        const int ny = static_cast<int>((t1_ - t0_) / h_) + 2;
+        std::vector<std::vector<double>> field(ny, std::vector<double>(nx)),
+            support(ny, std::vector<double>(nx));
+        for (int j = 0; j < ny; ++j) {
+            for (int i = 0; i < nx; ++i) {
+                const Vec3 p = To3(s0_ + i * h_, t0_ + j * h_);
+                field[j][i] = scene_.model->Value(p) - scene_.iso;
+                if (plain_) {
+                    const SkeletonQuery q = c_.GetSkeleton().Closest(p);
+                    support[j][i] = q.supportRadius - q.distance;
+                }
+            }
+        }
+        iso_ = Contour(field, s0_, t0_, h_);
+        const double height = scale_ * (t1_ - t0_);
+        svg_.precision(6);
+        svg_ << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << Width << "\" height=\""
+             << height << "\" viewBox=\"0 0 " << Width << " " << height << "\">\n";
+        svg_ << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
+        if (plain_)
+            Path(Contour(support, s0_, t0_, h_),
+                 "stroke=\"#3b6fd8\" stroke-width=\"1.2\" stroke-dasharray=\"6 4\"");
+        Path(iso_, "stroke=\"black\" stroke-width=\"2.5\"");
+    }
+
+    // Skeletons, projected onto the plane; C's in red.
+    void WriteSkeletons() {
+        for (const Primitive* p : scene_.primitives) {
+            const std::vector<Vec3> outline = p->GetSkeleton().Outline();
+            if (outline.size() == 1) {
+                Dot(outline[0], 4, p == &c_ ? "#c0392b" : "#555");
+            } else {
+                Polyline(outline, p == &c_ ? "stroke=\"#c0392b\" stroke-width=\"3\""
+                                           : "stroke=\"#555\" stroke-width=\"2\"");
             }
         }
     }
-    const std::vector<Segment2> iso = Contour(field, s0, t0, h);
 
-    const double width = 800, scale = width / (s1 - s0), height = scale * (t1 - t0);
-    auto X = [&](double s) { return (s - s0) * scale; };
-    auto Y = [&](double t) { return (t1 - t) * scale; };
-    std::ostringstream svg;
-    svg.precision(6);
-    svg << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << width << "\" height=\"" << height
-        << "\" viewBox=\"0 0 " << width << " " << height << "\">\n";
-    svg << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
-    auto segments = [&](const std::vector<Segment2>& segs, const char* style) {
-        svg << "<path " << style << " fill=\"none\" d=\"";
-        for (const Segment2& g : segs)
-            svg << "M" << X(g.x0) << " " << Y(g.y0) << "L" << X(g.x1) << " " << Y(g.y1);
-        svg << "\"/>\n";
-    };
-    if (plain)
-        segments(Contour(support, s0, t0, h),
-                 "stroke=\"#3b6fd8\" stroke-width=\"1.2\" stroke-dasharray=\"6 4\"");
-    segments(iso, "stroke=\"black\" stroke-width=\"2.5\"");
-
-    // Skeletons (projected onto the plane).
-    auto polyline = [&](const std::vector<Vec3>& pts, const char* style) {
-        svg << "<polyline " << style << " fill=\"none\" points=\"";
-        for (const Vec3& p : pts) svg << X(p[sAxis]) << "," << Y(p[tAxis]) << " ";
-        svg << "\"/>\n";
-    };
-    for (const Primitive* p : scene.primitives) {
-        const Skeleton& sk = p->GetSkeleton();
-        const char* style =
-            p == c ? "stroke=\"#c0392b\" stroke-width=\"3\"" : "stroke=\"#555\" stroke-width=\"2\"";
-        const std::vector<Vec3> outline = sk.Outline();
-        if (outline.size() == 1) {
-            svg << "<circle cx=\"" << X(outline[0][sAxis]) << "\" cy=\"" << Y(outline[0][tAxis])
-                << "\" r=\"4\" fill=\"" << (p == c ? "#c0392b" : "#555") << "\"/>\n";
-        } else {
-            polyline(outline, style);
-        }
-    }
-
-    // Trajectories from evenly spaced points of the iso contour.
-    double total = 0;
-    for (const Segment2& g : iso) total += std::hypot(g.x1 - g.x0, g.y1 - g.y0);
-    PlotStats st;
-    if (ctx && total > 0 && settings.trajectories > 0) {
-        const double spacing = total / settings.trajectories;
+    // Trajectories from evenly spaced points of the iso contour where C contributes.
+    PlotStats WriteTrajectories() {
+        PlotStats st;
+        double total = 0;
+        for (const Segment2& g : iso_) total += std::hypot(g.x1 - g.x0, g.y1 - g.y0);
+        if (!ctx_ || !(total > 0) || settings_.trajectories <= 0) return st;
+        const double spacing = total / settings_.trajectories;
         double next = 0.5 * spacing, walked = 0;
-        for (const Segment2& g : iso) {
+        for (const Segment2& g : iso_) {
             const double len = std::hypot(g.x1 - g.x0, g.y1 - g.y0);
-            while (next < walked + len) {
+            for (; next < walked + len; next += spacing) {
                 const double f = (next - walked) / len;
-                const Vec3 p = to3(g.x0 + f * (g.x1 - g.x0), g.y0 + f * (g.y1 - g.y0));
-                next += spacing;
-                std::vector<PrimitiveWeight> w;
-                scene.model->AccumulateWeights(p, 1.0, w);
-                bool hasC = false;
-                for (const PrimitiveWeight& x : w) hasC |= x.primitive == c;
-                if (!hasC) continue;
-                std::vector<Vec3> path;
-                const TrajectoryResult r =
-                    TraceToSkeletonSurface(*ctx, p, settings.trajectory, &path);
-                ++st.trajectories;
-                // Finish straight: radially from the last point out to dist = R.
-                if (plain) {
-                    const SkeletonQuery q = c->GetSkeleton().Closest(path.back());
-                    if (q.distance > 0 && q.supportRadius - q.distance > 1e-9)
-                        path.push_back(q.closest +
-                                       (q.supportRadius / q.distance) * (path.back() - q.closest));
-                }
-                st.straight += r.status == TrajectoryStatus::Straight;
-                st.fallbacks += r.status == TrajectoryStatus::Fallback;
-                polyline(path,
-                         r.status == TrajectoryStatus::Fallback
-                             ? "stroke=\"#e67e22\" stroke-width=\"1.2\" stroke-dasharray=\"3 2\""
-                         : r.status == TrajectoryStatus::Straight
-                             ? "stroke=\"#7f8c8d\" stroke-width=\"1\""
-                             : "stroke=\"#c0392b\" stroke-width=\"1.2\"");
-                svg << "<circle cx=\"" << X(p[sAxis]) << "\" cy=\"" << Y(p[tAxis])
-                    << "\" r=\"2\" fill=\"black\"/>\n";
+                WriteTrajectory(To3(g.x0 + f * (g.x1 - g.x0), g.y0 + f * (g.y1 - g.y0)), st);
             }
             walked += len;
         }
+        return st;
     }
-    svg << "</svg>\n";
-    if (stats) *stats = st;
-    return svg.str();
+
+    void WriteTrajectory(const Vec3& p, PlotStats& st) {
+        std::vector<PrimitiveWeight> w;
+        scene_.model->AccumulateWeights(p, 1.0, w);
+        bool hasC = false;
+        for (const PrimitiveWeight& x : w) hasC |= x.primitive == &c_;
+        if (!hasC) return;
+        std::vector<Vec3> path;
+        const TrajectoryResult r = TraceToSkeletonSurface(*ctx_, p, settings_.trajectory, &path);
+        ++st.trajectories;
+        // Finish straight: radially from the last point out to dist = R.
+        if (plain_) {
+            const SkeletonQuery q = c_.GetSkeleton().Closest(path.back());
+            if (q.distance > 0 && q.supportRadius - q.distance > 1e-9)
+                path.push_back(q.closest +
+                               (q.supportRadius / q.distance) * (path.back() - q.closest));
+        }
+        st.straight += r.status == TrajectoryStatus::Straight;
+        st.fallbacks += r.status == TrajectoryStatus::Fallback;
+        Polyline(path, r.status == TrajectoryStatus::Fallback
+                           ? "stroke=\"#e67e22\" stroke-width=\"1.2\" stroke-dasharray=\"3 2\""
+                       : r.status == TrajectoryStatus::Straight
+                           ? "stroke=\"#7f8c8d\" stroke-width=\"1\""
+                           : "stroke=\"#c0392b\" stroke-width=\"1.2\"");
+        Dot(p, 2, "black");
+    }
+
+    const Scene& scene_;
+    const PlotSettings& settings_;
+    const int sAxis_, tAxis_;
+    const Primitive& c_;
+    const std::vector<PrimitiveContext> contexts_;
+    const PrimitiveContext* ctx_ = nullptr;
+    bool plain_ = false;
+    double s0_, s1_, t0_, t1_, h_, scale_;
+    std::vector<Segment2> iso_;
+    std::ostringstream svg_;
+};
+
+}  // namespace
+
+std::string PlotSlice(const Scene& scene, const PlotSettings& settings, PlotStats* stats) {
+    return SlicePlotter(scene, settings).Write(stats);
 }
 
 }  // namespace blobtex
