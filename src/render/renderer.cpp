@@ -75,51 +75,68 @@ class WhittedShader {
         const FieldSample s = field_.SampleWithShares(p, hit->active, ts.weights);
         const double g = glm::length(s.gradient);
         // The gradient points inward; the outward normal is its opposite.
-        Vec3 n = g > 0 ? -s.gradient / g : -ray.direction;
+        const Vec3 n = g > 0 ? -s.gradient / g : -ray.direction;
+        if (settings_.aov != Aov::None) {
+            ShadeAov(ts, p, n, hit->t, steps, out);
+        } else {
+            out.rgb = ShadeLit(ts, ray, p, n, depth);
+        }
+        return out;
+    }
+
+  private:
+    // A debugging image's value at the hit point p with outward normal n.
+    void ShadeAov(ThreadState& ts, const Vec3& p, const Vec3& n, double t, int steps,
+                  SampleValue& out) const {
         switch (settings_.aov) {
             case Aov::Normal:
                 out.rgb = 0.5 * (n + Vec3(1));
-                return out;
+                return;
             case Aov::Depth:
-                out.scalar = hit->t;
-                return out;
+                out.scalar = t;
+                return;
             case Aov::Steps:
                 out.scalar = steps;
-                return out;
+                return;
             case Aov::TrajectorySteps: {
                 MappingCounters local;
                 mapper_.Color(ts.weights, p, &local);
                 out.scalar = static_cast<double>(local.trajectorySteps);
-                return out;
+                return;
             }
             case Aov::Weights:
                 for (const PrimitiveWeight& w : ts.weights)
                     out.rgb += w.weight * FalseColor(index_.at(w.primitive));
-                return out;
+                return;
             case Aov::Primitive:
             case Aov::Uv: {
                 const auto best =
                     std::max_element(ts.weights.begin(), ts.weights.end(),
                                      [](auto& a, auto& b) { return a.weight < b.weight; });
-                if (best == ts.weights.end()) return out;
+                if (best == ts.weights.end()) return;
                 if (settings_.aov == Aov::Primitive) {
                     out.rgb = FalseColor(index_.at(best->primitive));
                 } else {  // the dominant primitive's (u, v) as (red, green)
                     const Uv uv = mapper_.Map(*best, p).uv;
                     out.rgb = Vec3(uv.u, uv.v, 0.15);
                 }
-                return out;
+                return;
             }
             case Aov::None:
-                break;
+                return;
         }
+    }
+
+    // Whitted shading at the hit point: ambient, Blinn–Phong per light with a hard shadow, one
+    // mirror bounce; eq.-3 attributes and textures.
+    Vec3 ShadeLit(ThreadState& ts, const Ray& ray, const Vec3& p, Vec3 n, int depth) const {
         // Rays leave along the geometric normal; shading uses the bumped one.
         const Vec3 origin = p + epsilon_ * n;
         if (mapper_.HasBump() && settings_.mapping != MappingMode::None)
             n = mapper_.BumpNormal(p, n, 1e-4 * field_.Size());
         Attributes a = InterpolateAttributes(ts.weights);  // eq. 3
-        a.color =
-            mapper_.Color(ts.weights, p, &ts.mapping);  // textures looked up, then blended by eq. 3
+        // Textures looked up per primitive, then blended by eq. 3.
+        a.color = mapper_.Color(ts.weights, p, &ts.mapping);
         Vec3 color = settings_.ambient * a.color;
         for (const Light& light : scene_.lights) {
             const Vec3 toLight = light.position - p;
@@ -139,11 +156,9 @@ class WhittedShader {
             const SampleValue mirror = Trace(ts, {origin, r}, depth + 1);
             color = (1 - a.reflection) * color + a.reflection * mirror.rgb;
         }
-        out.rgb = color;
-        return out;
+        return color;
     }
 
-  private:
     const Scene& scene_;
     const RenderSettings& settings_;
     const CompiledField& field_;
@@ -202,15 +217,100 @@ Vec3 FalseColor(size_t index) {
     }
 }
 
+namespace {
+
+// What the pixel pass writes: colour, and for the scalar AOVs the value and whether it hit.
+struct Framebuffer {
+    explicit Framebuffer(size_t pixels) : rgb(3 * pixels, 0.0f), scalar(pixels), hit(pixels) {}
+    std::vector<float> rgb;
+    std::vector<double> scalar;
+    std::vector<uint8_t> hit;
+};
+
+// One pixel: its stratified samples through the camera, filtered.
+void RenderPixel(const WhittedShader& shader, const PinholeCamera& camera,
+                 const RenderSettings& settings, ThreadState& ts, int x, int y,
+                 std::vector<Vec3>& offsets, Framebuffer& out) {
+    Pcg32 rng(HashSeed(static_cast<uint64_t>(x), static_cast<uint64_t>(y), settings.seed));
+    StratifiedOffsets(rng, settings.spp, offsets);
+    Vec3 sum(0);
+    double sumScalar = 0, sumWeight = 0;
+    bool anyHit = false;
+    for (const Vec3& o : offsets) {
+        double ox = o.x, oy = o.y, w = 1;
+        if (settings.filter == Filter::Gaussian) {
+            // A 2-pixel footprint around the pixel centre, σ = 0.5 pixel.
+            ox = 2 * o.x - 0.5;
+            oy = 2 * o.y - 0.5;
+            const double dx = ox - 0.5, dy = oy - 0.5;
+            w = std::exp(-(dx * dx + dy * dy) / (2 * 0.25));
+        }
+        ++ts.stats.cameraRays;
+        const SampleValue v = shader.Trace(ts, camera.Generate(x + ox, y + oy), 0);
+        const Vec3 rgb = IsFinite(v.rgb) ? v.rgb : Vec3(0);  // never happens; never reaches a pixel
+        sum += w * rgb;
+        sumScalar += w * v.scalar;
+        sumWeight += w;
+        anyHit |= v.hit;
+    }
+    const size_t idx = static_cast<size_t>(y) * settings.width + x;
+    for (int c = 0; c < 3; ++c) out.rgb[3 * idx + c] = static_cast<float>(sum[c] / sumWeight);
+    out.scalar[idx] = sumScalar / sumWeight;
+    out.hit[idx] = anyHit;
+}
+
+void AddThreadStats(const ThreadState& ts, RenderStats& s) {
+    s.secondsThreads += ts.stats.secondsThreads;
+    s.secondsTexturing += ts.mapping.seconds;
+    s.mapping.closedForm += ts.mapping.closedForm;
+    s.mapping.trajectories += ts.mapping.trajectories;
+    s.mapping.fallbacks += ts.mapping.fallbacks;
+    s.mapping.trajectorySteps += ts.mapping.trajectorySteps;
+    s.mapping.seconds += ts.mapping.seconds;
+    s.cameraRays += ts.stats.cameraRays;
+    s.shadowRays += ts.stats.shadowRays;
+    s.reflectionRays += ts.stats.reflectionRays;
+    s.fieldEvaluations += ts.stats.fieldEvaluations;
+    s.boundEvaluations += ts.stats.boundEvaluations;
+}
+
+// Scalar AOVs become false colour once their range is known.
+void ColourScalarAov(Aov aov, Framebuffer& fb) {
+    if (aov != Aov::Depth && aov != Aov::Steps && aov != Aov::TrajectorySteps) return;
+    const size_t pixels = fb.scalar.size();
+    double lo = std::numeric_limits<double>::infinity(), hi = 0;
+    std::vector<double> values;
+    for (size_t i = 0; i < pixels; ++i) {
+        if (aov == Aov::Depth && !fb.hit[i]) continue;
+        lo = std::min(lo, fb.scalar[i]);
+        hi = std::max(hi, fb.scalar[i]);
+        values.push_back(fb.scalar[i]);
+    }
+    if (aov != Aov::Depth && !values.empty()) {  // the 99th percentile as white
+        std::nth_element(values.begin(),
+                         values.begin() + static_cast<long>(values.size() * 99 / 100),
+                         values.end());
+        hi = std::max(1.0, values[values.size() * 99 / 100]);
+    }
+    for (size_t i = 0; i < pixels; ++i) {
+        Vec3 c(0);
+        if (aov == Aov::Depth) {
+            if (fb.hit[i]) c = Vec3(hi > lo ? 1 - 0.85 * (fb.scalar[i] - lo) / (hi - lo) : 1);
+        } else {
+            c = HeatColor(fb.scalar[i] / hi);
+        }
+        for (int k = 0; k < 3; ++k) fb.rgb[3 * i + k] = static_cast<float>(c[k]);
+    }
+}
+
+}  // namespace
+
 RenderResult Render(const Scene& scene, const RenderSettings& settings) {
     const auto start = Clock::now();
     RenderResult result;
     result.width = settings.width;
     result.height = settings.height;
-    const size_t pixels = static_cast<size_t>(settings.width) * settings.height;
-    result.rgb.assign(3 * pixels, 0.0f);
-    std::vector<double> scalar(pixels, 0.0);
-    std::vector<uint8_t> hitMask(pixels, 0);
+    Framebuffer fb(static_cast<size_t>(settings.width) * settings.height);
 
     std::unique_ptr<tbb::global_control> limit;
     if (settings.threads > 0)
@@ -225,11 +325,9 @@ RenderResult Render(const Scene& scene, const RenderSettings& settings) {
     result.stats.secondsSetup = Seconds(Clock::now() - start);
 
     const int tilesX = (settings.width + TileSize - 1) / TileSize;
-    const int tilesY = (settings.height + TileSize - 1) / TileSize;
-    const int tiles = tilesX * tilesY;
+    const int tiles = tilesX * ((settings.height + TileSize - 1) / TileSize);
     std::atomic<int> tilesDone{0};
     std::mutex progressMutex;
-
     tbb::parallel_for(
         tbb::blocked_range<int>(0, tiles, 1), [&](const tbb::blocked_range<int>& range) {
             ThreadState& ts = states.local();
@@ -238,41 +336,9 @@ RenderResult Render(const Scene& scene, const RenderSettings& settings) {
             std::vector<Vec3> offsets;
             for (int tile = range.begin(); tile != range.end(); ++tile) {
                 const int x0 = (tile % tilesX) * TileSize, y0 = (tile / tilesX) * TileSize;
-                for (int y = y0; y < std::min(y0 + TileSize, settings.height); ++y) {
-                    for (int x = x0; x < std::min(x0 + TileSize, settings.width); ++x) {
-                        Pcg32 rng(HashSeed(static_cast<uint64_t>(x), static_cast<uint64_t>(y),
-                                           settings.seed));
-                        StratifiedOffsets(rng, settings.spp, offsets);
-                        Vec3 sum(0);
-                        double sumScalar = 0, sumWeight = 0;
-                        bool anyHit = false;
-                        for (const Vec3& o : offsets) {
-                            double ox = o.x, oy = o.y, w = 1;
-                            if (settings.filter == Filter::Gaussian) {
-                                // A 2-pixel footprint around the pixel centre, σ = 0.5 pixel.
-                                ox = 2 * o.x - 0.5;
-                                oy = 2 * o.y - 0.5;
-                                const double dx = ox - 0.5, dy = oy - 0.5;
-                                w = std::exp(-(dx * dx + dy * dy) / (2 * 0.25));
-                            }
-                            ++ts.stats.cameraRays;
-                            const SampleValue v =
-                                shader.Trace(ts, camera.Generate(x + ox, y + oy), 0);
-                            Vec3 rgb = v.rgb;
-                            if (!IsFinite(rgb))
-                                rgb = Vec3(0);  // never happens; never reaches a pixel
-                            sum += w * rgb;
-                            sumScalar += w * v.scalar;
-                            sumWeight += w;
-                            anyHit |= v.hit;
-                        }
-                        const size_t idx = static_cast<size_t>(y) * settings.width + x;
-                        for (int c = 0; c < 3; ++c)
-                            result.rgb[3 * idx + c] = static_cast<float>(sum[c] / sumWeight);
-                        scalar[idx] = sumScalar / sumWeight;
-                        hitMask[idx] = anyHit;
-                    }
-                }
+                for (int y = y0; y < std::min(y0 + TileSize, settings.height); ++y)
+                    for (int x = x0; x < std::min(x0 + TileSize, settings.width); ++x)
+                        RenderPixel(shader, camera, settings, ts, x, y, offsets, fb);
                 const int done = ++tilesDone;
                 if (settings.progress && progressMutex.try_lock()) {
                     settings.progress(static_cast<double>(done) / tiles);
@@ -285,49 +351,9 @@ RenderResult Render(const Scene& scene, const RenderSettings& settings) {
             ts.stats.secondsThreads += Seconds(Clock::now() - tileStart);
         });
 
-    for (const ThreadState& ts : states) {
-        RenderStats& s = result.stats;
-        s.secondsThreads += ts.stats.secondsThreads;
-        s.secondsTexturing += ts.mapping.seconds;
-        s.mapping.closedForm += ts.mapping.closedForm;
-        s.mapping.trajectories += ts.mapping.trajectories;
-        s.mapping.fallbacks += ts.mapping.fallbacks;
-        s.mapping.trajectorySteps += ts.mapping.trajectorySteps;
-        s.mapping.seconds += ts.mapping.seconds;
-        s.cameraRays += ts.stats.cameraRays;
-        s.shadowRays += ts.stats.shadowRays;
-        s.reflectionRays += ts.stats.reflectionRays;
-        s.fieldEvaluations += ts.stats.fieldEvaluations;
-        s.boundEvaluations += ts.stats.boundEvaluations;
-    }
-
-    // Scalar AOVs become false colour once their range is known.
-    if (settings.aov == Aov::Depth || settings.aov == Aov::Steps ||
-        settings.aov == Aov::TrajectorySteps) {
-        double lo = std::numeric_limits<double>::infinity(), hi = 0;
-        std::vector<double> values;
-        for (size_t i = 0; i < pixels; ++i) {
-            if (settings.aov == Aov::Depth && !hitMask[i]) continue;
-            lo = std::min(lo, scalar[i]);
-            hi = std::max(hi, scalar[i]);
-            values.push_back(scalar[i]);
-        }
-        if (settings.aov != Aov::Depth && !values.empty()) {  // the 99th percentile as white
-            std::nth_element(values.begin(),
-                             values.begin() + static_cast<long>(values.size() * 99 / 100),
-                             values.end());
-            hi = std::max(1.0, values[values.size() * 99 / 100]);
-        }
-        for (size_t i = 0; i < pixels; ++i) {
-            Vec3 c(0);
-            if (settings.aov == Aov::Depth) {
-                if (hitMask[i]) c = Vec3(hi > lo ? 1 - 0.85 * (scalar[i] - lo) / (hi - lo) : 1);
-            } else {
-                c = HeatColor(scalar[i] / hi);
-            }
-            for (int k = 0; k < 3; ++k) result.rgb[3 * i + k] = static_cast<float>(c[k]);
-        }
-    }
+    for (const ThreadState& ts : states) AddThreadStats(ts, result.stats);
+    ColourScalarAov(settings.aov, fb);
+    result.rgb = std::move(fb.rgb);
     result.stats.secondsTotal = Seconds(Clock::now() - start);
     return result;
 }
