@@ -261,155 +261,197 @@ double DecodeBinary(const unsigned char* p, const std::string& t, bool bigEndian
     return as(double{});
 }
 
-BulkSkeletons ReadPly(const std::string& path, const std::string& text) {
-    // Header: lines up to "end_header".
-    size_t pos = 0;
-    int lineNo = 0;
-    std::string format;
-    std::vector<PlyElement> elements;
-    const auto nextLine = [&](std::string* line) {
-        if (pos >= text.size()) return false;
-        size_t end = text.find('\n', pos);
-        if (end == std::string::npos) end = text.size();
-        *line = text.substr(pos, end - pos);
+// A PLY file: its header, then the rows of the vertex element (elements before it skipped).
+class PlyReader {
+  public:
+    PlyReader(const std::string& path, const std::string& text) : path_(path), text_(text) {}
+
+    BulkSkeletons Read() {
+        ReadHeader();
+        for (const PlyElement& e : elements_) {
+            if (e.name == "vertex") return ReadVertices(e);
+            SkipElement(e);
+        }
+        throw Error(Here(), "PLY file without a 'vertex' element");
+    }
+
+  private:
+    FileLoc Here(int column = 1) const { return FileLoc{path_, lineNo_, column}; }
+
+    bool NextLine(std::string* line) {
+        if (pos_ >= text_.size()) return false;
+        size_t end = text_.find('\n', pos_);
+        if (end == std::string::npos) end = text_.size();
+        *line = text_.substr(pos_, end - pos_);
         if (!line->empty() && line->back() == '\r') line->pop_back();
-        pos = end + 1;
-        ++lineNo;
+        pos_ = end + 1;
+        ++lineNo_;
         return true;
-    };
-    std::string line;
-    if (!nextLine(&line) || line != "ply")
-        throw Error(FileLoc{path, 1, 1}, "expected a PLY file starting with 'ply'");
-    for (;;) {
-        if (!nextLine(&line))
-            throw Error(FileLoc{path, lineNo, 1}, "PLY header without 'end_header'");
-        std::istringstream in(line);
-        std::string word;
-        in >> word;
-        const auto loc = FileLoc{path, lineNo, 1};
-        if (word == "end_header") break;
-        if (word == "comment" || word == "obj_info" || word.empty()) continue;
-        if (word == "format") {
-            in >> format;
-            if (format != "ascii" && format != "binary_little_endian" &&
-                format != "binary_big_endian")
-                throw Error(loc, "unknown PLY format '" + format + "'");
-        } else if (word == "element") {
-            PlyElement e;
-            long long count = -1;
-            in >> e.name >> count;
-            if (e.name.empty() || count < 0) throw Error(loc, "expected 'element NAME COUNT'");
-            e.count = static_cast<size_t>(count);
-            elements.push_back(e);
-        } else if (word == "property") {
-            if (elements.empty()) throw Error(loc, "PLY property before any element");
-            PlyProperty p;
-            in >> p.type;
-            if (p.type == "list") {
-                std::string countType;
-                p.list = true;
-                in >> countType >> p.type;
+    }
+
+    // Header: lines up to "end_header".
+    void ReadHeader() {
+        std::string line;
+        if (!NextLine(&line) || line != "ply")
+            throw Error(FileLoc{path_, 1, 1}, "expected a PLY file starting with 'ply'");
+        for (;;) {
+            if (!NextLine(&line)) throw Error(Here(), "PLY header without 'end_header'");
+            std::istringstream in(line);
+            std::string word;
+            in >> word;
+            if (word == "end_header") break;
+            if (word == "comment" || word == "obj_info" || word.empty()) continue;
+            if (word == "format") {
+                in >> format_;
+                if (format_ != "ascii" && format_ != "binary_little_endian" &&
+                    format_ != "binary_big_endian")
+                    throw Error(Here(), "unknown PLY format '" + format_ + "'");
+            } else if (word == "element") {
+                PlyElement e;
+                long long count = -1;
+                in >> e.name >> count;
+                if (e.name.empty() || count < 0)
+                    throw Error(Here(), "expected 'element NAME COUNT'");
+                e.count = static_cast<size_t>(count);
+                elements_.push_back(e);
+            } else if (word == "property") {
+                ReadProperty(in);
+            } else {
+                throw Error(Here(), "unexpected PLY header line '" + word + "'");
             }
-            in >> p.name;
-            p.size = PlyTypeSize(p.type);
-            if (p.name.empty() || p.size == 0) throw Error(loc, "expected 'property TYPE NAME'");
-            elements.back().properties.push_back(p);
+        }
+        if (format_.empty()) throw Error(FileLoc{path_, 2, 1}, "PLY header without 'format'");
+        ascii_ = format_ == "ascii";
+        bigEndian_ = format_ == "binary_big_endian";
+    }
+
+    void ReadProperty(std::istringstream& in) {
+        if (elements_.empty()) throw Error(Here(), "PLY property before any element");
+        PlyProperty p;
+        in >> p.type;
+        if (p.type == "list") {
+            std::string countType;
+            p.list = true;
+            in >> countType >> p.type;
+        }
+        in >> p.name;
+        p.size = PlyTypeSize(p.type);
+        if (p.name.empty() || p.size == 0) throw Error(Here(), "expected 'property TYPE NAME'");
+        elements_.back().properties.push_back(p);
+    }
+
+    // Skips the rows of an element before the vertices (fixed-size rows only when binary).
+    void SkipElement(const PlyElement& e) {
+        size_t rowBytes = 0;
+        for (const PlyProperty& p : e.properties) {
+            if (p.list && !ascii_)
+                throw Error(Here(), "PLY element '" + e.name +
+                                        "' with list properties before 'vertex' is not supported");
+            rowBytes += static_cast<size_t>(p.size);
+        }
+        std::string line;
+        if (ascii_) {
+            for (size_t i = 0; i < e.count; ++i) NextLine(&line);
         } else {
-            throw Error(loc, "unexpected PLY header line '" + word + "'");
+            pos_ += rowBytes * e.count;
         }
     }
-    if (format.empty()) throw Error(FileLoc{path, 2, 1}, "PLY header without 'format'");
-    const bool ascii = format == "ascii", bigEndian = format == "binary_big_endian";
-    Collector collect(path, BulkKind::Points);
-    for (const PlyElement& e : elements) {
-        if (e.name != "vertex") {
-            // Skip the rows of an element before the vertices (fixed-size rows only).
-            size_t rowBytes = 0;
-            for (const PlyProperty& p : e.properties) {
-                if (p.list && !ascii)
-                    throw Error(FileLoc{path, lineNo, 1},
-                                "PLY element '" + e.name +
-                                    "' with list properties before 'vertex' is not supported");
-                rowBytes += static_cast<size_t>(p.size);
-            }
-            if (ascii) {
-                for (size_t i = 0; i < e.count; ++i) nextLine(&line);
-            } else {
-                pos += rowBytes * e.count;
-            }
-            continue;
-        }
+
+    // Which vertex properties are x, y, z, radius and colour; whether colours are 0-255.
+    Columns VertexColumns(const PlyElement& e, bool* integerColor) const {
         Columns c;
         std::fill(std::begin(c.index), std::end(c.index), -1);
         c.count = static_cast<int>(e.properties.size());
-        bool integerColor = false;
+        const std::map<std::string, Role> roles = {
+            {"x", X0},    {"y", Y0},        {"z", Z0},     {"radius", Radius},
+            {"red", Red}, {"green", Green}, {"blue", Blue}};
         for (size_t i = 0; i < e.properties.size(); ++i) {
             const PlyProperty& p = e.properties[i];
-            if (p.list)
-                throw Error(FileLoc{path, lineNo, 1},
-                            "PLY vertex list properties are not supported");
-            const std::map<std::string, Role> roles = {
-                {"x", X0},    {"y", Y0},        {"z", Z0},     {"radius", Radius},
-                {"red", Red}, {"green", Green}, {"blue", Blue}};
+            if (p.list) throw Error(Here(), "PLY vertex list properties are not supported");
             const auto it = roles.find(p.name);
             if (it == roles.end()) continue;  // normals, alpha, ...: ignored
             c.index[it->second] = static_cast<int>(i);
-            if (it->second >= Red) integerColor = PlyIsInteger(p.type);
+            if (it->second >= Red) *integerColor = PlyIsInteger(p.type);
         }
         if (c.index[X0] < 0 || c.index[Y0] < 0 || c.index[Z0] < 0)
-            throw Error(FileLoc{path, lineNo, 1}, "PLY vertex element without x, y and z");
+            throw Error(Here(), "PLY vertex element without x, y and z");
         if ((c.index[Red] >= 0) != (c.index[Green] >= 0) ||
             (c.index[Red] >= 0) != (c.index[Blue] >= 0))
-            throw Error(FileLoc{path, lineNo, 1},
-                        "PLY vertex with some colour properties but not all three");
+            throw Error(Here(), "PLY vertex with some colour properties but not all three");
+        return c;
+    }
+
+    // One ASCII vertex row into `row`, with each value's column.
+    void ReadAsciiRow(const PlyElement& e, size_t v, std::vector<double>& row,
+                      std::vector<int>& columns) {
+        std::string line;
+        if (!NextLine(&line))
+            throw Error(Here(), "expected " + std::to_string(e.count) + " vertices, got " +
+                                    std::to_string(v));
+        SplitRow(line, false, fields_);
+        if (fields_.size() != e.properties.size())
+            throw Error(Here(), "expected " + std::to_string(e.properties.size()) +
+                                    " vertex properties, got " + std::to_string(fields_.size()));
+        for (size_t i = 0; i < fields_.size(); ++i) {
+            columns[i] = fields_[i].column;
+            if (!ParseNumber(fields_[i].text, &row[i]))
+                throw Error(Here(fields_[i].column),
+                            "expected a number, got '" + std::string(fields_[i].text) + "'");
+        }
+    }
+
+    void ReadBinaryRow(const PlyElement& e, size_t v, int headerEnd, std::vector<double>& row) {
+        for (size_t i = 0; i < e.properties.size(); ++i) {
+            const PlyProperty& p = e.properties[i];
+            if (pos_ + static_cast<size_t>(p.size) > text_.size())
+                throw Error(FileLoc{path_, headerEnd, 1}, "binary PLY data ends at vertex " +
+                                                              std::to_string(v) + " of " +
+                                                              std::to_string(e.count));
+            row[i] = DecodeBinary(reinterpret_cast<const unsigned char*>(text_.data()) + pos_,
+                                  p.type, bigEndian_);
+            pos_ += static_cast<size_t>(p.size);
+        }
+    }
+
+    BulkSkeletons ReadVertices(const PlyElement& e) {
+        bool integerColor = false;
+        const Columns c = VertexColumns(e, &integerColor);
+        Collector collect(path_, BulkKind::Points);
         collect.Start(c);
         const double colorScale = integerColor ? 1.0 / 255 : 1.0;
         std::vector<double> row(e.properties.size());
-        std::vector<Field> fields;
         double values[RoleCount];
-        const int headerEnd = lineNo;
+        const int headerEnd = lineNo_;
         for (size_t v = 0; v < e.count; ++v) {
             std::vector<int> columns(e.properties.size(), 1);
-            int rowLine = headerEnd;
-            if (ascii) {
-                if (!nextLine(&line))
-                    throw Error(FileLoc{path, lineNo, 1}, "expected " + std::to_string(e.count) +
-                                                              " vertices, got " +
-                                                              std::to_string(v));
-                rowLine = lineNo;
-                SplitRow(line, false, fields);
-                if (fields.size() != e.properties.size())
-                    throw Error(FileLoc{path, lineNo, 1},
-                                "expected " + std::to_string(e.properties.size()) +
-                                    " vertex properties, got " + std::to_string(fields.size()));
-                for (size_t i = 0; i < fields.size(); ++i) {
-                    columns[i] = fields[i].column;
-                    if (!ParseNumber(fields[i].text, &row[i]))
-                        throw Error(FileLoc{path, lineNo, fields[i].column},
-                                    "expected a number, got '" + std::string(fields[i].text) + "'");
-                }
+            if (ascii_) {
+                ReadAsciiRow(e, v, row, columns);
             } else {
-                for (size_t i = 0; i < e.properties.size(); ++i) {
-                    const PlyProperty& p = e.properties[i];
-                    if (pos + static_cast<size_t>(p.size) > text.size())
-                        throw Error(FileLoc{path, headerEnd, 1}, "binary PLY data ends at vertex " +
-                                                                     std::to_string(v) + " of " +
-                                                                     std::to_string(e.count));
-                    row[i] = DecodeBinary(reinterpret_cast<const unsigned char*>(text.data()) + pos,
-                                          p.type, bigEndian);
-                    pos += static_cast<size_t>(p.size);
-                }
+                ReadBinaryRow(e, v, headerEnd, row);
             }
+            const int rowLine = ascii_ ? lineNo_ : headerEnd;
             for (int r = 0; r < RoleCount; ++r) values[r] = c.index[r] >= 0 ? row[c.index[r]] : 0.0;
             for (int r = Red; r <= Blue; ++r) values[r] *= colorScale;
             collect.Add(values, [&](int role) {
-                return FileLoc{path, rowLine, columns[c.index[role]]};
+                return FileLoc{path_, rowLine, columns[c.index[role]]};
             });
         }
-        if (collect.out.Count() == 0) throw Error(FileLoc{path, lineNo, 1}, "no vertices");
+        if (collect.out.Count() == 0) throw Error(Here(), "no vertices");
         return std::move(collect.out);
     }
-    throw Error(FileLoc{path, lineNo, 1}, "PLY file without a 'vertex' element");
+
+    const std::string& path_;
+    const std::string& text_;
+    size_t pos_ = 0;
+    int lineNo_ = 0;
+    std::string format_;
+    bool ascii_ = false, bigEndian_ = false;
+    std::vector<PlyElement> elements_;
+    std::vector<Field> fields_;
+};
+
+BulkSkeletons ReadPly(const std::string& path, const std::string& text) {
+    return PlyReader(path, text).Read();
 }
 
 }  // namespace
