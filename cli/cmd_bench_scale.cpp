@@ -136,112 +136,106 @@ struct Row {
     double RenderSeconds() const { return stats.value("seconds_total", 0.0); }
 };
 
-void Run(const ScaleOptions& opt) {
-    const std::string dir = (std::filesystem::temp_directory_path() / "blobtex-scale").string();
-    std::filesystem::create_directories(dir);
-    const std::string self = SelfPath();
-    std::printf(
-        "| points | scene file | threads | process s | peak MB | parse s | set-up s | render s | "
-        "evaluations/ray | POV-Ray trace s (peak MB) | blobtex render / POV-Ray trace |\n"
-        "|---|---|---|---|---|---|---|---|---|---|---|\n");
-    std::vector<Row> rows;
-    nlohmann::ordered_json json;
-    json["size"] = opt.size;
-    for (size_t n : {size_t(1000), size_t(10000), size_t(100000), size_t(1000000)}) {
-        if (n > opt.maxCount) break;
-        const bool bulk = n >= 1000000;
-        const std::string scene = WriteScaleScene(dir, n, bulk);
-        double povTrace = 0, povSeconds = 0, povPeak = 0;
-        std::string povCommand;
-        if (opt.povray && !bulk) {
-            const Scene s = LoadScene(scene);
-            const std::string pov = dir + "/points-" + std::to_string(n) + ".pov";
-            std::ofstream(pov) << ExportPovRay(s, opt.size, opt.size);
-            const std::string log = pov + ".log";
-            const std::vector<std::string> argv = {"povray",
-                                                   "+I" + pov,
-                                                   "+O" + dir + "/povray.png",
-                                                   "+W" + std::to_string(opt.size),
-                                                   "+H" + std::to_string(opt.size),
-                                                   "-D",
-                                                   "-A",
-                                                   "+WT2"};
-            for (const auto& a : argv) povCommand += (povCommand.empty() ? "" : " ") + a;
-            const ProcessRun p = RunProcess(argv, log);
-            if (p.exitCode != 0) throw std::runtime_error("povray failed (see " + log + ")");
-            povTrace = PovrayTraceSeconds(log);
-            povSeconds = p.seconds;
-            povPeak = p.peakMb;
-        }
-        for (int threads : {1, 2}) {
-            const std::string stats = dir + "/stats.json", log = dir + "/render.log";
-            const std::vector<std::string> argv = {self,
-                                                   "render",
-                                                   scene,
-                                                   "-o",
-                                                   dir + "/render.png",
-                                                   "--threads",
-                                                   std::to_string(threads),
-                                                   "--width",
-                                                   std::to_string(opt.size),
-                                                   "--height",
-                                                   std::to_string(opt.size),
-                                                   "--spp",
-                                                   "1",
-                                                   "--mapping",
-                                                   "none",
-                                                   "-q",
-                                                   "--stats",
-                                                   stats};
-            Row r;
-            r.n = n;
-            r.format = bulk ? "bulk .xyz" : "YAML";
-            r.threads = threads;
-            // The machine is shared: the fastest of a few runs is the least disturbed one —
-            // the fastest process for the wall time, the fastest render for its statistics.
-            for (int round = 0; round < opt.rounds; ++round) {
-                const ProcessRun run = RunProcess(argv, log);
-                if (run.exitCode != 0)
-                    throw std::runtime_error("blobtex render failed (see " + log + ")");
-                if (round == 0 || run.seconds < r.process.seconds) r.process = run;
-                std::ifstream in(stats);
-                const nlohmann::json s = nlohmann::json::parse(in);
-                if (round == 0 || s.value("seconds_total", 0.0) < r.RenderSeconds()) r.stats = s;
-            }
-            r.povrayTrace = threads == 2 ? povTrace : 0;
-            r.povraySeconds = threads == 2 ? povSeconds : 0;
-            r.povrayPeakMb = threads == 2 ? povPeak : 0;
-            const double parse = r.stats.value("seconds_parse", 0.0),
-                         setup = r.stats.value("seconds_setup", 0.0);
-            char pov[96] = "—", ratio[32] = "—";
-            if (r.povrayTrace > 0) {
-                std::snprintf(pov, sizeof pov, "%.3f (%.0f)", r.povrayTrace, r.povrayPeakMb);
-                std::snprintf(ratio, sizeof ratio, "%.2f", r.RenderSeconds() / r.povrayTrace);
-            }
-            std::printf("| %zu | %s | %d | %.2f | %.0f | %.2f | %.3f | %.3f | %.1f | %s | %s |\n",
-                        n, r.format.c_str(), threads, r.process.seconds, r.process.peakMb, parse,
-                        setup, r.RenderSeconds() - setup,
-                        r.stats.value("field_evaluations_per_ray", 0.0), pov, ratio);
-            std::fflush(stdout);
-            json["runs"].push_back(
-                {{"points", n},
-                 {"scene_file", r.format},
-                 {"threads", threads},
-                 {"process_seconds", r.process.seconds},
-                 {"peak_resident_mb", r.process.peakMb},
-                 {"seconds_parse", parse},
-                 {"seconds_setup", setup},
-                 {"seconds_render", r.RenderSeconds() - setup},
-                 {"rays", r.stats.value("rays", 0)},
-                 {"field_evaluations_per_ray", r.stats.value("field_evaluations_per_ray", 0.0)},
-                 {"povray_trace_seconds", r.povrayTrace},
-                 {"povray_process_seconds", r.povraySeconds},
-                 {"povray_peak_mb", r.povrayPeakMb},
-                 {"povray_command", threads == 2 ? povCommand : ""}});
-            rows.push_back(r);
-        }
+// POV-Ray's render of a scene file, when asked for: its trace time, process time and peak.
+struct PovrayRun {
+    double trace = 0, seconds = 0, peakMb = 0;
+    std::string command;
+};
+
+PovrayRun RunPovray(const std::string& dir, const std::string& scene, size_t n, int size) {
+    PovrayRun out;
+    const Scene s = LoadScene(scene);
+    const std::string pov = dir + "/points-" + std::to_string(n) + ".pov";
+    std::ofstream(pov) << ExportPovRay(s, size, size);
+    const std::string log = pov + ".log";
+    const std::vector<std::string> argv = {"povray",
+                                           "+I" + pov,
+                                           "+O" + dir + "/povray.png",
+                                           "+W" + std::to_string(size),
+                                           "+H" + std::to_string(size),
+                                           "-D",
+                                           "-A",
+                                           "+WT2"};
+    for (const auto& a : argv) out.command += (out.command.empty() ? "" : " ") + a;
+    const ProcessRun p = RunProcess(argv, log);
+    if (p.exitCode != 0) throw std::runtime_error("povray failed (see " + log + ")");
+    out.trace = PovrayTraceSeconds(log);
+    out.seconds = p.seconds;
+    out.peakMb = p.peakMb;
+    return out;
+}
+
+// `blobtex render` on the scene file, the best of opt.rounds runs. The machine is shared: the
+// fastest of a few runs is the least disturbed one — the fastest process for the wall time,
+// the fastest render for its statistics.
+Row MeasureRender(const ScaleOptions& opt, const std::string& dir, const std::string& scene,
+                  size_t n, bool bulk, int threads) {
+    const std::string stats = dir + "/stats.json", log = dir + "/render.log";
+    const std::vector<std::string> argv = {SelfPath(),
+                                           "render",
+                                           scene,
+                                           "-o",
+                                           dir + "/render.png",
+                                           "--threads",
+                                           std::to_string(threads),
+                                           "--width",
+                                           std::to_string(opt.size),
+                                           "--height",
+                                           std::to_string(opt.size),
+                                           "--spp",
+                                           "1",
+                                           "--mapping",
+                                           "none",
+                                           "-q",
+                                           "--stats",
+                                           stats};
+    Row r;
+    r.n = n;
+    r.format = bulk ? "bulk .xyz" : "YAML";
+    r.threads = threads;
+    for (int round = 0; round < opt.rounds; ++round) {
+        const ProcessRun run = RunProcess(argv, log);
+        if (run.exitCode != 0) throw std::runtime_error("blobtex render failed (see " + log + ")");
+        if (round == 0 || run.seconds < r.process.seconds) r.process = run;
+        std::ifstream in(stats);
+        const nlohmann::json s = nlohmann::json::parse(in);
+        if (round == 0 || s.value("seconds_total", 0.0) < r.RenderSeconds()) r.stats = s;
     }
-    // The targets, as ratios and figures measured in this run.
+    return r;
+}
+
+void PrintRow(const Row& r, const std::string& povCommand, nlohmann::ordered_json& json) {
+    const double parse = r.stats.value("seconds_parse", 0.0),
+                 setup = r.stats.value("seconds_setup", 0.0);
+    char pov[96] = "—", ratio[32] = "—";
+    if (r.povrayTrace > 0) {
+        std::snprintf(pov, sizeof pov, "%.3f (%.0f)", r.povrayTrace, r.povrayPeakMb);
+        std::snprintf(ratio, sizeof ratio, "%.2f", r.RenderSeconds() / r.povrayTrace);
+    }
+    std::printf("| %zu | %s | %d | %.2f | %.0f | %.2f | %.3f | %.3f | %.1f | %s | %s |\n", r.n,
+                r.format.c_str(), r.threads, r.process.seconds, r.process.peakMb, parse, setup,
+                r.RenderSeconds() - setup, r.stats.value("field_evaluations_per_ray", 0.0), pov,
+                ratio);
+    std::fflush(stdout);
+    json["runs"].push_back(
+        {{"points", r.n},
+         {"scene_file", r.format},
+         {"threads", r.threads},
+         {"process_seconds", r.process.seconds},
+         {"peak_resident_mb", r.process.peakMb},
+         {"seconds_parse", parse},
+         {"seconds_setup", setup},
+         {"seconds_render", r.RenderSeconds() - setup},
+         {"rays", r.stats.value("rays", 0)},
+         {"field_evaluations_per_ray", r.stats.value("field_evaluations_per_ray", 0.0)},
+         {"povray_trace_seconds", r.povrayTrace},
+         {"povray_process_seconds", r.povraySeconds},
+         {"povray_peak_mb", r.povrayPeakMb},
+         {"povray_command", povCommand}});
+}
+
+// The targets, as ratios and figures measured in this run.
+std::vector<std::string> TargetNotes(const std::vector<Row>& rows) {
     std::vector<std::string> notes;
     char buf[320];
     const auto find = [&](size_t n, int threads) -> const Row* {
@@ -294,6 +288,37 @@ void Run(const ScaleOptions& opt) {
                           r.povraySeconds);
             notes.push_back(buf);
         }
+    return notes;
+}
+
+void Run(const ScaleOptions& opt) {
+    const std::string dir = (std::filesystem::temp_directory_path() / "blobtex-scale").string();
+    std::filesystem::create_directories(dir);
+    std::printf(
+        "| points | scene file | threads | process s | peak MB | parse s | set-up s | render s | "
+        "evaluations/ray | POV-Ray trace s (peak MB) | blobtex render / POV-Ray trace |\n"
+        "|---|---|---|---|---|---|---|---|---|---|---|\n");
+    std::vector<Row> rows;
+    nlohmann::ordered_json json;
+    json["size"] = opt.size;
+    for (size_t n : {size_t(1000), size_t(10000), size_t(100000), size_t(1000000)}) {
+        if (n > opt.maxCount) break;
+        const bool bulk = n >= 1000000;
+        const std::string scene = WriteScaleScene(dir, n, bulk);
+        const PovrayRun pov =
+            opt.povray && !bulk ? RunPovray(dir, scene, n, opt.size) : PovrayRun{};
+        for (int threads : {1, 2}) {
+            Row r = MeasureRender(opt, dir, scene, n, bulk, threads);
+            if (threads == 2) {  // POV-Ray ran on two threads
+                r.povrayTrace = pov.trace;
+                r.povraySeconds = pov.seconds;
+                r.povrayPeakMb = pov.peakMb;
+            }
+            PrintRow(r, threads == 2 ? pov.command : "", json);
+            rows.push_back(r);
+        }
+    }
+    const std::vector<std::string> notes = TargetNotes(rows);
     std::printf("\n");
     for (const std::string& n : notes) std::printf("- %s\n", n.c_str());
     std::printf("\nScenes and logs: %s\n", dir.c_str());
