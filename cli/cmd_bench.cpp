@@ -66,25 +66,19 @@ double RunPovray(const Scene& scene, int size, int threads, const std::string& d
     return PovrayTraceSeconds(log);
 }
 
-void Run(const BenchOptions& opt) {
-    struct Case {
-        std::string name;
-        Scene scene;
-        int sphereSize;  // sphere tracing with a global bound is slow on many primitives
-    };
-    std::vector<Case> cases;
-    cases.push_back({"a-default", LoadExample(DefaultExampleName), opt.size});
-    cases.push_back({"b-points-1000", RandomPointsScene(1000, 0.4, 1), 32});
-    cases.push_back({"c-points-100000", RandomPointsScene(100000, 0.4, 1), 8});
-    const std::string dir = (std::filesystem::temp_directory_path() / "blobtex-bench").string();
-    std::filesystem::create_directories(dir);
+struct BenchCase {
+    std::string name;
+    Scene scene;
+    int sphereSize;  // sphere tracing with a global bound is slow on many primitives
+};
 
+// The results so far: the table rows as they are printed, the JSON and the notes.
+struct BenchReport {
     std::vector<Row> rows;
     nlohmann::ordered_json json;
-    std::printf(
-        "| scene | renderer | image | seconds | rays/s | field evaluations per ray "
-        "|\n|---|---|---|---|---|---|\n");
-    auto print = [&](const Row& r) {
+    std::vector<std::string> notes;
+
+    void Print(const Row& r) {
         const double raysPerSecond = r.seconds > 0 ? r.stats.Rays() / r.seconds : 0;
         if (r.stats.Rays() == 0) {  // a peer: only its time is known
             std::printf("| %s | %s | %dx%d | %.3f | — | — |\n", r.scene.c_str(), r.config.c_str(),
@@ -104,64 +98,78 @@ void Run(const BenchOptions& opt) {
                                 {"rays_per_second", raysPerSecond},
                                 {"field_evaluations_per_ray", r.stats.FieldEvaluationsPerRay()}});
         rows.push_back(r);
-    };
-    std::vector<std::string> notes;
-    for (Case& c : cases) {
-        const Row seg1 = RunOurs(c.name, c.scene, opt.size, Intersector::Segment, 1);
-        print(seg1);
-        const Row seg2 = RunOurs(c.name, c.scene, opt.size, Intersector::Segment, 2);
-        print(seg2);
-        const Row sph = RunOurs(c.name, c.scene, c.sphereSize, Intersector::Sphere, 1);
-        print(sph);
-        const Row poly1 = RunOurs(c.name, c.scene, opt.size, Intersector::Polynomial, 1);
-        print(poly1);
-        const Row poly2 = RunOurs(c.name, c.scene, opt.size, Intersector::Polynomial, 2);
-        print(poly2);
-        char buf[256];
-        std::snprintf(buf, sizeof buf,
-                      "%s: segment tracing needs %.1fx fewer field evaluations per ray than sphere "
-                      "tracing; 2 threads are %.2fx faster than 1",
-                      c.name.c_str(),
-                      sph.stats.FieldEvaluationsPerRay() / seg1.stats.FieldEvaluationsPerRay(),
-                      seg1.seconds / seg2.seconds);
-        notes.push_back(buf);
-        if (opt.povray) {
-            for (int threads : {1, 2}) {
-                std::string command;
-                const double trace = RunPovray(c.scene, opt.size, threads, dir, c.name, &command);
-                Row pov{c.name,
-                        "POV-Ray 3.7 trace time, " + std::to_string(threads) + " thread" +
-                            (threads > 1 ? "s" : ""),
-                        opt.size,
-                        opt.size,
-                        trace,
-                        {}};
-                print(pov);
-                const double seg = threads == 1 ? seg1.seconds : seg2.seconds;
-                const double poly = threads == 1 ? poly1.seconds : poly2.seconds;
-                std::snprintf(buf, sizeof buf,
-                              "%s: blobtex/POV-Ray time with %d thread(s): segment %.2f, "
-                              "polynomial %.2f (`%s`)",
-                              c.name.c_str(), threads, seg / trace, poly / trace, command.c_str());
-                notes.push_back(buf);
-            }
-        }
     }
+};
+
+// One scene: segment and polynomial on 1 and 2 threads, sphere on 1, POV-Ray when asked.
+void RunCase(const BenchOptions& opt, const BenchCase& c, const std::string& dir,
+             BenchReport& report) {
+    const Row seg1 = RunOurs(c.name, c.scene, opt.size, Intersector::Segment, 1);
+    report.Print(seg1);
+    const Row seg2 = RunOurs(c.name, c.scene, opt.size, Intersector::Segment, 2);
+    report.Print(seg2);
+    const Row sph = RunOurs(c.name, c.scene, c.sphereSize, Intersector::Sphere, 1);
+    report.Print(sph);
+    const Row poly1 = RunOurs(c.name, c.scene, opt.size, Intersector::Polynomial, 1);
+    report.Print(poly1);
+    const Row poly2 = RunOurs(c.name, c.scene, opt.size, Intersector::Polynomial, 2);
+    report.Print(poly2);
+    char buf[256];
+    std::snprintf(buf, sizeof buf,
+                  "%s: segment tracing needs %.1fx fewer field evaluations per ray than sphere "
+                  "tracing; 2 threads are %.2fx faster than 1",
+                  c.name.c_str(),
+                  sph.stats.FieldEvaluationsPerRay() / seg1.stats.FieldEvaluationsPerRay(),
+                  seg1.seconds / seg2.seconds);
+    report.notes.push_back(buf);
+    if (!opt.povray) return;
+    for (int threads : {1, 2}) {
+        std::string command;
+        const double trace = RunPovray(c.scene, opt.size, threads, dir, c.name, &command);
+        report.Print({c.name,
+                      "POV-Ray 3.7 trace time, " + std::to_string(threads) + " thread" +
+                          (threads > 1 ? "s" : ""),
+                      opt.size,
+                      opt.size,
+                      trace,
+                      {}});
+        const double seg = threads == 1 ? seg1.seconds : seg2.seconds;
+        const double poly = threads == 1 ? poly1.seconds : poly2.seconds;
+        std::snprintf(buf, sizeof buf,
+                      "%s: blobtex/POV-Ray time with %d thread(s): segment %.2f, polynomial %.2f "
+                      "(`%s`)",
+                      c.name.c_str(), threads, seg / trace, poly / trace, command.c_str());
+        report.notes.push_back(buf);
+    }
+}
+
+void Run(const BenchOptions& opt) {
+    std::vector<BenchCase> cases;  // scenes move, they do not copy
+    cases.push_back({"a-default", LoadExample(DefaultExampleName), opt.size});
+    cases.push_back({"b-points-1000", RandomPointsScene(1000, 0.4, 1), 32});
+    cases.push_back({"c-points-100000", RandomPointsScene(100000, 0.4, 1), 8});
+    const std::string dir = (std::filesystem::temp_directory_path() / "blobtex-bench").string();
+    std::filesystem::create_directories(dir);
+    BenchReport report;
+    std::printf(
+        "| scene | renderer | image | seconds | rays/s | field evaluations per ray "
+        "|\n|---|---|---|---|---|---|\n");
+    for (const BenchCase& c : cases) RunCase(opt, c, dir, report);
     // Cost per ray from 1 000 to 100 000 primitives at a fixed density.
     const size_t perCase = opt.povray ? 7 : 5;
-    const Row& b = rows[perCase];
-    const Row& c = rows[2 * perCase];
+    const Row& b = report.rows[perCase];
+    const Row& c = report.rows[2 * perCase];
     char buf[256];
     std::snprintf(buf, sizeof buf,
                   "1 000 → 100 000 points: time per ray grows %.2fx, field evaluations per ray "
                   "%.2fx (segment, 1 thread)",
                   (c.seconds / c.stats.Rays()) / (b.seconds / b.stats.Rays()),
                   c.stats.FieldEvaluationsPerRay() / b.stats.FieldEvaluationsPerRay());
-    notes.push_back(buf);
+    report.notes.push_back(buf);
     std::printf("\n");
-    for (const std::string& n : notes) std::printf("- %s\n", n.c_str());
-    json["notes"] = notes;
-    if (!opt.json.empty()) WriteFileAtomically(opt.json, json.dump(2) + "\n");
+    for (const std::string& n : report.notes) std::printf("- %s\n", n.c_str());
+    report.json["notes"] = report.notes;
+    if (!opt.json.empty()) WriteFileAtomically(opt.json, report.json.dump(2) + "\n");
 }
 
 }  // namespace

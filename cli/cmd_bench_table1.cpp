@@ -40,50 +40,17 @@ constexpr Method Methods[] = {
 
 const char* MetOrMissed(bool met) { return met ? "met" : "missed"; }
 
-void Run(const Table1Options& opt) {
-    // fig7a carries the model, the texture and the global cylinder; the mapping is set per row.
-    const Scene scene = LoadExample("fig7a");
-    RenderSettings base;
-    base.width = opt.width > 0 ? opt.width : scene.image.width;
-    base.height = opt.height > 0 ? opt.height : scene.image.height;
-    base.spp = opt.spp > 0 ? opt.spp : scene.image.spp;
-    base.threads = opt.threads;
-    base.trajectory = opt.mapping.trajectory;
-    base.auxiliaryWeight = opt.mapping.auxiliaryWeight;
-    constexpr size_t Count = std::size(Methods);
-    RenderStats best[Count];
-    for (int round = 0; round < opt.rounds; ++round) {
-        for (size_t i = 0; i < Count; ++i) {
-            RenderSettings s = base;
-            s.mapping = Methods[i].mode;
-            const RenderResult r = Render(scene, s);
-            if (round == 0 || r.stats.secondsTotal < best[i].secondsTotal) best[i] = r.stats;
-        }
-    }
-    const bool euler = base.trajectory.integrator == TrajectoryIntegrator::Euler;
-    char integrator[64];
-    if (euler)
-        std::snprintf(integrator, sizeof integrator, "Euler, δ = %g", base.trajectory.eulerStep);
-    else
-        std::snprintf(integrator, sizeof integrator, "Dormand-Prince 5(4)");
-    std::printf("Table 1, Figure 7's model: %dx%d, %d spp, %d thread(s), %s, fastest of %d\n\n",
-                base.width, base.height, base.spp, base.threads, integrator, opt.rounds);
+constexpr size_t MethodCount = std::size(Methods);
+
+// One row per method with the paper's figures beside it, in the table and the JSON.
+void PrintMethods(const RenderStats (&best)[MethodCount], nlohmann::ordered_json& json) {
     std::printf(
         "| method | seconds | t_texturing | t_texturing/t_rendering | t_textures/t_notextures | "
         "trajectories | mean steps | paper (figure: t_tex/t_rend, t_tex/t_notex) |\n"
         "|---|---|---|---|---|---|---|---|\n");
     const double none = best[0].secondsThreads;
-    nlohmann::ordered_json json;
-    json["scene"] = "fig7a (mapping per method)";
-    json["width"] = base.width;
-    json["height"] = base.height;
-    json["spp"] = base.spp;
-    json["threads"] = base.threads;
-    json["integrator"] = euler ? "euler" : "rk45";
-    if (euler) json["euler_step"] = base.trajectory.eulerStep;
-    json["rounds"] = opt.rounds;
     json["methods"] = nlohmann::ordered_json::array();
-    for (size_t i = 0; i < Count; ++i) {
+    for (size_t i = 0; i < MethodCount; ++i) {
         const RenderStats& st = best[i];
         const MappingCounters& m = st.mapping;
         const Method& method = Methods[i];
@@ -108,6 +75,11 @@ void Run(const Table1Options& opt) {
                                    {"closed_form", m.closedForm},
                                    {"fallbacks", m.fallbacks}});
     }
+}
+
+// The paper's claims as targets, measured in this run.
+void PrintTargets(const RenderStats (&best)[MethodCount], bool euler) {
+    const double none = best[0].secondsThreads;
     const double field = best[2].secondsTexturing, perPrimitive = best[3].secondsTexturing,
                  global = best[4].secondsTexturing;
     const bool ordered = global > perPrimitive && perPrimitive > field;
@@ -123,6 +95,46 @@ void Run(const Table1Options& opt) {
         "- t_rendering is the render's time in its tiles (summed over threads), t_texturing the "
         "part of it in mappings and look-ups; both ratios use them. seconds: the whole render's "
         "wall time, set-up included\n");
+}
+
+void Run(const Table1Options& opt) {
+    // fig7a carries the model, the texture and the global cylinder; the mapping is set per row.
+    const Scene scene = LoadExample("fig7a");
+    RenderSettings base;
+    base.width = opt.width > 0 ? opt.width : scene.image.width;
+    base.height = opt.height > 0 ? opt.height : scene.image.height;
+    base.spp = opt.spp > 0 ? opt.spp : scene.image.spp;
+    base.threads = opt.threads;
+    base.trajectory = opt.mapping.trajectory;
+    base.auxiliaryWeight = opt.mapping.auxiliaryWeight;
+    RenderStats best[MethodCount];
+    for (int round = 0; round < opt.rounds; ++round) {
+        for (size_t i = 0; i < MethodCount; ++i) {
+            RenderSettings s = base;
+            s.mapping = Methods[i].mode;
+            const RenderResult r = Render(scene, s);
+            if (round == 0 || r.stats.secondsTotal < best[i].secondsTotal) best[i] = r.stats;
+        }
+    }
+    const bool euler = base.trajectory.integrator == TrajectoryIntegrator::Euler;
+    char integrator[64];
+    if (euler)
+        std::snprintf(integrator, sizeof integrator, "Euler, δ = %g", base.trajectory.eulerStep);
+    else
+        std::snprintf(integrator, sizeof integrator, "Dormand-Prince 5(4)");
+    std::printf("Table 1, Figure 7's model: %dx%d, %d spp, %d thread(s), %s, fastest of %d\n\n",
+                base.width, base.height, base.spp, base.threads, integrator, opt.rounds);
+    nlohmann::ordered_json json;
+    json["scene"] = "fig7a (mapping per method)";
+    json["width"] = base.width;
+    json["height"] = base.height;
+    json["spp"] = base.spp;
+    json["threads"] = base.threads;
+    json["integrator"] = euler ? "euler" : "rk45";
+    if (euler) json["euler_step"] = base.trajectory.eulerStep;
+    json["rounds"] = opt.rounds;
+    PrintMethods(best, json);
+    PrintTargets(best, euler);
     if (!opt.json.empty()) WriteFileAtomically(opt.json, json.dump(2) + "\n");
 }
 
