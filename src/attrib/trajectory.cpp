@@ -8,8 +8,8 @@
 #include <unordered_map>
 
 #include "blobtex/blobtree/primitive.h"
-#include "blobtex/math/dormand_prince.h"
 #include "blobtex/math/event_location.h"
+#include "blobtex/math/ode_driver.h"
 
 namespace blobtex {
 
@@ -343,174 +343,91 @@ std::vector<PrimitiveContext> BuildPrimitiveContexts(const Node& root, double is
 
 namespace {
 
-// One eq.-7 trace in S's space: the state of the path and the two integrators over it.
-class SkeletonSurfaceTrace {
+// Eq. 7 as a problem for the path driver (math/ode_driver.h): the direction -V/|V| in S's
+// space, C's and its partners' support boundaries to aim at and split at, and the event
+// dist_C = R_C with the exact early exit.
+class SkeletonSurfaceProblem {
   public:
-    SkeletonSurfaceTrace(const PrimitiveContext& ctx, const BlendSpace& space,
-                         const TrajectorySettings& settings, std::vector<Vec3>* path,
-                         const Vec3& p0, const Vec3& f0, double k0)
+    SkeletonSurfaceProblem(const PrimitiveContext& ctx, const BlendSpace& space,
+                           std::vector<Vec3>* path, double k0, int exitEvery)
         : ctx_(ctx),
           space_(space),
-          settings_(settings),
           path_(path),
           R_(ctx.primitive->GetSkeleton().MaxSupportRadius()),
-          slack_(1e-3 * R_),
-          startLocal_(space.ToPrimitive(p0)),
-          p_(p0),
-          f_(f0),
-          k_(k0) {
-        r_.endLocal = startLocal_;
+          k_(k0),
+          exitEvery_(exitEvery) {}
+
+    Vec3 Direction(const Vec3& x) { return space_.Direction(x, &lastK_); }
+    double DistanceAhead(const Vec3& p, const Vec3& f) const {
+        return space_.DistanceToNextBoundary(p, f);
+    }
+    template <class Curve>
+    double FirstKink(const Vec3& a, const Vec3& b, const Curve& curve) const {
+        return space_.FirstSupportCrossing(a, b, curve);
     }
 
-    TrajectoryResult Run() {
-        return settings_.integrator == TrajectoryIntegrator::Euler ? RunEuler()
-                                                                   : RunDormandPrince();
-    }
-
-  private:
-    TrajectoryResult Fallback() {
-        r_.status = TrajectoryStatus::Fallback;  // radial projection from the start
-        r_.endLocal = startLocal_;
-        return r_;
-    }
-
-    // After a step p → p1 of length stepLength along curve(t), t ∈ [0, 1] (the integrator's
-    // dense output), with exact(t) the point at t computed afresh by a shorter step: end on
-    // the event dist_C = R_C, fall back if f_C rose (the path turned inward), or end early
-    // where the rest of the path is straight (the exact early exit). True when done.
-    // The event is located on the curve. C's field is only C¹ there, which spoils the dense
-    // output of a step across it, so the point is computed exactly — unless the event lies
-    // within `slack_` of the step's end: the part beyond is then too short to matter (the
-    // error grows as its length squared). Support crossings use the same slack.
+    // After a step: end on the event dist_C = R_C, fall back if f_C rose (the path turned
+    // inward), or end early where the rest of the path is straight (the exact early exit).
+    // The event is located on the step's dense output. C's field is only C¹ there, which
+    // spoils the dense output of a step across it, so the point is computed exactly — unless
+    // the event lies within `Slack()` of the step's end: the part beyond is then too short to
+    // matter (the error grows as its length squared).
     template <class Curve, class Exact>
-    bool Advance(const Vec3& p1, const Vec3& f1, double k1, const Curve& curve, const Exact& exact,
-                 double stepLength) {
-        ++r_.steps;
-        const double e1 = space_.Event(p1);
+    bool Accept(const OdeStep<Curve, Exact>& step) {
+        const double k1 = lastK_;  // the direction was last taken at the step's end
+        const double e1 = space_.Event(step.end);
         if (e1 >= 0) {
-            const double t = LocateEvent(space_.Event(curve(0)), e1, 1e-10 * R_,
-                                         [&](double s) { return space_.Event(curve(s)); });
-            const bool close = (1 - t) * stepLength <= slack_;
+            const double t = LocateEvent(space_.Event(step.curve(0)), e1, 1e-10 * R_,
+                                         [&](double s) { return space_.Event(step.curve(s)); });
+            const bool close = (1 - t) * step.length <= Slack();
             // The point is within the curve's error of the event, where the path runs
             // radially out of C (k → 0, V → ∇f_C): finish on dist_C = R_C radially, which
             // leaves C's (u, v) unchanged.
-            const Vec3 endS = close ? curve(t) : exact(t), endC = space_.ToPrimitive(endS);
+            const Vec3 endS = close ? step.curve(t) : step.exact(t),
+                       endC = space_.ToPrimitive(endS);
             const SkeletonQuery q = ctx_.primitive->GetSkeleton().Closest(endC);
-            r_.status = TrajectoryStatus::Converged;
-            r_.endLocal = q.distance > 0
-                              ? q.closest + (q.supportRadius / q.distance) * (endC - q.closest)
-                              : endC;
-            if (path_) path_->push_back(ctx_.blendToPrimitive.empty() ? r_.endLocal : endS);
+            status_ = TrajectoryStatus::Converged;
+            endLocal_ = q.distance > 0
+                            ? q.closest + (q.supportRadius / q.distance) * (endC - q.closest)
+                            : endC;
+            if (path_) path_->push_back(ctx_.blendToPrimitive.empty() ? endLocal_ : endS);
             return true;
         }
         if (k1 > k_ + 1e-9) {
-            Fallback();
+            status_ = TrajectoryStatus::Fallback;
             return true;
         }
-        p_ = p1;
-        f_ = f1;
         k_ = k1;
-        if (path_) path_->push_back(p_);
+        if (path_) path_->push_back(step.end);
         // Every `exitEvery_`-th step tests the early exit. Testing later loses nothing: once
         // the radial path from a point misses the partners, so does that from every later
         // point of it.
         if (++sinceExitTest_ >= exitEvery_) {
             sinceExitTest_ = 0;
-            if (space_.StraightFrom(p_)) {
-                r_.status = TrajectoryStatus::Converged;
-                r_.endLocal = space_.ToPrimitive(p_);
+            if (space_.StraightFrom(step.end)) {
+                status_ = TrajectoryStatus::Converged;
+                endLocal_ = space_.ToPrimitive(step.end);
                 return true;
             }
         }
         return false;
     }
 
-    TrajectoryResult RunEuler() {
-        const double delta = settings_.eulerStep;
-        // Euler's tiny steps test the early exit once per 0.02 R of path (a test costs about
-        // a step).
-        exitEvery_ = std::clamp(static_cast<int>(0.02 * R_ / delta), 1, 1000);
-        const int maxSteps = std::max(settings_.maxSteps,
-                                      static_cast<int>(settings_.maxLengthScale * R_ / delta) + 1);
-        while (r_.steps < maxSteps) {
-            if (f_ == Vec3(0)) return Fallback();  // stalled: V vanishes
-            const Vec3 p1 = p_ + delta * f_;
-            double kNew;
-            const Vec3 f1 = space_.Direction(p1, &kNew);
-            const Vec3 p0 = p_, f0 = f_;
-            const auto line = [&](double t) { return p0 + (t * delta) * f0; };
-            if (Advance(p1, f1, kNew, line, line, delta)) return r_;
-        }
-        return Fallback();
-    }
+    double Slack() const { return 1e-3 * R_; }
+    TrajectoryStatus Status() const { return status_; }
+    const Vec3& EndLocal() const { return endLocal_; }
 
-    TrajectoryResult RunDormandPrince() {
-        const double tol = settings_.toleranceScale * R_, hMax = settings_.maxStepScale * R_;
-        double h = 0.5 * hMax, length = 0;
-        double lastK = 0;  // c_C f_C at the last point the direction was taken
-        const auto direction = [&](const Vec3& x) { return space_.Direction(x, &lastK); };
-        while (r_.steps < settings_.maxSteps) {
-            if (f_ == Vec3(0)) return Fallback();  // stalled: V vanishes
-            if (length > settings_.maxLengthScale * R_) return Fallback();
-            // h is the error-controlled step; a boundary predicted closer shortens this step.
-            const double ahead = space_.DistanceToNextBoundary(p_, f_);
-            const bool aimed = ahead < h;
-            const double len = aimed ? ahead * (1 + 1e-3) + 1e-6 * R_ : h;  // just past it
-            const DormandPrinceStep<Vec3> step = TakeDormandPrinceStep(direction, p_, f_, len);
-            const double endK = lastK;  // the step's last evaluation is at its end
-            const double err = glm::length(step.error);
-            if (!(err <= tol) && len > 1e-9 * R_) {
-                h = len * std::clamp(0.9 * std::pow(tol / std::max(err, 1e-300), 0.2), 0.2, 0.9);
-                continue;
-            }
-            const Vec3 p0 = p_, f0 = f_;
-            const auto exact = [&](double h0) {
-                return [&, h0](double t) {
-                    return TakeDormandPrinceStep(direction, p0, f0, t * h0).end;
-                };
-            };
-            // A step that crosses a partner's support boundary well before its end is taken
-            // again, ending there: the field is only C¹ on the boundary, so the stages beyond
-            // it spoil the step (and its dense output) by more than the error estimate shows;
-            // the next step starts smooth on the other side.
-            const double cross = len > slack_
-                                     ? space_.FirstSupportCrossing(
-                                           p_, step.end, [&](double t) { return step.At(t); })
-                                     : 1;
-            if (cross < 1 && (1 - cross) * len > slack_) {
-                const double partLength = cross * len;
-                const DormandPrinceStep<Vec3> part =
-                    TakeDormandPrinceStep(direction, p_, f_, partLength);
-                const double partK = lastK;
-                if (Advance(
-                        part.end, part.endSlope, partK, [&](double t) { return part.At(t); },
-                        exact(partLength), partLength))
-                    return r_;
-                length += partLength;
-                continue;  // h stays: the step was accurate, it only met a kink
-            }
-            if (Advance(
-                    step.end, step.endSlope, endK, [&](double t) { return step.At(t); }, exact(len),
-                    len))
-                return r_;
-            length += len;
-            if (!aimed)
-                h = std::min(hMax, h * std::clamp(0.9 * std::pow(tol / std::max(err, 1e-300), 0.2),
-                                                  1.0, 5.0));
-        }
-        return Fallback();
-    }
-
+  private:
     const PrimitiveContext& ctx_;
     const BlendSpace& space_;
-    const TrajectorySettings& settings_;
     std::vector<Vec3>* path_;
-    const double R_, slack_;
-    const Vec3 startLocal_;
-    TrajectoryResult r_;
-    Vec3 p_, f_;  // the current point and direction
-    double k_;    // c_C f_C there
-    int exitEvery_ = 1, sinceExitTest_ = 0;
+    const double R_;
+    double k_;          // c_C f_C at the current point
+    double lastK_ = 0;  // at the last point the direction was taken
+    const int exitEvery_;
+    int sinceExitTest_ = 0;
+    TrajectoryStatus status_ = TrajectoryStatus::Fallback;
+    Vec3 endLocal_{0};
 };
 
 }  // namespace
@@ -531,7 +448,33 @@ TrajectoryResult TraceToSkeletonSurface(const PrimitiveContext& ctx, const Vec3&
     // inside its support and the cull cannot succeed. Otherwise try the cull (closed form).
     const bool insidePartner = std::abs(others0) > 0;  // false when unknown (NaN)
     if (!insidePartner && space.StraightFrom(p)) return r;
-    return SkeletonSurfaceTrace(ctx, space, settings, path, p, f0, k0).Run();
+
+    const double R = ctx.primitive->GetSkeleton().MaxSupportRadius();
+    OdeSettings ode;
+    ode.method = settings.integrator == TrajectoryIntegrator::Euler ? OdeMethod::Euler
+                                                                    : OdeMethod::DormandPrince;
+    ode.eulerStep = settings.eulerStep;
+    ode.tolerance = settings.toleranceScale * R;
+    ode.maxStep = settings.maxStepScale * R;
+    ode.maxSteps = settings.maxSteps;
+    ode.maxLength = settings.maxLengthScale * R;
+    ode.scale = R;
+    // Euler's tiny steps test the early exit once per 0.02 R of path (a test costs about a
+    // step); Dormand–Prince's after every step.
+    const int exitEvery = ode.method == OdeMethod::Euler
+                              ? std::clamp(static_cast<int>(0.02 * R / settings.eulerStep), 1, 1000)
+                              : 1;
+    SkeletonSurfaceProblem problem(ctx, space, path, k0, exitEvery);
+    ode.kinkSlack = problem.Slack();  // support crossings use the event's slack
+    const OdeResult run = IntegratePath(problem, p, f0, ode);
+    r.steps = run.steps;
+    if (run.end == OdeEnd::Done && problem.Status() == TrajectoryStatus::Converged) {
+        r.status = TrajectoryStatus::Converged;
+        r.endLocal = problem.EndLocal();
+    } else {
+        r.status = TrajectoryStatus::Fallback;  // radial projection from the start
+    }
+    return r;
 }
 
 }  // namespace blobtex
