@@ -181,7 +181,9 @@ TEST_P(MalformedScene, ExitsTwoWithFileLineColumn) {
     const std::string path = test::WriteFile(dir, "scene.yaml", s.text);
     const test::CommandResult r = test::RunBlobtex("check '" + path + "'");
     EXPECT_EQ(r.exitCode, 2) << r.err;
-    EXPECT_LT(r.seconds, 1.0);
+    // A guard against work before the error (an alias bomb expanding, a huge image being
+    // allocated), not a speed measurement: a sanitized build on a loaded machine takes ~1 s.
+    EXPECT_LT(r.seconds, 20.0);
     EXPECT_TRUE(r.out.empty()) << r.out;
     // Exactly one line.
     ASSERT_FALSE(r.err.empty());
