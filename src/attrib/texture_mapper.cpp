@@ -178,7 +178,7 @@ PrimitiveMapping TextureMapper::Map(const PrimitiveWeight& w, const Vec3& pWorld
     PrimitiveMapping m = MapUv(e, w, pWorld);
     // The path's end on C's L = 0 surface (r = R): radially from p.
     const SkeletonQuery q = w.primitive->GetSkeleton().Closest(m.end);
-    if (q.distance > 0) m.end = q.closest + (q.supportRadius / q.distance) * (m.end - q.closest);
+    m.end = OntoSupportBoundary(q, m.end);
     return m;
 }
 

@@ -252,7 +252,7 @@ class BlendSpace {
         const Vec3 pC = ToPrimitive(pS);
         const SkeletonQuery q = Closest(pC);
         if (!(q.distance > 0)) return false;
-        Vec3 end = q.closest + (q.supportRadius / q.distance) * (pC - q.closest);
+        Vec3 end = OntoSupportBoundary(q, pC);
         // Back to S's space: affine maps keep the path a segment.
         end = ctx_.blendFromPrimitive.Apply(end);
         return ctx_.cull->Misses(pS, end, ignored_);
@@ -387,9 +387,7 @@ class SkeletonSurfaceProblem {
                        endC = space_.ToPrimitive(endS);
             const SkeletonQuery q = ctx_.primitive->GetSkeleton().Closest(endC);
             status_ = TrajectoryStatus::Converged;
-            endLocal_ = q.distance > 0
-                            ? q.closest + (q.supportRadius / q.distance) * (endC - q.closest)
-                            : endC;
+            endLocal_ = OntoSupportBoundary(q, endC);
             if (path_) path_->push_back(ctx_.blendToPrimitive.empty() ? endLocal_ : endS);
             return true;
         }

@@ -8,23 +8,31 @@
 
 namespace blobtex {
 
-void WriteFileAtomically(const std::string& path, const std::string& contents) {
+void WriteAtomically(const std::string& path,
+                     const std::function<void(const std::string& temporaryPath)>& write) {
     const std::filesystem::path target(path);
     std::string name = ".";  // appends, not operator+ chains: g++ 12 warns falsely on those
-    name += target.filename().string();
+    name += target.stem().string();
     name += ".tmp";
     name += std::to_string(::getpid());
+    name += target.extension().string();
     const std::filesystem::path tmp = target.parent_path() / name;
-    {
+    try {
+        write(tmp.string());
+        std::filesystem::rename(tmp, target);
+    } catch (...) {
+        std::error_code ec;
+        std::filesystem::remove(tmp, ec);
+        throw;
+    }
+}
+
+void WriteFileAtomically(const std::string& path, const std::string& contents) {
+    WriteAtomically(path, [&](const std::string& tmp) {
         std::ofstream out(tmp, std::ios::binary);
         out << contents;
-        if (!out.flush()) {
-            std::error_code ec;
-            std::filesystem::remove(tmp, ec);
-            throw std::runtime_error("cannot write " + path);
-        }
-    }
-    std::filesystem::rename(tmp, target);
+        if (!out.flush()) throw std::runtime_error("cannot write " + path);
+    });
 }
 
 }  // namespace blobtex

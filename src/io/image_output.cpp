@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "blobtex/core/error.h"
+#include "blobtex/io/atomic_file.h"
 #include "blobtex/io/image.h"
 
 namespace blobtex {
@@ -50,26 +51,13 @@ void WriteImage(const std::string& path, int width, int height, const std::vecto
     const std::string ext = Extension(path);
     if (ext != ".png" && ext != ".exr")
         throw Error(FileLoc{path}, "unsupported image type '" + ext + "': expected .png or .exr");
-    // The temporary keeps the extension (libraries may look at it) and is unique per process.
-    const std::filesystem::path target(path);
-    std::string name = ".";  // appends, not operator+ chains: g++ 12 warns falsely on those
-    name += target.stem().string();
-    name += ".tmp";
-    name += std::to_string(::getpid());
-    name += ext;
-    const std::filesystem::path tmp = target.parent_path() / name;
-    try {
+    WriteAtomically(path, [&](const std::string& tmp) {
         if (ext == ".png") {
-            WritePng(tmp.string(), width, height, rgb);
+            WritePng(tmp, width, height, rgb);
         } else {
-            WriteExr(tmp.string(), width, height, rgb);
+            WriteExr(tmp, width, height, rgb);
         }
-        std::filesystem::rename(tmp, target);
-    } catch (...) {
-        std::error_code ec;
-        std::filesystem::remove(tmp, ec);
-        throw;
-    }
+    });
 }
 
 }  // namespace blobtex

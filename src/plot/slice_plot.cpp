@@ -196,8 +196,7 @@ class SlicePlotter {
         if (plain_) {
             const SkeletonQuery q = c_.GetSkeleton().Closest(path.back());
             if (q.distance > 0 && q.supportRadius - q.distance > 1e-9)
-                path.push_back(q.closest +
-                               (q.supportRadius / q.distance) * (path.back() - q.closest));
+                path.push_back(OntoSupportBoundary(q, path.back()));
         }
         st.straight += r.status == TrajectoryStatus::Straight;
         st.fallbacks += r.status == TrajectoryStatus::Fallback;

@@ -44,6 +44,13 @@ struct EnclosingShape {
     double radius = 0;
 };
 
+// The radial projection of p onto the primitive's L = 0 surface dist = R: the point where the
+// ray from p's closest skeleton point q through p meets it (p itself when p is on the
+// skeleton). Every parametrization maps p and its projection alike.
+inline Vec3 OntoSupportBoundary(const SkeletonQuery& q, const Vec3& p) {
+    return q.distance > 0 ? q.closest + (q.supportRadius / q.distance) * (p - q.closest) : p;
+}
+
 class Skeleton {
   public:
     virtual ~Skeleton() = default;
