@@ -34,15 +34,17 @@ nlohmann::ordered_json Describe(const CompiledField& field, const TextureMapper&
                                 const Vec3& p) {
     nlohmann::ordered_json out;
     std::vector<PrimitiveWeight> weights;
-    const FieldSample s = field.SampleWithShares(p, weights);  // F, ∇F and the eq.-3 weights in one pass
+    const FieldSample s =
+        field.SampleWithShares(p, weights);  // F, ∇F and the eq.-3 weights in one pass
     out["point"] = Json(p);
     out["field"] = s.value;
     out["gradient"] = Json(s.gradient);
     out["primitives"] = nlohmann::ordered_json::array();
+    std::vector<PrimitiveMapping> mappings;
     for (const PrimitiveWeight& w : weights) {
         nlohmann::ordered_json j = {{"name", w.primitive->Name()}, {"weight", w.weight}};
         if (mapper.Mode() != MappingMode::None) {
-            const PrimitiveMapping m = mapper.Map(w, p);
+            const PrimitiveMapping& m = mappings.emplace_back(mapper.Map(w, p));
             j["uv"] = nlohmann::ordered_json::array({m.uv.u, m.uv.v});
             j["method"] = MappingMethodName(m.method);
             j["steps"] = m.steps;
@@ -50,8 +52,10 @@ nlohmann::ordered_json Describe(const CompiledField& field, const TextureMapper&
         }
         out["primitives"].push_back(j);
     }
-    out["color"] =
-        weights.empty() ? nlohmann::ordered_json(nullptr) : Json(mapper.Color(weights, p));
+    // Coloured from the mappings just reported: each trajectory is traced once.
+    const Vec3 color = mapper.Mode() == MappingMode::None ? mapper.Color(weights, p)
+                                                          : mapper.Color(weights, mappings);
+    out["color"] = weights.empty() ? nlohmann::ordered_json(nullptr) : Json(color);
     return out;
 }
 

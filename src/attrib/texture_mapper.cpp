@@ -199,8 +199,11 @@ PrimitiveMapping TextureMapper::MapUv(const Entry& e, const PrimitiveWeight& w,
     return m;
 }
 
-Vec3 TextureMapper::Color(const std::vector<PrimitiveWeight>& weights, const Vec3& pWorld,
-                          MappingCounters* counters) const {
+// Eq. 3 over the primitives' colours, each textured one looked up at mappingOf(i), its
+// mapping (for ZonenscheinGlobal, mappingOf(0) is the model's one mapping).
+template <class MappingOf>
+Vec3 TextureMapper::BlendColors(const std::vector<PrimitiveWeight>& weights,
+                                const MappingOf& mappingOf, MappingCounters* counters) const {
     // Timed from the first texture look-up on (one pair of clock reads per textured point:
     // reading the clock per primitive would cost more than a closed-form mapping).
     std::optional<Clock::time_point> start;
@@ -217,9 +220,10 @@ Vec3 TextureMapper::Color(const std::vector<PrimitiveWeight>& weights, const Vec
     if (mode_ == MappingMode::ZonenscheinGlobal && globalTexture_ && !weights.empty()) {
         // One texture for the whole model: it replaces the colours of all primitives.
         if (counters) start = Clock::now();
-        color = lookUp(*globalTexture_, MapOnAuxiliary(*global_, pWorld));
+        color = lookUp(*globalTexture_, mappingOf(0));
     } else {
-        for (const PrimitiveWeight& w : weights) {  // eq. 3 over looked-up colours
+        for (size_t i = 0; i < weights.size(); ++i) {  // eq. 3 over looked-up colours
+            const PrimitiveWeight& w = weights[i];
             const Attributes& a = w.primitive->GetAttributes();
             Vec3 c = a.color;
             const Entry* e = mode_ != MappingMode::None && mode_ != MappingMode::ZonenscheinGlobal
@@ -227,7 +231,7 @@ Vec3 TextureMapper::Color(const std::vector<PrimitiveWeight>& weights, const Vec
                                  : nullptr;
             if (e && e->texture) {
                 if (counters && !start) start = Clock::now();
-                const Vec3 t = lookUp(*e->texture, MapUv(*e, w, pWorld));
+                const Vec3 t = lookUp(*e->texture, mappingOf(i));
                 c = a.modulate ? c * t : t;
             }
             color += w.weight * c;
@@ -235,6 +239,21 @@ Vec3 TextureMapper::Color(const std::vector<PrimitiveWeight>& weights, const Vec
     }
     if (start) counters->seconds += std::chrono::duration<double>(Clock::now() - *start).count();
     return color;
+}
+
+Vec3 TextureMapper::Color(const std::vector<PrimitiveWeight>& weights, const Vec3& pWorld,
+                          MappingCounters* counters) const {
+    const auto mappingOf = [&](size_t i) {
+        if (mode_ == MappingMode::ZonenscheinGlobal) return MapOnAuxiliary(*global_, pWorld);
+        return MapUv(*Textured(weights[i].primitive), weights[i], pWorld);
+    };
+    return BlendColors(weights, mappingOf, counters);
+}
+
+Vec3 TextureMapper::Color(const std::vector<PrimitiveWeight>& weights,
+                          const std::vector<PrimitiveMapping>& mappings) const {
+    return BlendColors(
+        weights, [&](size_t i) { return mappings.at(i); }, nullptr);
 }
 
 double TextureMapper::Height(const Vec3& pWorld) const {

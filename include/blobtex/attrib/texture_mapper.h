@@ -77,6 +77,10 @@ class TextureMapper {
     // Eq. 3 over the primitives' colours, textured ones looked up at their (u, v).
     Vec3 Color(const std::vector<PrimitiveWeight>& weights, const Vec3& pWorld,
                MappingCounters* counters = nullptr) const;
+    // The same from mappings already taken, mappings[i] = Map(weights[i], pWorld) (a probe
+    // reports them and colours with them, tracing each trajectory once).
+    Vec3 Color(const std::vector<PrimitiveWeight>& weights,
+               const std::vector<PrimitiveMapping>& mappings) const;
 
     // Whether any primitive has a bump map.
     bool HasBump() const { return hasBump_; }
@@ -100,6 +104,9 @@ class TextureMapper {
         std::optional<AuxiliarySurface> auxiliary;
     };
     PrimitiveMapping MapOnAuxiliary(const AuxiliarySurface& g, const Vec3& pWorld) const;
+    template <class MappingOf>
+    Vec3 BlendColors(const std::vector<PrimitiveWeight>& weights, const MappingOf& mappingOf,
+                     MappingCounters* counters) const;
     Entry MakeEntry(const Primitive& p) const;
     // The textured primitive's entry, or null for untextured ones.
     const Entry* Textured(const Primitive* p) const {
