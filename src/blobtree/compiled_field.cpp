@@ -65,33 +65,6 @@ double SimilarityScale(const Mat3& a) {
     return std::sqrt(s2);
 }
 
-// c·f and its gradient for a capsule term: the closest point of the segment (the point itself
-// when ab = 0), then the cubic profile in s.
-inline FieldSample CapsuleSample(const CompiledField::CapsuleTerm& c, const Vec3& p) noexcept {
-    const Vec3 d = p - c.a;
-    const double t = std::clamp(glm::dot(d, c.ab) * c.invAbLengthSq, 0.0, 1.0);
-    const Vec3 offset = d - t * c.ab;
-    const double s = LengthSquared(offset) * c.invRSq;
-    if (s >= 1) return {};
-    const double value = c.k[0] + s * (c.k[1] + s * (c.k[2] + s * c.k[3]));
-    const double slope = c.k[1] + s * (2 * c.k[2] + s * (3 * c.k[3]));
-    return {value, (slope * 2 * c.invRSq) * offset};
-}
-
-inline double CapsuleValue(const CompiledField::CapsuleTerm& c, const Vec3& p) noexcept {
-    const Vec3 d = p - c.a;
-    const double t = std::clamp(glm::dot(d, c.ab) * c.invAbLengthSq, 0.0, 1.0);
-    const double s = LengthSquared(d - t * c.ab) * c.invRSq;
-    return s >= 1 ? 0.0 : c.k[0] + s * (c.k[1] + s * (c.k[2] + s * c.k[3]));
-}
-
-// Distance from p to the capsule's skeleton.
-inline double CapsuleDistance(const CompiledField::CapsuleTerm& c, const Vec3& p) noexcept {
-    const Vec3 d = p - c.a;
-    const double t = std::clamp(glm::dot(d, c.ab) * c.invAbLengthSq, 0.0, 1.0);
-    return glm::length(d - t * c.ab);
-}
-
 // Value and Lipschitz bounds of a capsule term along [a, b], from the exact range of distances
 // (the distance to a convex skeleton is convex along a segment: its maximum is at an end).
 RegionBound CapsuleBoundOverDistances(const CompiledField::CapsuleTerm& c, double dLo,
@@ -118,8 +91,7 @@ RegionBound CapsuleBound(const CompiledField::CapsuleTerm& c, const Vec3& a,
                          const Vec3& b) noexcept {
     const double dLo = detail::SegmentSegmentDistance(a, b, c.a, c.a + c.ab);
     if (dLo >= c.radius) return {Interval(0), 0};
-    return CapsuleBoundOverDistances(c, dLo,
-                                     std::max(CapsuleDistance(c, a), CapsuleDistance(c, b)));
+    return CapsuleBoundOverDistances(c, dLo, std::max(c.Distance(a), c.Distance(b)));
 }
 
 }  // namespace
@@ -234,28 +206,13 @@ void CompiledField::AddItem(const Node& n, uint32_t affine) {
     item.affine = affine;
     item.primitive = n.AsPrimitive();
     item.kind = item.primitive ? ItemKind::Primitive : ItemKind::Subtree;
-    double k[4];
-    if (evaluator_ == FieldEvaluator::Compiled && item.primitive &&
-        item.primitive->GetKernel().CubicProfile(k)) {
-        const std::optional<CapsuleForm> capsule = item.primitive->GetSkeleton().Capsule();
+    if (evaluator_ == FieldEvaluator::Compiled && item.primitive) {
         const FoldedAffine& f = affines_[affine];
-        const double sigma = f.similarity;
-        if (capsule && sigma > 0) {
-            const Affine& worldFromLocal = f.worldFromLocal;
-            CapsuleTerm c;
-            c.a = worldFromLocal.Apply(capsule->from);
-            c.ab = capsule->IsPoint() ? Vec3(0) : worldFromLocal.Apply(capsule->to) - c.a;
-            c.invAbLengthSq = capsule->IsPoint() ? 0.0 : 1 / glm::dot(c.ab, c.ab);
-            c.radius = capsule->radius / sigma;  // r_world = r_local / σ
-            c.invRSq = 1 / (c.radius * c.radius);
-            const double strength = item.primitive->Strength();
-            for (int i = 0; i < 4; ++i) c.k[i] = strength * k[i];
-            const Kernel& kernel = item.primitive->GetKernel();
-            c.peak = kernel.PeakSlopeDistance(c.radius);
-            c.lipschitz = std::abs(strength) * kernel.Lipschitz(c.radius);
+        if (const std::optional<CapsuleTerm> c =
+                MakeCapsuleTerm(*item.primitive, f.worldFromLocal, f.similarity)) {
             item.kind = ItemKind::Capsule;
             item.index = static_cast<uint32_t>(capsules_.size());
-            capsules_.push_back(c);
+            capsules_.push_back(*c);
         }
     }
     items_.push_back(item);
@@ -275,7 +232,7 @@ Box CompiledField::ItemBox(const Item& item) const {
 }
 
 FieldSample CompiledField::SampleItem(const Item& item, const Vec3& p) const noexcept {
-    if (item.kind == ItemKind::Capsule) return CapsuleSample(capsules_[item.index], p);
+    if (item.kind == ItemKind::Capsule) return capsules_[item.index].Sample(p);
     if (item.affine == 0) return item.node->Sample(p);
     const FoldedAffine& f = affines_[item.affine];
     FieldSample s = item.node->Sample(f.localFromWorld.Apply(p));
@@ -284,7 +241,7 @@ FieldSample CompiledField::SampleItem(const Item& item, const Vec3& p) const noe
 }
 
 double CompiledField::ValueItem(const Item& item, const Vec3& p) const noexcept {
-    if (item.kind == ItemKind::Capsule) return CapsuleValue(capsules_[item.index], p);
+    if (item.kind == ItemKind::Capsule) return capsules_[item.index].Value(p);
     if (item.affine == 0) return item.node->Value(p);
     return item.node->Value(affines_[item.affine].localFromWorld.Apply(p));
 }
@@ -328,7 +285,7 @@ RegionBound CompiledField::BoundAlong(const Vec3& a, const Vec3& b,
 }
 
 FieldSample CompiledField::SampleWithShares(const Vec3& p, const std::vector<uint32_t>& active,
-                                 std::vector<PrimitiveWeight>& weights) const {
+                                            std::vector<PrimitiveWeight>& weights) const {
     weights.clear();
     FieldSample sum;
     double total = 0;
@@ -395,7 +352,8 @@ FieldSample CompiledField::Sample(const Vec3& p) const {
     return sum;
 }
 
-FieldSample CompiledField::SampleWithShares(const Vec3& p, std::vector<PrimitiveWeight>& weights) const {
+FieldSample CompiledField::SampleWithShares(const Vec3& p,
+                                            std::vector<PrimitiveWeight>& weights) const {
     Scratch<uint32_t> scratch;
     ActiveAt(p, *scratch);
     return SampleWithShares(p, *scratch, weights);
@@ -426,7 +384,7 @@ RegionBound CompiledField::Bound(const Ball& region) const {
         if (item.kind == ItemKind::Capsule) {
             // The distance is 1-Lipschitz: over the ball it is within ρ of the centre's.
             const CapsuleTerm& c = capsules_[item.index];
-            const double d = CapsuleDistance(c, region.center);
+            const double d = c.Distance(region.center);
             b = CapsuleBoundOverDistances(c, std::max(0.0, d - region.radius), d + region.radius);
             ++inlined;
         } else if (item.affine == 0) {

@@ -17,9 +17,9 @@
 // non-zero there; items whose field can be non-zero outside their box (intersection,
 // difference) are always active.
 //
-// One evaluator gives value, gradient and eq.-3 shares in one pass (SampleWithShares); one gives value and
-// Lipschitz bounds along a segment (BoundAlong); PolynomialSpans reads the capsule terms. All of
-// them count primitive evaluations in ThreadEvaluationCounters(), the one counter.
+// One evaluator gives value, gradient and eq.-3 shares in one pass (SampleWithShares); one gives
+// value and Lipschitz bounds along a segment (BoundAlong); PolynomialSpans reads the capsule terms.
+// All of them count primitive evaluations in ThreadEvaluationCounters(), the one counter.
 //
 // FieldEvaluator::Tree builds the same items without folding anything (every item is a node of
 // the tree, evaluated through it): the reference the compiled form is tested against.
@@ -29,6 +29,7 @@
 #include <memory>
 #include <vector>
 
+#include "blobtex/blobtree/capsule_term.h"
 #include "blobtex/blobtree/node.h"
 #include "blobtex/blobtree/transform.h"
 #include "blobtex/math/bvh.h"
@@ -44,17 +45,7 @@ class CompiledField {
 
     enum class ItemKind : uint8_t { Capsule, Primitive, Subtree };
 
-    // A point (a == b) or line primitive in world space with a cubic profile in s = r²/R²:
-    // c·f = Σ k_i s^i for s < 1 (strength c folded into k).
-    struct CapsuleTerm {
-        Vec3 a{0}, ab{0};          // from, to - from (ab = 0 for a point)
-        double invAbLengthSq = 0;  // 1/|ab|² (0 for a point: the projection is then a)
-        double radius = 0, invRSq = 0;
-        double k[4] = {0, 0, 0, 0};
-        double peak = 0;       // the distance where |df/dr| peaks
-        double lipschitz = 0;  // |c| max |df/dr|
-        bool IsPoint() const { return invAbLengthSq == 0; }
-    };
+    using CapsuleTerm = blobtex::CapsuleTerm;  // a point or line blob in world space
 
     double Iso() const { return iso_; }
     FieldEvaluator Evaluator() const { return evaluator_; }
@@ -86,7 +77,7 @@ class CompiledField {
                            const std::vector<uint32_t>& active) const noexcept;
     // F, ∇F and the eq.-3 weights at p (the same as AttributeWeights(root, p)) in one pass.
     FieldSample SampleWithShares(const Vec3& p, const std::vector<uint32_t>& active,
-                      std::vector<PrimitiveWeight>& weights) const;
+                                 std::vector<PrimitiveWeight>& weights) const;
 
     // --- anywhere: the active set from the BVH ------------------------------------------
     // The items that can be non-zero at p.
