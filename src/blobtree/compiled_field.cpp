@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "blobtex/blobtree/compiled_sum.h"
+#include "blobtex/blobtree/eq3_shares.h"
 #include "blobtex/blobtree/node_ref.h"
 #include "blobtex/blobtree/primitive.h"
 #include "blobtex/blobtree/sum_terms.h"
@@ -288,7 +289,6 @@ FieldSample CompiledField::SampleWithShares(const Vec3& p, const std::vector<uin
                                             std::vector<PrimitiveWeight>& weights) const {
     weights.clear();
     FieldSample sum;
-    double total = 0;
     Scratch<double> scratch;
     std::vector<double>& values = *scratch;
     uint64_t inlined = 0;
@@ -299,7 +299,6 @@ FieldSample CompiledField::SampleWithShares(const Vec3& p, const std::vector<uin
         sum.value += s.value;
         sum.gradient += s.gradient;
         values.push_back(s.value);
-        total += std::max(0.0, s.value);
     }
     ThreadEvaluationCounters().fields += inlined;
     if (!rootIsSum_) {  // one item, the root itself: it hands out its own weights
@@ -310,18 +309,16 @@ FieldSample CompiledField::SampleWithShares(const Vec3& p, const std::vector<uin
         }
         return sum;
     }
-    if (!(total > 0)) return sum;
-    // eq. 3: shares c_i f_i / Σ c_j f_j over the positive terms; a subtree splits its share.
-    for (size_t k = 0; k < active.size(); ++k) {
-        if (!(values[k] > 0)) continue;
+    // Eq. 3 over the items; a subtree splits its share.
+    GiveEq3Shares(values.data(), values.size(), 1.0, [&](size_t k, double share) {
         const Item& item = items_[active[k]];
         const Vec3 local = item.affine == 0 ? p : affines_[item.affine].localFromWorld.Apply(p);
         if (item.primitive) {
-            weights.push_back({item.primitive, values[k] / total, local});
+            weights.push_back({item.primitive, share, local});
         } else {
-            item.node->AccumulateWeights(local, values[k] / total, weights);
+            item.node->AccumulateWeights(local, share, weights);
         }
-    }
+    });
     return sum;
 }
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "blobtex/blobtree/eq3_shares.h"
 #include "blobtex/core/error.h"
 
 namespace blobtex {
@@ -90,11 +91,11 @@ void ControlledBlend::AccumulateWeights(const Vec3& p, double scale,
     std::vector<double> v(children_.size());
     for (size_t i = 0; i < v.size(); ++i) v[i] = children_[i]->Value(p);
     const std::vector<size_t>& clique = cliques_[ActiveClique(v)];
-    double total = 0;
-    for (size_t i : clique) total += std::max(0.0, v[i]);
-    if (!(total > 0)) return;
-    for (size_t i : clique)
-        if (v[i] > 0) children_[i]->AccumulateWeights(p, scale * v[i] / total, out);
+    std::vector<double> inClique(clique.size());
+    for (size_t k = 0; k < clique.size(); ++k) inClique[k] = v[clique[k]];
+    GiveEq3Shares(inClique.data(), inClique.size(), scale, [&](size_t k, double share) {
+        children_[clique[k]]->AccumulateWeights(p, share, out);
+    });
 }
 
 Interval ControlledBlend::ValueBound(const Ball& region) const noexcept {

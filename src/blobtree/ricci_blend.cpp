@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "blobtex/blobtree/eq3_shares.h"
+
 namespace blobtex {
 
 double RicciBlend::Value(const Vec3& p) const noexcept {
@@ -30,15 +32,12 @@ FieldSample RicciBlend::Sample(const Vec3& p) const noexcept {
 
 void RicciBlend::AccumulateWeights(const Vec3& p, double scale,
                                    std::vector<PrimitiveWeight>& out) const {
+    // Shares of F^n = Σ max(F_i, 0)^n.
     std::vector<double> v(children_.size());
-    double total = 0;
-    for (size_t i = 0; i < children_.size(); ++i) {
-        v[i] = std::pow(std::max(0.0, children_[i]->Value(p)), n_);
-        total += v[i];
-    }
-    if (!(total > 0)) return;
     for (size_t i = 0; i < children_.size(); ++i)
-        if (v[i] > 0) children_[i]->AccumulateWeights(p, scale * v[i] / total, out);
+        v[i] = std::pow(std::max(0.0, children_[i]->Value(p)), n_);
+    GiveEq3Shares(v.data(), v.size(), scale,
+                  [&](size_t i, double share) { children_[i]->AccumulateWeights(p, share, out); });
 }
 
 Interval RicciBlend::ValueBound(const Ball& region) const noexcept {

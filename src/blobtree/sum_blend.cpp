@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "blobtex/blobtree/eq3_shares.h"
 #include "blobtex/blobtree/sum_terms.h"
 
 namespace blobtex {
@@ -29,15 +30,13 @@ void SumBlend::AccumulateWeights(const Vec3& p, double scale,
     ForEachSumTerm(*this, OpenTransforms::Yes, [&](const SumTerm& t) { terms.push_back(t); });
     std::vector<double> v(terms.size());
     std::vector<Vec3> local(terms.size());
-    double total = 0;
     for (size_t i = 0; i < terms.size(); ++i) {
         local[i] = terms[i].localFromSum.Apply(p);
-        v[i] = std::max(0.0, terms[i].node->Value(local[i]));
-        total += v[i];
+        v[i] = terms[i].node->Value(local[i]);
     }
-    if (!(total > 0)) return;
-    for (size_t i = 0; i < terms.size(); ++i)
-        if (v[i] > 0) terms[i].node->AccumulateWeights(local[i], scale * v[i] / total, out);
+    GiveEq3Shares(v.data(), v.size(), scale, [&](size_t i, double share) {
+        terms[i].node->AccumulateWeights(local[i], share, out);
+    });
 }
 
 Interval SumBlend::ValueBound(const Ball& region) const noexcept {
