@@ -98,26 +98,19 @@ void ControlledBlend::AccumulateWeights(const Vec3& p, double scale,
     });
 }
 
-Interval ControlledBlend::ValueBound(const Ball& region) const noexcept {
-    std::vector<Interval> b(children_.size());
-    for (size_t i = 0; i < b.size(); ++i) b[i] = children_[i]->ValueBound(region);
-    Interval best{-1e300, -1e300};
+// F is the largest clique sum: so are its bounds.
+RegionBound ControlledBlend::Bound(const Ball& region) const noexcept {
+    std::vector<RegionBound> b(children_.size());
+    for (size_t i = 0; i < b.size(); ++i) b[i] = children_[i]->Bound(region);
+    RegionBound best{Interval{-1e300, -1e300}, 0};
     for (const auto& clique : cliques_) {
-        Interval sum(0);
-        for (size_t i : clique) sum += b[i];
-        best = Max(best, sum);
-    }
-    return best;
-}
-
-double ControlledBlend::LipschitzBound(const Ball& region) const noexcept {
-    std::vector<double> l(children_.size());
-    for (size_t i = 0; i < l.size(); ++i) l[i] = children_[i]->LipschitzBound(region);
-    double best = 0;
-    for (const auto& clique : cliques_) {
-        double sum = 0;
-        for (size_t i : clique) sum += l[i];
-        best = std::max(best, sum);
+        RegionBound sum{Interval(0), 0};
+        for (size_t i : clique) {
+            sum.value += b[i].value;
+            sum.lipschitz += b[i].lipschitz;
+        }
+        best.value = Max(best.value, sum.value);
+        best.lipschitz = std::max(best.lipschitz, sum.lipschitz);
     }
     return best;
 }

@@ -72,32 +72,26 @@ void CsgNode::AccumulateWeights(const Vec3& p, double scale,
     children_[i]->AccumulateWeights(p, scale, out);
 }
 
-Interval CsgNode::ValueBound(const Ball& region) const noexcept {
-    Interval b = children_[0]->ValueBound(region);
-    if (op_ == CsgOp::Difference) return Min(b, Interval(1) - children_[1]->ValueBound(region));
-    for (size_t i = 1; i < children_.size(); ++i) {
-        const Interval c = children_[i]->ValueBound(region);
-        b = op_ == CsgOp::Union ? Max(b, c) : Min(b, c);
-    }
-    return b;
+// The children's bounds, combined as their values are: max, min, min(F_1, 1 - F_2); the
+// gradient is one child's, so the largest Lipschitz bound holds.
+RegionBound CsgNode::Combine(RegionBound r, const RegionBound& c) const noexcept {
+    r.value = op_ == CsgOp::Union          ? Max(r.value, c.value)
+              : op_ == CsgOp::Intersection ? Min(r.value, c.value)
+                                           : Min(r.value, Interval(1) - c.value);
+    r.lipschitz = std::max(r.lipschitz, c.lipschitz);
+    return r;
+}
+
+RegionBound CsgNode::Bound(const Ball& region) const noexcept {
+    RegionBound r = children_[0]->Bound(region);
+    for (size_t i = 1; i < children_.size(); ++i) r = Combine(r, children_[i]->Bound(region));
+    return r;
 }
 
 RegionBound CsgNode::BoundAlong(const Vec3& a, const Vec3& b) const noexcept {
     RegionBound r = children_[0]->BoundAlong(a, b);
-    for (size_t i = 1; i < children_.size(); ++i) {
-        const RegionBound c = children_[i]->BoundAlong(a, b);
-        r.value = op_ == CsgOp::Union          ? Max(r.value, c.value)
-                  : op_ == CsgOp::Intersection ? Min(r.value, c.value)
-                                               : Min(r.value, Interval(1) - c.value);
-        r.lipschitz = std::max(r.lipschitz, c.lipschitz);
-    }
+    for (size_t i = 1; i < children_.size(); ++i) r = Combine(r, children_[i]->BoundAlong(a, b));
     return r;
-}
-
-double CsgNode::LipschitzBound(const Ball& region) const noexcept {
-    double l = 0;
-    for (const auto& c : children_) l = std::max(l, c->LipschitzBound(region));
-    return l;
 }
 
 Box CsgNode::SupportBox() const {

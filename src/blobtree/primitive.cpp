@@ -48,21 +48,11 @@ Interval Primitive::DistanceBound(const Ball& region) const noexcept {
     return {std::max(0.0, d - region.radius), d + region.radius};
 }
 
-Interval Primitive::ValueBound(const Ball& region) const noexcept {
-    ++ThreadEvaluationCounters().bounds;
-    return ValueOverDistances(DistanceBound(region));
-}
-
 Interval Primitive::ValueOverDistances(Interval d) const noexcept {
     // f grows with R at fixed r, so the extreme radii give the extreme values.
     const Interval f{kernel_->ValueBound(d, skeleton_->MinSupportRadius()).lo,
                      kernel_->ValueBound(d, skeleton_->MaxSupportRadius()).hi};
     return strength_ * f;
-}
-
-double Primitive::LipschitzBound(const Ball& region) const noexcept {
-    ++ThreadEvaluationCounters().bounds;
-    return LipschitzOverDistances(DistanceBound(region));
 }
 
 RegionBound Primitive::Bound(const Ball& region) const noexcept {

@@ -40,21 +40,16 @@ void RicciBlend::AccumulateWeights(const Vec3& p, double scale,
                   [&](size_t i, double share) { children_[i]->AccumulateWeights(p, share, out); });
 }
 
-Interval RicciBlend::ValueBound(const Ball& region) const noexcept {
-    // F is increasing in each max(F_i, 0).
-    double lo = 0, hi = 0;
+RegionBound RicciBlend::Bound(const Ball& region) const noexcept {
+    // F is increasing in each max(F_i, 0); |∇F| ≤ Σ |∇F_i| since each ∂F/∂F_i ≤ 1.
+    double lo = 0, hi = 0, lipschitz = 0;
     for (const auto& c : children_) {
-        const Interval b = c->ValueBound(region);
-        lo += std::pow(std::max(0.0, b.lo), n_);
-        hi += std::pow(std::max(0.0, b.hi), n_);
+        const RegionBound b = c->Bound(region);
+        lo += std::pow(std::max(0.0, b.value.lo), n_);
+        hi += std::pow(std::max(0.0, b.value.hi), n_);
+        lipschitz += b.lipschitz;
     }
-    return {std::pow(lo, 1 / n_), std::pow(hi, 1 / n_)};
-}
-
-double RicciBlend::LipschitzBound(const Ball& region) const noexcept {
-    double sum = 0;
-    for (const auto& c : children_) sum += c->LipschitzBound(region);
-    return sum;
+    return {{std::pow(lo, 1 / n_), std::pow(hi, 1 / n_)}, lipschitz};
 }
 
 }  // namespace blobtex

@@ -39,15 +39,13 @@ void SumBlend::AccumulateWeights(const Vec3& p, double scale,
     });
 }
 
-Interval SumBlend::ValueBound(const Ball& region) const noexcept {
-    Interval sum(0);
-    for (const auto& c : children_) sum += c->ValueBound(region);
-    return sum;
-}
-
-double SumBlend::LipschitzBound(const Ball& region) const noexcept {
-    double sum = 0;
-    for (const auto& c : children_) sum += c->LipschitzBound(region);
+RegionBound SumBlend::Bound(const Ball& region) const noexcept {
+    RegionBound sum{Interval(0), 0};
+    for (const auto& c : children_) {
+        const RegionBound b = c->Bound(region);
+        sum.value += b.value;
+        sum.lipschitz += b.lipschitz;
+    }
     return sum;
 }
 

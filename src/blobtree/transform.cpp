@@ -23,14 +23,12 @@ void TransformNode::AccumulateWeights(const Vec3& p, double scale,
     child_->AccumulateWeights(localFromWorld_.Apply(p), scale, out);
 }
 
-Interval TransformNode::ValueBound(const Ball& region) const noexcept {
-    return child_->ValueBound(
-        Ball{localFromWorld_.Apply(region.center), region.radius * localStretch_});
-}
-
-double TransformNode::LipschitzBound(const Ball& region) const noexcept {
-    return localStretch_ * child_->LipschitzBound(Ball{localFromWorld_.Apply(region.center),
-                                                       region.radius * localStretch_});
+// The ball maps into one of radius ρ‖A‖₂; |∇F| = |Aᵀ ∇F_child| ≤ ‖A‖₂ |∇F_child|.
+RegionBound TransformNode::Bound(const Ball& region) const noexcept {
+    RegionBound r =
+        child_->Bound(Ball{localFromWorld_.Apply(region.center), region.radius * localStretch_});
+    r.lipschitz *= localStretch_;
+    return r;
 }
 
 RegionBound TransformNode::BoundAlong(const Vec3& a, const Vec3& b) const noexcept {

@@ -140,15 +140,11 @@ void WarpNode::AccumulateWeights(const Vec3& p, double scale,
     child_->AccumulateWeights(warp_->Inverse(p), scale, out);
 }
 
-Interval WarpNode::ValueBound(const Ball& region) const noexcept {
+RegionBound WarpNode::Bound(const Ball& region) const noexcept {
     const double stretch = warp_->InverseStretchBound(region);
-    return child_->ValueBound(Ball{warp_->Inverse(region.center), region.radius * stretch});
-}
-
-double WarpNode::LipschitzBound(const Ball& region) const noexcept {
-    const double stretch = warp_->InverseStretchBound(region);
-    return stretch *
-           child_->LipschitzBound(Ball{warp_->Inverse(region.center), region.radius * stretch});
+    RegionBound r = child_->Bound(Ball{warp_->Inverse(region.center), region.radius * stretch});
+    r.lipschitz *= stretch;
+    return r;
 }
 
 }  // namespace blobtex

@@ -20,12 +20,6 @@ class CompiledSum final : public Node {
     FieldSample Sample(const Vec3& p) const noexcept override { return field_.Sample(p); }
     void AccumulateWeights(const Vec3& p, double scale,
                            std::vector<PrimitiveWeight>& out) const override;
-    Interval ValueBound(const Ball& region) const noexcept override {
-        return field_.Bound(region).value;
-    }
-    double LipschitzBound(const Ball& region) const noexcept override {
-        return field_.Bound(region).lipschitz;
-    }
     RegionBound Bound(const Ball& region) const noexcept override { return field_.Bound(region); }
     RegionBound BoundAlong(const Vec3& a, const Vec3& b) const noexcept override {
         return field_.BoundAlong(a, b);

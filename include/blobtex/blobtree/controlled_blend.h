@@ -25,8 +25,7 @@ class ControlledBlend final : public CompositeNode {
     FieldSample Sample(const Vec3& p) const noexcept override;
     void AccumulateWeights(const Vec3& p, double scale,
                            std::vector<PrimitiveWeight>& out) const override;
-    Interval ValueBound(const Ball& region) const noexcept override;
-    double LipschitzBound(const Ball& region) const noexcept override;
+    RegionBound Bound(const Ball& region) const noexcept override;
     const std::vector<std::vector<size_t>>& Cliques() const { return cliques_; }
     std::unique_ptr<Node> WithChildren(std::vector<std::unique_ptr<Node>> children) const override {
         return std::make_unique<ControlledBlend>(std::move(children), edges_);

@@ -19,8 +19,7 @@ class CsgNode final : public CompositeNode {
     FieldSample Sample(const Vec3& p) const noexcept override;
     void AccumulateWeights(const Vec3& p, double scale,
                            std::vector<PrimitiveWeight>& out) const override;
-    Interval ValueBound(const Ball& region) const noexcept override;
-    double LipschitzBound(const Ball& region) const noexcept override;
+    RegionBound Bound(const Ball& region) const noexcept override;
     RegionBound BoundAlong(const Vec3& a, const Vec3& b) const noexcept override;
     Box SupportBox() const override;
     // min(F_1, …) and min(F_1, 1 - F_2) can be negative outside the support box.
@@ -33,6 +32,7 @@ class CsgNode final : public CompositeNode {
     }
 
   private:
+    RegionBound Combine(RegionBound r, const RegionBound& c) const noexcept;
     // The child that sets F at p, and whether its field enters negated (1 - F_2).
     size_t ActiveChild(const Vec3& p, bool* negated) const noexcept;
     CsgOp op_;

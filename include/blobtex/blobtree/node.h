@@ -71,14 +71,9 @@ class Node {
     // (nothing if no primitive contributes: F ≤ 0 there).
     virtual void AccumulateWeights(const Vec3& p, double scale,
                                    std::vector<PrimitiveWeight>& out) const = 0;
-    // Contains F over the ball.
-    virtual Interval ValueBound(const Ball& region) const noexcept = 0;
-    // Bounds |∇F| over the ball (so |F(x) - F(y)| ≤ L |x - y| for x, y in it).
-    virtual double LipschitzBound(const Ball& region) const noexcept = 0;
-    // Both of the above at once; nodes override it when sharing work pays.
-    virtual RegionBound Bound(const Ball& region) const noexcept {
-        return {ValueBound(region), LipschitzBound(region)};
-    }
+    // Over the ball: an interval containing F, and a bound of |∇F| (so |F(x) - F(y)| ≤ L |x - y|
+    // for x, y in it), together: they share the distance queries.
+    virtual RegionBound Bound(const Ball& region) const noexcept = 0;
     // Both bounds along the segment [a, b] (the ray marcher's question); primitives answer it
     // from exact distance ranges, tighter than the segment's ball.
     virtual RegionBound BoundAlong(const Vec3& a, const Vec3& b) const noexcept {
@@ -96,6 +91,8 @@ class Node {
     virtual std::unique_ptr<Node> WithChildren(
         std::vector<std::unique_ptr<Node>> children) const = 0;
 
+    Interval ValueBound(const Ball& region) const noexcept { return Bound(region).value; }
+    double LipschitzBound(const Ball& region) const noexcept { return Bound(region).lipschitz; }
     Interval ValueBound(const Box& box) const noexcept { return ValueBound(Ball::Bounding(box)); }
     double LipschitzBound(const Vec3& a, const Vec3& b) const noexcept {
         return LipschitzBound(Ball::Bounding(a, b));

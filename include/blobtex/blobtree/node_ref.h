@@ -25,12 +25,6 @@ class NodeRef final : public Node {
                            std::vector<PrimitiveWeight>& out) const override {
         target_.AccumulateWeights(p, scale, out);
     }
-    Interval ValueBound(const Ball& region) const noexcept override {
-        return target_.ValueBound(region);
-    }
-    double LipschitzBound(const Ball& region) const noexcept override {
-        return target_.LipschitzBound(region);
-    }
     RegionBound Bound(const Ball& region) const noexcept override { return target_.Bound(region); }
     RegionBound BoundAlong(const Vec3& a, const Vec3& b) const noexcept override {
         return target_.BoundAlong(a, b);

@@ -14,7 +14,7 @@
 namespace blobtex {
 
 // Per-thread counts of primitive field evaluations (Value, Sample) and bound evaluations
-// (ValueBound, LipschitzBound, Bound): the machine-independent cost measure of renders.
+// (Bound, BoundAlong): the machine-independent cost measure of renders.
 struct EvaluationCounters {
     uint64_t fields = 0;
     uint64_t bounds = 0;
@@ -33,8 +33,6 @@ class Primitive final : public Node {
     FieldSample Sample(const Vec3& p) const noexcept override;
     void AccumulateWeights(const Vec3& p, double scale,
                            std::vector<PrimitiveWeight>& out) const override;
-    Interval ValueBound(const Ball& region) const noexcept override;
-    double LipschitzBound(const Ball& region) const noexcept override;
     RegionBound Bound(const Ball& region) const noexcept override;
     RegionBound BoundAlong(const Vec3& a, const Vec3& b) const noexcept override;
     Box SupportBox() const override { return skeleton_->SupportBox(); }

@@ -16,9 +16,7 @@ class RicciBlend final : public CompositeNode {
     FieldSample Sample(const Vec3& p) const noexcept override;
     void AccumulateWeights(const Vec3& p, double scale,
                            std::vector<PrimitiveWeight>& out) const override;
-    Interval ValueBound(const Ball& region) const noexcept override;
-    // The n-norm has a gradient of dual-norm 1 in the children, so |∇F| ≤ Σ L_i.
-    double LipschitzBound(const Ball& region) const noexcept override;
+    RegionBound Bound(const Ball& region) const noexcept override;
     double Exponent() const { return n_; }
     std::unique_ptr<Node> WithChildren(std::vector<std::unique_ptr<Node>> children) const override {
         return std::make_unique<RicciBlend>(n_, std::move(children));

@@ -25,8 +25,7 @@ class SumBlend final : public CompositeNode {
     FieldSample Sample(const Vec3& p) const noexcept override;
     void AccumulateWeights(const Vec3& p, double scale,
                            std::vector<PrimitiveWeight>& out) const override;
-    Interval ValueBound(const Ball& region) const noexcept override;
-    double LipschitzBound(const Ball& region) const noexcept override;
+    RegionBound Bound(const Ball& region) const noexcept override;
     RegionBound BoundAlong(const Vec3& a, const Vec3& b) const noexcept override;
 };
 

@@ -23,8 +23,7 @@ class TransformNode final : public Node {
     FieldSample Sample(const Vec3& p) const noexcept override;
     void AccumulateWeights(const Vec3& p, double scale,
                            std::vector<PrimitiveWeight>& out) const override;
-    Interval ValueBound(const Ball& region) const noexcept override;
-    double LipschitzBound(const Ball& region) const noexcept override;
+    RegionBound Bound(const Ball& region) const noexcept override;
     // Affine maps keep a segment a segment: the child answers for the mapped one.
     RegionBound BoundAlong(const Vec3& a, const Vec3& b) const noexcept override;
     Box SupportBox() const override;

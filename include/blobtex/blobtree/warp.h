@@ -89,8 +89,7 @@ class WarpNode final : public Node {
     FieldSample Sample(const Vec3& p) const noexcept override;
     void AccumulateWeights(const Vec3& p, double scale,
                            std::vector<PrimitiveWeight>& out) const override;
-    Interval ValueBound(const Ball& region) const noexcept override;
-    double LipschitzBound(const Ball& region) const noexcept override;
+    RegionBound Bound(const Ball& region) const noexcept override;
     Box SupportBox() const override { return warp_->ForwardBox(child_->SupportBox()); }
     bool VanishesOutsideSupport() const override { return child_->VanishesOutsideSupport(); }
     void ForEachChild(const std::function<void(const Node&)>& visit) const override {
