@@ -36,7 +36,7 @@ void MaximalCliques(const std::vector<std::vector<bool>>& adj, std::vector<size_
 
 ControlledBlend::ControlledBlend(std::vector<std::unique_ptr<Node>> children,
                                  const std::vector<std::pair<size_t, size_t>>& edges)
-    : CompositeNode(std::move(children)), edges_(edges) {
+    : CompositeNode("controlled", NodeRole::Blend, std::move(children)), edges_(edges) {
     const size_t n = children_.size();
     std::vector<std::vector<bool>> adj(n, std::vector<bool>(n, false));
     for (auto [a, b] : edges) {

@@ -6,14 +6,9 @@
 
 namespace blobtex {
 
-CsgNode::CsgNode(CsgOp op, std::vector<std::unique_ptr<Node>> children)
-    : CompositeNode(std::move(children)), op_(op) {
-    BLOBTEX_CHECK(!children_.empty());
-    BLOBTEX_CHECK(op_ != CsgOp::Difference || children_.size() == 2);
-}
-
-std::string CsgNode::Kind() const {
-    switch (op_) {
+namespace {
+const char* CsgKind(CsgOp op) {
+    switch (op) {
         case CsgOp::Union:
             return "union";
         case CsgOp::Intersection:
@@ -22,6 +17,15 @@ std::string CsgNode::Kind() const {
             return "difference";
     }
     return "csg";
+}
+}  // namespace
+
+CsgNode::CsgNode(CsgOp op, std::vector<std::unique_ptr<Node>> children)
+    : CompositeNode(CsgKind(op), op == CsgOp::Union ? NodeRole::Union : NodeRole::Cut,
+                    std::move(children)),
+      op_(op) {
+    BLOBTEX_CHECK(!children_.empty());
+    BLOBTEX_CHECK(op_ != CsgOp::Difference || children_.size() == 2);
 }
 
 size_t CsgNode::ActiveChild(const Vec3& p, bool* negated) const noexcept {

@@ -7,7 +7,8 @@ namespace blobtex {
 
 Primitive::Primitive(std::string name, std::unique_ptr<Skeleton> skeleton,
                      std::shared_ptr<const Kernel> kernel, double strength, Attributes attributes)
-    : name_(std::move(name)),
+    : Node(skeleton->TypeName(), NodeRole::Primitive),
+      name_(std::move(name)),
       skeleton_(std::move(skeleton)),
       kernel_(std::move(kernel)),
       strength_(strength),

@@ -3,7 +3,8 @@
 namespace blobtex {
 
 TransformNode::TransformNode(const Affine& worldFromLocal, std::unique_ptr<Node> child)
-    : worldFromLocal_(worldFromLocal),
+    : Node("transform", NodeRole::SpaceChange),
+      worldFromLocal_(worldFromLocal),
       localFromWorld_(worldFromLocal.Inverse()),
       localStretch_(SpectralNorm(localFromWorld_.linear)),
       child_(std::move(child)) {}

@@ -12,10 +12,9 @@ namespace blobtex {
 class CompiledSum final : public Node {
   public:
     // `sum` must outlive this (its primitives are evaluated in place).
-    CompiledSum(const Node& sum, double iso) : sum_(sum), field_(sum, iso) {}
+    CompiledSum(const Node& sum, double iso)
+        : Node(sum.Kind(), NodeRole::Compiled), sum_(sum), field_(sum, iso) {}
 
-    std::string Kind() const override { return sum_.Kind(); }
-    NodeRole Role() const override { return NodeRole::Compiled; }
     double Value(const Vec3& p) const noexcept override { return field_.Value(p); }
     FieldSample Sample(const Vec3& p) const noexcept override { return field_.Sample(p); }
     void AccumulateWeights(const Vec3& p, double scale,

@@ -10,8 +10,8 @@ namespace blobtex {
 
 class CompositeNode : public Node {
   public:
-    explicit CompositeNode(std::vector<std::unique_ptr<Node>> children)
-        : children_(std::move(children)) {}
+    CompositeNode(std::string kind, NodeRole role, std::vector<std::unique_ptr<Node>> children)
+        : Node(std::move(kind), role), children_(std::move(children)) {}
 
     Box SupportBox() const override;               // the union of the children's (blends, union)
     bool VanishesOutsideSupport() const override;  // if every child does

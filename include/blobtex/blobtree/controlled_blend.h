@@ -19,8 +19,6 @@ class ControlledBlend final : public CompositeNode {
     // edges: pairs of child indices (each < children.size(), no self-loops).
     ControlledBlend(std::vector<std::unique_ptr<Node>> children,
                     const std::vector<std::pair<size_t, size_t>>& edges);
-    std::string Kind() const override { return "controlled"; }
-    NodeRole Role() const override { return NodeRole::Blend; }
     double Value(const Vec3& p) const noexcept override;
     FieldSample Sample(const Vec3& p) const noexcept override;
     void AccumulateWeights(const Vec3& p, double scale,

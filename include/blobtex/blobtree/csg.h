@@ -13,8 +13,6 @@ class CsgNode final : public CompositeNode {
   public:
     // Precondition: Difference has exactly two children; the others at least one.
     CsgNode(CsgOp op, std::vector<std::unique_ptr<Node>> children);
-    std::string Kind() const override;
-    NodeRole Role() const override { return op_ == CsgOp::Union ? NodeRole::Union : NodeRole::Cut; }
     double Value(const Vec3& p) const noexcept override;
     FieldSample Sample(const Vec3& p) const noexcept override;
     void AccumulateWeights(const Vec3& p, double scale,

@@ -53,8 +53,8 @@ class Node {
     virtual ~Node() = default;
 
     // A short name of the node type, as in scene files ("blend", "point", ...).
-    virtual std::string Kind() const = 0;
-    virtual NodeRole Role() const = 0;
+    const std::string& Kind() const { return kind_; }
+    NodeRole Role() const { return role_; }
     // The primitive this node is (a primitive, or a reference to one), else null.
     virtual const Primitive* AsPrimitive() const { return nullptr; }
     // Space changes: the child's point for p; ∇F(p) from the child's gradient g there
@@ -97,6 +97,13 @@ class Node {
     double LipschitzBound(const Vec3& a, const Vec3& b) const noexcept {
         return LipschitzBound(Ball::Bounding(a, b));
     }
+
+  protected:
+    Node(std::string kind, NodeRole role) : kind_(std::move(kind)), role_(role) {}
+
+  private:
+    std::string kind_;
+    NodeRole role_;
 };
 
 }  // namespace blobtex

@@ -9,10 +9,8 @@ namespace blobtex {
 
 class NodeRef final : public Node {
   public:
-    explicit NodeRef(const Node& target) : target_(target) {}
+    explicit NodeRef(const Node& target) : Node(target.Kind(), target.Role()), target_(target) {}
 
-    std::string Kind() const override { return target_.Kind(); }
-    NodeRole Role() const override { return target_.Role(); }
     const Primitive* AsPrimitive() const override { return target_.AsPrimitive(); }
     Vec3 ToChild(const Vec3& p) const noexcept override { return target_.ToChild(p); }
     Vec3 GradientFromChild(const Vec3& p, const Vec3& g) const noexcept override {

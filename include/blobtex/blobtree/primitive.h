@@ -26,8 +26,6 @@ class Primitive final : public Node {
     Primitive(std::string name, std::unique_ptr<Skeleton> skeleton,
               std::shared_ptr<const Kernel> kernel, double strength, Attributes attributes);
 
-    std::string Kind() const override { return skeleton_->TypeName(); }
-    NodeRole Role() const override { return NodeRole::Primitive; }
     const Primitive* AsPrimitive() const override { return this; }
     double Value(const Vec3& p) const noexcept override;
     FieldSample Sample(const Vec3& p) const noexcept override;

@@ -9,9 +9,7 @@ namespace blobtex {
 class RicciBlend final : public CompositeNode {
   public:
     RicciBlend(double n, std::vector<std::unique_ptr<Node>> children)
-        : CompositeNode(std::move(children)), n_(n) {}
-    std::string Kind() const override { return "ricci"; }
-    NodeRole Role() const override { return NodeRole::Blend; }
+        : CompositeNode("ricci", NodeRole::Blend, std::move(children)), n_(n) {}
     double Value(const Vec3& p) const noexcept override;
     FieldSample Sample(const Vec3& p) const noexcept override;
     void AccumulateWeights(const Vec3& p, double scale,

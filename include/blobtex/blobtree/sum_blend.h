@@ -15,9 +15,8 @@ namespace blobtex {
 
 class SumBlend final : public CompositeNode {
   public:
-    using CompositeNode::CompositeNode;
-    std::string Kind() const override { return "blend"; }
-    NodeRole Role() const override { return NodeRole::Sum; }
+    explicit SumBlend(std::vector<std::unique_ptr<Node>> children)
+        : CompositeNode("blend", NodeRole::Sum, std::move(children)) {}
     std::unique_ptr<Node> WithChildren(std::vector<std::unique_ptr<Node>> children) const override {
         return std::make_unique<SumBlend>(std::move(children));
     }

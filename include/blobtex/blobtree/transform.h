@@ -12,8 +12,6 @@ class TransformNode final : public Node {
   public:
     // Precondition: worldFromLocal is invertible.
     TransformNode(const Affine& worldFromLocal, std::unique_ptr<Node> child);
-    std::string Kind() const override { return "transform"; }
-    NodeRole Role() const override { return NodeRole::SpaceChange; }
     Vec3 ToChild(const Vec3& p) const noexcept override { return localFromWorld_.Apply(p); }
     Vec3 GradientFromChild(const Vec3&, const Vec3& g) const noexcept override {
         return glm::transpose(localFromWorld_.linear) * g;

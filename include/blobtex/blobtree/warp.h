@@ -78,9 +78,9 @@ class BendWarp final : public Warp {
 class WarpNode final : public Node {
   public:
     WarpNode(std::shared_ptr<const Warp> warp, std::unique_ptr<Node> child)
-        : warp_(std::move(warp)), child_(std::move(child)) {}
-    std::string Kind() const override { return warp_->Kind(); }
-    NodeRole Role() const override { return NodeRole::SpaceChange; }
+        : Node(warp->Kind(), NodeRole::SpaceChange),
+          warp_(std::move(warp)),
+          child_(std::move(child)) {}
     Vec3 ToChild(const Vec3& p) const noexcept override { return warp_->Inverse(p); }
     Vec3 GradientFromChild(const Vec3& p, const Vec3& g) const noexcept override {
         return glm::transpose(warp_->InverseJacobian(p)) * g;
