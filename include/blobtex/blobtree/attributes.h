@@ -5,16 +5,9 @@
 #include <string>
 
 #include "blobtex/math/vec.h"
+#include "blobtex/skeleton/parametrization.h"
 
 namespace blobtex {
-
-// How a primitive's texture is laid on it (the parametrization contract, docs/scene-format.md).
-enum class CapRadius { Surface, Support };
-
-struct UvOptions {
-    Vec3 seam{1, 0, 0};  // the u = 0 direction, made perpendicular to the axis
-    CapRadius capRadius = CapRadius::Surface;  // r in eqs. 5-6: the lone surface radius, or R
-};
 
 struct Attributes {
     Vec3 color{0.8, 0.8, 0.8};  // light grey unless the scene says otherwise

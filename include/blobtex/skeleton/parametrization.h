@@ -24,6 +24,15 @@ class Parametrization {
     virtual Uv Map(const Vec3& pLocal) const noexcept = 0;
 };
 
+// How a primitive's texture is laid on it (the parametrization contract, docs/scene-format.md):
+// the scene's per-primitive options, turned into ParametrizationInputs by attrib/mapping.h.
+enum class CapRadius { Surface, Support };
+
+struct UvOptions {
+    Vec3 seam{1, 0, 0};  // the u = 0 direction, made perpendicular to the axis
+    CapRadius capRadius = CapRadius::Surface;  // r in eqs. 5-6: the lone surface radius, or R
+};
+
 // What a skeleton's parametrization needs from its primitive.
 struct ParametrizationInputs {
     Vec3 seam{1, 0, 0};  // the u = 0 direction, made perpendicular to the axis
