@@ -2,8 +2,8 @@
 
 #include <gtest/gtest.h>
 
-#include "blobtex/io/scene.h"
 #include "testutil/testutil.h"
+#include "testutil/trees.h"
 
 namespace blobtex {
 namespace {
@@ -11,14 +11,12 @@ namespace {
 // The inline samplers are a second implementation of eq. 1 and 2 for points and lines; they
 // must agree with Primitive::Sample (and fall back to it for everything else).
 TEST(PrimitiveSampler, AgreesWithPrimitiveSampleForEveryKernelAndSkeleton) {
-    const Scene s = ParseScene(
-        "model:\n  blend:\n"
-        "    - point: {center: [0.1, 0.2, 0.3], radius: 1.5, strength: 1.3}\n"
-        "    - line: {from: [-1, 0, 0], to: [1, 0.5, 0.2], radius: 1.2}\n"
-        "    - line: {from: [0, -1, 0], to: [0, 1, 1], radius: 0.9, kernel: cubic}\n"
-        "    - point: {center: [0, 0, 1], radius: 1.2, kernel: blinn, blobbiness: 3}\n"
-        "    - cone: {from: [0, -1, 0], to: [0.3, 1.5, 0], radius_from: 1.6, radius_to: 0.6}\n",
-        "<test>", ".");
+    const test::Model s(
+        test::Blend(test::Point({0.1, 0.2, 0.3}, 1.5, {.strength = 1.3}),
+                    test::Line({-1, 0, 0}, {1, 0.5, 0.2}, 1.2),
+                    test::Line({0, -1, 0}, {0, 1, 1}, 0.9, {.kernel = "cubic"}),
+                    test::Point({0, 0, 1}, 1.2, {.kernel = "blinn", .blobbiness = 3}),
+                    test::Cone({0, -1, 0}, {0.3, 1.5, 0}, 1.6, 0.6)));
     test::Rng rng(12);
     const Box box = s.model->SupportBox();
     for (const Primitive* p : s.primitives) {

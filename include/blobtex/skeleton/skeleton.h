@@ -35,7 +35,7 @@ struct CapsuleForm {
     bool IsPoint() const { return from == to; }
 };
 
-// The smallest simple shape around the support, for Zonenschein's per-primitive auxiliary
+// A simple shape around the whole support, for Zonenschein's per-primitive auxiliary
 // surface: a sphere, or a cylinder (caps included) along an axis.
 struct EnclosingShape {
     bool sphere = true;
