@@ -13,9 +13,9 @@
 #include "blobtex/io/embedded_files.h"
 #include "blobtex/io/examples.h"
 #include "blobtex/io/image.h"
+#include "blobtex/io/image_output.h"
 #include "blobtex/io/povray_export.h"
 #include "blobtex/plot/panels.h"
-#include "blobtex/io/image_output.h"
 #include "blobtex/render/renderer.h"
 #include "commands.h"
 

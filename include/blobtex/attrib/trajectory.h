@@ -2,10 +2,10 @@
 // point p0 of the blend S is carried to the L = 0 surface of its primitive C (dist_C = R_C)
 // along dp/ds = -V/|V|, V = (1 - k)∇f_C + k∇F_S, k = clamp(c_C f_C, 0, 1), integrated in arc
 // length by Dormand–Prince 5(4) with error control and located on the event dist_C = R_C by
-// Illinois root finding (math/bracketed_root.h) on the step's cubic Hermite interpolant. The (u, v) come from C's parametrization
-// at the end. Before and during the integration the §4.2 cull is tried: once the straight
-// radial path to C's L = 0 surface meets no other support of S, the path is straight from there
-// and the mapping is closed-form.
+// Illinois root finding (math/bracketed_root.h) on the step's dense output. The (u, v) come
+// from C's parametrization at the end. Before and during the integration the §4.2 cull is
+// tried: once the straight radial path to C's L = 0 surface meets no other support of S, the
+// path is straight from there and the mapping is closed-form.
 // Paper note: the paper's eq. 7 adds δ·V; with inward gradients that walks into the skeleton,
 // so we step along -V. "The L = 0 level surface of C" is dist_C = R_C, where f_C = 0.
 #pragma once

@@ -1,8 +1,8 @@
 // A pinhole perspective camera from the scene's `camera` (vertical field of view).
 #pragma once
 
-#include "blobtex/scene/scene.h"
 #include "blobtex/math/ray.h"
+#include "blobtex/scene/scene.h"
 
 namespace blobtex {
 

@@ -10,8 +10,8 @@
 #include <vector>
 
 #include "blobtex/attrib/texture_mapper.h"
-#include "blobtex/scene/scene.h"
 #include "blobtex/render/ray_tracer.h"
+#include "blobtex/scene/scene.h"
 
 namespace blobtex {
 
