@@ -149,12 +149,18 @@ TEST(DiscSkeleton, RendersTexturedByEveryMethodWithoutNaN) {
         settings.spp = 1;
         settings.mapping = mode;
         const RenderResult r = Render(s, settings);
-        int lit = 0;
-        for (float v : r.rgb) {
-            ASSERT_TRUE(std::isfinite(v)) << MappingModeName(mode);
-            lit += v > 0.05f;
+        // The model covers part of the frame: pixels that are not the background.
+        int model = 0;
+        for (size_t i = 0; i < r.rgb.size(); i += 3) {
+            bool background = true;
+            for (int c = 0; c < 3; ++c) {
+                ASSERT_TRUE(std::isfinite(r.rgb[i + c])) << MappingModeName(mode);
+                background &= std::abs(r.rgb[i + c] - static_cast<float>(s.background[c])) < 1e-3f;
+            }
+            model += !background;
         }
-        EXPECT_GT(lit, 300) << MappingModeName(mode);
+        EXPECT_GT(model, 100) << MappingModeName(mode);
+        EXPECT_LT(model, 48 * 32 - 100) << MappingModeName(mode);
         EXPECT_NE(r.rgb, untextured.rgb) << MappingModeName(mode) << ": the checker is not seen";
     }
 }
