@@ -31,7 +31,7 @@ class DiscSkeleton final : public Skeleton {
                      {"normal", KeyKind::Direction, true, "its normal", ""},
                      {"disc_radius", KeyKind::Positive, true, "its radius a", ""},
                      {"radius", KeyKind::Positive, true, "the support radius R", ""}},
-            .build = [](const SkeletonArgs& args) -> std::unique_ptr<Skeleton> {
+            .build = [](const TypeArgs& args) -> std::unique_ptr<Skeleton> {
                 return std::make_unique<DiscSkeleton>(args.Vector("center"), args.Vector("normal"),
                                                       args.Number("disc_radius"),
                                                       args.Number("radius"));

@@ -1,8 +1,10 @@
 #include "blobtex/blobtree/controlled_blend.h"
 
 #include <algorithm>
+#include <charconv>
 
 #include "blobtex/blobtree/eq3_shares.h"
+#include "blobtex/blobtree/primitive.h"
 #include "blobtex/core/error.h"
 
 namespace blobtex {
@@ -113,6 +115,57 @@ RegionBound ControlledBlend::Bound(const Ball& region) const noexcept {
         best.lipschitz = std::max(best.lipschitz, sum.lipschitz);
     }
     return best;
+}
+
+namespace {
+
+// An edge end: the name of a primitive that is a direct child, or a child's index.
+size_t EdgeEnd(const NodeArgs& a, size_t element,
+               const std::vector<std::unique_ptr<Node>>& children) {
+    const std::string& end = a.Names("edges")[element];
+    for (size_t i = 0; i < children.size(); ++i) {
+        const Primitive* p = children[i]->AsPrimitive();
+        if (p && p->Name() == end) return i;
+    }
+    size_t index = 0;
+    const auto [rest, error] = std::from_chars(end.data(), end.data() + end.size(), index);
+    if (error != std::errc() || rest != end.data() + end.size() || index >= children.size())
+        a.Fail("edges",
+               "expected a child index in [0, " + std::to_string(children.size() - 1) +
+                   "] or the name of a primitive child in 'edges', got '" + end + "'",
+               element);
+    return index;
+}
+
+}  // namespace
+
+const NodeType& ControlledBlend::Description() {
+    static const NodeType type{
+        .name = "controlled",
+        .summary =
+            "max over the maximal cliques K of the edge graph of Σ_{i∈K} F_i: children blend "
+            "only with their neighbours",
+        .keys = {{"children", KeyKind::Children, true, "the nodes, at most 64", ""},
+                 {"edges", KeyKind::Names, false,
+                  "which children blend: each end a child's index (from 0) or the `name` of a "
+                  "primitive that is a direct child",
+                  "none (a union)"}},
+        .build = [](NodeArgs& a) -> std::unique_ptr<Node> {
+            auto children = a.TakeChildren("children");
+            if (children.size() > 64)
+                a.Fail("children", "expected at most 64 children in 'controlled'");
+            std::vector<std::pair<size_t, size_t>> edges;
+            if (a.Has("edges")) {
+                for (size_t e = 0; e + 1 < a.Names("edges").size(); e += 2) {
+                    const size_t from = EdgeEnd(a, e, children), to = EdgeEnd(a, e + 1, children);
+                    if (from == to)
+                        a.Fail("edges", "expected an edge between two different children", e);
+                    edges.emplace_back(from, to);
+                }
+            }
+            return std::make_unique<ControlledBlend>(std::move(children), edges);
+        }};
+    return type;
 }
 
 }  // namespace blobtex

@@ -114,4 +114,29 @@ Box CsgNode::SupportBox() const {
     return {};
 }
 
+const NodeType& CsgNode::Description(CsgOp op) {
+    const auto describe = [](CsgOp kind, std::string summary, std::string meaning) {
+        return NodeType{
+            .name = CsgKind(kind),
+            .summary = std::move(summary),
+            .keys = {{"children", KeyKind::Children, true, std::move(meaning), ""}},
+            .listForm = true,
+            .build = [kind](NodeArgs& a) -> std::unique_ptr<Node> {
+                auto children = a.TakeChildren("children");
+                if (kind == CsgOp::Difference && children.size() != 2)
+                    a.Fail("children",
+                           "expected exactly two children in 'difference' (A minus B), got " +
+                               std::to_string(children.size()));
+                return std::make_unique<CsgNode>(kind, std::move(children));
+            }};
+    };
+    static const NodeType types[] = {
+        describe(CsgOp::Union, "the largest of its children's fields, max F_i", "the nodes joined"),
+        describe(CsgOp::Intersection, "the smallest of its children's fields, min F_i",
+                 "the nodes intersected"),
+        describe(CsgOp::Difference, "the first child minus the second, min(F_1, 1 − F_2)",
+                 "exactly two nodes, A and B of A minus B")};
+    return types[static_cast<int>(op)];
+}
+
 }  // namespace blobtex

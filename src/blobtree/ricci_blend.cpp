@@ -52,4 +52,18 @@ RegionBound RicciBlend::Bound(const Ball& region) const noexcept {
     return {{std::pow(lo, 1 / n_), std::pow(hi, 1 / n_)}, lipschitz};
 }
 
+const NodeType& RicciBlend::Description() {
+    static const NodeType type{
+        .name = "ricci",
+        .summary = "Ricci's blend (Σ max(F_i, 0)ⁿ)^(1/n): the sum for n = 1, the union as n → ∞",
+        .keys = {{"n", KeyKind::Number, true, "the exponent, ≥ 1", ""},
+                 {"children", KeyKind::Children, true, "the nodes blended", ""}},
+        .build = [](NodeArgs& a) -> std::unique_ptr<Node> {
+            const double n = a.Number("n");
+            if (!(n >= 1)) a.Fail("n", "expected ricci 'n' ≥ 1");
+            return std::make_unique<RicciBlend>(n, a.TakeChildren("children"));
+        }};
+    return type;
+}
+
 }  // namespace blobtex

@@ -59,4 +59,16 @@ RegionBound SumBlend::BoundAlong(const Vec3& a, const Vec3& b) const noexcept {
     return sum;
 }
 
+const NodeType& SumBlend::Description() {
+    static const NodeType type{
+        .name = "blend",
+        .summary = "the sum of its children's fields, Σ F_i (eq. 1)",
+        .keys = {{"children", KeyKind::Children, true, "the nodes blended", ""}},
+        .listForm = true,
+        .build = [](NodeArgs& a) -> std::unique_ptr<Node> {
+            return std::make_unique<SumBlend>(a.TakeChildren("children"));
+        }};
+    return type;
+}
+
 }  // namespace blobtex

@@ -42,4 +42,28 @@ Box TransformNode::SupportBox() const {
     return TransformBox(child_->SupportBox(), worldFromLocal_);
 }
 
+const NodeType& TransformNode::Description() {
+    static const NodeType type{
+        .name = "transform",
+        .summary = "its child moved: world = translate · rotate · scale · local",
+        .keys = {{"translate", KeyKind::Point, false, "the offset", "[0, 0, 0]"},
+                 {"rotate", KeyKind::Rotation, false, "a rotation about an axis through the origin",
+                  "none"},
+                 {"scale", KeyKind::Scale, false, "scale factors along x, y, z, applied first",
+                  "1"},
+                 {"child", KeyKind::Child, true, "the node moved", ""}},
+        .build = [](NodeArgs& a) -> std::unique_ptr<Node> {
+            const Vec3 k = a.VectorOr("scale", Vec3(1));
+            Affine worldFromLocal;
+            worldFromLocal.linear = Mat3(Vec3(k.x, 0, 0), Vec3(0, k.y, 0), Vec3(0, 0, k.z));
+            if (a.Has("rotate"))
+                worldFromLocal.linear = RotationAbout(glm::normalize(a.Vector("rotate")),
+                                                      a.Number("rotate") * Pi / 180) *
+                                        worldFromLocal.linear;
+            worldFromLocal.offset = a.VectorOr("translate", Vec3(0));
+            return std::make_unique<TransformNode>(worldFromLocal, a.TakeChild("child"));
+        }};
+    return type;
+}
+
 }  // namespace blobtex

@@ -147,4 +147,62 @@ RegionBound WarpNode::Bound(const Ball& region) const noexcept {
     return r;
 }
 
+// The warp nodes' keys: the warp's own, then the child.
+namespace {
+std::vector<TypeKey> WarpKeys(std::vector<TypeKey> keys) {
+    keys.push_back({"child", KeyKind::Child, true, "the node warped", ""});
+    return keys;
+}
+std::unique_ptr<Node> MakeWarpNode(std::unique_ptr<Warp> warp, NodeArgs& a) {
+    return std::make_unique<WarpNode>(std::move(warp), a.TakeChild("child"));
+}
+}  // namespace
+
+const NodeType& TwistWarp::Description() {
+    static const NodeType type{
+        .name = "twist",
+        .summary = "its child twisted: each slice y = const rotated about the y axis by rate·y",
+        .keys = WarpKeys({{"rate", KeyKind::Number, true, "degrees per unit length", ""}}),
+        .build = [](NodeArgs& a) -> std::unique_ptr<Node> {
+            return MakeWarpNode(std::make_unique<TwistWarp>(a.Number("rate") * Pi / 180), a);
+        }};
+    return type;
+}
+
+const NodeType& TaperWarp::Description() {
+    static const NodeType type{
+        .name = "taper",
+        .summary =
+            "its child tapered: x and z scaled by s(y), linear from `scale_from` at y = `from` "
+            "to `scale_to` at y = `to`, constant beyond",
+        .keys = WarpKeys({{"from", KeyKind::Number, true, "where the taper starts (y)", ""},
+                          {"to", KeyKind::Number, true, "where it ends (y), above `from`", ""},
+                          {"scale_from", KeyKind::Positive, true, "s at `from`", ""},
+                          {"scale_to", KeyKind::Positive, true, "s at `to`", ""}}),
+        .build = [](NodeArgs& a) -> std::unique_ptr<Node> {
+            if (!(a.Number("to") > a.Number("from"))) a.Fail("to", "expected taper 'to' > 'from'");
+            return MakeWarpNode(
+                std::make_unique<TaperWarp>(a.Number("from"), a.Number("to"),
+                                            a.Number("scale_from"), a.Number("scale_to")),
+                a);
+        }};
+    return type;
+}
+
+const NodeType& BendWarp::Description() {
+    static const NodeType type{
+        .name = "bend",
+        .summary =
+            "its child bent: the y axis becomes a circular arc of curvature `rate` in the xy "
+            "plane, towards +x for positive rates",
+        .keys =
+            WarpKeys({{"rate", KeyKind::Number, true, "degrees per unit length, non-zero", ""}}),
+        .build = [](NodeArgs& a) -> std::unique_ptr<Node> {
+            const double rate = a.Number("rate") * Pi / 180;
+            if (rate == 0) a.Fail("rate", "expected a non-zero bend 'rate'");
+            return MakeWarpNode(std::make_unique<BendWarp>(rate), a);
+        }};
+    return type;
+}
+
 }  // namespace blobtex

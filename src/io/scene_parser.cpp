@@ -11,12 +11,9 @@
 #include <set>
 #include <sstream>
 
-#include "blobtex/blobtree/controlled_blend.h"
-#include "blobtex/blobtree/csg.h"
-#include "blobtex/blobtree/ricci_blend.h"
+#include "blobtex/blobtree/node_type.h"
+#include "blobtex/blobtree/primitive.h"
 #include "blobtex/blobtree/sum_blend.h"
-#include "blobtex/blobtree/transform.h"
-#include "blobtex/blobtree/warp.h"
 #include "blobtex/io/bulk_skeletons.h"
 #include "blobtex/io/embedded_files.h"
 #include "blobtex/io/image.h"
@@ -201,6 +198,8 @@ class SceneParser {
     std::unique_ptr<Node> ParseNode(const YAML::Node& n, int depth);
     std::unique_ptr<Node> ParsePrimitive(const SkeletonType& type, const YAML::Node& body);
     std::unique_ptr<Skeleton> ParseSkeleton(const SkeletonType& type, Fields& f);
+    std::unique_ptr<Node> ParseTypedNode(const NodeType& type, const YAML::Node& body, int depth);
+    TypeArgs::Value ReadKey(const TypeKey& key, const YAML::Node& n, const std::string& what);
     struct Appearance {
         double strength = 1;
         std::shared_ptr<const Kernel> kernel;
@@ -208,9 +207,6 @@ class SceneParser {
     };
     Appearance ParseAppearance(Fields& f);
     std::unique_ptr<Node> ParseBulk(const std::string& type, const YAML::Node& body);
-    std::unique_ptr<Node> ParseTransform(const YAML::Node& body, int depth);
-    std::unique_ptr<Node> ParseWarp(const std::string& type, const YAML::Node& body, int depth);
-    std::unique_ptr<Node> ParseControlled(const YAML::Node& body, int depth);
 
     std::string source_, baseDir_;
     size_t visited_ = 0;
@@ -438,40 +434,12 @@ std::unique_ptr<Node> SceneParser::ParseNode(const YAML::Node& n, int depth) {
     if (const SkeletonType* skeleton = FindSkeletonType(type))
         return ParsePrimitive(*skeleton, body);
     if (type == "points" || type == "lines") return ParseBulk(type, body);
-    if (type == "blend" || type == "union" || type == "intersection" || type == "difference") {
-        YAML::Node list = body;
-        if (body.IsMap()) {
-            Fields f(*this, body, "'" + type + "'");
-            list = f.Required("children");
-            f.Finish();
-        }
-        auto children = Children(list, type, depth);
-        if (type == "blend") return std::make_unique<SumBlend>(std::move(children));
-        if (type == "union") return std::make_unique<CsgNode>(CsgOp::Union, std::move(children));
-        if (type == "intersection")
-            return std::make_unique<CsgNode>(CsgOp::Intersection, std::move(children));
-        if (children.size() != 2)
-            Fail(list, "expected exactly two children in 'difference' (A minus B), got " +
-                           std::to_string(children.size()));
-        return std::make_unique<CsgNode>(CsgOp::Difference, std::move(children));
-    }
-    if (type == "ricci") {
-        Fields f(*this, body, "'ricci'");
-        const YAML::Node nn = f.Required("n");
-        const double exponent = Number(nn, "ricci 'n'");
-        if (!(exponent >= 1)) Fail(nn, "expected ricci 'n' ≥ 1");
-        auto children = Children(f.Required("children"), type, depth);
-        f.Finish();
-        return std::make_unique<RicciBlend>(exponent, std::move(children));
-    }
-    if (type == "transform") return ParseTransform(body, depth);
-    if (type == "twist" || type == "taper" || type == "bend") return ParseWarp(type, body, depth);
-    if (type == "controlled") return ParseControlled(body, depth);
+    if (const NodeType* node = FindNodeType(type)) return ParseTypedNode(*node, body, depth);
     std::string expected;
     for (const SkeletonType* t : SkeletonTypes()) expected += t->name + ", ";
-    Fail(key, "unknown node type '" + type + "'; expected " + expected +
-                  "points, lines, blend, ricci, union, intersection, difference, transform, twist, "
-                  "taper, bend or controlled");
+    expected += "points, lines";
+    for (const NodeType* t : NodeTypes()) expected += ", " + t->name;
+    Fail(key, "unknown node type '" + type + "'; expected one of: " + expected);
 }
 
 std::unique_ptr<Node> SceneParser::ParsePrimitive(const SkeletonType& type,
@@ -498,39 +466,106 @@ std::unique_ptr<Node> SceneParser::ParsePrimitive(const SkeletonType& type,
 
 // A registered skeleton type's keys, read by their kinds; the type builds itself from them.
 std::unique_ptr<Skeleton> SceneParser::ParseSkeleton(const SkeletonType& type, Fields& f) {
-    SkeletonArgs args;
-    for (const SkeletonKey& key : type.keys) {
+    TypeArgs args;
+    for (const TypeKey& key : type.keys) {
         const YAML::Node n = key.required ? f.Required(key.name) : f.Optional(key.name);
-        if (!n.IsDefined()) continue;
-        const std::string what = type.name + " '" + key.name + "'";
-        SkeletonArgs::Value v;
-        v.loc = Loc(n);
-        switch (key.kind) {
-            case KeyKind::Point:
-                v.vectors = {Vector3(n, what)};
-                break;
-            case KeyKind::Direction:
-                v.vectors = {NonZero(n, what)};
-                break;
-            case KeyKind::Positive:
-                v.number = Positive(n, what);
-                break;
-            case KeyKind::Flag:
-                v.flag = Bool(n, what);
-                break;
-            case KeyKind::Points:
-                Visit(n);
-                if (!n.IsSequence() || n.size() < 2)
-                    Fail(n, "expected " + what + " as a list of at least 2 points");
-                for (const YAML::Node& e : n) {
-                    v.vectors.push_back(Vector3(e, "a point of " + what));
-                    v.elementLocs.push_back(Loc(e));
-                }
-                break;
-        }
-        args.Set(key.name, std::move(v));
+        if (n.IsDefined()) args.Set(key.name, ReadKey(key, n, type.name + " '" + key.name + "'"));
     }
     return type.build(args);
+}
+
+// A registered node type's keys, read by their kinds (children parsed as nodes); the type
+// builds itself from them. A list-form type's body may be the list of children itself.
+std::unique_ptr<Node> SceneParser::ParseTypedNode(const NodeType& type, const YAML::Node& body,
+                                                  int depth) {
+    NodeArgs args;
+    if (type.listForm && body.IsSequence()) {
+        args.SetLocation("children", Loc(body));
+        args.SetChildren("children", Children(body, type.name, depth));
+        return type.build(args);
+    }
+    Fields f(*this, body, "'" + type.name + "'");
+    for (const TypeKey& key : type.keys) {
+        const YAML::Node n = key.required ? f.Required(key.name) : f.Optional(key.name);
+        if (!n.IsDefined()) continue;
+        if (key.kind == KeyKind::Child || key.kind == KeyKind::Children) {
+            args.SetLocation(key.name, Loc(n));
+            std::vector<std::unique_ptr<Node>> children;
+            if (key.kind == KeyKind::Child) {
+                children.push_back(ParseNode(n, depth + 1));
+            } else {
+                children = Children(n, type.name, depth);
+            }
+            args.SetChildren(key.name, std::move(children));
+        } else {
+            args.Set(key.name, ReadKey(key, n, type.name + " '" + key.name + "'"));
+        }
+    }
+    f.Finish();
+    return type.build(args);
+}
+
+// One key's value, checked against its kind.
+TypeArgs::Value SceneParser::ReadKey(const TypeKey& key, const YAML::Node& n,
+                                     const std::string& what) {
+    TypeArgs::Value v;
+    v.loc = Loc(n);
+    switch (key.kind) {
+        case KeyKind::Point:
+            v.vectors = {Vector3(n, what)};
+            break;
+        case KeyKind::Direction:
+            v.vectors = {NonZero(n, what)};
+            break;
+        case KeyKind::Number:
+            v.number = Number(n, what);
+            break;
+        case KeyKind::Positive:
+            v.number = Positive(n, what);
+            break;
+        case KeyKind::Flag:
+            v.flag = Bool(n, what);
+            break;
+        case KeyKind::Points:
+            Visit(n);
+            if (!n.IsSequence() || n.size() < 2)
+                Fail(n, "expected " + what + " as a list of at least 2 points");
+            for (const YAML::Node& e : n) {
+                v.vectors.push_back(Vector3(e, "a point of " + what));
+                v.elementLocs.push_back(Loc(e));
+            }
+            break;
+        case KeyKind::Scale: {
+            const Vec3 k = n.IsSequence() ? Vector3(n, what) : Vec3(Number(n, what));
+            if (!(k.x > 0 && k.y > 0 && k.z > 0)) Fail(n, "expected positive factors for " + what);
+            v.vectors = {k};
+            break;
+        }
+        case KeyKind::Rotation: {
+            Fields rf(*this, n, what);
+            v.vectors = {NonZero(rf.Required("axis"), what + " 'axis'")};
+            v.number = Number(rf.Required("degrees"), what + " 'degrees'");
+            rf.Finish();
+            break;
+        }
+        case KeyKind::Names:
+            Visit(n);
+            if (!n.IsSequence()) Fail(n, "expected " + what + " as a list of pairs [a, b]");
+            for (const YAML::Node& pair : n) {
+                Visit(pair);
+                if (!pair.IsSequence() || pair.size() != 2)
+                    Fail(pair, "expected a pair [a, b] in " + what);
+                for (const YAML::Node& end : pair) {
+                    v.names.push_back(String(end, "an end of a pair in " + what));
+                    v.elementLocs.push_back(Loc(end));
+                }
+            }
+            break;
+        case KeyKind::Child:
+        case KeyKind::Children:
+            BLOBTEX_CHECK(false);  // nodes, read by ParseTypedNode
+    }
+    return v;
 }
 
 // The keys every primitive (and every bulk-file row) shares: strength, kernel, attributes.
@@ -633,100 +668,6 @@ std::unique_ptr<Node> SceneParser::ParseBulk(const std::string& type, const YAML
         children.push_back(std::move(prim));
     }
     return std::make_unique<SumBlend>(std::move(children));
-}
-
-std::unique_ptr<Node> SceneParser::ParseTransform(const YAML::Node& body, int depth) {
-    Fields f(*this, body, "'transform'");
-    Affine m;  // worldFromLocal = T · R · S
-    if (YAML::Node s = f.Optional("scale"); s.IsDefined()) {
-        Vec3 k;
-        if (s.IsSequence()) {
-            k = Vector3(s, "transform 'scale'");
-        } else {
-            k = Vec3(Number(s, "transform 'scale'"));
-        }
-        if (!(k.x > 0 && k.y > 0 && k.z > 0)) Fail(s, "expected positive 'scale' factors");
-        m.linear = Mat3(Vec3(k.x, 0, 0), Vec3(0, k.y, 0), Vec3(0, 0, k.z));
-    }
-    if (YAML::Node r = f.Optional("rotate"); r.IsDefined()) {
-        Fields rf(*this, r, "transform 'rotate'");
-        const Vec3 axis = glm::normalize(NonZero(rf.Required("axis"), "rotate 'axis'"));
-        const double a = Number(rf.Required("degrees"), "rotate 'degrees'") * Pi / 180;
-        rf.Finish();
-        // Rodrigues: R = cos a I + sin a [axis]× + (1 - cos a) axis axisᵀ.
-        const double c = std::cos(a), s = std::sin(a);
-        Mat3 rot;
-        for (int col = 0; col < 3; ++col) {
-            Vec3 e(0);
-            e[col] = 1;
-            rot[col] = c * e + s * glm::cross(axis, e) + (1 - c) * glm::dot(axis, e) * axis;
-        }
-        m.linear = rot * m.linear;
-    }
-    if (YAML::Node t = f.Optional("translate"); t.IsDefined())
-        m.offset = Vector3(t, "transform 'translate'");
-    auto child = ParseNode(f.Required("child"), depth + 1);
-    f.Finish();
-    return std::make_unique<TransformNode>(m, std::move(child));
-}
-
-std::unique_ptr<Node> SceneParser::ParseWarp(const std::string& type, const YAML::Node& body,
-                                             int depth) {
-    Fields f(*this, body, "'" + type + "'");
-    std::unique_ptr<Warp> warp;
-    if (type == "twist" || type == "bend") {
-        const YAML::Node r = f.Required("rate");
-        const double rate = Number(r, type + " 'rate'") * Pi / 180;  // degrees per unit length
-        if (type == "twist") {
-            warp = std::make_unique<TwistWarp>(rate);
-        } else {
-            if (rate == 0) Fail(r, "expected a non-zero bend 'rate'");
-            warp = std::make_unique<BendWarp>(rate);
-        }
-    } else {
-        const YAML::Node to = f.Required("to");
-        const double y0 = Number(f.Required("from"), "taper 'from'"), y1 = Number(to, "taper 'to'");
-        if (!(y1 > y0)) Fail(to, "expected taper 'to' > 'from'");
-        warp = std::make_unique<TaperWarp>(y0, y1,
-                                           Positive(f.Required("scale_from"), "taper 'scale_from'"),
-                                           Positive(f.Required("scale_to"), "taper 'scale_to'"));
-    }
-    auto child = ParseNode(f.Required("child"), depth + 1);
-    f.Finish();
-    return std::make_unique<WarpNode>(std::move(warp), std::move(child));
-}
-
-std::unique_ptr<Node> SceneParser::ParseControlled(const YAML::Node& body, int depth) {
-    Fields f(*this, body, "'controlled'");
-    const YAML::Node list = f.Required("children");
-    auto children = Children(list, "controlled", depth);
-    if (children.size() > 64) Fail(list, "expected at most 64 children in 'controlled'");
-    std::vector<std::pair<size_t, size_t>> edges;
-    const YAML::Node e = f.Optional("edges");
-    if (e.IsDefined()) {
-        Visit(e);
-        if (!e.IsSequence()) Fail(e, "expected 'edges' as a list of pairs [a, b]");
-        // An end is a child index or the name of a primitive that is a direct child.
-        auto end = [&](const YAML::Node& n) -> size_t {
-            Visit(n);
-            if (!n.IsScalar()) Fail(n, "expected a child index or primitive name in 'edges'");
-            for (size_t i = 0; i < children.size(); ++i) {
-                const Primitive* p = children[i]->AsPrimitive();
-                if (p && p->Name() == n.Scalar()) return i;
-            }
-            return static_cast<size_t>(Integer(n, "an 'edges' child index", 0,
-                                               static_cast<long long>(children.size()) - 1));
-        };
-        for (const YAML::Node& pair : e) {
-            Visit(pair);
-            if (!pair.IsSequence() || pair.size() != 2) Fail(pair, "expected an edge as [a, b]");
-            const size_t a = end(pair[0]), b = end(pair[1]);
-            if (a == b) Fail(pair, "expected an edge between two different children");
-            edges.emplace_back(a, b);
-        }
-    }
-    f.Finish();
-    return std::make_unique<ControlledBlend>(std::move(children), edges);
 }
 
 }  // namespace

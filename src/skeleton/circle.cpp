@@ -87,7 +87,7 @@ const SkeletonType& CircleSkeleton::Description() {
                  {"radius", KeyKind::Positive, true, "the support radius R", ""},
                  {"seam", KeyKind::Direction, false,
                   "the in-plane angle's zero, made perpendicular to `normal`", "[1, 0, 0]"}},
-        .build = [](const SkeletonArgs& a) -> std::unique_ptr<Skeleton> {
+        .build = [](const TypeArgs& a) -> std::unique_ptr<Skeleton> {
             return std::make_unique<CircleSkeleton>(a.Vector("center"), a.Vector("normal"),
                                                     a.Number("circle_radius"), a.Number("radius"),
                                                     a.VectorOr("seam", Vec3(1, 0, 0)));

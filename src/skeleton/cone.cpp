@@ -64,7 +64,7 @@ const SkeletonType& ConeSkeleton::Description() {
                   "eq. 6's d_i over the mean meridian l + π(r1 + r2)/2, so that v is uniform "
                   "in arc length",
                   "false"}},
-        .build = [](const SkeletonArgs& a) -> std::unique_ptr<Skeleton> {
+        .build = [](const TypeArgs& a) -> std::unique_ptr<Skeleton> {
             detail::RequireSegmentEndsApart(a, "cone");
             return std::make_unique<ConeSkeleton>(a.Vector("from"), a.Vector("to"),
                                                   a.Number("radius_from"), a.Number("radius_to"),

@@ -35,7 +35,7 @@ const SkeletonType& LineSkeleton::Description() {
         .keys = {{"from", KeyKind::Point, true, "one end", ""},
                  {"to", KeyKind::Point, true, "the other end (must differ)", ""},
                  {"radius", KeyKind::Positive, true, "the support radius R", ""}},
-        .build = [](const SkeletonArgs& a) -> std::unique_ptr<Skeleton> {
+        .build = [](const TypeArgs& a) -> std::unique_ptr<Skeleton> {
             detail::RequireSegmentEndsApart(a, "line");
             return std::make_unique<LineSkeleton>(a.Vector("from"), a.Vector("to"),
                                                   a.Number("radius"));

@@ -29,7 +29,7 @@ const SkeletonType& PointSkeleton::Description() {
         .summary = "a point; spherical support",
         .keys = {{"center", KeyKind::Point, true, "the point", ""},
                  {"radius", KeyKind::Positive, true, "the support radius R", ""}},
-        .build = [](const SkeletonArgs& a) -> std::unique_ptr<Skeleton> {
+        .build = [](const TypeArgs& a) -> std::unique_ptr<Skeleton> {
             return std::make_unique<PointSkeleton>(a.Vector("center"), a.Number("radius"));
         }};
     return type;

@@ -57,7 +57,7 @@ const SkeletonType& PolylineSkeleton::Description() {
         .summary = "segments through the points; distance is the minimum over segments",
         .keys = {{"points", KeyKind::Points, true, "the vertices (consecutive ones distinct)", ""},
                  {"radius", KeyKind::Positive, true, "the support radius R", ""}},
-        .build = [](const SkeletonArgs& a) -> std::unique_ptr<Skeleton> {
+        .build = [](const TypeArgs& a) -> std::unique_ptr<Skeleton> {
             const std::vector<Vec3>& v = a.Points("points");
             for (size_t i = 1; i < v.size(); ++i)
                 if (!(glm::length(v[i] - v[i - 1]) > 1e-9))

@@ -102,7 +102,7 @@ double SegmentSegmentDistance(const Vec3& p0, const Vec3& p1, const Vec3& q0,
     return glm::length((p0 + s * d1) - (q0 + t * d2));
 }
 
-void RequireSegmentEndsApart(const SkeletonArgs& args, const std::string& type) {
+void RequireSegmentEndsApart(const TypeArgs& args, const std::string& type) {
     const Vec3 from = args.Vector("from"), to = args.Vector("to");
     if (!(glm::length(to - from) > 1e-9 * std::max(1.0, glm::length(from))))
         args.Fail("to", "degenerate " + type + ": 'from' and 'to' must differ");

@@ -11,11 +11,13 @@
 #include <utility>
 
 #include "blobtex/blobtree/composite.h"
+#include "blobtex/blobtree/node_type.h"
 
 namespace blobtex {
 
 class ControlledBlend final : public CompositeNode {
   public:
+    static const NodeType& Description();
     // edges: pairs of child indices (each < children.size(), no self-loops).
     ControlledBlend(std::vector<std::unique_ptr<Node>> children,
                     const std::vector<std::pair<size_t, size_t>>& edges);

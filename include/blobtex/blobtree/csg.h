@@ -4,6 +4,7 @@
 #pragma once
 
 #include "blobtex/blobtree/composite.h"
+#include "blobtex/blobtree/node_type.h"
 
 namespace blobtex {
 
@@ -11,6 +12,7 @@ enum class CsgOp { Union, Intersection, Difference };
 
 class CsgNode final : public CompositeNode {
   public:
+    static const NodeType& Description(CsgOp op);
     // Precondition: Difference has exactly two children; the others at least one.
     CsgNode(CsgOp op, std::vector<std::unique_ptr<Node>> children);
     double Value(const Vec3& p) const noexcept override;

@@ -3,11 +3,13 @@
 #pragma once
 
 #include "blobtex/blobtree/composite.h"
+#include "blobtex/blobtree/node_type.h"
 
 namespace blobtex {
 
 class RicciBlend final : public CompositeNode {
   public:
+    static const NodeType& Description();
     RicciBlend(double n, std::vector<std::unique_ptr<Node>> children)
         : CompositeNode("ricci", NodeRole::Blend, std::move(children)), n_(n) {}
     double Value(const Vec3& p) const noexcept override;

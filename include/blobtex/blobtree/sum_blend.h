@@ -10,11 +10,13 @@
 #pragma once
 
 #include "blobtex/blobtree/composite.h"
+#include "blobtex/blobtree/node_type.h"
 
 namespace blobtex {
 
 class SumBlend final : public CompositeNode {
   public:
+    static const NodeType& Description();
     explicit SumBlend(std::vector<std::unique_ptr<Node>> children)
         : CompositeNode("blend", NodeRole::Sum, std::move(children)) {}
     std::unique_ptr<Node> WithChildren(std::vector<std::unique_ptr<Node>> children) const override {

@@ -5,11 +5,13 @@
 #include <memory>
 
 #include "blobtex/blobtree/node.h"
+#include "blobtex/blobtree/node_type.h"
 
 namespace blobtex {
 
 class TransformNode final : public Node {
   public:
+    static const NodeType& Description();
     // Precondition: worldFromLocal is invertible.
     TransformNode(const Affine& worldFromLocal, std::unique_ptr<Node> child);
     Vec3 ToChild(const Vec3& p) const noexcept override { return localFromWorld_.Apply(p); }

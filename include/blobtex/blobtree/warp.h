@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "blobtex/blobtree/node.h"
+#include "blobtex/blobtree/node_type.h"
 
 namespace blobtex {
 
@@ -27,6 +28,7 @@ class Warp {
 // Twist: rotates each slice y = const about the y axis by rate·y radians.
 class TwistWarp final : public Warp {
   public:
+    static const NodeType& Description();  // the node that warps its child by this
     explicit TwistWarp(double radiansPerUnit) : k_(radiansPerUnit) {}
     std::string Kind() const override { return "twist"; }
     Vec3 Inverse(const Vec3& p) const noexcept override;
@@ -42,6 +44,7 @@ class TwistWarp final : public Warp {
 // constant beyond. Precondition: from < to, both scales > 0.
 class TaperWarp final : public Warp {
   public:
+    static const NodeType& Description();  // the node that warps its child by this
     TaperWarp(double from, double to, double scaleFrom, double scaleTo)
         : y0_(from), y1_(to), s0_(scaleFrom), s1_(scaleTo) {}
     std::string Kind() const override { return "taper"; }
@@ -62,6 +65,7 @@ class TaperWarp final : public Warp {
 // Precondition: rate ≠ 0.
 class BendWarp final : public Warp {
   public:
+    static const NodeType& Description();  // the node that warps its child by this
     explicit BendWarp(double rate) : k_(std::abs(rate)), mirror_(rate < 0) {}
     std::string Kind() const override { return "bend"; }
     Vec3 Inverse(const Vec3& p) const noexcept override;

@@ -17,6 +17,10 @@ inline Affine Compose(const Affine& a, const Affine& b) {
     return {a.linear * b.linear, a.linear * b.offset + a.offset};
 }
 
+// The rotation by `radians` about the unit vector `axis` (Rodrigues:
+// R = cos a I + sin a [axis]× + (1 - cos a) axis axisᵀ).
+Mat3 RotationAbout(const Vec3& axis, double radians);
+
 // The box around `box` after the map `outerFromLocal` (the hull of its eight corners' images).
 Box TransformBox(const Box& box, const Affine& outerFromLocal);
 

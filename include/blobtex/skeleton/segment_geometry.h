@@ -6,7 +6,7 @@
 #include "blobtex/math/vec.h"
 
 namespace blobtex {
-class SkeletonArgs;
+class TypeArgs;
 }
 
 namespace blobtex::detail {
@@ -26,6 +26,6 @@ double SegmentSegmentDistance(const Vec3& p0, const Vec3& p1, const Vec3& q0,
                               const Vec3& q1) noexcept;
 
 // Scene input: a segment skeleton's `to` must be away from its `from`, relative to their size.
-void RequireSegmentEndsApart(const SkeletonArgs& args, const std::string& type);
+void RequireSegmentEndsApart(const TypeArgs& args, const std::string& type);
 
 }  // namespace blobtex::detail
