@@ -3,7 +3,9 @@
 # (docs/architecture.md): a module may include itself and modules of a lower rank only, so
 # render, plot and bench (one rank) never include each other.
 #   core ← math ← field ← skeleton ← blobtree ← attrib ← scene ← render | plot | bench ← io
-# Tests may include anything (they drive the whole program); the CLI sits above everything.
+# The unit tests of the modules up to blobtree obey the same rule (they build their trees in
+# code, tests/testutil/trees.h); the tests of the modules above may also read scenes and
+# examples (io), since their inputs are scenes. The CLI sits above everything.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 declare -A rank=([core]=0 [math]=1 [field]=2 [skeleton]=3 [blobtree]=4 [attrib]=5 [scene]=6
@@ -16,6 +18,8 @@ for dir in include/blobtex/* src/*; do
     bad=1
     continue
   fi
+  tests='_test\.cpp:'  # the files left out
+  if [ "${rank[$module]}" -le "${rank[blobtree]}" ]; then tests='^$'; fi
   while IFS= read -r hit; do
     file="${hit%%:*}"
     rest="${hit#*:}"
@@ -27,6 +31,6 @@ for dir in include/blobtex/* src/*; do
       bad=1
     fi
   done < <(grep -Hn '#include "blobtex/' "$dir" -r --include='*.h' --include='*.cpp' \
-             | grep -v '_test\.cpp:' || true)
+             | grep -v "$tests" || true)
 done
 exit "$bad"

@@ -4,101 +4,95 @@
 
 #include <gtest/gtest.h>
 
-#include <sstream>
+#include <algorithm>
 
-#include "blobtex/attrib/attribute.h"
-#include "blobtex/io/scene.h"
 #include "testutil/testutil.h"
+#include "testutil/trees.h"
 
 namespace blobtex {
 namespace {
 
-// A random BlobTree as scene YAML (flow style): every primitive, kernel and node type, and
-// transforms that are rigid, uniformly scaled or not similarities at all.
+using namespace test;  // the tree builders
+
+std::vector<PrimitiveWeight> AttributeWeights(const Node& root, const Vec3& p) {
+    std::vector<PrimitiveWeight> weights;
+    root.AccumulateWeights(p, 1.0, weights);
+    return weights;
+}
+
+// A random BlobTree: every primitive, kernel and node type, and transforms that are rigid,
+// uniformly scaled or not similarities at all.
 class RandomTree {
   public:
     explicit RandomTree(uint64_t seed) : rng_(seed) {}
 
-    std::string Model(int depth) { return "model: " + Node(depth, true) + "\n"; }
+    Model Make(int depth) { return Model(MakeNode(depth, true)); }
 
   private:
-    std::string N(double lo, double hi) {
-        std::ostringstream os;
-        os.precision(17);
-        os << rng_.Uniform(lo, hi);
-        return os.str();
-    }
-    std::string V(double lo, double hi) {
-        return "[" + N(lo, hi) + ", " + N(lo, hi) + ", " + N(lo, hi) + "]";
-    }
+    double N(double lo, double hi) { return rng_.Uniform(lo, hi); }
+    Vec3 V(double lo, double hi) { return {N(lo, hi), N(lo, hi), N(lo, hi)}; }
     int Pick(int n) { return std::min(n - 1, static_cast<int>(rng_.Uniform(0, n))); }
 
-    std::string Primitive() {
+    std::unique_ptr<Node> MakePrimitive() {
         const std::string kernels[] = {"soft", "soft", "cubic", "blinn"};
-        const std::string common = ", kernel: " + kernels[Pick(4)] +
-                                   ", strength: " + (Pick(5) == 0 ? "-0.6" : N(0.7, 1.6)) +
-                                   ", color: " + V(0, 1) + "}}";
+        Look look{.kernel = kernels[Pick(4)]};
+        look.strength = Pick(5) == 0 ? -0.6 : N(0.7, 1.6);
+        look.color = V(0, 1);
         switch (Pick(6)) {
             case 0:
             case 1:
-                return "{point: {center: " + V(-1, 1) + ", radius: " + N(0.8, 1.6) + common;
+                return Point(V(-1, 1), N(0.8, 1.6), look);
             case 2:
-                return "{line: {from: " + V(-1, 0) + ", to: " + V(0.1, 1) +
-                       ", radius: " + N(0.8, 1.4) + common;
+                return Line(V(-1, 0), V(0.1, 1), N(0.8, 1.4), look);
             case 3:
-                return "{cone: {from: " + V(-1, 0) + ", to: " + V(0.1, 1) +
-                       ", radius_from: " + N(0.8, 1.4) + ", radius_to: " + N(0.5, 1) + common;
+                return Cone(V(-1, 0), V(0.1, 1), N(0.8, 1.4), N(0.5, 1), look);
             case 4:
-                return "{circle: {center: " + V(-0.5, 0.5) + ", normal: " + V(0.2, 1) +
-                       ", circle_radius: " + N(0.6, 1.2) + ", radius: " + N(0.5, 0.9) + common;
+                return Circle(V(-0.5, 0.5), V(0.2, 1), N(0.6, 1.2), N(0.5, 0.9), look);
             default:
-                return "{polyline: {points: [" + V(-1, -0.5) + ", " + V(-0.3, 0.3) + ", " +
-                       V(0.5, 1) + "], radius: " + N(0.6, 1.1) + common;
+                return Polyline({V(-1, -0.5), V(-0.3, 0.3), V(0.5, 1)}, N(0.6, 1.1), look);
         }
     }
-    std::string Children(int depth, int count) {
-        std::string out = "[";
-        for (int i = 0; i < count; ++i) out += (i ? ", " : "") + Node(depth - 1, false);
-        return out + "]";
+    std::vector<std::unique_ptr<Node>> MakeChildren(int depth, int count) {
+        std::vector<std::unique_ptr<Node>> out;
+        for (int i = 0; i < count; ++i) out.push_back(MakeNode(depth - 1, false));
+        return out;
     }
-    std::string Node(int depth, bool root) {
-        if (depth <= 0) return Primitive();
+    std::unique_ptr<Node> MakeNode(int depth, bool root) {
+        if (depth <= 0) return MakePrimitive();
         const int n = 2 + Pick(3);
         switch (Pick(root ? 8 : 11)) {
             case 0:
             case 1:
-                return "{blend: " + Children(depth, n) + "}";
+                return std::make_unique<SumBlend>(MakeChildren(depth, n));
             case 2:
-                return "{ricci: {n: " + N(1, 4) + ", children: " + Children(depth, n) + "}}";
+                return std::make_unique<RicciBlend>(N(1, 4), MakeChildren(depth, n));
             case 3: {
-                const std::string ops[] = {"union", "intersection", "difference"};
+                const CsgOp ops[] = {CsgOp::Union, CsgOp::Intersection, CsgOp::Difference};
                 const int op = Pick(3);
-                return "{" + ops[op] + ": " + Children(depth, op == 2 ? 2 : n) + "}";
+                return std::make_unique<CsgNode>(ops[op], MakeChildren(depth, op == 2 ? 2 : n));
             }
             case 4:
             case 5: {
+                Placement m{.translate = V(-0.5, 0.5), .axis = V(0.1, 1), .degrees = N(-90, 90)};
                 const int scale = Pick(3);  // none, uniform, non-uniform
-                return "{transform: {translate: " + V(-0.5, 0.5) + ", rotate: {axis: " + V(0.1, 1) +
-                       ", degrees: " + N(-90, 90) + "}" +
-                       (scale == 1 ? ", scale: " + N(0.6, 1.5) : "") +
-                       (scale == 2 ? ", scale: " + V(0.6, 1.5) : "") +
-                       ", child: " + Node(depth - 1, false) + "}}";
+                if (scale == 1) m.scale = Vec3(N(0.6, 1.5));
+                if (scale == 2) m.scale = V(0.6, 1.5);
+                return Transform(m, MakeNode(depth - 1, false));
             }
             case 6: {
                 const int w = Pick(3);
-                const std::string warp =
-                    w == 0   ? "twist: {rate: " + N(-40, 40)
-                    : w == 1 ? "bend: {rate: " + N(10, 30)
-                             : "taper: {from: -1, to: 1.5, scale_from: " + N(0.8, 1.3) +
-                                   ", scale_to: " + N(0.5, 1.0);
-                return "{" + warp + ", child: " + Node(depth - 1, false) + "}}";
+                if (w == 0) return Twist(N(-40, 40), MakeNode(depth - 1, false));
+                if (w == 1) return Bend(N(10, 30), MakeNode(depth - 1, false));
+                const double scaleFrom = N(0.8, 1.3), scaleTo = N(0.5, 1.0);
+                return Taper(-1, 1.5, scaleFrom, scaleTo, MakeNode(depth - 1, false));
             }
             case 7:
-                return "{controlled: {edges: [[0, 1]], children: " + Children(depth, n) + "}}";
+                return std::make_unique<ControlledBlend>(
+                    MakeChildren(depth, n), std::vector<std::pair<size_t, size_t>>{{0, 1}});
             case 10:  // a blend large enough to become a compiled group below a subtree
-                return "{blend: " + Children(1, 8 + Pick(6)) + "}";
+                return std::make_unique<SumBlend>(MakeChildren(1, 8 + Pick(6)));
             default:
-                return Primitive();
+                return MakePrimitive();
         }
     }
 
@@ -116,13 +110,8 @@ void ExpectSameSample(const FieldSample& a, const FieldSample& b, const std::str
 TEST(CompiledField, AgreesWithTheTreeOnRandomTrees) {
     int weighted = 0, withGroups = 0;
     for (uint64_t seed = 1; seed <= 60; ++seed) {
-        const std::string yaml = RandomTree(seed).Model(3);
-        Scene scene;
-        try {
-            scene = ParseScene(yaml, "<random>", ".");
-        } catch (const std::exception& e) {
-            FAIL() << "seed " << seed << ": " << e.what() << "\n" << yaml;
-        }
+        const Model scene = RandomTree(seed).Make(3);
+        const std::string tree = Outline(*scene.model);
         const CompiledField field(*scene.model, scene.iso);
         withGroups += field.CompiledSubtreeCount() > 0;
         const Box box = scene.model->SupportBox().Expanded(0.2);
@@ -131,7 +120,7 @@ TEST(CompiledField, AgreesWithTheTreeOnRandomTrees) {
         for (int trial = 0; trial < 300; ++trial) {
             const Vec3 p = rng.InBox(box);
             const std::string where =
-                "seed " + std::to_string(seed) + " trial " + std::to_string(trial) + "\n" + yaml;
+                "seed " + std::to_string(seed) + " trial " + std::to_string(trial) + ": " + tree;
             ExpectSameSample(field.Sample(p), scene.model->Sample(p), where);
             EXPECT_NEAR(field.Value(p), scene.model->Value(p), Tolerance(field.Value(p))) << where;
             const FieldSample shaded = field.SampleWithShares(p, weights);
@@ -157,8 +146,8 @@ TEST(CompiledField, AgreesWithTheTreeOnRandomTrees) {
 
 TEST(CompiledField, SegmentBoundsHoldOnRandomTrees) {
     for (uint64_t seed = 100; seed < 130; ++seed) {
-        const std::string yaml = RandomTree(seed).Model(3);
-        const Scene scene = ParseScene(yaml, "<random>", ".");
+        const Model scene = RandomTree(seed).Make(3);
+        const std::string tree = Outline(*scene.model);
         const CompiledField field(*scene.model, scene.iso);
         std::vector<uint32_t> all(field.ItemCount());
         for (uint32_t i = 0; i < all.size(); ++i) all[i] = i;
@@ -171,11 +160,10 @@ TEST(CompiledField, SegmentBoundsHoldOnRandomTrees) {
             for (int k = 1; k <= 64; ++k) {
                 const Vec3 p = a + (k / 64.0) * (b - a);
                 const double v = field.Value(p, all);
-                EXPECT_GE(v, bound.value.lo - 1e-12) << "seed " << seed << "\n" << yaml;
-                EXPECT_LE(v, bound.value.hi + 1e-12) << "seed " << seed << "\n" << yaml;
+                EXPECT_GE(v, bound.value.lo - 1e-12) << "seed " << seed << ": " << tree;
+                EXPECT_LE(v, bound.value.hi + 1e-12) << "seed " << seed << ": " << tree;
                 EXPECT_LE(std::abs(v - previous), bound.lipschitz * glm::length(b - a) / 64 + 1e-12)
-                    << "seed " << seed << "\n"
-                    << yaml;
+                    << "seed " << seed << ": " << tree;
                 previous = v;
             }
         }
@@ -183,22 +171,12 @@ TEST(CompiledField, SegmentBoundsHoldOnRandomTrees) {
 }
 
 TEST(CompiledField, FoldsRigidAndUniformTransformsIntoCapsules) {
-    const Scene scene = ParseScene(R"(model:
-  blend:
-    - point: {center: [0, 0, 0], radius: 1}
-    - transform:
-        translate: [1, 0, 0]
-        rotate: {axis: [0, 0, 1], degrees: 30}
-        scale: 2
-        child: {line: {from: [0, 0, 0], to: [0, 1, 0], radius: 0.5}}
-    - transform:
-        scale: [1, 2, 1]
-        child: {point: {center: [0, 0, 0], radius: 1}}
-    - union:
-        - point: {center: [3, 0, 0], radius: 1}
-        - point: {center: [3, 1, 0], radius: 1}
-)",
-                                   "<test>", ".");
+    const Model scene(Blend(
+        Point({0, 0, 0}, 1),
+        Transform({.translate = {1, 0, 0}, .axis = {0, 0, 1}, .degrees = 30, .scale = Vec3(2)},
+                  Line({0, 0, 0}, {0, 1, 0}, 0.5)),
+        Transform({.scale = {1, 2, 1}}, Point({0, 0, 0}, 1)),
+        Union(Point({3, 0, 0}, 1), Point({3, 1, 0}, 1))));
     const CompiledField field(*scene.model, scene.iso);
     ASSERT_EQ(field.ItemCount(), 4u);
     // Items are in spatial order: tell them by the node each stands for.
@@ -233,14 +211,13 @@ TEST(CompiledField, SubtreesOverLargeBlendsEvaluateOnlyNearbyTerms) {
     // union(blend of 40 points, blend of 40 points): the union stays a node, its blends become
     // compiled groups. Same field and weights as the tree, and a point evaluates the few
     // terms near it, not all 80.
-    std::string yaml = "model:\n  union:\n";
+    std::vector<std::unique_ptr<Node>> blends;
     for (int b = 0; b < 2; ++b) {
-        yaml += "    - blend:\n";
-        for (int i = 0; i < 40; ++i)
-            yaml += "        - point: {center: [" + std::to_string(0.5 * i) + ", " +
-                    std::to_string(2.0 * b) + ", 0], radius: 1}\n";
+        std::vector<std::unique_ptr<Node>> points;
+        for (int i = 0; i < 40; ++i) points.push_back(Point({0.5 * i, 2.0 * b, 0}, 1));
+        blends.push_back(std::make_unique<SumBlend>(std::move(points)));
     }
-    const Scene scene = ParseScene(yaml, "<test>", ".");
+    const Model scene(std::make_unique<CsgNode>(CsgOp::Union, std::move(blends)));
     const CompiledField field(*scene.model, scene.iso);
     ASSERT_EQ(field.ItemCount(), 1u);
     EXPECT_EQ(field.CompiledSubtreeCount(), 1u);
@@ -280,14 +257,12 @@ TEST(CompiledField, SubtreesOverLargeBlendsEvaluateOnlyNearbyTerms) {
 TEST(CompiledField, LargeBlendsDeepBelowSmallOnesAreCompiledToo) {
     // union(blend(union(blend of 20 points), point), point): the outer blend has two terms,
     // too few to group, but the 20-point blend two levels down is still compiled.
-    std::string yaml = "model:\n  union:\n    - blend:\n        - union:\n            - blend:\n";
-    for (int i = 0; i < 20; ++i)
-        yaml += "                - point: {center: [" + std::to_string(0.5 * i) +
-                ", 0, 0], radius: 1}\n";
-    yaml += "            - point: {center: [0, 3, 0], radius: 1}\n";
-    yaml += "        - point: {center: [0, -3, 0], radius: 1}\n";
-    yaml += "    - point: {center: [5, 5, 0], radius: 1}\n";
-    const Scene scene = ParseScene(yaml, "<test>", ".");
+    std::vector<std::unique_ptr<Node>> points;
+    for (int i = 0; i < 20; ++i) points.push_back(Point({0.5 * i, 0, 0}, 1));
+    const Model scene(
+        Union(Blend(Union(std::make_unique<SumBlend>(std::move(points)), Point({0, 3, 0}, 1)),
+                    Point({0, -3, 0}, 1)),
+              Point({5, 5, 0}, 1)));
     const CompiledField field(*scene.model, scene.iso);
     EXPECT_EQ(field.CompiledSubtreeCount(), 1u);
     test::Rng rng(5);

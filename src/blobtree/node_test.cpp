@@ -1,95 +1,138 @@
 // Conformance suite for every BlobTree node type (fidget-style: one set of properties, every
-// implementation), plus closed-form checks per node.
+// implementation), plus closed-form checks per node. Trees are built in code (testutil/trees.h):
+// the blobtree sits below the scene parser.
 #include "blobtex/blobtree/node.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 
-#include "blobtex/attrib/attribute.h"
 #include "blobtex/blobtree/compiled_sum.h"
 #include "blobtex/field/soft_object_kernel.h"
-#include "blobtex/io/examples.h"
-#include "blobtex/io/scene.h"
 #include "testutil/testutil.h"
+#include "testutil/trees.h"
 
 namespace blobtex {
 namespace {
 
-Scene ModelScene(const std::string& model) { return ParseScene("model:\n" + model, "<test>", "."); }
+using namespace test;  // the tree builders
+
+// eq. 3's shares at p, as a consumer gathers them.
+std::vector<PrimitiveWeight> AttributeWeights(const Node& root, const Vec3& p) {
+    std::vector<PrimitiveWeight> weights;
+    root.AccumulateWeights(p, 1.0, weights);
+    return weights;
+}
 
 struct NodeCase {
     std::string label;
-    std::string model;      // YAML under `model:`, indented by two spaces
+    std::function<std::unique_ptr<Node>()> build;
     bool compiled = false;  // run the suite over the case compiled (CompiledSum) instead
 };
 void PrintTo(const NodeCase& c, std::ostream* os) { *os << c.label; }
 
 std::vector<NodeCase> Cases() {
     return {
-        {"point", "  point: {center: [0.1, 0.2, 0.3], radius: 1.5}"},
-        {"line", "  line: {from: [-1, 0, 0], to: [1, 0.5, 0.2], radius: 1.2}"},
-        {"cone", "  cone: {from: [0, -1, 0], to: [0.3, 1.5, 0], radius_from: 1.6, radius_to: 0.6}"},
+        {"point",
+         [] {
+             return Point({0.1, 0.2, 0.3}, 1.5);
+         }},
+        {"line",
+         [] {
+             return Line({-1, 0, 0}, {1, 0.5, 0.2}, 1.2);
+         }},
+        {"cone",
+         [] {
+             return Cone({0, -1, 0}, {0.3, 1.5, 0}, 1.6, 0.6);
+         }},
         {"circle",
-         "  circle: {center: [0, 0, 0], normal: [0.2, 1, 0.1], circle_radius: 1.2, radius: 0.9}"},
-        {"polyline", "  polyline: {points: [[-1, 0, 0], [0, 1, 0], [1, 0, 0.5]], radius: 0.9}"},
-        {"cubic_kernel", "  point: {center: [0, 0, 0], radius: 1.5, kernel: cubic, strength: 2}"},
-        {"blinn_kernel", "  point: {center: [0, 0, 0], radius: 1.5, kernel: blinn, blobbiness: 3}"},
+         [] {
+             return Circle({0, 0, 0}, {0.2, 1, 0.1}, 1.2, 0.9);
+         }},
+        {"polyline",
+         [] {
+             return Polyline({{-1, 0, 0}, {0, 1, 0}, {1, 0, 0.5}}, 0.9);
+         }},
+        {"cubic_kernel",
+         [] {
+             return Point({0, 0, 0}, 1.5, {.strength = 2, .kernel = "cubic"});
+         }},
+        {"blinn_kernel",
+         [] {
+             return Point({0, 0, 0}, 1.5, {.kernel = "blinn", .blobbiness = 3});
+         }},
         {"blend",
-         "  blend:\n    - line: {from: [0, -2, 0], to: [0, 0, 0], radius: 1.2}\n"
-         "    - point: {center: [0, 0.9, 0], radius: 1.4}"},
+         [] {
+             return Blend(Line({0, -2, 0}, {0, 0, 0}, 1.2), Point({0, 0.9, 0}, 1.4));
+         }},
         {"negative_blend",
-         "  blend:\n    - point: {center: [0, 0, 0], radius: 2}\n"
-         "    - point: {center: [0.8, 0, 0], radius: 1, strength: -0.7}"},
+         [] {
+             return Blend(Point({0, 0, 0}, 2), Point({0.8, 0, 0}, 1, {.strength = -0.7}));
+         }},
         {"ricci",
-         "  ricci:\n    n: 3\n    children:\n      - point: {center: [-0.6, 0, 0], radius: 1.5}\n"
-         "      - point: {center: [0.6, 0, 0], radius: 1.5}"},
+         [] {
+             return Ricci(3, Point({-0.6, 0, 0}, 1.5), Point({0.6, 0, 0}, 1.5));
+         }},
         {"union",
-         "  union:\n    - point: {center: [-0.6, 0, 0], radius: 1.5}\n"
-         "    - line: {from: [0, -1, 0], to: [1, 1, 0], radius: 1}"},
+         [] {
+             return Union(Point({-0.6, 0, 0}, 1.5), Line({0, -1, 0}, {1, 1, 0}, 1));
+         }},
         {"intersection",
-         "  intersection:\n    - point: {center: [-0.4, 0, 0], radius: 2}\n"
-         "    - point: {center: [0.4, 0, 0], radius: 2}"},
+         [] {
+             return Intersection(Point({-0.4, 0, 0}, 2), Point({0.4, 0, 0}, 2));
+         }},
         {"difference",
-         "  difference:\n    - point: {center: [0, 0, 0], radius: 2}\n"
-         "    - point: {center: [0.8, 0.3, 0], radius: 1.2}"},
+         [] {
+             return Difference(Point({0, 0, 0}, 2), Point({0.8, 0.3, 0}, 1.2));
+         }},
         {"transform",
-         "  transform:\n    translate: [1, -0.5, 0.3]\n    rotate: {axis: [1, 1, 0], degrees: 35}\n"
-         "    scale: [1.5, 0.7, 1.1]\n    child: {line: {from: [-1, 0, 0], to: [1, 0, 0], radius: "
-         "1}}"},
+         [] {
+             return Transform({.translate = {1, -0.5, 0.3},
+                               .axis = {1, 1, 0},
+                               .degrees = 35,
+                               .scale = {1.5, 0.7, 1.1}},
+                              Line({-1, 0, 0}, {1, 0, 0}, 1));
+         }},
         {"twist",
-         "  twist:\n    rate: 40\n    child: {line: {from: [0.5, -1.5, 0], to: [-0.3, 1.5, 0.4], "
-         "radius: 0.9}}"},
+         [] {
+             return Twist(40, Line({0.5, -1.5, 0}, {-0.3, 1.5, 0.4}, 0.9));
+         }},
         {"taper",
-         "  taper:\n    from: -1\n    to: 1.5\n    scale_from: 1.4\n    scale_to: 0.6\n"
-         "    child: {cone: {from: [0.3, -2, 0], to: [0, 2, 0.2], radius_from: 1.2, radius_to: "
-         "0.8}}"},
+         [] {
+             return Taper(-1, 1.5, 1.4, 0.6, Cone({0.3, -2, 0}, {0, 2, 0.2}, 1.2, 0.8));
+         }},
         {"bend",
-         "  bend:\n    rate: 20\n    child: {line: {from: [0, -1, 0], to: [0, 2, 0], radius: 1}}"},
+         [] {
+             return Bend(20, Line({0, -1, 0}, {0, 2, 0}, 1));
+         }},
         {"bend_negative",
-         "  bend:\n    rate: -25\n    child: {point: {center: [0.3, 1, 0], radius: 1.4}}"},
+         [] {
+             return Bend(-25, Point({0.3, 1, 0}, 1.4));
+         }},
         {"controlled",
-         "  controlled:\n    children:\n      - point: {name: a, center: [-1, 0, 0], radius: 1.4}\n"
-         "      - point: {name: b, center: [0, 0.2, 0], radius: 1.4}\n"
-         "      - point: {name: c, center: [1, 0, 0], radius: 1.4}\n    edges: [[a, b], [b, c]]"},
+         [] {
+             return Controlled({{0, 1}, {1, 2}}, Point({-1, 0, 0}, 1.4), Point({0, 0.2, 0}, 1.4),
+                               Point({1, 0, 0}, 1.4));
+         }},
     };
 }
 
 // Every case again, compiled: the compiled field (capsule terms, folded transforms, subtrees
 // over compiled groups) must meet the same properties as the tree. Plus blends large enough
 // to become compiled groups, alone and below a union.
+std::vector<std::unique_ptr<Node>> TwelvePoints() {
+    std::vector<std::unique_ptr<Node>> points;
+    for (int i = 0; i < 12; ++i) points.push_back(Point({0.4 * i - 2, 0.3 * (i % 3), 0}, 1.1));
+    return points;
+}
 std::vector<NodeCase> CompiledCases() {
     std::vector<NodeCase> cases = Cases();
-    std::string big = "  blend:\n", underUnion = "  union:\n    - blend:\n";
-    for (int i = 0; i < 12; ++i) {
-        const std::string point = "point: {center: [" + std::to_string(0.4 * i - 2) + ", " +
-                                  std::to_string(0.3 * (i % 3)) + ", 0], radius: 1.1}";
-        big += "    - " + point + "\n";
-        underUnion += "        - " + point + "\n";
-    }
-    underUnion += "    - line: {from: [0, -1, 0], to: [0, 1.5, 0.5], radius: 0.9}";
-    cases.push_back({"large_blend", big});
-    cases.push_back({"union_of_large_blend", underUnion});
+    cases.push_back({"large_blend", [] { return std::make_unique<SumBlend>(TwelvePoints()); }});
+    cases.push_back({"union_of_large_blend", [] {
+                         return Union(std::make_unique<SumBlend>(TwelvePoints()),
+                                      Line({0, -1, 0}, {0, 1.5, 0.5}, 0.9));
+                     }});
     for (NodeCase& c : cases) c.compiled = true;
     return cases;
 }
@@ -97,12 +140,12 @@ std::vector<NodeCase> CompiledCases() {
 class AnyNode : public ::testing::TestWithParam<NodeCase> {
   protected:
     void SetUp() override {
-        scene = ModelScene(GetParam().model);
-        if (GetParam().compiled) compiled = std::make_unique<CompiledSum>(*scene.model, scene.iso);
+        tree = GetParam().build();
+        if (GetParam().compiled) compiled = std::make_unique<CompiledSum>(*tree, 0.5);
         box = model().SupportBox();
     }
-    const Node& model() const { return compiled ? *compiled : *scene.model; }
-    Scene scene;
+    const Node& model() const { return compiled ? *compiled : *tree; }
+    std::unique_ptr<Node> tree;
     std::unique_ptr<Node> compiled;
     Box box;
 };
@@ -235,167 +278,140 @@ INSTANTIATE_TEST_SUITE_P(Compiled, AnyNode, ::testing::ValuesIn(CompiledCases())
 const SoftObjectKernel soft;
 
 TEST(SumBlend, IsTheSumOfSoftObjectFields) {  // eq. 1 with eq. 2
-    const Scene s = ModelScene(
-        "  blend:\n    - point: {center: [-1, 0, 0], radius: 2}\n    - point: {center: [1, 0, 0], "
-        "radius: 3}");
+    const auto blend = Blend(Point({-1, 0, 0}, 2), Point({1, 0, 0}, 3));
     const Vec3 p(0.2, 0.5, -0.3);
     const double f1 = soft.Value(glm::length(p - Vec3(-1, 0, 0)), 2);
     const double f2 = soft.Value(glm::length(p - Vec3(1, 0, 0)), 3);
-    EXPECT_NEAR(s.model->Value(p), f1 + f2, 1e-15);
+    EXPECT_NEAR(blend->Value(p), f1 + f2, 1e-15);
     // eq. 3 (corrected): w_i = c_i f_i / Σ c_j f_j.
-    const auto w = AttributeWeights(*s.model, p);
+    const auto w = AttributeWeights(*blend, p);
     ASSERT_EQ(w.size(), 2u);
     EXPECT_NEAR(w[0].weight, f1 / (f1 + f2), 1e-15);
     EXPECT_NEAR(w[1].weight, f2 / (f1 + f2), 1e-15);
 }
 
-TEST(SumBlend, ColourInterpolatesByFieldWeight) {  // Figure 2
-    const Scene s = LoadExample("fig2");
-    const auto w = AttributeWeights(*s.model, Vec3(0, 0, 0));
-    const Attributes a = InterpolateAttributes(w);
-    // The midpoint of two equal points: the mean of yellow and blue.
-    EXPECT_NEAR(a.color.x, 0.5, 1e-12);
-    EXPECT_NEAR(a.color.y, 0.5, 1e-12);
-    EXPECT_NEAR(a.color.z, 0.5, 1e-12);
+TEST(SumBlend, EqualPointsShareTheMidpointEqually) {  // Figure 2's blend
+    const auto blend = Blend(Point({-0.6, 0, 0}, 2), Point({0.6, 0, 0}, 2));
+    const auto w = AttributeWeights(*blend, Vec3(0, 0.3, -0.2));
+    ASSERT_EQ(w.size(), 2u);
+    EXPECT_NEAR(w[0].weight, 0.5, 1e-15);
+    EXPECT_NEAR(w[1].weight, 0.5, 1e-15);
 }
 
 TEST(Primitive, LoneSurfaceAtHalfTheSupportRadius) {
-    const Scene s = ModelScene("  line: {from: [0, 0, 0], to: [0, 3, 0], radius: 2}");
-    EXPECT_NEAR(s.model->Value({1, 1.5, 0}), 0.5, 1e-15);
-    EXPECT_NEAR(s.model->Value({0, 4, 0}), 0.5, 1e-15);
-    EXPECT_NEAR(s.primitives[0]->SurfaceDistance(0.5, 2), 1.0, 1e-12);
+    const Model m(Line({0, 0, 0}, {0, 3, 0}, 2));
+    EXPECT_NEAR(m.model->Value({1, 1.5, 0}), 0.5, 1e-15);
+    EXPECT_NEAR(m.model->Value({0, 4, 0}), 0.5, 1e-15);
+    EXPECT_NEAR(m.primitives[0]->SurfaceDistance(0.5, 2), 1.0, 1e-12);
 }
 
 TEST(ConePrimitive, FieldUsesTheLocalRadius) {
-    const Scene s =
-        ModelScene("  cone: {from: [0, 0, 0], to: [0, 2, 0], radius_from: 2, radius_to: 1}");
+    const auto cone = Cone({0, 0, 0}, {0, 2, 0}, 2, 1);
     // At t = 0.5, R = 1.5: the surface is at r = 0.75.
-    EXPECT_NEAR(s.model->Value({0.75, 1, 0}), 0.5, 1e-15);
-    EXPECT_NEAR(s.model->Value({0, 2.5, 0}), 0.5, 1e-15);  // the R = 1 end ball
-    EXPECT_NEAR(s.model->Value({0, -1, 0}), 0.5, 1e-15);   // the R = 2 end ball
+    EXPECT_NEAR(cone->Value({0.75, 1, 0}), 0.5, 1e-15);
+    EXPECT_NEAR(cone->Value({0, 2.5, 0}), 0.5, 1e-15);  // the R = 1 end ball
+    EXPECT_NEAR(cone->Value({0, -1, 0}), 0.5, 1e-15);   // the R = 2 end ball
 }
 
 TEST(RicciBlend, ExponentOneIsTheSumAndLargeTendsToMax) {
-    const std::string kids =
-        "    children:\n      - point: {center: [-0.5, 0, 0], radius: 2}\n"
-        "      - point: {center: [0.5, 0, 0], radius: 2}";
-    const Scene one = ModelScene("  ricci:\n    n: 1\n" + kids);
-    const Scene big = ModelScene("  ricci:\n    n: 200\n" + kids);
+    const auto one = Ricci(1, Point({-0.5, 0, 0}, 2), Point({0.5, 0, 0}, 2));
+    const auto big = Ricci(200, Point({-0.5, 0, 0}, 2), Point({0.5, 0, 0}, 2));
     const Vec3 p(0.3, 0.2, 0);
     const double f1 = soft.Value(glm::length(p - Vec3(-0.5, 0, 0)), 2);
     const double f2 = soft.Value(glm::length(p - Vec3(0.5, 0, 0)), 2);
-    EXPECT_NEAR(one.model->Value(p), f1 + f2, 1e-14);
-    EXPECT_NEAR(big.model->Value(p), std::max(f1, f2), 1e-2);
-    EXPECT_GE(big.model->Value(p), std::max(f1, f2));
+    EXPECT_NEAR(one->Value(p), f1 + f2, 1e-14);
+    EXPECT_NEAR(big->Value(p), std::max(f1, f2), 1e-2);
+    EXPECT_GE(big->Value(p), std::max(f1, f2));
 }
 
 TEST(CsgNode, MaxMinAndDifference) {
-    const std::string kids =
-        "    - point: {center: [-0.5, 0, 0], radius: 2}\n    - point: {center: [0.5, 0, 0], "
-        "radius: 1.5}";
-    const Scene u = ModelScene("  union:\n" + kids), i = ModelScene("  intersection:\n" + kids),
-                d = ModelScene("  difference:\n" + kids);
+    const auto a = [] { return Point({-0.5, 0, 0}, 2); };
+    const auto b = [] { return Point({0.5, 0, 0}, 1.5); };
+    const auto u = Union(a(), b()), i = Intersection(a(), b()), d = Difference(a(), b());
     for (const Vec3 p : {Vec3(0.1, 0.2, 0), Vec3(-1, 0.3, 0.2), Vec3(0.9, -0.2, 0)}) {
         const double f1 = soft.Value(glm::length(p - Vec3(-0.5, 0, 0)), 2);
         const double f2 = soft.Value(glm::length(p - Vec3(0.5, 0, 0)), 1.5);
-        EXPECT_NEAR(u.model->Value(p), std::max(f1, f2), 1e-15);
-        EXPECT_NEAR(i.model->Value(p), std::min(f1, f2), 1e-15);
-        EXPECT_NEAR(d.model->Value(p), std::min(f1, 1 - f2), 1e-15);
+        EXPECT_NEAR(u->Value(p), std::max(f1, f2), 1e-15);
+        EXPECT_NEAR(i->Value(p), std::min(f1, f2), 1e-15);
+        EXPECT_NEAR(d->Value(p), std::min(f1, 1 - f2), 1e-15);
     }
 }
 
 TEST(TransformNode, MovesScalesAndRotatesExactly) {
-    const Scene moved = ModelScene(
-        "  transform:\n    translate: [1, 2, 3]\n    scale: 2\n    child: {point: {center: [0, 0, "
-        "0], radius: 1}}");
+    const auto moved = Transform({.translate = {1, 2, 3}, .scale = Vec3(2)}, Point({0, 0, 0}, 1));
     const Vec3 p(1.4, 2.5, 2.9);
-    EXPECT_NEAR(moved.model->Value(p), soft.Value(glm::length(p - Vec3(1, 2, 3)), 2), 1e-15);
-    const Scene rotated = ModelScene(
-        "  transform:\n    rotate: {axis: [0, 0, 1], degrees: 90}\n    child: {line: {from: [0, 0, "
-        "0], to: [2, 0, 0], radius: 1}}");
-    const Scene expected = ModelScene("  line: {from: [0, 0, 0], to: [0, 2, 0], radius: 1}");
+    EXPECT_NEAR(moved->Value(p), soft.Value(glm::length(p - Vec3(1, 2, 3)), 2), 1e-15);
+    const auto rotated =
+        Transform({.axis = {0, 0, 1}, .degrees = 90}, Line({0, 0, 0}, {2, 0, 0}, 1));
+    const auto expected = Line({0, 0, 0}, {0, 2, 0}, 1);
     for (const Vec3 q : {Vec3(0.3, 1.0, 0.2), Vec3(-0.4, 2.2, 0.1)})
-        EXPECT_NEAR(rotated.model->Value(q), expected.model->Value(q), 1e-14);
+        EXPECT_NEAR(rotated->Value(q), expected->Value(q), 1e-14);
 }
 
 TEST(WarpNode, IdentityWarpsLeaveTheFieldAlone) {
-    const std::string child =
-        "    child: {line: {from: [0.3, -1, 0], to: [-0.2, 1, 0.5], radius: 1}}";
-    const Scene plain = ModelScene("  line: {from: [0.3, -1, 0], to: [-0.2, 1, 0.5], radius: 1}");
-    const Scene twist = ModelScene("  twist:\n    rate: 0\n" + child);
-    const Scene taper = ModelScene(
-        "  taper:\n    from: -1\n    to: 1\n    scale_from: 1\n    scale_to: 1\n" + child);
+    const auto line = [] { return Line({0.3, -1, 0}, {-0.2, 1, 0.5}, 1); };
+    const auto plain = line(), twist = Twist(0, line()), taper = Taper(-1, 1, 1, 1, line());
     for (const Vec3 p : {Vec3(0.1, 0.2, 0.3), Vec3(-0.5, 0.7, 0.1)}) {
-        EXPECT_NEAR(twist.model->Value(p), plain.model->Value(p), 1e-15);
-        EXPECT_NEAR(taper.model->Value(p), plain.model->Value(p), 1e-15);
+        EXPECT_NEAR(twist->Value(p), plain->Value(p), 1e-15);
+        EXPECT_NEAR(taper->Value(p), plain->Value(p), 1e-15);
     }
 }
 
 TEST(WarpNode, TwistOfAnAxialLineIsTheLine) {
-    const Scene plain = ModelScene("  line: {from: [0, -1, 0], to: [0, 1, 0], radius: 1}");
-    const Scene twist = ModelScene(
-        "  twist:\n    rate: 90\n    child: {line: {from: [0, -1, 0], to: [0, 1, 0], radius: 1}}");
+    const auto plain = Line({0, -1, 0}, {0, 1, 0}, 1);
+    const auto twist = Twist(90, Line({0, -1, 0}, {0, 1, 0}, 1));
     for (const Vec3 p : {Vec3(0.3, 0.2, 0.1), Vec3(-0.2, 0.9, 0.4)})
-        EXPECT_NEAR(twist.model->Value(p), plain.model->Value(p), 1e-15);
+        EXPECT_NEAR(twist->Value(p), plain->Value(p), 1e-15);
 }
 
 TEST(WarpNode, TaperScalesCrossSections) {
     // A line along y tapered by s: the cross-section at y has surface radius 0.5·s(y).
-    const Scene s = ModelScene(
-        "  taper:\n    from: 0\n    to: 2\n    scale_from: 1\n    scale_to: 0.5\n"
-        "    child: {line: {from: [0, -3, 0], to: [0, 3, 0], radius: 1}}");
-    EXPECT_NEAR(s.model->Value({0.375, 1, 0}), 0.5, 1e-15);  // s(1) = 0.75
-    EXPECT_NEAR(s.model->Value({0, 2, 0.25}), 0.5, 1e-15);   // s(2) = 0.5, and constant beyond
-    EXPECT_NEAR(s.model->Value({0.25, 2.5, 0}), 0.5, 1e-15);
+    const auto s = Taper(0, 2, 1, 0.5, Line({0, -3, 0}, {0, 3, 0}, 1));
+    EXPECT_NEAR(s->Value({0.375, 1, 0}), 0.5, 1e-15);  // s(1) = 0.75
+    EXPECT_NEAR(s->Value({0, 2, 0.25}), 0.5, 1e-15);   // s(2) = 0.5, and constant beyond
+    EXPECT_NEAR(s->Value({0.25, 2.5, 0}), 0.5, 1e-15);
 }
 
 TEST(WarpNode, BendOfALineIsAnArcOfATorus) {
     // A line along y bent with curvature k lies on the circle of radius 1/k around (1/k, 0).
     const double k = 20 * Pi / 180;
-    const Scene bent = ModelScene(
-        "  bend:\n    rate: 20\n    child: {line: {from: [0, 0, 0], to: [0, 4, 0], radius: 1}}");
+    const auto bent = Bend(20, Line({0, 0, 0}, {0, 4, 0}, 1));
     for (double theta : {0.1, 0.4, 0.7}) {
         for (double rho : {1 / k - 0.3, 1 / k + 0.2}) {
             const Vec3 p(1 / k - rho * std::cos(theta), rho * std::sin(theta), 0.1);
             const double r = std::hypot(rho - 1 / k, 0.1);
-            EXPECT_NEAR(bent.model->Value(p), soft.Value(r, 1), 1e-12) << theta << " " << rho;
+            EXPECT_NEAR(bent->Value(p), soft.Value(r, 1), 1e-12) << theta << " " << rho;
         }
     }
 }
 
 TEST(ControlledBlend, CompleteGraphSumsAndNoEdgesIsAUnion) {
-    const std::string kids =
-        "    children:\n      - point: {name: a, center: [-0.5, 0, 0], radius: 2}\n"
-        "      - point: {name: b, center: [0.5, 0, 0], radius: 2}\n";
-    const Scene sum = ModelScene("  controlled:\n" + kids + "    edges: [[a, b]]");
-    const Scene uni = ModelScene("  controlled:\n" + kids);
+    const auto sum = Controlled({{0, 1}}, Point({-0.5, 0, 0}, 2), Point({0.5, 0, 0}, 2));
+    const auto uni = Controlled({}, Point({-0.5, 0, 0}, 2), Point({0.5, 0, 0}, 2));
     const Vec3 p(0.1, 0.3, 0);
     const double f1 = soft.Value(glm::length(p - Vec3(-0.5, 0, 0)), 2);
     const double f2 = soft.Value(glm::length(p - Vec3(0.5, 0, 0)), 2);
-    EXPECT_NEAR(sum.model->Value(p), f1 + f2, 1e-15);
-    EXPECT_NEAR(uni.model->Value(p), std::max(f1, f2), 1e-15);
+    EXPECT_NEAR(sum->Value(p), f1 + f2, 1e-15);
+    EXPECT_NEAR(uni->Value(p), std::max(f1, f2), 1e-15);
 }
 
 TEST(ControlledBlend, ChainEndsDoNotBlendThroughTheMiddle) {
     // a–b–c: where a and c overlap far from b, F is the larger of them, not their sum.
-    const Scene s = ModelScene(
-        "  controlled:\n    children:\n      - point: {name: a, center: [-1, 0, 0], radius: 2}\n"
-        "      - point: {name: b, center: [0, 5, 0], radius: 2}\n"
-        "      - point: {name: c, center: [1, 0, 0], radius: 2}\n    edges: [[a, b], [b, c]]");
+    const auto chain = Controlled({{0, 1}, {1, 2}}, Point({-1, 0, 0}, 2), Point({0, 5, 0}, 2),
+                                  Point({1, 0, 0}, 2));
     const Vec3 p(0.2, -0.5, 0);
     const double fa = soft.Value(glm::length(p - Vec3(-1, 0, 0)), 2);
     const double fc = soft.Value(glm::length(p - Vec3(1, 0, 0)), 2);
-    EXPECT_NEAR(s.model->Value(p), std::max(fa, fc), 1e-15);
+    EXPECT_NEAR(chain->Value(p), std::max(fa, fc), 1e-15);
 }
 
 TEST(AttributeWeights, DifferencePassesTheActiveChild) {
-    const Scene s = ModelScene(
-        "  difference:\n    - point: {name: body, center: [0, 0, 0], radius: 2}\n"
-        "    - point: {name: bite, center: [1, 0, 0], radius: 1}");
-    const auto outer = AttributeWeights(*s.model, {-0.5, 0, 0});
+    const auto d =
+        Difference(Point({0, 0, 0}, 2, {.name = "body"}), Point({1, 0, 0}, 1, {.name = "bite"}));
+    const auto outer = AttributeWeights(*d, {-0.5, 0, 0});
     ASSERT_EQ(outer.size(), 1u);
     EXPECT_EQ(outer[0].primitive->Name(), "body");
-    const auto cut = AttributeWeights(*s.model, {0.7, 0, 0});
+    const auto cut = AttributeWeights(*d, {0.7, 0, 0});
     ASSERT_EQ(cut.size(), 1u);
     EXPECT_EQ(cut[0].primitive->Name(), "bite");
 }
