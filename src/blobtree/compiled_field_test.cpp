@@ -14,12 +14,6 @@ namespace {
 
 using namespace test;  // the tree builders
 
-std::vector<PrimitiveWeight> AttributeWeights(const Node& root, const Vec3& p) {
-    std::vector<PrimitiveWeight> weights;
-    root.AccumulateWeights(p, 1.0, weights);
-    return weights;
-}
-
 // A random BlobTree: every primitive, kernel and node type, and transforms that are rigid,
 // uniformly scaled or not similarities at all.
 class RandomTree {
@@ -125,7 +119,7 @@ TEST(CompiledField, AgreesWithTheTreeOnRandomTrees) {
             EXPECT_NEAR(field.Value(p), scene.model->Value(p), Tolerance(field.Value(p))) << where;
             const FieldSample shaded = field.SampleWithShares(p, weights);
             ExpectSameSample(shaded, scene.model->Sample(p), where);
-            const std::vector<PrimitiveWeight> expected = AttributeWeights(*scene.model, p);
+            const std::vector<PrimitiveWeight> expected = Eq3Weights(*scene.model, p);
             ASSERT_EQ(weights.size(), expected.size()) << where;
             for (const PrimitiveWeight& e : expected) {
                 const auto it = std::find_if(weights.begin(), weights.end(), [&](const auto& w) {
@@ -231,7 +225,7 @@ TEST(CompiledField, SubtreesOverLargeBlendsEvaluateOnlyNearbyTerms) {
         const FieldSample c = field.SampleWithShares(p, weights);
         const uint64_t between = ThreadEvaluationCounters().fields;
         const FieldSample t = scene.model->Sample(p);
-        const auto expected = AttributeWeights(*scene.model, p);
+        const auto expected = Eq3Weights(*scene.model, p);
         treeEvaluations += ThreadEvaluationCounters().fields - between;
         compiledEvaluations += between - before;
         ExpectSameSample(c, t, "trial " + std::to_string(trial));

@@ -18,13 +18,6 @@ namespace {
 
 using namespace test;  // the tree builders
 
-// eq. 3's shares at p, as a consumer gathers them.
-std::vector<PrimitiveWeight> AttributeWeights(const Node& root, const Vec3& p) {
-    std::vector<PrimitiveWeight> weights;
-    root.AccumulateWeights(p, 1.0, weights);
-    return weights;
-}
-
 struct NodeCase {
     std::string label;
     std::function<std::unique_ptr<Node>()> build;
@@ -254,7 +247,7 @@ TEST_P(AnyNode, AttributeWeightsSumToOne) {
     int contributing = 0;
     for (int trial = 0; trial < 2000; ++trial) {
         const Vec3 p = rng.InBox(box);
-        const auto weights = AttributeWeights(model(), p);
+        const auto weights = Eq3Weights(model(), p);
         if (weights.empty()) continue;
         ++contributing;
         double sum = 0;
@@ -284,7 +277,7 @@ TEST(SumBlend, IsTheSumOfSoftObjectFields) {  // eq. 1 with eq. 2
     const double f2 = soft.Value(glm::length(p - Vec3(1, 0, 0)), 3);
     EXPECT_NEAR(blend->Value(p), f1 + f2, 1e-15);
     // eq. 3 (corrected): w_i = c_i f_i / Σ c_j f_j.
-    const auto w = AttributeWeights(*blend, p);
+    const auto w = Eq3Weights(*blend, p);
     ASSERT_EQ(w.size(), 2u);
     EXPECT_NEAR(w[0].weight, f1 / (f1 + f2), 1e-15);
     EXPECT_NEAR(w[1].weight, f2 / (f1 + f2), 1e-15);
@@ -292,7 +285,7 @@ TEST(SumBlend, IsTheSumOfSoftObjectFields) {  // eq. 1 with eq. 2
 
 TEST(SumBlend, EqualPointsShareTheMidpointEqually) {  // Figure 2's blend
     const auto blend = Blend(Point({-0.6, 0, 0}, 2), Point({0.6, 0, 0}, 2));
-    const auto w = AttributeWeights(*blend, Vec3(0, 0.3, -0.2));
+    const auto w = Eq3Weights(*blend, Vec3(0, 0.3, -0.2));
     ASSERT_EQ(w.size(), 2u);
     EXPECT_NEAR(w[0].weight, 0.5, 1e-15);
     EXPECT_NEAR(w[1].weight, 0.5, 1e-15);
@@ -408,10 +401,10 @@ TEST(ControlledBlend, ChainEndsDoNotBlendThroughTheMiddle) {
 TEST(AttributeWeights, DifferencePassesTheActiveChild) {
     const auto d =
         Difference(Point({0, 0, 0}, 2, {.name = "body"}), Point({1, 0, 0}, 1, {.name = "bite"}));
-    const auto outer = AttributeWeights(*d, {-0.5, 0, 0});
+    const auto outer = Eq3Weights(*d, {-0.5, 0, 0});
     ASSERT_EQ(outer.size(), 1u);
     EXPECT_EQ(outer[0].primitive->Name(), "body");
-    const auto cut = AttributeWeights(*d, {0.7, 0, 0});
+    const auto cut = Eq3Weights(*d, {0.7, 0, 0});
     ASSERT_EQ(cut.size(), 1u);
     EXPECT_EQ(cut[0].primitive->Name(), "bite");
 }

@@ -130,6 +130,13 @@ inline std::string Outline(const Node& n) {
     return children.empty() ? out : out + "(" + children + ")";
 }
 
+// eq. 3's shares at p, as a consumer gathers them (attrib's AttributeWeights, one layer up).
+inline std::vector<PrimitiveWeight> Eq3Weights(const Node& root, const Vec3& p) {
+    std::vector<PrimitiveWeight> weights;
+    root.AccumulateWeights(p, 1.0, weights);
+    return weights;
+}
+
 // A tree with its primitives in order (depth first, children in order).
 struct Model {
     explicit Model(std::unique_ptr<Node> root) : model(std::move(root)) { Collect(*model); }
