@@ -156,26 +156,10 @@ double Bvh::NextEntry(const Ray& ray, const Vec3& inv, double tMin, double tMax)
 }
 
 void Bvh::Overlapping(const Box& box, std::vector<uint32_t>& out) const {
-    if (nodes_.empty() || box.IsEmpty()) return;
-    const auto overlaps = [&](const Box& b) {
-        return b.lo.x <= box.hi.x && box.lo.x <= b.hi.x && b.lo.y <= box.hi.y &&
-               box.lo.y <= b.hi.y && b.lo.z <= box.hi.z && box.lo.z <= b.hi.z;
-    };
-    uint32_t stack[64];
-    int top = 0;
-    stack[top++] = 0;
-    while (top > 0) {
-        const BvhNode& node = nodes_[stack[--top]];
-        if (!overlaps(node.box)) continue;
-        if (node.count > 0) {
-            for (uint32_t i = node.first; i < node.first + node.count; ++i)
-                if (overlaps(leafBoxes_[i])) out.push_back(order_[i]);
-        } else {
-            const uint32_t self = static_cast<uint32_t>(&node - nodes_.data());
-            stack[top++] = node.first;
-            stack[top++] = self + 1;
-        }
-    }
+    AnyOverlapping(box, [&](uint32_t item) {
+        out.push_back(item);
+        return false;
+    });
 }
 
 void Bvh::Containing(const Vec3& p, std::vector<uint32_t>& out) const {

@@ -9,30 +9,54 @@
 
 namespace blobtex {
 
+namespace {
+// Below this many segments a scan is as fast as the BVH.
+constexpr size_t MinSegmentsForBvh = 8;
+}  // namespace
+
 PolylineSkeleton::PolylineSkeleton(std::vector<Vec3> vertices, double radius)
     : vertices_(std::move(vertices)), radius_(radius) {
     arcLength_.push_back(0);
     for (size_t i = 1; i < vertices_.size(); ++i)
         arcLength_.push_back(arcLength_.back() + glm::length(vertices_[i] - vertices_[i - 1]));
+    if (vertices_.size() > MinSegmentsForBvh) {
+        std::vector<Box> boxes(vertices_.size() - 1);
+        for (size_t i = 0; i < boxes.size(); ++i) {
+            boxes[i].Extend(vertices_[i]);
+            boxes[i].Extend(vertices_[i + 1]);
+        }
+        segments_ = Bvh(boxes);
+    }
+}
+
+double PolylineSkeleton::SegmentDistanceSq(const Vec3& p, size_t i, double* t) const noexcept {
+    const Vec3& a = vertices_[i];
+    const Vec3& b = vertices_[i + 1];
+    *t = detail::ClosestSegmentParameter(p, a, b);
+    return LengthSquared(p - (a + *t * (b - a)));
 }
 
 SkeletonQuery PolylineSkeleton::Closest(const Vec3& p) const noexcept {
-    SkeletonQuery best;
-    double bestSq = std::numeric_limits<double>::infinity();
-    for (size_t i = 0; i + 1 < vertices_.size(); ++i) {
-        const Vec3& a = vertices_[i];
-        const Vec3& b = vertices_[i + 1];
-        const double t = detail::ClosestSegmentParameter(p, a, b);
-        const Vec3 q = a + t * (b - a);
-        const double dSq = LengthSquared(p - q);
-        if (dSq < bestSq) {
-            bestSq = dSq;
-            best.closest = q;
-            best.segment = static_cast<int>(i);
-            best.param = arcLength_[i] + t * (arcLength_[i + 1] - arcLength_[i]);
+    size_t nearest = 0;
+    double bestSq = std::numeric_limits<double>::infinity(), t = 0;
+    if (!segments_.Bounds().IsEmpty()) {
+        nearest = segments_
+                      .Nearest(
+                          p, [&](uint32_t i) { return SegmentDistanceSq(p, i, &t); }, bestSq)
+                      .first;
+    } else {
+        for (size_t i = 0; i + 1 < vertices_.size(); ++i) {
+            const double dSq = SegmentDistanceSq(p, i, &t);
+            if (dSq < bestSq) bestSq = dSq, nearest = i;
         }
     }
-    best.distance = std::sqrt(bestSq);
+    // The nearest segment again: its parameter, exactly as the scan would give it.
+    const double dSq = SegmentDistanceSq(p, nearest, &t);
+    SkeletonQuery best;
+    best.closest = vertices_[nearest] + t * (vertices_[nearest + 1] - vertices_[nearest]);
+    best.segment = static_cast<int>(nearest);
+    best.param = arcLength_[nearest] + t * (arcLength_[nearest + 1] - arcLength_[nearest]);
+    best.distance = std::sqrt(dSq);
     best.supportRadius = radius_;
     return best;
 }
@@ -44,10 +68,18 @@ Box PolylineSkeleton::SupportBox() const {
 }
 
 bool PolylineSkeleton::SegmentMeetsSupport(const Vec3& a, const Vec3& b) const noexcept {
+    const auto meets = [&](size_t i) {
+        return detail::SegmentMeetsSegmentSupport(a, b, vertices_[i], vertices_[i + 1], radius_,
+                                                  radius_);
+    };
+    if (!segments_.Bounds().IsEmpty()) {
+        Box ab;
+        ab.Extend(a);
+        ab.Extend(b);
+        return segments_.AnyOverlapping(ab.Expanded(radius_), meets);
+    }
     for (size_t i = 0; i + 1 < vertices_.size(); ++i)
-        if (detail::SegmentMeetsSegmentSupport(a, b, vertices_[i], vertices_[i + 1], radius_,
-                                               radius_))
-            return true;
+        if (meets(i)) return true;
     return false;
 }
 

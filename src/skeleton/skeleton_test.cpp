@@ -24,6 +24,16 @@ struct SkeletonCase {
 };
 void PrintTo(const SkeletonCase& c, std::ostream* os) { *os << c.label; }
 
+// n vertices on three turns of a helix of radius 1.5 and height 4.
+std::vector<Vec3> Helix(int n) {
+    std::vector<Vec3> h;
+    for (int i = 0; i < n; ++i) {
+        const double a = 6 * Pi * i / (n - 1);
+        h.emplace_back(1.5 * std::cos(a), -2 + 4.0 * i / (n - 1), 1.5 * std::sin(a));
+    }
+    return h;
+}
+
 std::vector<SkeletonCase> Cases() {
     const Vec3 a(-1, 0.3, 0.2), b(1.5, -0.4, 0.7);
     const std::vector<Vec3> pts = {{-2, 0, 0}, {-0.5, 1, 0.3}, {0.5, -0.5, 1}, {2, 0.2, -0.4}};
@@ -41,6 +51,13 @@ std::vector<SkeletonCase> Cases() {
              const double s = t * 3;
              const int i = std::min(2, static_cast<int>(s));
              return pts[i] + (s - i) * (pts[i + 1] - pts[i]);
+         }},
+        // 60 segments: long enough for the poly-line's BVH over its segments.
+        {"long_polyline", [] { return std::make_unique<PolylineSkeleton>(Helix(61), 0.5); },
+         [h = Helix(61)](double t) {
+             const double s = t * 60;
+             const int i = std::min(59, static_cast<int>(s));
+             return h[i] + (s - i) * (h[i + 1] - h[i]);
          }},
         {"circle", [=] { return std::make_unique<CircleSkeleton>(c, n, 1.1, 0.6); },
          [=](double t) {
@@ -282,6 +299,24 @@ TEST(CircleSkeleton, AxisSegmentMeetsSupportOnlyForSpindleTori) {
     EXPECT_FALSE(ring.SegmentMeetsSupport({0.39, -3, 0}, {0.39, 3, 0}));
     EXPECT_TRUE(ring.SegmentMeetsSupport({1.59, -3, 0}, {1.59, 3, 0}));
     EXPECT_FALSE(ring.SegmentMeetsSupport({1.61, -3, 0}, {1.61, 3, 0}));
+}
+
+TEST(PolylineSkeleton, LongOnesFindTheNearestSegmentAsAScanDoes) {
+    const std::vector<Vec3> h = Helix(200);
+    const PolylineSkeleton poly(h, 0.4);
+    test::Rng rng(23);
+    for (int trial = 0; trial < 2000; ++trial) {
+        const Vec3 p = rng.InBox(poly.SupportBox().Expanded(trial % 2 ? 0.0 : 3.0));
+        double best = 1e300;
+        for (size_t i = 0; i + 1 < h.size(); ++i) {
+            const Vec3 d = h[i + 1] - h[i];
+            const double t = std::clamp(glm::dot(p - h[i], d) / glm::dot(d, d), 0.0, 1.0);
+            best = std::min(best, glm::length(p - (h[i] + t * d)));
+        }
+        const SkeletonQuery q = poly.Closest(p);
+        ASSERT_NEAR(q.distance, best, 1e-12) << "trial " << trial;
+        ASSERT_NEAR(glm::length(q.closest - p), best, 1e-12) << "trial " << trial;
+    }
 }
 
 TEST(PolylineSkeleton, ArcLengthParameter) {

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "blobtex/math/ray.h"
@@ -30,6 +31,18 @@ class Bvh {
     void Containing(const Vec3& p, std::vector<uint32_t>& out) const;
     // Appends every item whose (closed) box overlaps `box`.
     void Overlapping(const Box& box, std::vector<uint32_t>& out) const;
+    // The item nearest to p, by `distanceSq(item)`: the squared distance from p to the item,
+    // which must be no less than the squared distance from p to the item's box (branch and
+    // bound: subtrees whose box is farther than the best so far are never opened). Only items
+    // nearer than sqrt(limitSq) are considered. Returns {item, its squared distance}, or
+    // {NoItem, limitSq} when there is none.
+    static constexpr uint32_t NoItem = UINT32_MAX;
+    // Whether `test(item)` holds for some item whose box overlaps `box` (stops at the first).
+    template <class Test>
+    bool AnyOverlapping(const Box& box, const Test& test) const;
+    template <class DistanceSq>
+    std::pair<uint32_t, double> Nearest(const Vec3& p, const DistanceSq& distanceSq,
+                                        double limitSq) const;
 
     const Box& Bounds() const;
     // The items with non-empty boxes in leaf order (nearby items are neighbours): reordering
@@ -51,11 +64,75 @@ class Bvh {
         uint32_t index;
     };
     static size_t NodeCount(size_t n);
+    static double BoxDistanceSq(const Box& b, const Vec3& p) {
+        const Vec3 d = glm::max(glm::max(b.lo - p, p - b.hi), Vec3(0));
+        return LengthSquared(d);
+    }
     void Build(std::vector<BuildEntry>& entries, size_t begin, size_t end, uint32_t index);
 
     std::vector<BvhNode> nodes_;
     std::vector<uint32_t> order_;
     std::vector<Box> leafBoxes_;  // leafBoxes_[i] is the box of item order_[i]
 };
+
+template <class DistanceSq>
+std::pair<uint32_t, double> Bvh::Nearest(const Vec3& p, const DistanceSq& distanceSq,
+                                         double limitSq) const {
+    std::pair<uint32_t, double> best{NoItem, limitSq};
+    if (nodes_.empty()) return best;
+    struct Entry {
+        uint32_t node;
+        double distanceSq;
+    };
+    Entry stack[64];
+    int top = 0;
+    stack[top++] = {0, BoxDistanceSq(nodes_[0].box, p)};
+    while (top > 0) {
+        const Entry e = stack[--top];
+        if (e.distanceSq >= best.second) continue;
+        const BvhNode& node = nodes_[e.node];
+        if (node.count > 0) {
+            for (uint32_t i = node.first; i < node.first + node.count; ++i) {
+                if (BoxDistanceSq(leafBoxes_[i], p) >= best.second) continue;
+                const double d = distanceSq(order_[i]);
+                if (d < best.second) best = {order_[i], d};
+            }
+            continue;
+        }
+        // The nearer child is opened first, so it tightens the bound for the farther one.
+        const uint32_t left = e.node + 1, right = node.first;
+        const double l = BoxDistanceSq(nodes_[left].box, p),
+                     r = BoxDistanceSq(nodes_[right].box, p);
+        const bool leftFirst = l <= r;
+        stack[top++] = leftFirst ? Entry{right, r} : Entry{left, l};
+        stack[top++] = leftFirst ? Entry{left, l} : Entry{right, r};
+    }
+    return best;
+}
+
+template <class Test>
+bool Bvh::AnyOverlapping(const Box& box, const Test& test) const {
+    if (nodes_.empty() || box.IsEmpty()) return false;
+    const auto overlaps = [&](const Box& b) {
+        return b.lo.x <= box.hi.x && box.lo.x <= b.hi.x && b.lo.y <= box.hi.y &&
+               box.lo.y <= b.hi.y && b.lo.z <= box.hi.z && box.lo.z <= b.hi.z;
+    };
+    uint32_t stack[64];
+    int top = 0;
+    stack[top++] = 0;
+    while (top > 0) {
+        const uint32_t index = stack[--top];
+        const BvhNode& node = nodes_[index];
+        if (!overlaps(node.box)) continue;
+        if (node.count > 0) {
+            for (uint32_t i = node.first; i < node.first + node.count; ++i)
+                if (overlaps(leafBoxes_[i]) && test(order_[i])) return true;
+        } else {
+            stack[top++] = node.first;
+            stack[top++] = index + 1;
+        }
+    }
+    return false;
+}
 
 }  // namespace blobtex

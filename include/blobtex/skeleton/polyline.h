@@ -1,11 +1,13 @@
 // A poly-line skeleton (§4.1.4): n segments through n + 1 vertices, one support radius R.
 // Its distance is the minimum over its segments (the paper's appendix is missing; a minimum,
 // unlike a sum of segment fields, has no bulge at the joints). Closest().param is the arc
-// length of the closest point from the first vertex; .segment its segment.
+// length of the closest point from the first vertex; .segment its segment. Long poly-lines
+// keep a BVH over their segments, so a query costs the segments near the point, not all.
 #pragma once
 
 #include <vector>
 
+#include "blobtex/math/bvh.h"
 #include "blobtex/skeleton/skeleton.h"
 
 namespace blobtex {
@@ -31,9 +33,13 @@ class PolylineSkeleton final : public Skeleton {
     double Length() const { return arcLength_.back(); }
 
   private:
+    // The squared distance from p to segment i, and the parameter of its closest point.
+    double SegmentDistanceSq(const Vec3& p, size_t i, double* t) const noexcept;
+
     std::vector<Vec3> vertices_;
     std::vector<double> arcLength_;  // at each vertex
     double radius_;
+    Bvh segments_;  // over the segments' boxes; empty for short poly-lines
 };
 
 }  // namespace blobtex
