@@ -191,6 +191,7 @@ void RegisterBench(CLI::App& app) {
     render->callback([opt] { Run(*opt); });
     RegisterTable1(*bench);
     RegisterBenchScale(*bench);
+    RegisterBenchNodes(*bench);
     // One summary line when the benchmark is done; -q may follow the benchmark's name.
     auto quiet = std::make_shared<bool>(false);
     bench->add_flag("-q,--quiet", *quiet, "No summary line");

@@ -6,12 +6,6 @@
 // and peak resident memory (wait4), and from its --stats: parse, set-up (after parsing, before the
 // first ray) and render seconds, field evaluations per ray. With --povray, POV-Ray 3.7 renders the
 // same blobs in the same run (its own trace time, as the renderer benchmark reports it).
-#include <fcntl.h>
-#include <sys/resource.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -25,6 +19,7 @@
 #include "blobtex/math/rng.h"
 #include "commands.h"
 #include "povray_log.h"
+#include "process_run.h"
 
 namespace blobtex::cli {
 
@@ -84,46 +79,6 @@ std::string WriteScaleScene(const std::string& dir, size_t n, bool bulk) {
         std::ofstream(scene) << head.str() << body.str();
     }
     return scene;
-}
-
-struct ProcessRun {
-    int exitCode = -1;
-    double seconds = 0;
-    double peakMb = 0;
-};
-
-// Runs argv as a child process (stdout and stderr to `log`), timing it and reading its peak
-// resident memory from wait4.
-ProcessRun RunProcess(const std::vector<std::string>& argv, const std::string& log) {
-    std::vector<char*> args;
-    for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-    args.push_back(nullptr);
-    const auto start = std::chrono::steady_clock::now();
-    const pid_t pid = fork();
-    if (pid < 0) throw std::runtime_error("fork failed");
-    if (pid == 0) {
-        const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-        if (fd >= 0) {
-            dup2(fd, 1);
-            dup2(fd, 2);
-        }
-        execvp(args[0], args.data());
-        _exit(127);
-    }
-    int status = 0;
-    rusage usage{};
-    wait4(pid, &status, 0, &usage);
-    ProcessRun r;
-    r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    r.peakMb = static_cast<double>(usage.ru_maxrss) / 1024;
-    return r;
-}
-
-std::string SelfPath() {
-    std::error_code ec;
-    const auto p = std::filesystem::read_symlink("/proc/self/exe", ec);
-    return ec ? "blobtex" : p.string();
 }
 
 struct Row {

@@ -16,6 +16,7 @@ void RegisterRender(CLI::App& app);
 void RegisterBench(CLI::App& app);
 void RegisterTable1(CLI::App& bench);      // `blobtex bench table1`, under `bench`
 void RegisterBenchScale(CLI::App& bench);  // `blobtex bench scale`
+void RegisterBenchNodes(CLI::App& bench);  // `blobtex bench nodes`
 void RegisterPlot(CLI::App& app);
 // Re-executes the process once with glibc's huge-page tunable set (cli/huge_pages.cpp).
 void ReexecWithHugePages(char** argv);

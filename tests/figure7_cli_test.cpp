@@ -12,6 +12,30 @@
 namespace blobtex {
 namespace {
 
+TEST(NodesBenchCommand, RendersEveryCaseBesideItsCounterpartAndWritesJson) {
+    const std::string dir = test::TempDir();
+    const std::string json = dir + "/nodes.json";
+    const test::CommandResult r =
+        test::RunBlobtex("bench nodes --width 24 --height 18 --spp 1 --rounds 1 --dir '" + dir +
+                         "' --json '" + json + "'");
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    for (const char* row : {"| union |", "| taper |", "| polyline (200 points) |", "| snowman |",
+                            "| cup |", "targets missed"})
+        EXPECT_NE(r.out.find(row), std::string::npos) << row << "\n" << r.out;
+    std::ifstream in(json);
+    const nlohmann::json j = nlohmann::json::parse(in);
+    ASSERT_EQ(j["nodes"].size(), 11u);
+    ASSERT_EQ(j["artist"].size(), 3u);
+    // Every scene was rendered: rays were traced and the field evaluated.
+    for (const auto& n : j["nodes"]) {
+        EXPECT_GT(n["evaluations_per_ray"].get<double>(), 0) << n["node"];
+        EXPECT_GT(n["plain_evaluations_per_ray"].get<double>(), 0) << n["node"];
+    }
+    for (const auto& a : j["artist"]) EXPECT_GT(a["evaluations_per_ray"].get<double>(), 0);
+    std::ifstream png(dir + "/snowman.png");
+    EXPECT_TRUE(png.good());
+}
+
 TEST(Table1Command, MeasuresEveryMethodInOneRunAndWritesJson) {
     const std::string dir = test::TempDir();
     const std::string json = dir + "/table1.json";
