@@ -17,6 +17,7 @@
 #include "blobtex/blobtree/primitive.h"
 #include "blobtex/math/rng.h"
 #include "blobtex/render/camera.h"
+#include "blobtex/render/model_tracer.h"
 
 namespace blobtex {
 
@@ -28,9 +29,8 @@ double Seconds(Clock::duration d) { return std::chrono::duration<double>(d).coun
 constexpr int TileSize = 16;
 
 struct ThreadState {
-    ThreadState(const CompiledField& field, Intersector mode, const PolynomialSpans* polynomial)
-        : tracer(field, mode, polynomial) {}
-    RayTracer tracer;
+    ThreadState(const TracePlan& plan, Intersector mode) : tracer(plan, mode) {}
+    ModelTracer tracer;
     std::vector<PrimitiveWeight> weights;
     RenderStats stats;
     MappingCounters mapping;
@@ -318,10 +318,11 @@ RenderResult Render(const Scene& scene, const RenderSettings& settings) {
                                                       static_cast<size_t>(settings.threads));
     const CompiledField field(*scene.model, scene.iso, settings.evaluator);
     const PolynomialSpans polynomial(field);
+    const TracePlan plan(*scene.model, field, polynomial, settings.evaluator);
     const PinholeCamera camera(scene.camera, settings.width, settings.height);
     const WhittedShader shader(scene, settings, field);
     tbb::enumerable_thread_specific<ThreadState> states(
-        [&] { return ThreadState(field, settings.intersector, &polynomial); });
+        [&] { return ThreadState(plan, settings.intersector); });
     result.stats.secondsSetup = Seconds(Clock::now() - start);
 
     const int tilesX = (settings.width + TileSize - 1) / TileSize;

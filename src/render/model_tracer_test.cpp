@@ -1,0 +1,141 @@
+// The model tracer against dense sampling of the ray: a union traced child by child finds the
+// first hit of the union's own field, on random rays and on rays grazing the creases where
+// children meet.
+#include "blobtex/render/model_tracer.h"
+
+#include <gtest/gtest.h>
+
+#include "blobtex/io/scene.h"
+#include "testutil/testutil.h"
+
+namespace blobtex {
+namespace {
+
+// The first t in [0, tMax] with F ≥ T by sampling every `h` and bisecting the first bracket:
+// independent of every tracer (a sliver thinner than h may be missed).
+std::optional<double> DenseFirstHit(const Node& model, double iso, const Ray& ray, double tMax,
+                                    double h = 1e-3) {
+    if (model.Value(ray.At(0)) >= iso) return 0.0;
+    for (double t = h; t <= tMax; t += h) {
+        if (model.Value(ray.At(t)) < iso) continue;
+        double lo = t - h, hi = t;
+        for (int i = 0; i < 60; ++i) {
+            const double mid = 0.5 * (lo + hi);
+            (model.Value(ray.At(mid)) >= iso ? hi : lo) = mid;
+        }
+        return hi;
+    }
+    return std::nullopt;
+}
+
+struct Traced {
+    Scene scene;
+    CompiledField field;
+    PolynomialSpans spans;
+    TracePlan plan;
+    explicit Traced(const std::string& yaml)
+        : scene(ParseScene(yaml, "<test>", ".")),
+          field(*scene.model, scene.iso),
+          spans(field),
+          plan(*scene.model, field, spans, FieldEvaluator::Compiled) {}
+};
+
+class UnionTracing : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(UnionTracing, FindsTheFirstHitOfTheUnionsField) {
+    const Traced t(GetParam());
+    ASSERT_GT(t.plan.PartCount(), 1u);
+    const uint64_t seed = 31;
+    test::Rng rng(seed);
+    const Box box = t.scene.model->SupportBox();
+    // Points where two children's fields are both near T: on or beside the creases.
+    std::vector<Vec3> creases;
+    std::vector<const Node*> children;
+    t.scene.model->ForEachChild([&](const Node& c) { children.push_back(&c); });
+    while (creases.size() < 60) {
+        const Vec3 p = rng.InBox(box);
+        int near = 0;
+        for (const Node* c : children) near += std::abs(c->Value(p) - t.scene.iso) < 0.02;
+        if (near >= 2) creases.push_back(p);
+    }
+    for (Intersector mode : {Intersector::Polynomial, Intersector::Segment}) {
+        ModelTracer tracer(t.plan, mode);
+        int hits = 0;
+        for (int i = 0; i < 200; ++i) {
+            const Vec3 origin = box.Center() + 7.0 * rng.UnitVector();
+            const Vec3 aim = i < 60 ? creases[i] : rng.InBox(box);
+            const Ray ray{origin, glm::normalize(aim - origin)};
+            const auto expected = DenseFirstHit(*t.scene.model, t.scene.iso, ray, 20);
+            const auto hit = tracer.Intersect(ray, 0, 20);
+            ASSERT_EQ(hit.has_value(), expected.has_value())
+                << "seed " << seed << " ray " << i << " mode " << static_cast<int>(mode);
+            if (!hit) continue;
+            ++hits;
+            EXPECT_NEAR(hit->t, *expected, 1e-5) << "seed " << seed << " ray " << i;
+            EXPECT_NEAR(t.scene.model->Value(hit->point), t.scene.iso, 1e-4) << "ray " << i;
+            // The shading sees the whole model's items at the hit.
+            EXPECT_NEAR(t.field.Value(hit->point, hit->active), t.scene.model->Value(hit->point),
+                        1e-12);
+            EXPECT_TRUE(tracer.Occluded(ray, 0, 20));
+            EXPECT_EQ(tracer.Occluded(ray, 0, 0.999 * hit->t),
+                      DenseFirstHit(*t.scene.model, t.scene.iso, ray, 0.999 * hit->t).has_value());
+        }
+        EXPECT_GT(hits, 80);
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Models, UnionTracing,
+    ::testing::Values(
+        // Blends under a union: every child on the exact polynomial path.
+        "model:\n  union:\n    - blend:\n        - point: {center: [-0.8, 0, 0], radius: 1.8}\n"
+        "        - line: {from: [-1, -1, 0.2], to: [-0.5, 1.2, 0], radius: 1.1}\n"
+        "    - point: {center: [0.9, 0.3, 0.1], radius: 1.9}\n"
+        "    - line: {from: [0, -1.5, -0.6], to: [0.4, 1.5, 0.8], radius: 0.8}",
+        // A union below a union, a ricci blend and a cone (segment-traced children), a
+        // non-uniformly scaled point.
+        "model:\n  union:\n    - union:\n        - cone: {from: [0, -1, 0], to: [0.8, 1, 0.2], "
+        "radius_from: 1.4, radius_to: 0.6}\n"
+        "        - point: {center: [-1, 0.5, 0], radius: 1.5}\n"
+        "    - ricci: {n: 2, children: [{point: {center: [0.6, -0.6, 0.5], radius: 1.6}}, "
+        "{point: {center: [1.3, 0, 0], radius: 1.5}}]}\n"
+        "    - transform: {scale: [1.5, 0.3, 1], child: {point: {center: [0, -3, 0], radius: "
+        "2}}}"));
+
+TEST(RayTracer, ARayStartingInsideTheSurfaceHitsAtOnce) {
+    const Traced t(
+        "model: {blend: [{point: {center: [0, 0, 0], radius: 2}}, {point: {center: "
+        "[0.8, 0, 0], radius: 2}}]}");
+    for (Intersector mode : {Intersector::Polynomial, Intersector::Segment}) {
+        RayTracer tracer(t.field, mode, &t.spans);
+        const auto hit = tracer.Intersect({{0.3, 0.2, 0}, {0, 0, 1}}, 0, 10);
+        ASSERT_TRUE(hit.has_value());
+        EXPECT_EQ(hit->t, 0);
+    }
+}
+
+TEST(RayTracer, ARayStartingInsideASupportSeesTheFieldThere) {
+    // Rays that start inside the supports, outside the surface (as shadow rays do), towards a
+    // second ball: the first hit is the dense-sampled one.
+    const Traced t(
+        "model: {blend: [{point: {center: [0, 0, 0], radius: 2}}, {point: {center: "
+        "[0, 0, 2.2], radius: 1.2}}]}");
+    test::Rng rng(5);
+    for (Intersector mode : {Intersector::Polynomial, Intersector::Segment}) {
+        RayTracer tracer(t.field, mode, &t.spans);
+        for (int i = 0; i < 100; ++i) {
+            const Vec3 origin = rng.InBall(Vec3(0, 0, 0), 1.9);
+            if (t.scene.model->Value(origin) >= t.scene.iso) continue;
+            const Ray ray{origin, glm::normalize(rng.InBall(Vec3(0, 0, 2.2), 0.7) - origin)};
+            const auto expected = DenseFirstHit(*t.scene.model, t.scene.iso, ray, 10);
+            const auto hit = tracer.Intersect(ray, 0, 10);
+            ASSERT_EQ(hit.has_value(), expected.has_value()) << "ray " << i;
+            if (hit) {
+                EXPECT_NEAR(hit->t, *expected, 1e-5) << "ray " << i;
+            }
+        }
+    }
+}
+
+}  // namespace
+}  // namespace blobtex
