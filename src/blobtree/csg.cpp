@@ -21,7 +21,10 @@ const char* CsgKind(CsgOp op) {
 }  // namespace
 
 CsgNode::CsgNode(CsgOp op, std::vector<std::unique_ptr<Node>> children)
-    : CompositeNode(CsgKind(op), op == CsgOp::Union ? NodeRole::Union : NodeRole::Cut,
+    : CompositeNode(CsgKind(op),
+                    op == CsgOp::Union          ? NodeRole::Union
+                    : op == CsgOp::Intersection ? NodeRole::Intersection
+                                                : NodeRole::Difference,
                     std::move(children)),
       op_(op) {
     BLOBTEX_CHECK(!children_.empty());

@@ -40,9 +40,9 @@ struct Traced {
           plan(*scene.model, field, spans, FieldEvaluator::Compiled) {}
 };
 
-class UnionTracing : public ::testing::TestWithParam<std::string> {};
+class CsgTracing : public ::testing::TestWithParam<std::string> {};
 
-TEST_P(UnionTracing, FindsTheFirstHitOfTheUnionsField) {
+TEST_P(CsgTracing, FindsTheFirstHitOfTheModelsField) {
     const Traced t(GetParam());
     ASSERT_GT(t.plan.PartCount(), 1u);
     const uint64_t seed = 31;
@@ -71,7 +71,12 @@ TEST_P(UnionTracing, FindsTheFirstHitOfTheUnionsField) {
                 << "seed " << seed << " ray " << i << " mode " << static_cast<int>(mode);
             if (!hit) continue;
             ++hits;
-            EXPECT_NEAR(hit->t, *expected, 1e-5) << "seed " << seed << " ray " << i;
+            // The tracers' contract: a bracket below 1e-6 of the scene's size (or |F - T| <
+            // 1e-7), for each part.
+            EXPECT_NEAR(hit->t, *expected, 2e-6 * t.field.Size())
+                << "seed " << seed << " ray " << i << " mode " << static_cast<int>(mode) << " F "
+                << t.scene.model->Value(hit->point) << " at the expected "
+                << t.scene.model->Value(ray.At(*expected)) << " steps " << hit->steps;
             EXPECT_NEAR(t.scene.model->Value(hit->point), t.scene.iso, 1e-4) << "ray " << i;
             // The shading sees the whole model's items at the hit.
             EXPECT_NEAR(t.field.Value(hit->point, hit->active), t.scene.model->Value(hit->point),
@@ -80,12 +85,12 @@ TEST_P(UnionTracing, FindsTheFirstHitOfTheUnionsField) {
             EXPECT_EQ(tracer.Occluded(ray, 0, 0.999 * hit->t),
                       DenseFirstHit(*t.scene.model, t.scene.iso, ray, 0.999 * hit->t).has_value());
         }
-        EXPECT_GT(hits, 80);
+        EXPECT_GE(hits, 60);  // at least the rays aimed at the creases
     }
 }
 
 INSTANTIATE_TEST_SUITE_P(
-    Models, UnionTracing,
+    Models, CsgTracing,
     ::testing::Values(
         // Blends under a union: every child on the exact polynomial path.
         "model:\n  union:\n    - blend:\n        - point: {center: [-0.8, 0, 0], radius: 1.8}\n"
@@ -100,7 +105,19 @@ INSTANTIATE_TEST_SUITE_P(
         "    - ricci: {n: 2, children: [{point: {center: [0.6, -0.6, 0.5], radius: 1.6}}, "
         "{point: {center: [1.3, 0, 0], radius: 1.5}}]}\n"
         "    - transform: {scale: [1.5, 0.3, 1], child: {point: {center: [0, -3, 0], radius: "
-        "2}}}"));
+        "2}}}",
+        // Intersections and differences: entries and exits of each child.
+        "model:\n  intersection:\n    - point: {center: [-0.5, 0, 0], radius: 3.2}\n"
+        "    - blend: [{point: {center: [0.5, 0, 0], radius: 3}}, {line: {from: [0, -2, 0], "
+        "to: [0, 2, 0], radius: 1.2}}]",
+        "model:\n  difference:\n    - line: {from: [0, -1.5, 0], to: [0, 0.6, 0], radius: 2.4}\n"
+        "    - line: {from: [0, -0.9, 0], to: [0, 2, 0], radius: 2.0}",
+        // A cup: a difference inside a union, beside a handle; the iso moved off 0.5.
+        "iso: 0.4\nmodel:\n  union:\n    - difference:\n        - point: {center: [0, 0, 0], "
+        "radius: 3}\n        - intersection: [{point: {center: [0.8, 0.5, 0.6], radius: 2.4}}, "
+        "{point: {center: [1.2, 0.5, 0.6], radius: 2.4}}]\n"
+        "    - circle: {center: [1.5, 0, 0], normal: [0, 0, 1], circle_radius: 0.6, radius: "
+        "0.5}"));
 
 TEST(RayTracer, ARayStartingInsideTheSurfaceHitsAtOnce) {
     const Traced t(

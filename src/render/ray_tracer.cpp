@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "blobtex/core/error.h"
 #include "blobtex/math/bracketed_root.h"
 
 namespace blobtex {
@@ -153,6 +154,65 @@ bool RayTracer::TraceSpan(const Ray& ray, double a, double b, const std::vector<
     lastT_ = lastEnd_ = t;
     lastF_ = f;
     return false;
+}
+
+std::optional<double> RayTracer::Exit(const Ray& ray, double tMin, double tMax) {
+    BLOBTEX_CHECK(field_.VanishesOutsideBounds());
+    const double T = field_.Iso();
+    hit_.steps = 0;
+    const Vec3 inv = Reciprocal(ray.direction);
+    double t0, t1;
+    const double infinity = std::numeric_limits<double>::infinity();
+    // Outside the bounds F = 0 < T.
+    if (!IntersectBox(field_.Bounds(), ray.origin, inv, tMin, infinity, &t0, &t1) || t0 > tMin) {
+        lastSteps_ = 0;
+        return tMin;
+    }
+    const double end = std::min(t1, tMax), minStep = 1e-6 * field_.Size();
+    double t = tMin;
+    double f = field_.Value(ray.At(t));
+    ++hit_.steps;
+    double candidate = 2 * field_.TypicalItemSize();
+    std::optional<double> exit;
+    while (f >= T) {
+        if (!(t < end)) {
+            if (t1 <= tMax) exit = t1;  // the bounds' exit, where F = 0
+            break;
+        }
+        // F(t + h) ≥ f - λh > T for h < (f - T)/λ; a lower bound above T skips the segment.
+        const double s = std::min(candidate, end - t);
+        const Vec3 a = ray.At(t), b = ray.At(t + s);
+        Box box;
+        box.Extend(a);
+        box.Extend(b);
+        field_.ActiveOver(box, active_);
+        const RegionBound bound = field_.BoundAlong(a, b, active_);
+        double step = bound.value.lo >= T || !(bound.lipschitz > 0)
+                          ? s
+                          : std::min(s, (f - T) / bound.lipschitz);
+        step = std::min(std::max(step, minStep), s);
+        const double tNext = t + step;
+        const double fNext = field_.Value(ray.At(tNext), active_);
+        ++hit_.steps;
+        if (fNext < T) {
+            const auto g = [&](double u) {
+                ++hit_.steps;
+                return T - field_.Value(ray.At(u), active_);
+            };
+            exit = IllinoisRoot(g, t, tNext, T - f, T - fNext,
+                                {.width = 1e-6 * field_.Size(),
+                                 .maxIterations = 100,
+                                 .zero = 1e-7,
+                                 .eitherSide = true});
+            break;
+        }
+        t = tNext;
+        f = fNext;
+        candidate = 2 * step;
+    }
+    if (f < T && t == tMin) exit = tMin;
+    lastSteps_ = hit_.steps;
+    return exit;
 }
 
 double RayTracer::Refine(const Ray& ray, double ta, double fa, double tb, double fb,

@@ -39,13 +39,14 @@ struct PrimitiveWeight {
 // walking the tree (eq.-3 shares, the compiled field's flattening, the paths of eq. 7 and the
 // §4.2 cull) need, so that none of them asks for a concrete type.
 enum class NodeRole {
-    Primitive,    // a leaf: a skeleton with a kernel
-    Sum,          // F = Σ F_i (eq. 1); nested sums are one sum
-    Blend,        // another blend of its children's fields (Ricci, controlled)
-    Union,        // max(F_1, …): each child's field passes unchanged where it is the largest
-    Cut,          // intersection, difference: children bound each other
-    SpaceChange,  // one child, seen in its own space (transform, warp)
-    Compiled,     // a compiled group: opaque, evaluated as a whole
+    Primitive,     // a leaf: a skeleton with a kernel
+    Sum,           // F = Σ F_i (eq. 1); nested sums are one sum
+    Blend,         // another blend of its children's fields (Ricci, controlled)
+    Union,         // max(F_1, …): each child's field passes unchanged where it is the largest
+    Intersection,  // min(F_1, …): inside where every child is
+    Difference,    // min(F_1, 1 - F_2): inside the first child, outside the second's 1 - T
+    SpaceChange,   // one child, seen in its own space (transform, warp)
+    Compiled,      // a compiled group: opaque, evaluated as a whole
 };
 
 class Node {

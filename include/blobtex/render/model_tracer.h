@@ -1,9 +1,17 @@
-// The ray's first meeting with the model, traced the way the top of the model is built. A
-// union's field is max F_i, which reaches T exactly where the first of its children does, so
-// the first hit of a union is the nearest of its children's first hits: each child is traced
-// through a compiled field of its own — its own BVH, its own exact polynomial spans — instead
-// of the union being one opaque item whose bounds mix every child. Below the top unions (and
-// for a model without one) the compiled field is traced as a whole, as RayTracer does.
+// The ray's first meeting with the model, traced the way the top of the model is built, so
+// that each part is traced through a compiled field of its own — its own BVH, its own exact
+// polynomial spans — instead of the whole CSG tree being one opaque item whose bounds mix
+// every child:
+//   union         max F_i ≥ T where some child is inside: the nearest of the children's hits;
+//   intersection  min F_i ≥ T where every child is inside;
+//   difference    min(F_1, 1 - F_2) ≥ T where F_1 ≥ T and F_2 < 1 - T: inside the first
+//                 child and outside the second's surface at iso 1 - T.
+// Each part answers "where does the ray next enter me" and "where does it next leave me"; a
+// conjunction (intersection, difference) walks the entries of its parts until all hold at
+// once. Below the top CSG nodes (and for a model without one) the compiled field is traced as
+// a whole, as RayTracer does. Intersections and differences are opened only where their
+// children's fields vanish outside their supports and, for differences, the iso is below 1
+// (so that far from B, F_2 = 0 < 1 - T).
 //
 // TracePlan is built once per render and shared by the threads; each thread owns a
 // ModelTracer (scratch buffers, one RayTracer per traced part).
@@ -20,24 +28,31 @@ namespace blobtex {
 class TracePlan {
   public:
     // `whole` and `spans` are the model's compiled field and its polynomial spans (the
-    // shading uses them too); a model without a union at the top is traced through them.
+    // shading uses them too); a model without a CSG node at the top is traced through them.
     TracePlan(const Node& model, const CompiledField& whole, const PolynomialSpans& spans,
               FieldEvaluator evaluator);
 
     // How many fields are traced separately (1: the whole model).
-    size_t PartCount() const { return parts_.empty() ? 1 : parts_.size(); }
+    size_t PartCount() const { return fields_.empty() ? 1 : fields_.size(); }
 
   private:
     friend class ModelTracer;
+    enum class Op { Field, Union, Intersection, Difference };
     struct Part {
+        Op op = Op::Field;
+        size_t field = 0;  // Field: index into fields_ (and the thread's tracers)
+        std::vector<Part> children;
+    };
+    struct TracedField {
         std::unique_ptr<CompiledField> field;
         std::unique_ptr<PolynomialSpans> spans;
     };
-    void AddParts(const Node& node, double iso, FieldEvaluator evaluator);
+    Part Build(const Node& node, double iso, FieldEvaluator evaluator);
 
     const CompiledField& whole_;
     const PolynomialSpans& wholeSpans_;
-    std::vector<Part> parts_;  // the children of the top unions, flattened; empty: the whole
+    Part root_;
+    std::vector<TracedField> fields_;  // empty: the whole model is one part
 };
 
 class ModelTracer {
@@ -52,8 +67,18 @@ class ModelTracer {
     int LastSteps() const { return lastSteps_; }
 
   private:
+    using Part = TracePlan::Part;
+    // The first t in [t, tMax] inside (entering) or outside (leaving) the part.
+    std::optional<double> Enter(const Part& part, const Ray& ray, double t, double tMax);
+    std::optional<double> Leave(const Part& part, const Ray& ray, double t, double tMax);
+    // The first t in [t, tMax] at which every condition holds; a condition maps a start to
+    // its own first t ≥ start.
+    template <class Condition>
+    std::optional<double> AllOf(const std::vector<Condition>& conditions, const Ray& ray, double t,
+                                double tMax);
+
     const TracePlan& plan_;
-    std::vector<RayTracer> tracers_;  // one per part (or the whole)
+    std::vector<RayTracer> tracers_;  // one per traced field (or the whole model)
     int lastSteps_ = 0;
 };
 

@@ -43,6 +43,10 @@ class RayTracer {
     std::optional<Hit> Intersect(const Ray& ray, double tMin, double tMax);
     // Whether any surface lies within [tMin, tMax] (shadow rays).
     bool Occluded(const Ray& ray, double tMin, double tMax);
+    // The first t in [tMin, tMax] with F(ray(t)) < iso: where a ray inside the surface leaves
+    // it (tMin itself when it starts outside), or nothing if it is inside all along. Segment
+    // tracing on F - iso from above; the field must vanish outside its bounds.
+    std::optional<double> Exit(const Ray& ray, double tMin, double tMax);
 
     int LastSteps() const { return lastSteps_; }
 
