@@ -136,6 +136,8 @@ CompiledField::CompiledField(const Node& root, double iso, FieldEvaluator evalua
     for (const Item& item : items_) {
         if (item.kind == ItemKind::Capsule) {
             globalLipschitz_ += capsules_[item.index].lipschitz;
+        } else if (item.kind == ItemKind::AffineCapsule) {
+            globalLipschitz_ += capsules_[item.index].lipschitz * affines_[item.affine].stretch;
         } else {
             const FoldedAffine& f = affines_[item.affine];
             globalLipschitz_ +=
@@ -152,7 +154,7 @@ void CompiledField::Reorder(const std::vector<uint32_t>& order) {
     capsules.reserve(capsules_.size());
     for (uint32_t i : order) {
         Item item = items_[i];
-        if (item.kind == ItemKind::Capsule) {
+        if (item.kind == ItemKind::Capsule || item.kind == ItemKind::AffineCapsule) {
             capsules.push_back(capsules_[item.index]);
             item.index = static_cast<uint32_t>(capsules.size() - 1);
         }
@@ -214,6 +216,12 @@ void CompiledField::AddItem(const Node& n, uint32_t affine) {
             item.kind = ItemKind::Capsule;
             item.index = static_cast<uint32_t>(capsules_.size());
             capsules_.push_back(*c);
+        } else if (const std::optional<CapsuleTerm> local =
+                       f.similarity == 0 ? MakeCapsuleTerm(*item.primitive, Affine{}, 1.0)
+                                         : std::nullopt) {
+            item.kind = ItemKind::AffineCapsule;
+            item.index = static_cast<uint32_t>(capsules_.size());
+            capsules_.push_back(*local);
         }
     }
     items_.push_back(item);
@@ -227,6 +235,18 @@ Box CompiledField::ItemBox(const Item& item) const {
         b.Extend(c.a + c.ab);
         return b.Expanded(c.radius);
     }
+    if (item.kind == ItemKind::AffineCapsule) {
+        // The segment's image, widened by the image of the support ball: an ellipsoid whose
+        // extent along world axis i is R·|row i of the map|.
+        const CapsuleTerm& c = capsules_[item.index];
+        const Affine& w = affines_[item.affine].worldFromLocal;
+        Box b;
+        b.Extend(w.Apply(c.a));
+        b.Extend(w.Apply(c.a + c.ab));
+        const Mat3 m = glm::transpose(w.linear);  // its columns are the rows of the map
+        const Vec3 reach = c.radius * Vec3(glm::length(m[0]), glm::length(m[1]), glm::length(m[2]));
+        return {b.lo - reach, b.hi + reach};
+    }
     const Box local = item.node->SupportBox();
     if (item.affine == 0 || local.IsEmpty()) return local;
     return TransformBox(local, affines_[item.affine].worldFromLocal);
@@ -236,7 +256,9 @@ FieldSample CompiledField::SampleItem(const Item& item, const Vec3& p) const noe
     if (item.kind == ItemKind::Capsule) return capsules_[item.index].Sample(p);
     if (item.affine == 0) return item.node->Sample(p);
     const FoldedAffine& f = affines_[item.affine];
-    FieldSample s = item.node->Sample(f.localFromWorld.Apply(p));
+    FieldSample s = item.kind == ItemKind::AffineCapsule
+                        ? capsules_[item.index].Sample(f.localFromWorld.Apply(p))
+                        : item.node->Sample(f.localFromWorld.Apply(p));
     s.gradient = glm::transpose(f.localFromWorld.linear) * s.gradient;  // chain rule
     return s;
 }
@@ -244,7 +266,9 @@ FieldSample CompiledField::SampleItem(const Item& item, const Vec3& p) const noe
 double CompiledField::ValueItem(const Item& item, const Vec3& p) const noexcept {
     if (item.kind == ItemKind::Capsule) return capsules_[item.index].Value(p);
     if (item.affine == 0) return item.node->Value(p);
-    return item.node->Value(affines_[item.affine].localFromWorld.Apply(p));
+    const Vec3 local = affines_[item.affine].localFromWorld.Apply(p);
+    if (item.kind == ItemKind::AffineCapsule) return capsules_[item.index].Value(local);
+    return item.node->Value(local);
 }
 
 RegionBound CompiledField::BoundItem(const Item& item, const Vec3& a,
@@ -253,7 +277,10 @@ RegionBound CompiledField::BoundItem(const Item& item, const Vec3& a,
     if (item.affine == 0) return item.node->BoundAlong(a, b);
     // Affine maps keep a segment a segment; |∇F| = |Aᵀ ∇G| ≤ ‖A‖₂ |∇G|.
     const FoldedAffine& f = affines_[item.affine];
-    RegionBound r = item.node->BoundAlong(f.localFromWorld.Apply(a), f.localFromWorld.Apply(b));
+    const Vec3 la = f.localFromWorld.Apply(a), lb = f.localFromWorld.Apply(b);
+    RegionBound r = item.kind == ItemKind::AffineCapsule
+                        ? CapsuleBound(capsules_[item.index], la, lb)
+                        : item.node->BoundAlong(la, lb);
     r.lipschitz *= f.stretch;
     return r;
 }
@@ -263,7 +290,7 @@ double CompiledField::Value(const Vec3& p, const std::vector<uint32_t>& active) 
     uint64_t inlined = 0;
     for (uint32_t i : active) {
         const Item& item = items_[i];
-        inlined += item.kind == ItemKind::Capsule;
+        inlined += item.kind == ItemKind::Capsule || item.kind == ItemKind::AffineCapsule;
         f += ValueItem(item, p);
     }
     ThreadEvaluationCounters().fields += inlined;  // the others count themselves
@@ -276,7 +303,7 @@ RegionBound CompiledField::BoundAlong(const Vec3& a, const Vec3& b,
     uint64_t inlined = 0;
     for (uint32_t i : active) {
         const Item& item = items_[i];
-        inlined += item.kind == ItemKind::Capsule;
+        inlined += item.kind == ItemKind::Capsule || item.kind == ItemKind::AffineCapsule;
         const RegionBound bound = BoundItem(item, a, b);
         sum.value += bound.value;
         sum.lipschitz += bound.lipschitz;
@@ -294,7 +321,7 @@ FieldSample CompiledField::SampleWithShares(const Vec3& p, const std::vector<uin
     uint64_t inlined = 0;
     for (uint32_t i : active) {
         const Item& item = items_[i];
-        inlined += item.kind == ItemKind::Capsule;
+        inlined += item.kind == ItemKind::Capsule || item.kind == ItemKind::AffineCapsule;
         const FieldSample s = SampleItem(item, p);
         sum.value += s.value;
         sum.gradient += s.gradient;
@@ -340,7 +367,7 @@ FieldSample CompiledField::Sample(const Vec3& p) const {
     FieldSample sum;
     uint64_t inlined = 0;
     for (uint32_t i : active) {
-        inlined += items_[i].kind == ItemKind::Capsule;
+        inlined += items_[i].kind == ItemKind::Capsule || items_[i].kind == ItemKind::AffineCapsule;
         const FieldSample s = SampleItem(items_[i], p);
         sum.value += s.value;
         sum.gradient += s.gradient;
@@ -384,6 +411,14 @@ RegionBound CompiledField::Bound(const Ball& region) const {
             const double d = c.Distance(region.center);
             b = CapsuleBoundOverDistances(c, std::max(0.0, d - region.radius), d + region.radius);
             ++inlined;
+        } else if (item.kind == ItemKind::AffineCapsule) {
+            const FoldedAffine& f = affines_[item.affine];
+            const CapsuleTerm& c = capsules_[item.index];
+            const double d = c.Distance(f.localFromWorld.Apply(region.center)),
+                         rho = region.radius * f.stretch;
+            b = CapsuleBoundOverDistances(c, std::max(0.0, d - rho), d + rho);
+            b.lipschitz *= f.stretch;
+            ++inlined;
         } else if (item.affine == 0) {
             b = item.node->Bound(region);
         } else {
@@ -400,23 +435,35 @@ RegionBound CompiledField::Bound(const Ball& region) const {
 }
 
 namespace {
-// The ray's interval inside the ball |x - c| < R, if any.
+// The ray's interval inside the ball |x - c| < R, if any (any direction length: a ray mapped
+// into an item's own space keeps its parameter).
 bool RayBall(const Ray& ray, const Vec3& c, double R, double* t0, double* t1) {
     const Vec3 oc = ray.origin - c;
+    const double a = glm::dot(ray.direction, ray.direction);
     const double b = glm::dot(oc, ray.direction);
-    const double disc = b * b - (glm::dot(oc, oc) - R * R);
+    const double disc = b * b - a * (glm::dot(oc, oc) - R * R);
     if (disc <= 0) return false;
     const double h = std::sqrt(disc);
-    *t0 = -b - h;
-    *t1 = -b + h;
+    *t0 = (-b - h) / a;
+    *t1 = (-b + h) / a;
     return true;
 }
 }  // namespace
 
 bool CompiledField::ClipToSupport(uint32_t i, const Ray& ray, double* t0,
                                   double* t1) const noexcept {
-    const CapsuleTerm* c = Capsule(i);
+    const CapsuleView view = CapsuleOf(i);
+    const CapsuleTerm* c = view.term;
     if (!c) return true;
+    if (view.localFromWorld) {  // the ray in the term's own space: the same parameter t
+        const Affine& m = *view.localFromWorld;
+        return ClipToCapsule(c, Ray{m.Apply(ray.origin), m.linear * ray.direction}, t0, t1);
+    }
+    return ClipToCapsule(c, ray, t0, t1);
+}
+
+bool CompiledField::ClipToCapsule(const CapsuleTerm* c, const Ray& ray, double* t0,
+                                  double* t1) noexcept {
     double lo = std::numeric_limits<double>::infinity(), hi = -lo, s0, s1;
     // A capsule is convex: its interval is the hull of those of its parts.
     if (RayBall(ray, c->a, c->radius, &s0, &s1)) lo = std::min(lo, s0), hi = std::max(hi, s1);

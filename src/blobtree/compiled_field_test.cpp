@@ -164,7 +164,7 @@ TEST(CompiledField, SegmentBoundsHoldOnRandomTrees) {
     }
 }
 
-TEST(CompiledField, FoldsRigidAndUniformTransformsIntoCapsules) {
+TEST(CompiledField, FoldsSimilaritiesIntoCapsulesAndKeepsOtherMapsBeside) {
     const Model scene(Blend(
         Point({0, 0, 0}, 1),
         Transform({.translate = {1, 0, 0}, .axis = {0, 0, 1}, .degrees = 30, .scale = Vec3(2)},
@@ -179,8 +179,8 @@ TEST(CompiledField, FoldsRigidAndUniformTransformsIntoCapsules) {
     for (uint32_t i = 0; i < field.ItemCount(); ++i) {
         const std::string kind = field.ItemNode(i).Kind();
         if (kind == "point" && field.Kind(i) == CompiledField::ItemKind::Capsule) ++points;
-        if (kind == "point" && field.Kind(i) == CompiledField::ItemKind::Primitive)
-            ++scaledPoints;  // [1, 2, 1] is not a similarity
+        if (kind == "point" && field.Kind(i) == CompiledField::ItemKind::AffineCapsule)
+            ++scaledPoints;  // [1, 2, 1] is not a similarity: the term stays in its own space
         if (kind == "line" && field.Kind(i) == CompiledField::ItemKind::Capsule) ++lines, line = i;
         if (kind == "union" && field.Kind(i) == CompiledField::ItemKind::Subtree) ++subtrees;
     }
@@ -188,7 +188,7 @@ TEST(CompiledField, FoldsRigidAndUniformTransformsIntoCapsules) {
     EXPECT_EQ(scaledPoints, 1);
     EXPECT_EQ(lines, 1);
     EXPECT_EQ(subtrees, 1);
-    EXPECT_EQ(field.CapsuleCount(), 2u);
+    EXPECT_EQ(field.CapsuleCount(), 3u);
     // The line, scaled by 2: from (1, 0, 0), length 2 along (−sin 30°, cos 30°), radius 1.
     const CompiledField::CapsuleTerm& c = *field.Capsule(line);
     EXPECT_NEAR(c.a.x, 1, 1e-15);

@@ -119,6 +119,57 @@ INSTANTIATE_TEST_SUITE_P(
         "    - circle: {center: [1.5, 0, 0], normal: [0, 0, 1], circle_radius: 0.6, radius: "
         "0.5}"));
 
+// Points and lines under maps that are not similarities keep their polynomial form along rays,
+// in their own space: the exact spans find the dense-sampled first hit, and each item's clipped
+// support interval is where its field is non-zero.
+TEST(PolynomialSpans, TermsUnderNonUniformMapsAreExact) {
+    const Traced t(
+        "model:\n  blend:\n"
+        "    - transform: {scale: [1.5, 0.3, 1], child: {point: {center: [0, 0, 0], radius: 2}}}\n"
+        "    - transform: {rotate: {axis: [1, 1, 0], degrees: 40}, scale: [0.5, 1.4, 1], "
+        "child: {line: {from: [-1, -1, 0], to: [1, 1.5, 0.3], radius: 1.1}}}\n"
+        "    - point: {center: [1.2, 0.4, 0], radius: 1.3}");
+    size_t affine = 0;
+    for (uint32_t i = 0; i < t.field.ItemCount(); ++i)
+        affine += t.field.Kind(i) == CompiledField::ItemKind::AffineCapsule;
+    ASSERT_EQ(affine, 2u);
+    std::vector<uint32_t> all(t.field.ItemCount());
+    for (uint32_t i = 0; i < all.size(); ++i) all[i] = i;
+    ASSERT_TRUE(t.spans.Applies(all));
+    RayTracer exact(t.field, Intersector::Polynomial, &t.spans);
+    test::Rng rng(41);
+    int hits = 0;
+    for (int i = 0; i < 300; ++i) {
+        const Vec3 origin = 7.0 * rng.UnitVector();
+        const Ray ray{origin, glm::normalize(rng.InBall(Vec3(0), 1.8) - origin)};
+        const auto expected = DenseFirstHit(*t.scene.model, t.scene.iso, ray, 20);
+        const auto hit = exact.Intersect(ray, 0, 20);
+        ASSERT_EQ(hit.has_value(), expected.has_value()) << "ray " << i;
+        if (hit) {
+            ++hits;
+            EXPECT_NEAR(hit->t, *expected, 1e-7) << "ray " << i;
+        }
+        // The support interval of each item: its field vanishes outside and not inside.
+        for (uint32_t item = 0; item < t.field.ItemCount(); ++item) {
+            double t0 = 0, t1 = 20;
+            const bool meets = t.field.ClipToSupport(item, ray, &t0, &t1);
+            const std::vector<uint32_t> one = {item};
+            for (int k = 0; k <= 400; ++k) {
+                const double s = 20.0 * k / 400;
+                const double f = t.field.Value(ray.At(s), one);
+                const bool inside = meets && s > t0 + 1e-9 && s < t1 - 1e-9;
+                const bool outside = !meets || s < t0 - 1e-9 || s > t1 + 1e-9;
+                if (inside) {
+                    EXPECT_GT(f, 0) << "ray " << i << " item " << item << " t " << s;
+                } else if (outside) {
+                    EXPECT_EQ(f, 0) << "ray " << i << " item " << item << " t " << s;
+                }
+            }
+        }
+    }
+    EXPECT_GT(hits, 100);
+}
+
 TEST(RayTracer, ARayStartingInsideTheSurfaceHitsAtOnce) {
     const Traced t(
         "model: {blend: [{point: {center: [0, 0, 0], radius: 2}}, {point: {center: "

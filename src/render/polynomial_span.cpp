@@ -96,24 +96,31 @@ PolynomialSpans::PolynomialSpans(const CompiledField& field)
 
 bool PolynomialSpans::Applies(const std::vector<uint32_t>& active) const noexcept {
     for (uint32_t i : active)
-        if (!field_.Capsule(i)) return false;
+        if (!field_.CapsuleOf(i).term) return false;
     return true;
 }
 
 std::optional<double> PolynomialSpans::FirstRoot(const Ray& ray, double a, double b,
                                                  const std::vector<uint32_t>& active,
                                                  std::vector<double>& cuts_) const {
-    const Vec3& d = ray.direction;
+    // A term in its own space sees the ray mapped there (same parameter t, another direction).
+    const auto rayFor = [&](const CompiledField::CapsuleView& v) {
+        if (!v.localFromWorld) return ray;
+        return Ray{v.localFromWorld->Apply(ray.origin), v.localFromWorld->linear * ray.direction};
+    };
     // Pieces: a line's distance switches form where the projection parameter crosses 0, 1.
     cuts_.clear();
     cuts_.push_back(a);
     cuts_.push_back(b);
     for (uint32_t i : active) {
-        const CompiledField::CapsuleTerm& t = *field_.Capsule(i);
+        const CompiledField::CapsuleView view = field_.CapsuleOf(i);
+        const CompiledField::CapsuleTerm& t = *view.term;
         if (t.IsPoint()) continue;
+        const Ray r = rayFor(view);
         const Vec3& axis = t.ab;
         const double ll = glm::dot(axis, axis);
-        const double du = glm::dot(d, axis) / ll, u0 = glm::dot(ray.origin - t.a, axis) / ll;
+        const double du = glm::dot(r.direction, axis) / ll,
+                     u0 = glm::dot(r.origin - t.a, axis) / ll;
         if (du == 0) continue;
         for (double tc : {(0 - u0) / du, (1 - u0) / du})
             if (tc > a && tc < b) cuts_.push_back(tc);
@@ -123,18 +130,20 @@ std::optional<double> PolynomialSpans::FirstRoot(const Ray& ray, double a, doubl
     for (size_t k = 0; k + 1 < cuts_.size(); ++k) {
         const double t0 = cuts_[k], t1 = cuts_[k + 1];
         if (!(t1 > t0)) continue;
-        const Vec3 o = ray.At(t0);  // local parameter u = t - t0 keeps the powers small
         const double tm = 0.5 * (t0 + t1);
         Poly g = {-iso_, 0, 0, 0, 0, 0, 0};
         for (uint32_t i : active) {
-            const CompiledField::CapsuleTerm& t = *field_.Capsule(i);
+            const CompiledField::CapsuleView view = field_.CapsuleOf(i);
+            const CompiledField::CapsuleTerm& t = *view.term;
+            const Ray r = rayFor(view);
+            const Vec3 o = r.At(t0);  // local parameter u = t - t0 keeps the powers small
             ++counters.fields;
             // r²(u) = |w + u d'|² with w, d' the offset and direction relative to the skeleton.
-            Vec3 w = o - t.a, dd = d;
+            Vec3 w = o - t.a, dd = r.direction;
             if (!t.IsPoint()) {
                 const Vec3& axis = t.ab;
                 const double ll = glm::dot(axis, axis);
-                const double proj = glm::dot(ray.At(tm) - t.a, axis) / ll;
+                const double proj = glm::dot(r.At(tm) - t.a, axis) / ll;
                 if (proj > 1) {
                     w = o - (t.a + t.ab);
                 } else if (proj >= 0) {  // perpendicular part only

@@ -43,7 +43,10 @@ class CompiledField {
     CompiledField(const Node& root, double iso,
                   FieldEvaluator evaluator = FieldEvaluator::Compiled);
 
-    enum class ItemKind : uint8_t { Capsule, Primitive, Subtree };
+    // Capsule: a point or line blob in world space. AffineCapsule: one seen through an affine
+    // map that is not a similarity (a non-uniform scale, a shear), kept in its own space with
+    // the map, so that it still has a polynomial form along rays and an exact support.
+    enum class ItemKind : uint8_t { Capsule, AffineCapsule, Primitive, Subtree };
 
     using CapsuleTerm = blobtex::CapsuleTerm;  // a point or line blob in world space
 
@@ -56,9 +59,22 @@ class CompiledField {
     ItemKind Kind(uint32_t i) const { return items_[i].kind; }
     // The tree node an item stands for (a primitive or a subtree, below the folded transforms).
     const Node& ItemNode(uint32_t i) const { return *items_[i].node; }
-    // The capsule term of item i, or null when it is not one.
+    // The capsule term of item i, or null when it is not one (in world space).
     const CapsuleTerm* Capsule(uint32_t i) const {
         return items_[i].kind == ItemKind::Capsule ? &capsules_[items_[i].index] : nullptr;
+    }
+    // Item i's capsule term in world space or in its own space, with the map from world to
+    // that space (null for world space); both null when the item is neither.
+    struct CapsuleView {
+        const CapsuleTerm* term = nullptr;
+        const Affine* localFromWorld = nullptr;
+    };
+    CapsuleView CapsuleOf(uint32_t i) const {
+        const Item& item = items_[i];
+        if (item.kind == ItemKind::Capsule) return {&capsules_[item.index], nullptr};
+        if (item.kind == ItemKind::AffineCapsule)
+            return {&capsules_[item.index], &affines_[item.affine].localFromWorld};
+        return {};
     }
     size_t CapsuleCount() const { return capsules_.size(); }
     // Subtree items rebuilt over compiled groups.
@@ -110,6 +126,9 @@ class CompiledField {
         double stretch = 1;     // ‖linear part of localFromWorld‖₂
         double similarity = 1;  // its uniform scale when it is a similarity, else 0
     };
+    // The ray's interval inside a capsule term's support, intersected into [t0, t1].
+    static bool ClipToCapsule(const CapsuleTerm* c, const Ray& ray, double* t0,
+                              double* t1) noexcept;
     void Flatten(const Node& root);
     void Reorder(const std::vector<uint32_t>& order);
     // A copy of a subtree whose large sums are compiled groups (CompiledSum), or null when it
