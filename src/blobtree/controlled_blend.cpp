@@ -1,6 +1,7 @@
 #include "blobtex/blobtree/controlled_blend.h"
 
 #include <algorithm>
+#include <array>
 #include <charconv>
 
 #include "blobtex/blobtree/eq3_shares.h"
@@ -40,6 +41,7 @@ ControlledBlend::ControlledBlend(std::vector<std::unique_ptr<Node>> children,
                                  const std::vector<std::pair<size_t, size_t>>& edges)
     : CompositeNode("controlled", NodeRole::Blend, std::move(children)), edges_(edges) {
     const size_t n = children_.size();
+    BLOBTEX_CHECK(n <= MaxChildren);  // the clique search is exponential in the worst case
     std::vector<std::vector<bool>> adj(n, std::vector<bool>(n, false));
     for (auto [a, b] : edges) {
         BLOBTEX_CHECK(a < n && b < n && a != b);
@@ -101,9 +103,10 @@ void ControlledBlend::AccumulateWeights(const Vec3& p, double scale,
 }
 
 // F is the largest clique sum: so are its bounds.
-RegionBound ControlledBlend::Bound(const Ball& region) const noexcept {
-    std::vector<RegionBound> b(children_.size());
-    for (size_t i = 0; i < b.size(); ++i) b[i] = children_[i]->Bound(region);
+template <class ChildBound>
+RegionBound ControlledBlend::Combine(const ChildBound& childBound) const noexcept {
+    std::array<RegionBound, MaxChildren> b;  // at most MaxChildren: on the stack
+    for (size_t i = 0; i < children_.size(); ++i) b[i] = childBound(*children_[i]);
     RegionBound best{Interval{-1e300, -1e300}, 0};
     for (const auto& clique : cliques_) {
         RegionBound sum{Interval(0), 0};
@@ -115,6 +118,15 @@ RegionBound ControlledBlend::Bound(const Ball& region) const noexcept {
         best.lipschitz = std::max(best.lipschitz, sum.lipschitz);
     }
     return best;
+}
+
+RegionBound ControlledBlend::Bound(const Ball& region) const noexcept {
+    return Combine([&](const Node& c) { return c.Bound(region); });
+}
+
+// Along a segment the children's own segment bounds are tighter than those over its ball.
+RegionBound ControlledBlend::BoundAlong(const Vec3& a, const Vec3& b) const noexcept {
+    return Combine([&](const Node& c) { return c.BoundAlong(a, b); });
 }
 
 namespace {
@@ -152,8 +164,9 @@ const NodeType& ControlledBlend::Description() {
                   "none (a union)"}},
         .build = [](NodeArgs& a) -> std::unique_ptr<Node> {
             auto children = a.TakeChildren("children");
-            if (children.size() > 64)
-                a.Fail("children", "expected at most 64 children in 'controlled'");
+            if (children.size() > MaxChildren)
+                a.Fail("children", "expected at most " + std::to_string(MaxChildren) +
+                                       " children in 'controlled'");
             std::vector<std::pair<size_t, size_t>> edges;
             if (a.Has("edges")) {
                 for (size_t e = 0; e + 1 < a.Names("edges").size(); e += 2) {

@@ -40,16 +40,37 @@ void RicciBlend::AccumulateWeights(const Vec3& p, double scale,
                   [&](size_t i, double share) { children_[i]->AccumulateWeights(p, share, out); });
 }
 
-RegionBound RicciBlend::Bound(const Ball& region) const noexcept {
-    // F is increasing in each max(F_i, 0); |∇F| ≤ Σ |∇F_i| since each ∂F/∂F_i ≤ 1.
-    double lo = 0, hi = 0, lipschitz = 0;
+// F is increasing in each max(F_i, 0). F is the n-norm of the vector of max(F_i, 0), so by the
+// triangle inequality |F(x) - F(y)| ≤ ‖(L_i |x - y|)_i‖_n: the Lipschitz bound is the n-norm of
+// the children's, which for n > 1 is below their sum (√2 of it for two equal children, n = 2).
+template <class ChildBound>
+RegionBound RicciBlend::Combine(const ChildBound& childBound) const noexcept {
+    double lo = 0, hi = 0;
+    // The n-norm of the Lipschitz bounds in one pass, as Σ (L_i / m)^n with m the largest so
+    // far (rescaled when it grows), so that the powers neither overflow nor vanish for large n.
+    double largest = 0, scaledPowers = 0;
     for (const auto& c : children_) {
-        const RegionBound b = c->Bound(region);
+        const RegionBound b = childBound(*c);
         lo += std::pow(std::max(0.0, b.value.lo), n_);
         hi += std::pow(std::max(0.0, b.value.hi), n_);
-        lipschitz += b.lipschitz;
+        if (b.lipschitz > largest) {
+            scaledPowers = scaledPowers * std::pow(largest / b.lipschitz, n_) + 1;
+            largest = b.lipschitz;
+        } else if (b.lipschitz > 0) {
+            scaledPowers += std::pow(b.lipschitz / largest, n_);
+        }
     }
+    const double lipschitz = largest * std::pow(scaledPowers, 1 / n_) * (1 + 1e-12);
     return {{std::pow(lo, 1 / n_), std::pow(hi, 1 / n_)}, lipschitz};
+}
+
+RegionBound RicciBlend::Bound(const Ball& region) const noexcept {
+    return Combine([&](const Node& c) { return c.Bound(region); });
+}
+
+// Along a segment the children's own segment bounds are tighter than those over its ball.
+RegionBound RicciBlend::BoundAlong(const Vec3& a, const Vec3& b) const noexcept {
+    return Combine([&](const Node& c) { return c.BoundAlong(a, b); });
 }
 
 const NodeType& RicciBlend::Description() {

@@ -18,7 +18,9 @@ namespace blobtex {
 class ControlledBlend final : public CompositeNode {
   public:
     static const NodeType& Description();
-    // edges: pairs of child indices (each < children.size(), no self-loops).
+    static constexpr size_t MaxChildren = 64;
+    // edges: pairs of child indices (each < children.size(), no self-loops); at most
+    // MaxChildren children.
     ControlledBlend(std::vector<std::unique_ptr<Node>> children,
                     const std::vector<std::pair<size_t, size_t>>& edges);
     double Value(const Vec3& p) const noexcept override;
@@ -26,12 +28,16 @@ class ControlledBlend final : public CompositeNode {
     void AccumulateWeights(const Vec3& p, double scale,
                            std::vector<PrimitiveWeight>& out) const override;
     RegionBound Bound(const Ball& region) const noexcept override;
+    RegionBound BoundAlong(const Vec3& a, const Vec3& b) const noexcept override;
     const std::vector<std::vector<size_t>>& Cliques() const { return cliques_; }
     std::unique_ptr<Node> WithChildren(std::vector<std::unique_ptr<Node>> children) const override {
         return std::make_unique<ControlledBlend>(std::move(children), edges_);
     }
 
   private:
+    // F's bound from the children's bounds over the same region.
+    template <class ChildBound>
+    RegionBound Combine(const ChildBound& childBound) const noexcept;
     std::vector<std::pair<size_t, size_t>> edges_;
     size_t ActiveClique(const std::vector<double>& values) const noexcept;
     std::vector<std::vector<size_t>> cliques_;

@@ -17,12 +17,16 @@ class RicciBlend final : public CompositeNode {
     void AccumulateWeights(const Vec3& p, double scale,
                            std::vector<PrimitiveWeight>& out) const override;
     RegionBound Bound(const Ball& region) const noexcept override;
+    RegionBound BoundAlong(const Vec3& a, const Vec3& b) const noexcept override;
     double Exponent() const { return n_; }
     std::unique_ptr<Node> WithChildren(std::vector<std::unique_ptr<Node>> children) const override {
         return std::make_unique<RicciBlend>(n_, std::move(children));
     }
 
   private:
+    // F's bound from the children's bounds over the same region.
+    template <class ChildBound>
+    RegionBound Combine(const ChildBound& childBound) const noexcept;
     double n_;
 };
 
