@@ -378,6 +378,40 @@ TEST(WarpNode, BendOfALineIsAnArcOfATorus) {
     }
 }
 
+// A warp's inverse along a segment stays within ChordDeviation of the chord between its ends'
+// images, at equal parameters: dense sampling over random segments, including tapers across
+// their kinks and bends near their centre line.
+TEST(Warp, InverseStaysWithinTheChordDeviation) {
+    const TwistWarp twist(50 * Pi / 180);
+    const TaperWarp taper(-0.5, 1, 1.4, 0.5);
+    const BendWarp bend(40 * Pi / 180), bendBack(-30 * Pi / 180);
+    const Warp* warps[] = {&twist, &taper, &bend, &bendBack};
+    test::Rng rng(71);
+    for (const Warp* w : warps) {
+        int bounded = 0;
+        for (int trial = 0; trial < 2000; ++trial) {
+            const Vec3 a = rng.InBox(Box{Vec3(-2), Vec3(2)});
+            const Vec3 b = a + rng.Uniform(0.01, 2.0) * rng.UnitVector();
+            const double deviation = w->ChordDeviation(a, b);
+            if (!std::isfinite(deviation)) continue;
+            ++bounded;
+            const Vec3 la = w->Inverse(a), lb = w->Inverse(b);
+            double worst = 0;
+            for (int k = 0; k <= 200; ++k) {
+                const double t = k / 200.0;
+                worst = std::max(worst,
+                                 glm::length(w->Inverse(a + t * (b - a)) - (la + t * (lb - la))));
+            }
+            ASSERT_LE(worst, deviation * (1 + 1e-9) + 1e-12)
+                << w->Kind() << " trial " << trial << " a " << a << " b " << b;
+        }
+        EXPECT_GT(bounded, 1000) << w->Kind();
+    }
+    // Linear along a segment: a taper beyond its range, a twist of rate 0.
+    EXPECT_EQ(taper.ChordDeviation({0.3, 1.2, 0}, {0.5, 3, 1}), 0);
+    EXPECT_EQ(TwistWarp(0).ChordDeviation({0.3, -1, 0}, {1, 2, 0.5}), 0);
+}
+
 TEST(ControlledBlend, CompleteGraphSumsAndNoEdgesIsAUnion) {
     const auto sum = Controlled({{0, 1}}, Point({-0.5, 0, 0}, 2), Point({0.5, 0, 0}, 2));
     const auto uni = Controlled({}, Point({-0.5, 0, 0}, 2), Point({0.5, 0, 0}, 2));

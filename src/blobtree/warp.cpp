@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace blobtex {
 
@@ -19,6 +20,10 @@ double MaxRadial(const Box& b) {
 }
 // A stretch cap where a warp is singular (the bend's centre line): bounds stay finite.
 constexpr double MaxStretch = 1e9;
+// The largest distance from the y axis along a segment (at an end: the distance is convex).
+double MaxAxisDistance(const Vec3& a, const Vec3& b) {
+    return std::max(std::hypot(a.x, a.z), std::hypot(b.x, b.z));
+}
 }  // namespace
 
 // --- twist ---------------------------------------------------------------------------------
@@ -36,6 +41,11 @@ Mat3 TwistWarp::InverseJacobian(const Vec3& p) const noexcept {
 
 double TwistWarp::InverseStretchBound(const Ball& region) const noexcept {
     return 1 + std::abs(k_) * MaxAxisDistance(region);
+}
+
+// f(t) = R(-k y(t)) p(t): |f''| ≤ 2|k| |D_y| |D_xz| + k² D_y² ρ ≤ |D|² (|k| + k² ρ).
+double TwistWarp::ChordDeviation(const Vec3& a, const Vec3& b) const noexcept {
+    return LengthSquared(b - a) * (std::abs(k_) + k_ * k_ * MaxAxisDistance(a, b)) / 8;
 }
 
 Box TwistWarp::ForwardBox(const Box& local) const {
@@ -70,6 +80,22 @@ double TaperWarp::InverseStretchBound(const Ball& region) const noexcept {
     const double sMin = std::min(s0_, s1_);
     const double slope = std::abs(s1_ - s0_) / (y1_ - y0_);
     return std::max(1.0, 1 / sMin) + slope * MaxAxisDistance(region) / (sMin * sMin);
+}
+
+// f = (x h(y), y, z h(y)) with h = 1/s: where s is linear (slope σ), h' = -σ/s², h'' = 2σ²/s³
+// and |f''| ≤ 2|D_xz||D_y||h'| + ρ D_y² h'' ≤ |D|² (|σ|/s² + 2σ²ρ/s³); at y = from and y = to, h'
+// jumps by up to |σ|/s², so f' by up to ρ |D_y| |σ|/s².
+double TaperWarp::ChordDeviation(const Vec3& a, const Vec3& b) const noexcept {
+    const double yLo = std::min(a.y, b.y), yHi = std::max(a.y, b.y);
+    if (yHi <= y0_ || yLo >= y1_) return 0;  // s is constant along the segment: W⁻¹ is linear
+    const double sMin = std::min(s0_, s1_), sigma = std::abs(s1_ - s0_) / (y1_ - y0_);
+    const double rho = MaxAxisDistance(a, b), lenSq = LengthSquared(b - a);
+    double deviation =
+        lenSq * (sigma / (sMin * sMin) + 2 * sigma * sigma * rho / (sMin * sMin * sMin)) / 8;
+    for (double kink : {y0_, y1_})
+        if (yLo < kink && kink < yHi)
+            deviation += rho * std::abs(b.y - a.y) * sigma / (sMin * sMin) / 4;
+    return deviation;
 }
 
 Box TaperWarp::ForwardBox(const Box& local) const {
@@ -112,6 +138,25 @@ double BendWarp::InverseStretchBound(const Ball& region) const noexcept {
     return std::max(1.0, 1 / (k_ * rhoMin));
 }
 
+// f = (1/k - ρ, θ/k, z) in polar coordinates (ρ, θ) about the centre (1/k, 0): the Hessians of
+// ρ and θ have norms 1/ρ and 1/ρ², so |f''| ≤ |D|² (1/ρ + 1/(k ρ²)) with ρ its least value on
+// the segment. θ jumps by 2π across the half-line y = 0, x > 1/k: no chord there.
+double BendWarp::ChordDeviation(const Vec3& aWorld, const Vec3& bWorld) const noexcept {
+    const Vec3 a = Mirrored(aWorld), b = Mirrored(bWorld);
+    const double infinity = std::numeric_limits<double>::infinity();
+    if ((a.y <= 0) != (b.y <= 0) || a.y == 0 || b.y == 0) {
+        const double s = a.y / (a.y - b.y);  // where the segment meets y = 0 (if it does)
+        if (!(std::abs(a.y - b.y) > 0) || a.x + s * (b.x - a.x) >= 1 / k_) return infinity;
+    }
+    // The least distance from the centre to the segment, in the xy plane.
+    const double cx = 1 / k_ - a.x, cy = -a.y, dx = b.x - a.x, dy = b.y - a.y;
+    const double dd = dx * dx + dy * dy;
+    const double s = dd > 0 ? std::clamp((cx * dx + cy * dy) / dd, 0.0, 1.0) : 0.0;
+    const double rho = std::hypot(cx - s * dx, cy - s * dy);
+    if (!(rho * k_ * MaxStretch > 1)) return infinity;
+    return LengthSquared(bWorld - aWorld) * (1 / rho + 1 / (k_ * rho * rho)) / 8;
+}
+
 Box BendWarp::ForwardBox(const Box& localIn) const {
     if (localIn.IsEmpty()) return localIn;
     Box local;
@@ -143,6 +188,31 @@ void WarpNode::AccumulateWeights(const Vec3& p, double scale,
 RegionBound WarpNode::Bound(const Ball& region) const noexcept {
     const double stretch = warp_->InverseStretchBound(region);
     RegionBound r = child_->Bound(Ball{warp_->Inverse(region.center), region.radius * stretch});
+    r.lipschitz *= stretch;
+    return r;
+}
+
+// W⁻¹ carries the segment to a curve within δ (ChordDeviation) of the chord between its ends'
+// images, so the child's bound over the chord's ball grown by δ holds along it — a smaller ball
+// than the image of the segment's ball, radius ρ·‖J_{W⁻¹}‖ — and where W⁻¹ is linear along the
+// segment (δ = 0: a taper beyond its range, a twist of rate 0) the child's own segment bound
+// does. Along the segment |dF/dt| ≤ L ‖J_{W⁻¹}‖ |b - a|. (Widening the chord's segment bound by
+// L·δ instead saved more steps but cost a second child bound each: slower on the node
+// benchmark's twist and bend.)
+RegionBound WarpNode::BoundAlong(const Vec3& a, const Vec3& b) const noexcept {
+    const double deviation = warp_->ChordDeviation(a, b);
+    const Ball ball = Ball::Bounding(a, b);
+    const double stretch = warp_->InverseStretchBound(ball);
+    const Vec3 la = warp_->Inverse(a), lb = warp_->Inverse(b);
+    RegionBound r;
+    if (deviation == 0) {
+        r = child_->BoundAlong(la, lb);
+    } else {
+        const Ball tube = Ball::Bounding(la, lb);
+        const double radius = tube.radius + deviation;
+        if (!(radius < ball.radius * stretch)) return Bound(ball);
+        r = child_->Bound(Ball{tube.center, radius});
+    }
     r.lipschitz *= stretch;
     return r;
 }

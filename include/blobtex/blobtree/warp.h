@@ -21,6 +21,11 @@ class Warp {
     virtual Mat3 InverseJacobian(const Vec3& p) const noexcept = 0;
     // An upper bound of ‖J_{W⁻¹}‖₂ over the ball.
     virtual double InverseStretchBound(const Ball& region) const noexcept = 0;
+    // How far W⁻¹ along the segment [a, b] strays from the chord W⁻¹(a) → W⁻¹(b), at equal
+    // parameters: an upper bound from the second derivative (linear interpolation errs by at
+    // most max|f''|/8) and the derivative's jumps (|Δf'|/4 each); +∞ where no chord stands for
+    // the segment (the bend's cut).
+    virtual double ChordDeviation(const Vec3& a, const Vec3& b) const noexcept = 0;
     // A box containing W(local).
     virtual Box ForwardBox(const Box& local) const = 0;
 };
@@ -34,6 +39,7 @@ class TwistWarp final : public Warp {
     Vec3 Inverse(const Vec3& p) const noexcept override;
     Mat3 InverseJacobian(const Vec3& p) const noexcept override;
     double InverseStretchBound(const Ball& region) const noexcept override;
+    double ChordDeviation(const Vec3& a, const Vec3& b) const noexcept override;
     Box ForwardBox(const Box& local) const override;
 
   private:
@@ -51,6 +57,7 @@ class TaperWarp final : public Warp {
     Vec3 Inverse(const Vec3& p) const noexcept override;
     Mat3 InverseJacobian(const Vec3& p) const noexcept override;
     double InverseStretchBound(const Ball& region) const noexcept override;
+    double ChordDeviation(const Vec3& a, const Vec3& b) const noexcept override;
     Box ForwardBox(const Box& local) const override;
 
   private:
@@ -71,6 +78,7 @@ class BendWarp final : public Warp {
     Vec3 Inverse(const Vec3& p) const noexcept override;
     Mat3 InverseJacobian(const Vec3& p) const noexcept override;
     double InverseStretchBound(const Ball& region) const noexcept override;
+    double ChordDeviation(const Vec3& a, const Vec3& b) const noexcept override;
     Box ForwardBox(const Box& local) const override;
 
   private:
@@ -94,6 +102,7 @@ class WarpNode final : public Node {
     void AccumulateWeights(const Vec3& p, double scale,
                            std::vector<PrimitiveWeight>& out) const override;
     RegionBound Bound(const Ball& region) const noexcept override;
+    RegionBound BoundAlong(const Vec3& a, const Vec3& b) const noexcept override;
     Box SupportBox() const override { return warp_->ForwardBox(child_->SupportBox()); }
     bool VanishesOutsideSupport() const override { return child_->VanishesOutsideSupport(); }
     void ForEachChild(const std::function<void(const Node&)>& visit) const override {
