@@ -75,6 +75,12 @@ std::optional<Hit> ModelTracer::Intersect(const Ray& ray, double tMin, double tM
     return hit;
 }
 
+uint64_t ModelTracer::SphereFallbacks() const {
+    uint64_t n = 0;
+    for (const RayTracer& t : tracers_) n += t.SphereFallbacks();
+    return n;
+}
+
 bool ModelTracer::Occluded(const Ray& ray, double tMin, double tMax) {
     return Intersect(ray, tMin, tMax).has_value();
 }

@@ -170,6 +170,33 @@ TEST(PolynomialSpans, TermsUnderNonUniformMapsAreExact) {
     EXPECT_GT(hits, 100);
 }
 
+// Sphere tracing crawls where a ray grazes a surface (steps of (T - F)/L with the global L): after
+// its step budget the ray is finished by segment tracing, counted, and hits what segment
+// tracing hits.
+TEST(RayTracer, SphereTracingIsBoundedPerRay) {
+    // A ray along a line's surface, just outside it (r = 0.5 is the surface): every sphere step
+    // is the least step, so unbounded it would take about a million; then it meets a ball.
+    const Traced t(
+        "model: {blend: [{line: {from: [-2, 0, 0], to: [2, 0, 0], radius: 1}}, "
+        "{point: {center: [3.5, 0.5, 0], radius: 1}}]}");
+    RayTracer sphere(t.field, Intersector::Sphere), segment(t.field, Intersector::Segment);
+    int hits = 0;
+    for (double miss : {1e-7, 1e-6, 1e-5}) {
+        const Ray ray{{-3, 0.5 + miss, 0}, {1, 0, 0}};
+        const auto a = sphere.Intersect(ray, 0, 20), b = segment.Intersect(ray, 0, 20);
+        ASSERT_EQ(a.has_value(), b.has_value()) << miss;
+        if (a) {
+            ++hits;
+            EXPECT_NEAR(a->t, b->t, 2e-6 * t.field.Size()) << miss;
+        }
+        EXPECT_LE(sphere.LastSteps(), RayTracer::SphereStepBudget + segment.LastSteps() + 100)
+            << miss;
+    }
+    EXPECT_EQ(hits, 3);
+    EXPECT_EQ(sphere.SphereFallbacks(), 3u);
+    EXPECT_EQ(segment.SphereFallbacks(), 0u);
+}
+
 TEST(RayTracer, ARayStartingInsideTheSurfaceHitsAtOnce) {
     const Traced t(
         "model: {blend: [{point: {center: [0, 0, 0], radius: 2}}, {point: {center: "

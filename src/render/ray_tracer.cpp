@@ -16,6 +16,7 @@ Vec3 Reciprocal(const Vec3& d) { return {1 / d.x, 1 / d.y, 1 / d.z}; }
 std::optional<Hit> RayTracer::Intersect(const Ray& ray, double tMin, double tMax) {
     lastSteps_ = 0;
     hit_.steps = 0;
+    sphereSpent_ = false;
     lastT_ = lastEnd_ = -std::numeric_limits<double>::infinity();
     const Vec3 inv = Reciprocal(ray.direction);
     double t0, t1;
@@ -126,7 +127,11 @@ bool RayTracer::TraceSpan(const Ray& ray, double a, double b, const std::vector<
     double candidate = b - a;
     while (t < b) {
         double step;
-        if (mode_ == Intersector::Sphere) {
+        if (mode_ == Intersector::Sphere && !sphereSpent_ && hit_.steps >= SphereStepBudget) {
+            sphereSpent_ = true;
+            ++sphereFallbacks_;
+        }
+        if (mode_ == Intersector::Sphere && !sphereSpent_) {
             step = globalL > 0 ? (T - f) / globalL : b - t;
         } else {
             const double s = std::min(candidate, b - t);

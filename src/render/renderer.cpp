@@ -272,6 +272,7 @@ void AddThreadStats(const ThreadState& ts, RenderStats& s) {
     s.reflectionRays += ts.stats.reflectionRays;
     s.fieldEvaluations += ts.stats.fieldEvaluations;
     s.boundEvaluations += ts.stats.boundEvaluations;
+    s.sphereFallbacks += ts.tracer.SphereFallbacks();
 }
 
 // Scalar AOVs become false colour once their range is known.

@@ -65,6 +65,8 @@ class ModelTracer {
     bool Occluded(const Ray& ray, double tMin, double tMax);
     // Field evaluations of the last Intersect, over every part traced.
     int LastSteps() const { return lastSteps_; }
+    // Over every part's tracer (RayTracer::SphereFallbacks).
+    uint64_t SphereFallbacks() const;
 
   private:
     using Part = TracePlan::Part;

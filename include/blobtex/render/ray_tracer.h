@@ -49,6 +49,13 @@ class RayTracer {
     std::optional<double> Exit(const Ray& ray, double tMin, double tMax);
 
     int LastSteps() const { return lastSteps_; }
+    // Rays on which sphere tracing used up its step budget and finished by segment tracing.
+    uint64_t SphereFallbacks() const { return sphereFallbacks_; }
+
+    // Sphere tracing steps by the scene's global Lipschitz bound: near a surface it crawls.
+    // After this many steps on one ray the rest of the ray is segment-traced (the same
+    // surface, found with local bounds), so the reference stays exact and bounded.
+    static constexpr int SphereStepBudget = 4096;
 
   private:
     // Searches one span with a fixed active set; on a hit fills hit_.
@@ -64,6 +71,8 @@ class RayTracer {
     std::vector<uint32_t> active_;
     Hit hit_;
     int lastSteps_ = 0;
+    uint64_t sphereFallbacks_ = 0;
+    bool sphereSpent_ = false;  // this ray's sphere steps are used up
     // Where the last segment-traced span of this ray ended and F there; where the last span
     // of any kind ended.
     double lastT_ = 0, lastF_ = 0, lastEnd_ = 0;

@@ -45,6 +45,7 @@ struct RenderStats {
     uint64_t cameraRays = 0, shadowRays = 0, reflectionRays = 0;
     uint64_t fieldEvaluations = 0;  // primitive fields evaluated (Primitive::Value/Sample)
     uint64_t boundEvaluations = 0;  // primitive bounds evaluated (interval + Lipschitz)
+    uint64_t sphereFallbacks = 0;   // rays whose sphere tracing ran out of steps (reference)
     MappingCounters mapping;        // textured look-ups by method
     uint64_t Rays() const { return cameraRays + shadowRays + reflectionRays; }
     double FieldEvaluationsPerRay() const {
