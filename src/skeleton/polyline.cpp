@@ -83,6 +83,43 @@ bool PolylineSkeleton::SegmentMeetsSupport(const Vec3& a, const Vec3& b) const n
     return false;
 }
 
+// Along [a, b] the distance is min_i d_i with each d_i convex: it is at least the least
+// segment-to-segment distance, and at most max(d_j(a), d_j(b)) for any one segment j: the one
+// nearest to [a, b] is taken.
+Interval PolylineSkeleton::DistanceRange(const Vec3& a, const Vec3& b) const noexcept {
+    const auto segmentDistance = [&](size_t i) {
+        return detail::SegmentSegmentDistance(a, b, vertices_[i], vertices_[i + 1]);
+    };
+    const auto upper = [&](size_t i) {
+        double t;
+        return std::sqrt(std::max(SegmentDistanceSq(a, i, &t), SegmentDistanceSq(b, i, &t)));
+    };
+    if (segments_.Bounds().IsEmpty()) {
+        double lo = std::numeric_limits<double>::infinity(), hi = lo;
+        for (size_t i = 0; i + 1 < vertices_.size(); ++i) {
+            lo = std::min(lo, segmentDistance(i));
+            hi = std::min(hi, upper(i));
+        }
+        return {lo, hi};
+    }
+    Box ab;
+    ab.Extend(a);
+    ab.Extend(b);
+    double lo = std::numeric_limits<double>::infinity();  // the least distance met, unsquared
+    const uint32_t nearest =
+        segments_
+            .Nearest([&](const Box& box) { return Bvh::BoxDistanceSq(box, ab); },
+                     [&](uint32_t i) {
+                         const double d = segmentDistance(i);
+                         lo = std::min(lo, d);
+                         return d * d;
+                     },
+                     std::numeric_limits<double>::infinity())
+            .first;
+    const double hi = upper(nearest);
+    return {lo, hi};
+}
+
 const SkeletonType& PolylineSkeleton::Description() {
     static const SkeletonType type{
         .name = "polyline",

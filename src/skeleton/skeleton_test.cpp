@@ -11,6 +11,7 @@
 #include "blobtex/skeleton/line.h"
 #include "blobtex/skeleton/point.h"
 #include "blobtex/skeleton/polyline.h"
+#include "blobtex/skeleton/segment_geometry.h"
 #include "testutil/testutil.h"
 
 namespace blobtex {
@@ -316,6 +317,17 @@ TEST(PolylineSkeleton, LongOnesFindTheNearestSegmentAsAScanDoes) {
         const SkeletonQuery q = poly.Closest(p);
         ASSERT_NEAR(q.distance, best, 1e-12) << "trial " << trial;
         ASSERT_NEAR(glm::length(q.closest - p), best, 1e-12) << "trial " << trial;
+        // Along a segment from p: the least distance is the scan's least segment-to-segment
+        // distance, and the upper end is no less than the largest distance sampled on it.
+        const Vec3 b = p + rng.Uniform(0.05, 1.5) * rng.UnitVector();
+        double least = 1e300, largest = 0;
+        for (size_t i = 0; i + 1 < h.size(); ++i)
+            least = std::min(least, detail::SegmentSegmentDistance(p, b, h[i], h[i + 1]));
+        for (int k = 0; k <= 100; ++k)
+            largest = std::max(largest, poly.Distance(p + (k / 100.0) * (b - p)));
+        const Interval range = poly.DistanceRange(p, b);
+        ASSERT_EQ(range.lo, least) << "trial " << trial;
+        ASSERT_GE(range.hi, largest - 1e-12) << "trial " << trial;
     }
 }
 

@@ -31,18 +31,33 @@ class Bvh {
     void Containing(const Vec3& p, std::vector<uint32_t>& out) const;
     // Appends every item whose (closed) box overlaps `box`.
     void Overlapping(const Box& box, std::vector<uint32_t>& out) const;
-    // The item nearest to p, by `distanceSq(item)`: the squared distance from p to the item,
-    // which must be no less than the squared distance from p to the item's box (branch and
-    // bound: subtrees whose box is farther than the best so far are never opened). Only items
-    // nearer than sqrt(limitSq) are considered. Returns {item, its squared distance}, or
-    // {NoItem, limitSq} when there is none.
-    static constexpr uint32_t NoItem = UINT32_MAX;
     // Whether `test(item)` holds for some item whose box overlaps `box` (stops at the first).
     template <class Test>
     bool AnyOverlapping(const Box& box, const Test& test) const;
+    // The item nearest to a query, by `distanceSq(item)`, its squared distance to the item,
+    // which must be no less than `boxDistanceSq(box)` for the item's box (branch and bound:
+    // subtrees whose box is farther than the best so far are never opened). Only items nearer
+    // than sqrt(limitSq) are considered. Returns {item, its squared distance}, or
+    // {NoItem, limitSq} when there is none.
+    static constexpr uint32_t NoItem = UINT32_MAX;
+    template <class BoxBound, class DistanceSq>
+    std::pair<uint32_t, double> Nearest(const BoxBound& boxDistanceSq, const DistanceSq& distanceSq,
+                                        double limitSq) const;
+    // The same for a point query: the box bound is the point's squared distance to the box.
     template <class DistanceSq>
     std::pair<uint32_t, double> Nearest(const Vec3& p, const DistanceSq& distanceSq,
-                                        double limitSq) const;
+                                        double limitSq) const {
+        return Nearest([&](const Box& b) { return BoxDistanceSq(b, p); }, distanceSq, limitSq);
+    }
+    // The squared distance from p to a box, and between two boxes (0 where they overlap).
+    static double BoxDistanceSq(const Box& b, const Vec3& p) {
+        const Vec3 d = glm::max(glm::max(b.lo - p, p - b.hi), Vec3(0));
+        return LengthSquared(d);
+    }
+    static double BoxDistanceSq(const Box& a, const Box& b) {
+        const Vec3 d = glm::max(glm::max(a.lo - b.hi, b.lo - a.hi), Vec3(0));
+        return LengthSquared(d);
+    }
 
     const Box& Bounds() const;
     // The items with non-empty boxes in leaf order (nearby items are neighbours): reordering
@@ -64,10 +79,6 @@ class Bvh {
         uint32_t index;
     };
     static size_t NodeCount(size_t n);
-    static double BoxDistanceSq(const Box& b, const Vec3& p) {
-        const Vec3 d = glm::max(glm::max(b.lo - p, p - b.hi), Vec3(0));
-        return LengthSquared(d);
-    }
     void Build(std::vector<BuildEntry>& entries, size_t begin, size_t end, uint32_t index);
 
     std::vector<BvhNode> nodes_;
@@ -75,9 +86,9 @@ class Bvh {
     std::vector<Box> leafBoxes_;  // leafBoxes_[i] is the box of item order_[i]
 };
 
-template <class DistanceSq>
-std::pair<uint32_t, double> Bvh::Nearest(const Vec3& p, const DistanceSq& distanceSq,
-                                         double limitSq) const {
+template <class BoxBound, class DistanceSq>
+std::pair<uint32_t, double> Bvh::Nearest(const BoxBound& boxDistanceSq,
+                                         const DistanceSq& distanceSq, double limitSq) const {
     std::pair<uint32_t, double> best{NoItem, limitSq};
     if (nodes_.empty()) return best;
     struct Entry {
@@ -86,14 +97,14 @@ std::pair<uint32_t, double> Bvh::Nearest(const Vec3& p, const DistanceSq& distan
     };
     Entry stack[64];
     int top = 0;
-    stack[top++] = {0, BoxDistanceSq(nodes_[0].box, p)};
+    stack[top++] = {0, boxDistanceSq(nodes_[0].box)};
     while (top > 0) {
         const Entry e = stack[--top];
         if (e.distanceSq >= best.second) continue;
         const BvhNode& node = nodes_[e.node];
         if (node.count > 0) {
             for (uint32_t i = node.first; i < node.first + node.count; ++i) {
-                if (BoxDistanceSq(leafBoxes_[i], p) >= best.second) continue;
+                if (boxDistanceSq(leafBoxes_[i]) >= best.second) continue;
                 const double d = distanceSq(order_[i]);
                 if (d < best.second) best = {order_[i], d};
             }
@@ -101,8 +112,7 @@ std::pair<uint32_t, double> Bvh::Nearest(const Vec3& p, const DistanceSq& distan
         }
         // The nearer child is opened first, so it tightens the bound for the farther one.
         const uint32_t left = e.node + 1, right = node.first;
-        const double l = BoxDistanceSq(nodes_[left].box, p),
-                     r = BoxDistanceSq(nodes_[right].box, p);
+        const double l = boxDistanceSq(nodes_[left].box), r = boxDistanceSq(nodes_[right].box);
         const bool leftFirst = l <= r;
         stack[top++] = leftFirst ? Entry{right, r} : Entry{left, l};
         stack[top++] = leftFirst ? Entry{left, l} : Entry{right, r};
