@@ -302,6 +302,23 @@ TEST(CircleSkeleton, AxisSegmentMeetsSupportOnlyForSpindleTori) {
     EXPECT_FALSE(ring.SegmentMeetsSupport({1.61, -3, 0}, {1.61, 3, 0}));
 }
 
+TEST(CircleSkeleton, DistanceRangeIsExactAlongTheAxisAndInThePlane) {
+    // Valid ranges are checked for every skeleton; these must also be tight. Along the axis,
+    // from h = -2 to 2, the distance runs from a to √(a² + 4); the bound over the segment's
+    // ball would be [0, a + 2].
+    const Vec3 c(0.2, -0.1, 0.4), n = glm::normalize(Vec3(0.3, 1, -0.2));
+    const double a = 1.1;
+    const CircleSkeleton circle(c, n, a, 0.6);
+    const Interval axis = circle.DistanceRange(c - 2.0 * n, c + 2.0 * n);
+    EXPECT_NEAR(axis.lo, a, 1e-12);
+    EXPECT_NEAR(axis.hi, std::sqrt(a * a + 4), 1e-12);
+    // In the plane, through the centre and out to 3a: the distance touches 0 on the circle.
+    const Vec3 e = glm::normalize(glm::cross(n, Vec3(1, 0, 0)));
+    const Interval across = circle.DistanceRange(c, c + 3 * a * e);
+    EXPECT_NEAR(across.lo, 0, 1e-12);
+    EXPECT_NEAR(across.hi, 2 * a, 1e-12);
+}
+
 TEST(PolylineSkeleton, LongOnesFindTheNearestSegmentAsAScanDoes) {
     const std::vector<Vec3> h = Helix(200);
     const PolylineSkeleton poly(h, 0.4);

@@ -21,6 +21,7 @@ class CircleSkeleton final : public Skeleton {
     double MaxSupportRadius() const noexcept override { return radius_; }
     Box SupportBox() const override;
     bool SegmentMeetsSupport(const Vec3& a, const Vec3& b) const noexcept override;
+    Interval DistanceRange(const Vec3& a, const Vec3& b) const noexcept override;
     std::unique_ptr<Parametrization> MakeParametrization(
         const ParametrizationInputs& inputs) const override;
     EnclosingShape Enclosure() const override;
