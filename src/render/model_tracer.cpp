@@ -1,6 +1,7 @@
 #include "blobtex/render/model_tracer.h"
 
-#include <functional>
+#include <algorithm>
+#include <array>
 #include <limits>
 
 namespace blobtex {
@@ -85,7 +86,14 @@ bool ModelTracer::Occluded(const Ray& ray, double tMin, double tMax) {
     return Intersect(ray, tMin, tMax).has_value();
 }
 
+// Entering a union is entering its first child; leaving an intersection, leaving its first.
+// Entering an intersection is being inside every child at once; leaving a union, outside every
+// child. A difference A − B is entered where A is entered and B left, left where A is left or B
+// entered.
 std::optional<double> ModelTracer::Enter(const Part& part, const Ray& ray, double t, double tMax) {
+    const auto enter = [&](const Part& c, double s, double until) {
+        return Enter(c, ray, s, until);
+    };
     switch (part.op) {
         case TracePlan::Op::Field: {
             RayTracer& tracer = tracers_[part.field];
@@ -93,33 +101,28 @@ std::optional<double> ModelTracer::Enter(const Part& part, const Ray& ray, doubl
             lastSteps_ += tracer.LastSteps();
             return hit ? std::optional<double>(hit->t) : std::nullopt;
         }
-        case TracePlan::Op::Union: {  // the nearest child's entry
-            std::optional<double> nearest;
-            for (const Part& c : part.children)
-                if (auto e = Enter(c, ray, t, nearest ? *nearest : tMax);
-                    e && (!nearest || *e < *nearest))
-                    nearest = e;
-            return nearest;
-        }
-        case TracePlan::Op::Intersection: {
-            std::vector<std::function<std::optional<double>(double)>> all;
-            for (const Part& c : part.children)
-                all.push_back([&, p = &c](double s) { return Enter(*p, ray, s, tMax); });
-            return AllOf(all, ray, t, tMax);
-        }
-        case TracePlan::Op::Difference: {
-            const Part& a = part.children[0];
-            const Part& b = part.children[1];
-            const std::vector<std::function<std::optional<double>(double)>> both = {
-                [&](double s) { return Enter(a, ray, s, tMax); },
-                [&](double s) { return Leave(b, ray, s, tMax); }};
-            return AllOf(both, ray, t, tMax);
-        }
+        case TracePlan::Op::Union:
+            return FirstOf(part.children, enter, t, tMax);
+        case TracePlan::Op::Intersection:
+            return AllOf(
+                part.children.size(),
+                [&](size_t i, double s) { return Enter(part.children[i], ray, s, tMax); }, t);
+        case TracePlan::Op::Difference:
+            return AllOf(
+                2,
+                [&](size_t i, double s) {
+                    return i == 0 ? Enter(part.children[0], ray, s, tMax)
+                                  : Leave(part.children[1], ray, s, tMax);
+                },
+                t);
     }
     return std::nullopt;
 }
 
 std::optional<double> ModelTracer::Leave(const Part& part, const Ray& ray, double t, double tMax) {
+    const auto leave = [&](const Part& c, double s, double until) {
+        return Leave(c, ray, s, until);
+    };
     switch (part.op) {
         case TracePlan::Op::Field: {
             RayTracer& tracer = tracers_[part.field];
@@ -127,22 +130,15 @@ std::optional<double> ModelTracer::Leave(const Part& part, const Ray& ray, doubl
             lastSteps_ += tracer.LastSteps();
             return exit;
         }
-        case TracePlan::Op::Union: {  // outside every child at once
-            std::vector<std::function<std::optional<double>(double)>> all;
-            for (const Part& c : part.children)
-                all.push_back([&, p = &c](double s) { return Leave(*p, ray, s, tMax); });
-            return AllOf(all, ray, t, tMax);
-        }
-        case TracePlan::Op::Intersection: {  // the first child left
-            std::optional<double> first;
-            for (const Part& c : part.children)
-                if (auto e = Leave(c, ray, t, first ? *first : tMax); e && (!first || *e < *first))
-                    first = e;
-            return first;
-        }
-        case TracePlan::Op::Difference: {  // leaving A or entering B
-            std::optional<double> a = Leave(part.children[0], ray, t, tMax);
-            std::optional<double> b = Enter(part.children[1], ray, t, a ? *a : tMax);
+        case TracePlan::Op::Union:
+            return AllOf(
+                part.children.size(),
+                [&](size_t i, double s) { return Leave(part.children[i], ray, s, tMax); }, t);
+        case TracePlan::Op::Intersection:
+            return FirstOf(part.children, leave, t, tMax);
+        case TracePlan::Op::Difference: {
+            const std::optional<double> a = Leave(part.children[0], ray, t, tMax);
+            const std::optional<double> b = Enter(part.children[1], ray, t, a ? *a : tMax);
             if (a && b) return std::min(*a, *b);
             return a ? a : b;
         }
@@ -150,23 +146,37 @@ std::optional<double> ModelTracer::Leave(const Part& part, const Ray& ray, doubl
     return std::nullopt;
 }
 
+// Each part is searched only up to the first answer so far.
+template <class Query>
+std::optional<double> ModelTracer::FirstOf(const std::vector<Part>& parts, const Query& query,
+                                           double t, double tMax) {
+    std::optional<double> first;
+    for (const Part& c : parts)
+        if (const auto e = query(c, t, first ? *first : tMax); e && (!first || *e < *first))
+            first = e;
+    return first;
+}
+
 // A condition found to hold from s on holds at s; one found at an earlier t may have stopped
 // holding since, so each round asks again only those whose last answer is not the latest
 // candidate. The condition that set a candidate is never asked again at it: its answer is its
 // own surface point, exact to its tracer's tolerance, and asking again could only move it.
 template <class Condition>
-std::optional<double> ModelTracer::AllOf(const std::vector<Condition>& conditions, const Ray&,
-                                         double t, double) {
-    std::vector<double> holdsFrom(conditions.size(), -std::numeric_limits<double>::infinity());
+std::optional<double> ModelTracer::AllOf(size_t count, const Condition& holdsFrom, double t) {
+    constexpr size_t OnStack = 16;
+    std::array<double, OnStack> small;
+    std::vector<double> large(count > OnStack ? count : 0);
+    double* from = count > OnStack ? large.data() : small.data();
+    std::fill(from, from + count, -std::numeric_limits<double>::infinity());
     for (int round = 0; round < MaxRounds; ++round) {
         double latest = t;
-        for (size_t i = 0; i < conditions.size(); ++i) {
-            if (holdsFrom[i] != t) {
-                const std::optional<double> s = conditions[i](t);
+        for (size_t i = 0; i < count; ++i) {
+            if (from[i] != t) {
+                const std::optional<double> s = holdsFrom(i, t);
                 if (!s) return std::nullopt;  // this one never holds again
-                holdsFrom[i] = *s;
+                from[i] = *s;
             }
-            latest = std::max(latest, holdsFrom[i]);
+            latest = std::max(latest, from[i]);
         }
         if (latest == t) return t;  // every condition holds at t
         t = latest;

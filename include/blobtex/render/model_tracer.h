@@ -73,11 +73,14 @@ class ModelTracer {
     // The first t in [t, tMax] inside (entering) or outside (leaving) the part.
     std::optional<double> Enter(const Part& part, const Ray& ray, double t, double tMax);
     std::optional<double> Leave(const Part& part, const Ray& ray, double t, double tMax);
-    // The first t in [t, tMax] at which every condition holds; a condition maps a start to
-    // its own first t ≥ start.
+    // The first of the parts' answers to query(part, t, tMax) (Enter or Leave).
+    template <class Query>
+    std::optional<double> FirstOf(const std::vector<Part>& parts, const Query& query, double t,
+                                  double tMax);
+    // The first t' ≥ t at which all `count` conditions hold; holdsFrom(i, s) is condition i's
+    // first t ≥ s, or nothing if it never holds again.
     template <class Condition>
-    std::optional<double> AllOf(const std::vector<Condition>& conditions, const Ray& ray, double t,
-                                double tMax);
+    std::optional<double> AllOf(size_t count, const Condition& holdsFrom, double t);
 
     const TracePlan& plan_;
     std::vector<RayTracer> tracers_;  // one per traced field (or the whole model)
