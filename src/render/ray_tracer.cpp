@@ -21,14 +21,11 @@ std::optional<Hit> RayTracer::Intersect(const Ray& ray, double tMin, double tMax
     const Vec3 inv = Reciprocal(ray.direction);
     double t0, t1;
     if (!IntersectBox(field_.Bounds(), ray.origin, inv, tMin, tMax, &t0, &t1)) return std::nullopt;
-    // A ray that starts inside the bounds (a shadow ray, a search resumed inside a support)
-    // may start where F > 0: its first span evaluates F at its start rather than assume the 0
-    // of a support's boundary.
+    // Starting inside the bounds (a shadow ray), F may be > 0: the first span evaluates it.
     if (t0 == tMin) lastEnd_ = t0;
-    // Windows about two supports long keep each BVH query local, so the cost per ray follows
-    // the density of supports along it, not the number of primitives. Longer windows gather
-    // crossings that a ray hitting early never reaches (four supports long cost 7-13% more
-    // instructions on the scale scenes); shorter ones query more often.
+    // Windows about two supports long keep each BVH query local: the cost per ray follows the
+    // density of supports along it, not their number (four supports long cost 7-13% more
+    // instructions on the scale scenes: crossings a ray hitting early never reaches).
     const double window = 2 * field_.TypicalItemSize();
     const std::vector<uint32_t>& always = field_.AlwaysActive();
     double t = t0;
