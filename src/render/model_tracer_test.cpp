@@ -52,40 +52,51 @@ TEST_P(CsgTracing, FindsTheFirstHitOfTheModelsField) {
     std::vector<Vec3> creases;
     std::vector<const Node*> children;
     t.scene.model->ForEachChild([&](const Node& c) { children.push_back(&c); });
-    while (creases.size() < 60) {
+    for (int tries = 0; tries < 200000 && creases.size() < 60; ++tries) {
         const Vec3 p = rng.InBox(box);
         int near = 0;
         for (const Node* c : children) near += std::abs(c->Value(p) - t.scene.iso) < 0.02;
         if (near >= 2) creases.push_back(p);
     }
+    // The rays and their dense-sampled first hits, once for both intersectors.
+    std::vector<Ray> rays;
+    std::vector<std::optional<double>> expected;
+    for (int i = 0; i < 200; ++i) {
+        const Vec3 origin = box.Center() + 7.0 * rng.UnitVector();
+        // Half the rest at points near the surface (thin parts are hard to hit at random).
+        Vec3 aim = i < static_cast<int>(creases.size()) ? creases[i] : rng.InBox(box);
+        for (int tries = 0; i % 2 == 0 && tries < 100000; ++tries) {
+            if (std::abs(t.scene.model->Value(aim) - t.scene.iso) < 0.05) break;
+            aim = rng.InBox(box);
+        }
+        rays.push_back({origin, glm::normalize(aim - origin)});
+        expected.push_back(DenseFirstHit(*t.scene.model, t.scene.iso, rays.back(), 20));
+    }
     for (Intersector mode : {Intersector::Polynomial, Intersector::Segment}) {
         ModelTracer tracer(t.plan, mode);
         int hits = 0;
-        for (int i = 0; i < 200; ++i) {
-            const Vec3 origin = box.Center() + 7.0 * rng.UnitVector();
-            const Vec3 aim = i < 60 ? creases[i] : rng.InBox(box);
-            const Ray ray{origin, glm::normalize(aim - origin)};
-            const auto expected = DenseFirstHit(*t.scene.model, t.scene.iso, ray, 20);
+        for (size_t i = 0; i < rays.size(); ++i) {
+            const Ray& ray = rays[i];
             const auto hit = tracer.Intersect(ray, 0, 20);
-            ASSERT_EQ(hit.has_value(), expected.has_value())
+            ASSERT_EQ(hit.has_value(), expected[i].has_value())
                 << "seed " << seed << " ray " << i << " mode " << static_cast<int>(mode);
             if (!hit) continue;
             ++hits;
             // The tracers' contract: a bracket below 1e-6 of the scene's size (or |F - T| <
             // 1e-7), for each part.
-            EXPECT_NEAR(hit->t, *expected, 2e-6 * t.field.Size())
+            EXPECT_NEAR(hit->t, *expected[i], 2e-6 * t.field.Size())
                 << "seed " << seed << " ray " << i << " mode " << static_cast<int>(mode) << " F "
                 << t.scene.model->Value(hit->point) << " at the expected "
-                << t.scene.model->Value(ray.At(*expected)) << " steps " << hit->steps;
+                << t.scene.model->Value(ray.At(*expected[i])) << " steps " << hit->steps;
             EXPECT_NEAR(t.scene.model->Value(hit->point), t.scene.iso, 1e-4) << "ray " << i;
             // The shading sees the whole model's items at the hit.
             EXPECT_NEAR(t.field.Value(hit->point, hit->active), t.scene.model->Value(hit->point),
                         1e-12);
+            // Shadow rays: occluded up to the hit, not before it (the dense first hit).
             EXPECT_TRUE(tracer.Occluded(ray, 0, 20));
-            EXPECT_EQ(tracer.Occluded(ray, 0, 0.999 * hit->t),
-                      DenseFirstHit(*t.scene.model, t.scene.iso, ray, 0.999 * hit->t).has_value());
+            EXPECT_FALSE(tracer.Occluded(ray, 0, 0.999 * hit->t)) << "ray " << i;
         }
-        EXPECT_GE(hits, 60);  // at least the rays aimed at the creases
+        EXPECT_GE(hits, 60);  // at least the rays aimed at the creases and the surface
     }
 }
 
@@ -117,7 +128,16 @@ INSTANTIATE_TEST_SUITE_P(
         "radius: 3}\n        - intersection: [{point: {center: [0.8, 0.5, 0.6], radius: 2.4}}, "
         "{point: {center: [1.2, 0.5, 0.6], radius: 2.4}}]\n"
         "    - circle: {center: [1.5, 0, 0], normal: [0, 0, 1], circle_radius: 0.6, radius: "
-        "0.5}"));
+        "0.5}",
+        // Thin warped parts (surface radius 0.1): the warps' chord bounds must not step over
+        // them.
+        "model:\n  union:\n    - twist: {rate: 60, child: {line: {from: [0.6, -1.5, 0], to: "
+        "[0.6, 1.5, 0], radius: 0.2}}}\n"
+        "    - bend: {rate: 40, child: {line: {from: [-0.8, -1, 0.3], to: [-0.8, 1.5, 0.3], "
+        "radius: 0.2}}}\n"
+        "    - taper: {from: -1, to: 1, scale_from: 2, scale_to: 0.3, child: {blend: [{line: "
+        "{from: [0.3, -1.5, 0.8], to: [0.3, 1.5, 0.8], radius: 0.2}}, {point: {center: [0, 0, "
+        "-0.8], radius: 0.6}}]}}"));
 
 // Points and lines under maps that are not similarities keep their polynomial form along rays,
 // in their own space: the exact spans find the dense-sampled first hit, and each item's clipped
