@@ -327,3 +327,24 @@ model:
 
 }  // namespace
 }  // namespace blobtex
+
+namespace blobtex {
+namespace {
+
+TEST(Renderer, ProgressMovesRowByRowAndEndsAtOne) {
+    // 32×32 is four 16×16 tiles: progress per tile would report four times.
+    const Scene scene = ParseScene("model: {point: {center: [0, 0, 0], radius: 2}}", "<test>", ".");
+    RenderSettings s;
+    s.width = s.height = 32;
+    s.spp = 1;
+    s.threads = 1;  // no lock contention: every row reports
+    std::vector<double> reports;
+    s.progress = [&](double f) { reports.push_back(f); };
+    Render(scene, s);
+    ASSERT_EQ(reports.size(), 64u);
+    for (size_t i = 1; i < reports.size(); ++i) EXPECT_GT(reports[i], reports[i - 1]);
+    EXPECT_DOUBLE_EQ(reports.back(), 1.0);
+}
+
+}  // namespace
+}  // namespace blobtex

@@ -328,7 +328,9 @@ RenderResult Render(const Scene& scene, const RenderSettings& settings) {
 
     const int tilesX = (settings.width + TileSize - 1) / TileSize;
     const int tiles = tilesX * ((settings.height + TileSize - 1) / TileSize);
-    std::atomic<int> tilesDone{0};
+    // Progress counts tile rows, not tiles: a slow scene with few tiles still moves the bar.
+    const long long rows = static_cast<long long>(tiles) * TileSize;
+    std::atomic<long long> rowsDone{0};
     std::mutex progressMutex;
     tbb::parallel_for(
         tbb::blocked_range<int>(0, tiles, 1), [&](const tbb::blocked_range<int>& range) {
@@ -338,13 +340,15 @@ RenderResult Render(const Scene& scene, const RenderSettings& settings) {
             std::vector<Vec3> offsets;
             for (int tile = range.begin(); tile != range.end(); ++tile) {
                 const int x0 = (tile % tilesX) * TileSize, y0 = (tile / tilesX) * TileSize;
-                for (int y = y0; y < std::min(y0 + TileSize, settings.height); ++y)
-                    for (int x = x0; x < std::min(x0 + TileSize, settings.width); ++x)
-                        RenderPixel(shader, camera, settings, ts, x, y, offsets, fb);
-                const int done = ++tilesDone;
-                if (settings.progress && progressMutex.try_lock()) {
-                    settings.progress(static_cast<double>(done) / tiles);
-                    progressMutex.unlock();
+                for (int y = y0; y < y0 + TileSize; ++y) {
+                    if (y < settings.height)
+                        for (int x = x0; x < std::min(x0 + TileSize, settings.width); ++x)
+                            RenderPixel(shader, camera, settings, ts, x, y, offsets, fb);
+                    const long long done = ++rowsDone;
+                    if (settings.progress && progressMutex.try_lock()) {
+                        settings.progress(static_cast<double>(done) / static_cast<double>(rows));
+                        progressMutex.unlock();
+                    }
                 }
             }
             const EvaluationCounters& after = ThreadEvaluationCounters();
