@@ -2,7 +2,11 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <limits>
+
+#include "blobtex/blobtree/node_ref.h"
+#include "blobtex/blobtree/sum_blend.h"
 
 namespace blobtex {
 
@@ -16,9 +20,10 @@ TracePlan::TracePlan(const Node& model, const CompiledField& whole, const Polyno
                      FieldEvaluator evaluator)
     : whole_(whole), wholeSpans_(spans) {
     const NodeRole role = model.Role();
-    if (role == NodeRole::Union || role == NodeRole::Intersection || role == NodeRole::Difference)
+    if (role == NodeRole::Union || role == NodeRole::Intersection || role == NodeRole::Difference ||
+        model.PowerSumExponent())
         root_ = Build(model, whole.Iso(), evaluator);
-    if (root_.op == Op::Field) fields_.clear();  // nothing opened: trace the whole
+    if (root_.op == Op::Field && root_.powerSum == None) fields_.clear();  // trace the whole
 }
 
 TracePlan::Part TracePlan::Build(const Node& node, double iso, FieldEvaluator evaluator) {
@@ -35,6 +40,7 @@ TracePlan::Part TracePlan::Build(const Node& node, double iso, FieldEvaluator ev
         traced.field = std::make_unique<CompiledField>(node, iso, evaluator);
         traced.spans = std::make_unique<PolynomialSpans>(*traced.field);
         fields_.push_back(std::move(traced));
+        part.powerSum = AddPowerSum(node, iso, evaluator);
         return part;
     }
     part.op = role == NodeRole::Union          ? Op::Union
@@ -49,7 +55,31 @@ TracePlan::Part TracePlan::Build(const Node& node, double iso, FieldEvaluator ev
     return part;
 }
 
-ModelTracer::ModelTracer(const TracePlan& plan, Intersector mode) : plan_(plan) {
+// F = (Σ max(F_i, 0)^n)^(1/n) ≥ T ⇔ Σ f_i^n ≥ T^n where each child is a point or line term
+// with positive strength (f_i ≥ 0 inside its support, 0 outside): the children compiled as a
+// plain sum give the terms, their BVH the spans, and PolynomialSpans the power sum.
+size_t TracePlan::AddPowerSum(const Node& node, double iso, FieldEvaluator evaluator) {
+    const std::optional<double> n = node.PowerSumExponent();
+    if (!n || *n != std::floor(*n) || *n < 2 || *n > PolynomialSpans::MaxExponent ||
+        evaluator != FieldEvaluator::Compiled)
+        return None;
+    std::vector<std::unique_ptr<Node>> children;
+    node.ForEachChild([&](const Node& c) { children.push_back(std::make_unique<NodeRef>(c)); });
+    auto sum = std::make_unique<SumBlend>(std::move(children));
+    auto field = std::make_unique<CompiledField>(*sum, iso, evaluator);
+    for (uint32_t i = 0; i < field->ItemCount(); ++i) {
+        const CompiledField::CapsuleTerm* term = field->CapsuleOf(i).term;
+        if (!term || !(term->k[0] > 0)) return None;  // not a term, or a carving one
+    }
+    TracedField traced;
+    traced.spans = std::make_unique<PolynomialSpans>(*field, static_cast<int>(*n));
+    traced.field = std::move(field);
+    sums_.push_back(std::move(sum));
+    fields_.push_back(std::move(traced));
+    return fields_.size() - 1;
+}
+
+ModelTracer::ModelTracer(const TracePlan& plan, Intersector mode) : plan_(plan), mode_(mode) {
     if (plan.fields_.empty()) {
         tracers_.emplace_back(plan.whole_, mode, &plan.wholeSpans_);
         return;
@@ -96,7 +126,8 @@ std::optional<double> ModelTracer::Enter(const Part& part, const Ray& ray, doubl
     };
     switch (part.op) {
         case TracePlan::Op::Field: {
-            RayTracer& tracer = tracers_[part.field];
+            const bool exact = mode_ == Intersector::Polynomial && part.powerSum != TracePlan::None;
+            RayTracer& tracer = tracers_[exact ? part.powerSum : part.field];
             const std::optional<Hit> hit = tracer.Intersect(ray, t, tMax);
             lastSteps_ += tracer.LastSteps();
             return hit ? std::optional<double>(hit->t) : std::nullopt;

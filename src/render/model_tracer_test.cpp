@@ -129,6 +129,17 @@ INSTANTIATE_TEST_SUITE_P(
         "{point: {center: [1.2, 0.5, 0.6], radius: 2.4}}]\n"
         "    - circle: {center: [1.5, 0, 0], normal: [0, 0, 1], circle_radius: 0.6, radius: "
         "0.5}",
+        // Ricci blends of points and lines, n = 2, 3, 4: the exact spans of their power sums,
+        // at the top, under a union, and with a transformed child.
+        "model:\n  ricci:\n    n: 2\n    children:\n"
+        "      - point: {center: [-0.7, 0, 0], radius: 1.8}\n"
+        "      - line: {from: [0.2, -1, 0.3], to: [0.9, 1.2, 0], radius: 1.2}\n"
+        "      - point: {center: [0.4, 0.9, -0.5], radius: 1.3, kernel: cubic}",
+        "model:\n  union:\n    - ricci: {n: 3, children: [{point: {center: [-1, 0, 0], radius: "
+        "1.6}}, {point: {center: [0, 0.3, 0], radius: 1.6}}]}\n"
+        "    - ricci: {n: 4, children: [{line: {from: [1, -1, 0], to: [1.5, 1, 0.4], radius: "
+        "1}}, {transform: {scale: [1, 0.5, 1.5], child: {point: {center: [1.2, 0, 0], radius: "
+        "1.4}}}}]}",
         // Thin warped parts (surface radius 0.1): the warps' chord bounds must not step over
         // them.
         "model:\n  union:\n    - twist: {rate: 60, child: {line: {from: [0.6, -1.5, 0], to: "

@@ -1,26 +1,31 @@
 #include "blobtex/render/polynomial_span.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "blobtex/blobtree/primitive.h"
+#include "blobtex/core/error.h"
 #include "blobtex/math/bracketed_root.h"
 
 namespace blobtex {
 
 namespace {
 
-constexpr int Degree = 6;
-using Poly = double[Degree + 1];  // power basis, coefficient i of u^i
+// One term's field along a span piece: c·f(s(u)) with s quadratic in u, degree 6.
+constexpr int TermDegree = 6;
+template <int D>
+using Poly = std::array<double, D + 1>;  // power basis, coefficient i of u^i
 
-double Horner(const Poly p, double u) {
-    double v = p[Degree];
-    for (int i = Degree - 1; i >= 0; --i) v = v * u + p[i];
+template <int D>
+double Horner(const Poly<D>& p, double u) {
+    double v = p[D];
+    for (int i = D - 1; i >= 0; --i) v = v * u + p[i];
     return v;
 }
 
 // p += c · Σ_i k_i q^i for the quadratic q.
-void AddComposed(Poly p, const double q[3], const double k[4], double c) {
+void AddComposed(Poly<TermDegree>& p, const double q[3], const double k[4], double c) {
     double q2[5] = {q[0] * q[0], 2 * q[0] * q[1], q[1] * q[1] + 2 * q[0] * q[2], 2 * q[1] * q[2],
                     q[2] * q[2]};
     double q3[7] = {0, 0, 0, 0, 0, 0, 0};
@@ -32,67 +37,95 @@ void AddComposed(Poly p, const double q[3], const double k[4], double c) {
     for (int i = 0; i < 7; ++i) p[i] += c * k[3] * q3[i];
 }
 
+// C(n, k) as a double (exact for the degrees used here).
+constexpr double Binomial(int n, int k) {
+    double c = 1;
+    for (int i = 1; i <= k; ++i) c = c * (n - k + i) / i;
+    return c;
+}
+
 // Bernstein coefficients on x ∈ [0, 1] of p(h x): b_j = Σ_{i ≤ j} C(j, i) / C(n, i) · p_i h^i.
-void ToBernstein(const Poly p, double h, double b[Degree + 1]) {
-    static const double binom[Degree + 1][Degree + 1] = {{1},
-                                                         {1, 1},
-                                                         {1, 2, 1},
-                                                         {1, 3, 3, 1},
-                                                         {1, 4, 6, 4, 1},
-                                                         {1, 5, 10, 10, 5, 1},
-                                                         {1, 6, 15, 20, 15, 6, 1}};
-    double a[Degree + 1];
+template <int D>
+void ToBernstein(const Poly<D>& p, double h, Poly<D>& b) {
+    Poly<D> a;
     double hp = 1;
-    for (int i = 0; i <= Degree; ++i, hp *= h) a[i] = p[i] * hp;
-    for (int j = 0; j <= Degree; ++j) {
+    for (int i = 0; i <= D; ++i, hp *= h) a[i] = p[i] * hp;
+    for (int j = 0; j <= D; ++j) {
         b[j] = 0;
-        for (int i = 0; i <= j; ++i) b[j] += binom[j][i] / binom[Degree][i] * a[i];
+        for (int i = 0; i <= j; ++i) b[j] += Binomial(j, i) / Binomial(D, i) * a[i];
     }
 }
 
 // The root on [x0, x1] (in u units) where g(x0) < 0 ≤ g(x1).
-double Polish(const Poly g, double x0, double x1, double tolerance) {
+template <int D>
+double Polish(const Poly<D>& g, double x0, double x1, double tolerance) {
     return IllinoisRoot(
-        [&](double x) { return Horner(g, x); }, x0, x1, Horner(g, x0), Horner(g, x1),
+        [&](double x) { return Horner<D>(g, x); }, x0, x1, Horner<D>(g, x0), Horner<D>(g, x1),
         {.width = tolerance, .maxIterations = 100, .zero = 1e-9, .eitherSide = true});
 }
 
 // The first root of g on [lo, hi] (u units) from its Bernstein coefficients b there.
-std::optional<double> FirstRootBernstein(const Poly g, const double b[Degree + 1], double lo,
-                                         double hi, double tolerance, int depth) {
+template <int D>
+std::optional<double> FirstRootBernstein(const Poly<D>& g, const Poly<D>& b, double lo, double hi,
+                                         double tolerance, int depth) {
     if (b[0] >= 0) return lo;  // inside at the start
     int changes = 0;
     bool anyNonNegative = false;
-    for (int j = 1; j <= Degree; ++j) {
+    for (int j = 1; j <= D; ++j) {
         anyNonNegative |= b[j] >= 0;
         changes += (b[j] >= 0) != (b[j - 1] >= 0);
     }
     if (!anyNonNegative) return std::nullopt;  // convex hull below zero: no root
     // Exactly one root: polish it far below the sliver tolerance (polynomials are cheap).
-    if (changes == 1 && b[Degree] >= 0) return Polish(g, lo, hi, 1e-5 * tolerance);
+    if (changes == 1 && b[D] >= 0) return Polish<D>(g, lo, hi, 1e-5 * tolerance);
     if (hi - lo < tolerance || depth > 60) {
         // A near-tangent sliver thinner than the tolerance: a hit only if g reaches 0 here.
         const double mid = 0.5 * (lo + hi);
-        if (Horner(g, mid) >= 0) return mid;
+        if (Horner<D>(g, mid) >= 0) return mid;
         return std::nullopt;
     }
     // de Casteljau at 1/2: left and right halves, searched front to back.
-    double left[Degree + 1], right[Degree + 1], work[Degree + 1];
-    std::copy(b, b + Degree + 1, work);
-    for (int r = 0; r <= Degree; ++r) {
+    Poly<D> left, right, work = b;
+    for (int r = 0; r <= D; ++r) {
         left[r] = work[0];
-        right[Degree - r] = work[Degree - r];
-        for (int j = 0; j < Degree - r; ++j) work[j] = 0.5 * (work[j] + work[j + 1]);
+        right[D - r] = work[D - r];
+        for (int j = 0; j < D - r; ++j) work[j] = 0.5 * (work[j] + work[j + 1]);
     }
     const double mid = 0.5 * (lo + hi);
-    if (auto r = FirstRootBernstein(g, left, lo, mid, tolerance, depth + 1)) return r;
-    return FirstRootBernstein(g, right, mid, hi, tolerance, depth + 1);
+    if (auto r = FirstRootBernstein<D>(g, left, lo, mid, tolerance, depth + 1)) return r;
+    return FirstRootBernstein<D>(g, right, mid, hi, tolerance, depth + 1);
+}
+
+// Σ_i p_i^n - T^n, of degree 6n: a power-sum (Ricci) blend of terms that are all positive on
+// the piece, where F ≥ T ⇔ Σ f_i^n ≥ T^n. Its first root on [0, h].
+template <int N>
+std::optional<double> FirstPowerSumRoot(const std::vector<Poly<TermDegree>>& terms, double iso,
+                                        double h, double tolerance) {
+    constexpr int D = TermDegree * N;
+    Poly<D> g{};
+    for (const Poly<TermDegree>& p : terms) {
+        Poly<D> power{};  // p^N by repeated multiplication
+        power[0] = 1;
+        for (int k = 0; k < N; ++k) {
+            Poly<D> next{};
+            for (int i = 0; i <= TermDegree * k; ++i)
+                for (int j = 0; j <= TermDegree; ++j) next[i + j] += power[i] * p[j];
+            power = next;
+        }
+        for (int i = 0; i <= D; ++i) g[i] += power[i];
+    }
+    g[0] -= std::pow(iso, N);
+    Poly<D> bern;
+    ToBernstein<D>(g, h, bern);
+    return FirstRootBernstein<D>(g, bern, 0, h, tolerance, 0);
 }
 
 }  // namespace
 
-PolynomialSpans::PolynomialSpans(const CompiledField& field)
-    : field_(field), iso_(field.Iso()), tolerance_(1e-7 * field.Size()) {}
+PolynomialSpans::PolynomialSpans(const CompiledField& field, int exponent)
+    : field_(field), iso_(field.Iso()), tolerance_(1e-7 * field.Size()), exponent_(exponent) {
+    BLOBTEX_CHECK(exponent >= 1 && exponent <= MaxExponent);
+}
 
 bool PolynomialSpans::Applies(const std::vector<uint32_t>& active) const noexcept {
     for (uint32_t i : active)
@@ -127,11 +160,13 @@ std::optional<double> PolynomialSpans::FirstRoot(const Ray& ray, double a, doubl
     }
     std::sort(cuts_.begin(), cuts_.end());
     EvaluationCounters& counters = ThreadEvaluationCounters();
+    thread_local std::vector<Poly<TermDegree>> terms_;  // power sums: one polynomial per term
     for (size_t k = 0; k + 1 < cuts_.size(); ++k) {
         const double t0 = cuts_[k], t1 = cuts_[k + 1];
         if (!(t1 > t0)) continue;
         const double tm = 0.5 * (t0 + t1);
-        Poly g = {-iso_, 0, 0, 0, 0, 0, 0};
+        Poly<TermDegree> g = {-iso_, 0, 0, 0, 0, 0, 0};
+        if (exponent_ > 1) terms_.clear();
         for (uint32_t i : active) {
             const CompiledField::CapsuleView view = field_.CapsuleOf(i);
             const CompiledField::CapsuleTerm& t = *view.term;
@@ -154,12 +189,34 @@ std::optional<double> PolynomialSpans::FirstRoot(const Ray& ray, double a, doubl
             }
             const double q[3] = {glm::dot(w, w) * t.invRSq, 2 * glm::dot(w, dd) * t.invRSq,
                                  glm::dot(dd, dd) * t.invRSq};
-            AddComposed(g, q, t.k, 1.0);  // the strength is folded into k
+            if (exponent_ == 1) {
+                AddComposed(g, q, t.k, 1.0);  // the strength is folded into k
+            } else {
+                Poly<TermDegree>& term = terms_.emplace_back();
+                term.fill(0);
+                AddComposed(term, q, t.k, 1.0);
+            }
         }
-        double bern[Degree + 1];
-        ToBernstein(g, t1 - t0, bern);
-        // Bernstein coefficients are on x = u / h; the search runs in u units.
-        if (auto u = FirstRootBernstein(g, bern, 0, t1 - t0, tolerance_, 0)) return t0 + *u;
+        std::optional<double> u;
+        switch (exponent_) {
+            case 1: {
+                Poly<TermDegree> bern;
+                ToBernstein<TermDegree>(g, t1 - t0, bern);
+                // Bernstein coefficients are on x = u / h; the search runs in u units.
+                u = FirstRootBernstein<TermDegree>(g, bern, 0, t1 - t0, tolerance_, 0);
+                break;
+            }
+            case 2:
+                u = FirstPowerSumRoot<2>(terms_, iso_, t1 - t0, tolerance_);
+                break;
+            case 3:
+                u = FirstPowerSumRoot<3>(terms_, iso_, t1 - t0, tolerance_);
+                break;
+            default:
+                u = FirstPowerSumRoot<4>(terms_, iso_, t1 - t0, tolerance_);
+                break;
+        }
+        if (u) return t0 + *u;
     }
     return std::nullopt;
 }

@@ -6,6 +6,7 @@
 
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -66,6 +67,9 @@ class Node {
         return g;
     }
     virtual const Affine* AffineToChild() const noexcept { return nullptr; }
+    // For a blend whose field is the power sum (Σ max(F_i, 0)^n)^(1/n) of its children (Ricci):
+    // n. The tracer solves such blends of point and line children exactly.
+    virtual std::optional<double> PowerSumExponent() const noexcept { return std::nullopt; }
     virtual double Value(const Vec3& p) const noexcept = 0;
     virtual FieldSample Sample(const Vec3& p) const noexcept = 0;
     // Appends the primitives whose attributes are active at p with shares summing to `scale`

@@ -17,6 +17,9 @@ class NodeRef final : public Node {
         return target_.GradientFromChild(p, g);
     }
     const Affine* AffineToChild() const noexcept override { return target_.AffineToChild(); }
+    std::optional<double> PowerSumExponent() const noexcept override {
+        return target_.PowerSumExponent();
+    }
     double Value(const Vec3& p) const noexcept override { return target_.Value(p); }
     FieldSample Sample(const Vec3& p) const noexcept override { return target_.Sample(p); }
     void AccumulateWeights(const Vec3& p, double scale,

@@ -19,6 +19,7 @@ class RicciBlend final : public CompositeNode {
     RegionBound Bound(const Ball& region) const noexcept override;
     RegionBound BoundAlong(const Vec3& a, const Vec3& b) const noexcept override;
     double Exponent() const { return n_; }
+    std::optional<double> PowerSumExponent() const noexcept override { return n_; }
     std::unique_ptr<Node> WithChildren(std::vector<std::unique_ptr<Node>> children) const override {
         return std::make_unique<RicciBlend>(n_, std::move(children));
     }

@@ -8,10 +8,12 @@
 //                 child and outside the second's surface at iso 1 - T.
 // Each part answers "where does the ray next enter me" and "where does it next leave me"; a
 // conjunction (intersection, difference) walks the entries of its parts until all hold at
-// once. Below the top CSG nodes (and for a model without one) the compiled field is traced as
-// a whole, as RayTracer does. Intersections and differences are opened only where their
-// children's fields vanish outside their supports and, for differences, the iso is below 1
-// (so that far from B, F_2 = 0 < 1 - T).
+// once. A Ricci blend of integer n ≤ 4 over point and line children (at the top or as such a
+// part) is entered by the exact polynomial spans of its children's power sum, Σ f_i^n ≥ T^n,
+// with the polynomial intersector. Below the top CSG nodes (and for a model without one) the
+// compiled field is traced as a whole, as RayTracer does. Intersections and differences are opened
+// only where their children's fields vanish outside their supports and, for differences, the iso is
+// below 1 (so that far from B, F_2 = 0 < 1 - T).
 //
 // TracePlan is built once per render and shared by the threads; each thread owns a
 // ModelTracer (scratch buffers, one RayTracer per traced part).
@@ -38,9 +40,12 @@ class TracePlan {
   private:
     friend class ModelTracer;
     enum class Op { Field, Union, Intersection, Difference };
+    static constexpr size_t None = SIZE_MAX;
     struct Part {
         Op op = Op::Field;
         size_t field = 0;  // Field: index into fields_ (and the thread's tracers)
+        // Field: its power-sum form (its children as terms, spans of their power sum), or None.
+        size_t powerSum = None;
         std::vector<Part> children;
     };
     struct TracedField {
@@ -48,11 +53,14 @@ class TracePlan {
         std::unique_ptr<PolynomialSpans> spans;
     };
     Part Build(const Node& node, double iso, FieldEvaluator evaluator);
+    // The power-sum form of a Ricci blend of point and line children, or None.
+    size_t AddPowerSum(const Node& node, double iso, FieldEvaluator evaluator);
 
     const CompiledField& whole_;
     const PolynomialSpans& wholeSpans_;
     Part root_;
-    std::vector<TracedField> fields_;  // empty: the whole model is one part
+    std::vector<TracedField> fields_;          // empty: the whole model is one part
+    std::vector<std::unique_ptr<Node>> sums_;  // the children of power sums, as plain sums
 };
 
 class ModelTracer {
@@ -83,6 +91,7 @@ class ModelTracer {
     std::optional<double> AllOf(size_t count, const Condition& holdsFrom, double t);
 
     const TracePlan& plan_;
+    Intersector mode_;
     std::vector<RayTracer> tracers_;  // one per traced field (or the whole model)
     int lastSteps_ = 0;
 };

@@ -18,7 +18,11 @@ namespace blobtex {
 
 class PolynomialSpans {
   public:
-    explicit PolynomialSpans(const CompiledField& field);
+    // exponent n > 1: the field traced is not the sum of the items but their power sum
+    // (Σ f_i^n)^(1/n), a Ricci blend of positive terms, whose F ≥ T is Σ f_i^n ≥ T^n: a
+    // polynomial of degree 6n along the span.
+    static constexpr int MaxExponent = 4;
+    explicit PolynomialSpans(const CompiledField& field, int exponent = 1);
 
     // Whether every item in `active` has a polynomial form along rays.
     bool Applies(const std::vector<uint32_t>& active) const noexcept;
@@ -32,6 +36,7 @@ class PolynomialSpans {
   private:
     const CompiledField& field_;  // its capsule terms are the polynomial items
     double iso_, tolerance_;
+    int exponent_;
 };
 
 }  // namespace blobtex
