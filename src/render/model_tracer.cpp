@@ -21,7 +21,7 @@ TracePlan::TracePlan(const Node& model, const CompiledField& whole, const Polyno
     : whole_(whole), wholeSpans_(spans) {
     const NodeRole role = model.Role();
     if (role == NodeRole::Union || role == NodeRole::Intersection || role == NodeRole::Difference ||
-        model.PowerSumExponent())
+        model.PowerSumExponent() || !model.SummedGroups().empty())
         root_ = Build(model, whole.Iso(), evaluator);
     if (root_.op == Op::Field && root_.powerSum == None) fields_.clear();  // trace the whole
 }
@@ -34,6 +34,19 @@ TracePlan::Part TracePlan::Build(const Node& node, double iso, FieldEvaluator ev
         node.ForEachChild([&](const Node& c) { open = open && c.VanishesOutsideSupport(); });
     }
     Part part;
+    if (const std::span<const std::vector<size_t>> groups = node.SummedGroups(); !groups.empty()) {
+        // The largest of the groups' sums: a union of sums.
+        std::vector<const Node*> children;
+        node.ForEachChild([&](const Node& c) { children.push_back(&c); });
+        part.op = Op::Union;
+        for (const std::vector<size_t>& group : groups) {
+            std::vector<std::unique_ptr<Node>> members;
+            for (size_t i : group) members.push_back(std::make_unique<NodeRef>(*children[i]));
+            sums_.push_back(std::make_unique<SumBlend>(std::move(members)));
+            part.children.push_back(Build(*sums_.back(), iso, evaluator));
+        }
+        return part;
+    }
     if (!open) {
         part.field = fields_.size();
         TracedField traced;

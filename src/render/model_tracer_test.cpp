@@ -140,6 +140,11 @@ INSTANTIATE_TEST_SUITE_P(
         "    - ricci: {n: 4, children: [{line: {from: [1, -1, 0], to: [1.5, 1, 0.4], radius: "
         "1}}, {transform: {scale: [1, 0.5, 1.5], child: {point: {center: [1.2, 0, 0], radius: "
         "1.4}}}}]}",
+        // A controlled blend: the union of its cliques' sums (a chain a–b–c: {a, b}, {b, c}).
+        "model:\n  controlled:\n    edges: [[0, 1], [1, 2]]\n    children:\n"
+        "      - point: {center: [-1.1, 0, 0], radius: 1.6}\n"
+        "      - line: {from: [-0.2, -0.8, 0.2], to: [0.2, 0.9, 0], radius: 1.2}\n"
+        "      - point: {center: [1.1, 0.2, -0.3], radius: 1.7}",
         // Thin warped parts (surface radius 0.1): the warps' chord bounds must not step over
         // them.
         "model:\n  union:\n    - twist: {rate: 60, child: {line: {from: [0.6, -1.5, 0], to: "

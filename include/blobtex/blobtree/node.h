@@ -7,6 +7,7 @@
 #include <functional>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -70,6 +71,9 @@ class Node {
     // For a blend whose field is the power sum (Σ max(F_i, 0)^n)^(1/n) of its children (Ricci):
     // n. The tracer solves such blends of point and line children exactly.
     virtual std::optional<double> PowerSumExponent() const noexcept { return std::nullopt; }
+    // For a blend whose field is the largest, over groups of its children, of the group's sum
+    // (controlled blending): the groups, as child indices. Empty for other nodes.
+    virtual std::span<const std::vector<size_t>> SummedGroups() const noexcept { return {}; }
     virtual double Value(const Vec3& p) const noexcept = 0;
     virtual FieldSample Sample(const Vec3& p) const noexcept = 0;
     // Appends the primitives whose attributes are active at p with shares summing to `scale`

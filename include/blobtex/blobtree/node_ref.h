@@ -20,6 +20,9 @@ class NodeRef final : public Node {
     std::optional<double> PowerSumExponent() const noexcept override {
         return target_.PowerSumExponent();
     }
+    std::span<const std::vector<size_t>> SummedGroups() const noexcept override {
+        return target_.SummedGroups();
+    }
     double Value(const Vec3& p) const noexcept override { return target_.Value(p); }
     FieldSample Sample(const Vec3& p) const noexcept override { return target_.Sample(p); }
     void AccumulateWeights(const Vec3& p, double scale,

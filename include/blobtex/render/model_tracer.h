@@ -8,12 +8,13 @@
 //                 child and outside the second's surface at iso 1 - T.
 // Each part answers "where does the ray next enter me" and "where does it next leave me"; a
 // conjunction (intersection, difference) walks the entries of its parts until all hold at
-// once. A Ricci blend of integer n ≤ 4 over point and line children (at the top or as such a
-// part) is entered by the exact polynomial spans of its children's power sum, Σ f_i^n ≥ T^n,
-// with the polynomial intersector. Below the top CSG nodes (and for a model without one) the
-// compiled field is traced as a whole, as RayTracer does. Intersections and differences are opened
-// only where their children's fields vanish outside their supports and, for differences, the iso is
-// below 1 (so that far from B, F_2 = 0 < 1 - T).
+// once. A controlled blend, max over cliques K of Σ_{i∈K} F_i, is a union of its cliques'
+// sums, each traced as a plain sum. A Ricci blend of integer n ≤ 4 over point and line children (at
+// the top or as such a part) is entered by the exact polynomial spans of its children's power sum,
+// Σ f_i^n ≥ T^n, with the polynomial intersector. Below the top CSG nodes (and for a model without
+// one) the compiled field is traced as a whole, as RayTracer does. Intersections and differences
+// are opened only where their children's fields vanish outside their supports and, for differences,
+// the iso is below 1 (so that far from B, F_2 = 0 < 1 - T).
 //
 // TracePlan is built once per render and shared by the threads; each thread owns a
 // ModelTracer (scratch buffers, one RayTracer per traced part).
