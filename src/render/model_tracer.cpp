@@ -7,6 +7,7 @@
 
 #include "blobtex/blobtree/node_ref.h"
 #include "blobtex/blobtree/sum_blend.h"
+#include "blobtex/blobtree/sum_terms.h"
 
 namespace blobtex {
 
@@ -76,8 +77,15 @@ size_t TracePlan::AddPowerSum(const Node& node, double iso, FieldEvaluator evalu
     if (!n || *n != std::floor(*n) || *n < 2 || *n > PolynomialSpans::MaxExponent ||
         evaluator != FieldEvaluator::Compiled)
         return None;
+    // Each child must be one term: a plain sum would open a blend child into its own terms, and
+    // the power of a sum is not the sum of the powers.
+    bool single = true;
     std::vector<std::unique_ptr<Node>> children;
-    node.ForEachChild([&](const Node& c) { children.push_back(std::make_unique<NodeRef>(c)); });
+    node.ForEachChild([&](const Node& c) {
+        single = single && SumTermCount(c) == 1;
+        children.push_back(std::make_unique<NodeRef>(c));
+    });
+    if (!single) return None;
     auto sum = std::make_unique<SumBlend>(std::move(children));
     auto field = std::make_unique<CompiledField>(*sum, iso, evaluator);
     for (uint32_t i = 0; i < field->ItemCount(); ++i) {

@@ -140,6 +140,12 @@ INSTANTIATE_TEST_SUITE_P(
         "    - ricci: {n: 4, children: [{line: {from: [1, -1, 0], to: [1.5, 1, 0.4], radius: "
         "1}}, {transform: {scale: [1, 0.5, 1.5], child: {point: {center: [1.2, 0, 0], radius: "
         "1.4}}}}]}",
+        // A Ricci blend whose child is a blend (under a union): the power of that blend's sum,
+        // not of its terms, so no power-sum spans.
+        "model:\n  union:\n    - ricci: {n: 2, children: [{blend: [{point: {center: [-0.9, 0, 0], "
+        "radius: 1.6}}, {point: {center: [-0.1, 0.2, 0], radius: 1.5}}]}, {point: {center: [0.9, "
+        "0, 0.2], radius: 1.7}}]}\n"
+        "    - point: {center: [0, 2.5, 0], radius: 1.2}",
         // A controlled blend: the union of its cliques' sums (a chain a–b–c: {a, b}, {b, c}).
         "model:\n  controlled:\n    edges: [[0, 1], [1, 2]]\n    children:\n"
         "      - point: {center: [-1.1, 0, 0], radius: 1.6}\n"
