@@ -120,6 +120,11 @@ std::optional<double> FirstPowerSumRoot(const std::vector<Poly<TermDegree>>& ter
     return FirstRootBernstein<D>(g, bern, 0, h, tolerance, 0);
 }
 
+std::vector<Poly<TermDegree>>& PowerSumScratch() {
+    thread_local std::vector<Poly<TermDegree>> terms;
+    return terms;
+}
+
 }  // namespace
 
 PolynomialSpans::PolynomialSpans(const CompiledField& field, int exponent)
@@ -160,13 +165,14 @@ std::optional<double> PolynomialSpans::FirstRoot(const Ray& ray, double a, doubl
     }
     std::sort(cuts_.begin(), cuts_.end());
     EvaluationCounters& counters = ThreadEvaluationCounters();
-    thread_local std::vector<Poly<TermDegree>> terms_;  // power sums: one polynomial per term
+    // Power sums keep one polynomial per term (scratch per thread, touched only for them).
+    std::vector<Poly<TermDegree>>* terms = exponent_ > 1 ? &PowerSumScratch() : nullptr;
     for (size_t k = 0; k + 1 < cuts_.size(); ++k) {
         const double t0 = cuts_[k], t1 = cuts_[k + 1];
         if (!(t1 > t0)) continue;
         const double tm = 0.5 * (t0 + t1);
         Poly<TermDegree> g = {-iso_, 0, 0, 0, 0, 0, 0};
-        if (exponent_ > 1) terms_.clear();
+        if (terms) terms->clear();
         for (uint32_t i : active) {
             const CompiledField::CapsuleView view = field_.CapsuleOf(i);
             const CompiledField::CapsuleTerm& t = *view.term;
@@ -192,7 +198,7 @@ std::optional<double> PolynomialSpans::FirstRoot(const Ray& ray, double a, doubl
             if (exponent_ == 1) {
                 AddComposed(g, q, t.k, 1.0);  // the strength is folded into k
             } else {
-                Poly<TermDegree>& term = terms_.emplace_back();
+                Poly<TermDegree>& term = terms->emplace_back();
                 term.fill(0);
                 AddComposed(term, q, t.k, 1.0);
             }
@@ -207,13 +213,13 @@ std::optional<double> PolynomialSpans::FirstRoot(const Ray& ray, double a, doubl
                 break;
             }
             case 2:
-                u = FirstPowerSumRoot<2>(terms_, iso_, t1 - t0, tolerance_);
+                u = FirstPowerSumRoot<2>(*terms, iso_, t1 - t0, tolerance_);
                 break;
             case 3:
-                u = FirstPowerSumRoot<3>(terms_, iso_, t1 - t0, tolerance_);
+                u = FirstPowerSumRoot<3>(*terms, iso_, t1 - t0, tolerance_);
                 break;
             default:
-                u = FirstPowerSumRoot<4>(terms_, iso_, t1 - t0, tolerance_);
+                u = FirstPowerSumRoot<4>(*terms, iso_, t1 - t0, tolerance_);
                 break;
         }
         if (u) return t0 + *u;

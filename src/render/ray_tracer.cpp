@@ -159,13 +159,12 @@ bool RayTracer::TraceSpan(const Ray& ray, double a, double b, const std::vector<
 }
 
 std::optional<double> RayTracer::Exit(const Ray& ray, double tMin, double tMax) {
-    BLOBTEX_CHECK(field_.VanishesOutsideBounds());
     const double T = field_.Iso();
+    BLOBTEX_CHECK(T > 0);  // outside the bounds every item is ≤ 0 (its support box), so F < T
     hit_.steps = 0;
     const Vec3 inv = Reciprocal(ray.direction);
     double t0, t1;
     const double infinity = std::numeric_limits<double>::infinity();
-    // Outside the bounds F = 0 < T.
     if (!IntersectBox(field_.Bounds(), ray.origin, inv, tMin, infinity, &t0, &t1) || t0 > tMin) {
         lastSteps_ = 0;
         return tMin;
@@ -178,7 +177,7 @@ std::optional<double> RayTracer::Exit(const Ray& ray, double tMin, double tMax) 
     std::optional<double> exit;
     while (f >= T) {
         if (!(t < end)) {
-            if (t1 <= tMax) exit = t1;  // the bounds' exit, where F = 0
+            if (t1 <= tMax) exit = t1;  // the bounds' exit, where F ≤ 0
             break;
         }
         // F(t + h) ≥ f - λh > T for h < (f - T)/λ; a lower bound above T skips the segment.

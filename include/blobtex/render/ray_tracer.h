@@ -45,7 +45,7 @@ class RayTracer {
     bool Occluded(const Ray& ray, double tMin, double tMax);
     // The first t in [tMin, tMax] with F(ray(t)) < iso: where a ray inside the surface leaves
     // it (tMin itself when it starts outside), or nothing if it is inside all along. Segment
-    // tracing on F - iso from above; the field must vanish outside its bounds.
+    // tracing on F - iso from above.
     std::optional<double> Exit(const Ray& ray, double tMin, double tMax);
 
     int LastSteps() const { return lastSteps_; }
