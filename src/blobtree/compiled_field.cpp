@@ -154,7 +154,7 @@ void CompiledField::Reorder(const std::vector<uint32_t>& order) {
     capsules.reserve(capsules_.size());
     for (uint32_t i : order) {
         Item item = items_[i];
-        if (item.kind == ItemKind::Capsule || item.kind == ItemKind::AffineCapsule) {
+        if (IsInlined(item)) {
             capsules.push_back(capsules_[item.index]);
             item.index = static_cast<uint32_t>(capsules.size() - 1);
         }
@@ -290,7 +290,7 @@ double CompiledField::Value(const Vec3& p, const std::vector<uint32_t>& active) 
     uint64_t inlined = 0;
     for (uint32_t i : active) {
         const Item& item = items_[i];
-        inlined += item.kind == ItemKind::Capsule || item.kind == ItemKind::AffineCapsule;
+        inlined += IsInlined(item);
         f += ValueItem(item, p);
     }
     ThreadEvaluationCounters().fields += inlined;  // the others count themselves
@@ -303,7 +303,7 @@ RegionBound CompiledField::BoundAlong(const Vec3& a, const Vec3& b,
     uint64_t inlined = 0;
     for (uint32_t i : active) {
         const Item& item = items_[i];
-        inlined += item.kind == ItemKind::Capsule || item.kind == ItemKind::AffineCapsule;
+        inlined += IsInlined(item);
         const RegionBound bound = BoundItem(item, a, b);
         sum.value += bound.value;
         sum.lipschitz += bound.lipschitz;
@@ -321,7 +321,7 @@ FieldSample CompiledField::SampleWithShares(const Vec3& p, const std::vector<uin
     uint64_t inlined = 0;
     for (uint32_t i : active) {
         const Item& item = items_[i];
-        inlined += item.kind == ItemKind::Capsule || item.kind == ItemKind::AffineCapsule;
+        inlined += IsInlined(item);
         const FieldSample s = SampleItem(item, p);
         sum.value += s.value;
         sum.gradient += s.gradient;
@@ -367,7 +367,7 @@ FieldSample CompiledField::Sample(const Vec3& p) const {
     FieldSample sum;
     uint64_t inlined = 0;
     for (uint32_t i : active) {
-        inlined += items_[i].kind == ItemKind::Capsule || items_[i].kind == ItemKind::AffineCapsule;
+        inlined += IsInlined(items_[i]);
         const FieldSample s = SampleItem(items_[i], p);
         sum.value += s.value;
         sum.gradient += s.gradient;

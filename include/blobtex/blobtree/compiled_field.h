@@ -126,6 +126,11 @@ class CompiledField {
         double stretch = 1;     // ‖linear part of localFromWorld‖₂
         double similarity = 1;  // its uniform scale when it is a similarity, else 0
     };
+    // Capsule terms, in world space or their own, are evaluated inline (counted here, not by a
+    // primitive), and their index is into capsules_.
+    static bool IsInlined(const Item& item) {
+        return item.kind == ItemKind::Capsule || item.kind == ItemKind::AffineCapsule;
+    }
     // The ray's interval inside a capsule term's support, intersected into [t0, t1].
     static bool ClipToCapsule(const CapsuleTerm* c, const Ray& ray, double* t0,
                               double* t1) noexcept;
