@@ -3,12 +3,14 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "blobtex/blobtree/compiled_sum.h"
 #include "blobtex/blobtree/eq3_shares.h"
 #include "blobtex/blobtree/node_ref.h"
 #include "blobtex/blobtree/primitive.h"
 #include "blobtex/blobtree/sum_terms.h"
+#include "blobtex/blobtree/warp.h"
 #include "blobtex/skeleton/segment_geometry.h"
 
 namespace blobtex {
@@ -88,11 +90,13 @@ RegionBound CapsuleBoundOverDistances(const CompiledField::CapsuleTerm& c, doubl
     return out;
 }
 
-RegionBound CapsuleBound(const CompiledField::CapsuleTerm& c, const Vec3& a,
-                         const Vec3& b) noexcept {
-    const double dLo = detail::SegmentSegmentDistance(a, b, c.a, c.a + c.ab);
+// Over the points within `deviation` of [a, b] (on it for 0): the distance moves by at most that.
+RegionBound CapsuleBound(const CompiledField::CapsuleTerm& c, const Vec3& a, const Vec3& b,
+                         double deviation = 0) noexcept {
+    const double dLo = detail::SegmentSegmentDistance(a, b, c.a, c.a + c.ab) - deviation;
     if (dLo >= c.radius) return {Interval(0), 0};
-    return CapsuleBoundOverDistances(c, dLo, std::max(c.Distance(a), c.Distance(b)));
+    return CapsuleBoundOverDistances(c, std::max(0.0, dLo),
+                                     std::max(c.Distance(a), c.Distance(b)) + deviation);
 }
 
 }  // namespace
@@ -100,6 +104,7 @@ RegionBound CapsuleBound(const CompiledField::CapsuleTerm& c, const Vec3& a,
 CompiledField::CompiledField(const Node& root, double iso, FieldEvaluator evaluator)
     : iso_(iso), evaluator_(evaluator) {
     affines_.push_back({});  // index 0: the identity
+    warps_.push_back({});    // index 0: no warp
     Flatten(root);
     std::vector<Box> boxes;
     boxes.reserve(items_.size());
@@ -136,6 +141,8 @@ CompiledField::CompiledField(const Node& root, double iso, FieldEvaluator evalua
     for (const Item& item : items_) {
         if (item.kind == ItemKind::Capsule) {
             globalLipschitz_ += capsules_[item.index].lipschitz;
+        } else if (item.warp != 0) {
+            globalLipschitz_ += BoundItemOver(item, Ball{all, allRadius}).lipschitz;
         } else if (item.kind == ItemKind::AffineCapsule) {
             globalLipschitz_ += capsules_[item.index].lipschitz * affines_[item.affine].stretch;
         } else {
@@ -165,19 +172,24 @@ void CompiledField::Reorder(const std::vector<uint32_t>& order) {
 }
 
 void CompiledField::Flatten(const Node& root) {
-    // Tree evaluation keeps transforms as items: the reference walks the tree as written.
-    const OpenTransforms open =
-        evaluator_ == FieldEvaluator::Compiled ? OpenTransforms::Yes : OpenTransforms::No;
-    std::vector<uint32_t> affineOfSpace = {0};  // space 0, the root's: the identity
+    // Tree evaluation keeps transforms and warps as items: the reference walks the tree as
+    // written.
+    const OpenSpaceChanges open =
+        evaluator_ == FieldEvaluator::Compiled ? OpenSpaceChanges::Yes : OpenSpaceChanges::No;
+    struct Space {
+        uint32_t affine = UINT32_MAX, warp = 0;
+    };
+    std::vector<Space> spaces = {{0, 0}};  // space 0, the root's: the identity
     rootIsSum_ = ForEachSumTerm(root, open, [&](const SumTerm& t) {
-        if (t.space >= affineOfSpace.size()) affineOfSpace.resize(t.space + 1, UINT32_MAX);
-        uint32_t& affine = affineOfSpace[t.space];
-        if (affine == UINT32_MAX) {  // F(p) = G(A p): the term's items see the composed map
+        if (t.space >= spaces.size()) spaces.resize(t.space + 1);
+        Space& space = spaces[t.space];
+        if (space.affine == UINT32_MAX) {  // F(p) = G(M p): the term's items see the composed map
             const Affine& a = t.localFromSum;
             affines_.push_back({a, a.Inverse(), SpectralNorm(a.linear), SimilarityScale(a.linear)});
-            affine = static_cast<uint32_t>(affines_.size() - 1);
+            space.affine = static_cast<uint32_t>(affines_.size() - 1);
+            if (t.warp) space.warp = WarpIndex(*t.warp, t.warpFromSum);
         }
-        AddItem(*t.node, affine);
+        AddItem(*t.node, space.affine, space.warp);
     });
 }
 
@@ -196,9 +208,21 @@ std::unique_ptr<Node> CompiledField::CompileSubtree(const Node& n) const {
     return compiled ? n.WithChildren(std::move(children)) : nullptr;
 }
 
-void CompiledField::AddItem(const Node& n, uint32_t affine) {
+uint32_t CompiledField::WarpIndex(const Warp& warp, const Affine& warpFromWorld) {
+    // Spaces below one warp share its entry: a loop over items maps a point through it once.
+    for (uint32_t i = 1; i < warps_.size(); ++i)
+        if (warps_[i].warp == &warp && warps_[i].warpFromWorld.linear == warpFromWorld.linear &&
+            warps_[i].warpFromWorld.offset == warpFromWorld.offset)
+            return i;
+    warps_.push_back(
+        {&warp, warpFromWorld, warpFromWorld.Inverse(), SpectralNorm(warpFromWorld.linear)});
+    return static_cast<uint32_t>(warps_.size() - 1);
+}
+
+void CompiledField::AddItem(const Node& n, uint32_t affine, uint32_t warp) {
     Item item;
     item.node = &n;
+    item.warp = warp;
     if (evaluator_ == FieldEvaluator::Compiled) {
         // A subtree keeps its structure; its large sums become compiled groups.
         if (std::unique_ptr<Node> compiled = CompileSubtree(n)) {
@@ -213,12 +237,13 @@ void CompiledField::AddItem(const Node& n, uint32_t affine) {
         const FoldedAffine& f = affines_[affine];
         if (const std::optional<CapsuleTerm> c =
                 MakeCapsuleTerm(*item.primitive, f.worldFromLocal, f.similarity)) {
-            item.kind = ItemKind::Capsule;
+            item.kind = warp != 0 ? ItemKind::WarpedCapsule : ItemKind::Capsule;
             item.index = static_cast<uint32_t>(capsules_.size());
             capsules_.push_back(*c);
         } else if (const std::optional<CapsuleTerm> local =
-                       f.similarity == 0 ? MakeCapsuleTerm(*item.primitive, Affine{}, 1.0)
-                                         : std::nullopt) {
+                       f.similarity == 0 && warp == 0
+                           ? MakeCapsuleTerm(*item.primitive, Affine{}, 1.0)
+                           : std::nullopt) {
             item.kind = ItemKind::AffineCapsule;
             item.index = static_cast<uint32_t>(capsules_.size());
             capsules_.push_back(*local);
@@ -228,7 +253,14 @@ void CompiledField::AddItem(const Node& n, uint32_t affine) {
 }
 
 Box CompiledField::ItemBox(const Item& item) const {
-    if (item.kind == ItemKind::Capsule) {
+    const Box seen = SeenBox(item);
+    if (item.warp == 0 || seen.IsEmpty()) return seen;
+    const FoldedWarp& w = warps_[item.warp];
+    return TransformBox(w.warp->ForwardBox(seen), w.worldFromWarp);
+}
+
+Box CompiledField::SeenBox(const Item& item) const {
+    if (item.kind == ItemKind::Capsule || item.kind == ItemKind::WarpedCapsule) {
         const CapsuleTerm& c = capsules_[item.index];
         Box b;
         b.Extend(c.a);
@@ -252,28 +284,71 @@ Box CompiledField::ItemBox(const Item& item) const {
     return TransformBox(local, affines_[item.affine].worldFromLocal);
 }
 
-FieldSample CompiledField::SampleItem(const Item& item, const Vec3& p) const noexcept {
-    if (item.kind == ItemKind::Capsule) return capsules_[item.index].Sample(p);
-    if (item.affine == 0) return item.node->Sample(p);
+Vec3 CompiledField::LocalPoint(const Item& item, const Vec3& p, WarpedPoint& last) const noexcept {
+    const Vec3& q = SeenPoint(item, p, last);
+    return item.affine == 0 ? q : affines_[item.affine].localFromWorld.Apply(q);
+}
+
+const Vec3& CompiledField::SeenPoint(const Item& item, const Vec3& p,
+                                     WarpedPoint& last) const noexcept {
+    if (item.warp == 0) return p;
+    if (last.warp != item.warp) {
+        const FoldedWarp& w = warps_[item.warp];
+        last = {item.warp, w.warp->Inverse(w.warpFromWorld.Apply(p))};
+    }
+    return last.point;
+}
+
+FieldSample CompiledField::SampleSeen(const Item& item, const Vec3& q) const noexcept {
+    if (item.kind == ItemKind::Capsule || item.kind == ItemKind::WarpedCapsule)
+        return capsules_[item.index].Sample(q);
+    if (item.affine == 0) return item.node->Sample(q);
     const FoldedAffine& f = affines_[item.affine];
     FieldSample s = item.kind == ItemKind::AffineCapsule
-                        ? capsules_[item.index].Sample(f.localFromWorld.Apply(p))
-                        : item.node->Sample(f.localFromWorld.Apply(p));
+                        ? capsules_[item.index].Sample(f.localFromWorld.Apply(q))
+                        : item.node->Sample(f.localFromWorld.Apply(q));
     s.gradient = glm::transpose(f.localFromWorld.linear) * s.gradient;  // chain rule
     return s;
 }
 
-double CompiledField::ValueItem(const Item& item, const Vec3& p) const noexcept {
-    if (item.kind == ItemKind::Capsule) return capsules_[item.index].Value(p);
-    if (item.affine == 0) return item.node->Value(p);
-    const Vec3 local = affines_[item.affine].localFromWorld.Apply(p);
+FieldSample CompiledField::SampleItem(const Item& item, const Vec3& p,
+                                      WarpedPoint& last) const noexcept {
+    if (item.kind == ItemKind::Capsule) return capsules_[item.index].Sample(p);
+    FieldSample s = SampleSeen(item, SeenPoint(item, p, last));
+    if (item.warp != 0 && s.gradient != Vec3(0)) {  // ∇F = Bᵀ J_{W⁻¹}(B p)ᵀ ∇G
+        const FoldedWarp& w = warps_[item.warp];
+        if (!last.hasJacobian) {
+            last.jacobian = w.warp->InverseJacobian(w.warpFromWorld.Apply(p));
+            last.hasJacobian = true;
+        }
+        s.gradient =
+            glm::transpose(w.warpFromWorld.linear) * (glm::transpose(last.jacobian) * s.gradient);
+    }
+    return s;
+}
+
+double CompiledField::ValueSeen(const Item& item, const Vec3& q) const noexcept {
+    if (item.kind == ItemKind::Capsule || item.kind == ItemKind::WarpedCapsule)
+        return capsules_[item.index].Value(q);
+    if (item.affine == 0) return item.node->Value(q);
+    const Vec3 local = affines_[item.affine].localFromWorld.Apply(q);
     if (item.kind == ItemKind::AffineCapsule) return capsules_[item.index].Value(local);
     return item.node->Value(local);
 }
 
-RegionBound CompiledField::BoundItem(const Item& item, const Vec3& a,
-                                     const Vec3& b) const noexcept {
-    if (item.kind == ItemKind::Capsule) return CapsuleBound(capsules_[item.index], a, b);
+double CompiledField::ValueItem(const Item& item, const Vec3& p, WarpedPoint& last) const noexcept {
+    if (item.kind == ItemKind::Capsule) return capsules_[item.index].Value(p);
+    return ValueSeen(item, SeenPoint(item, p, last));
+}
+
+RegionBound CompiledField::BoundSeenAlong(const Item& item, const Vec3& a, const Vec3& b,
+                                          double deviation) const noexcept {
+    if (item.kind == ItemKind::Capsule || item.kind == ItemKind::WarpedCapsule)
+        return CapsuleBound(capsules_[item.index], a, b, deviation);
+    if (deviation > 0) {  // the tube's ball (only under warps)
+        const Ball tube = Ball::Bounding(a, b);
+        return BoundSeenOver(item, Ball{tube.center, tube.radius + deviation});
+    }
     if (item.affine == 0) return item.node->BoundAlong(a, b);
     // Affine maps keep a segment a segment; |∇F| = |Aᵀ ∇G| ≤ ‖A‖₂ |∇G|.
     const FoldedAffine& f = affines_[item.affine];
@@ -285,13 +360,60 @@ RegionBound CompiledField::BoundItem(const Item& item, const Vec3& a,
     return r;
 }
 
+RegionBound CompiledField::BoundSeenOver(const Item& item, const Ball& region) const noexcept {
+    if (item.kind == ItemKind::Capsule || item.kind == ItemKind::WarpedCapsule) {
+        // The distance is 1-Lipschitz: over the ball it is within ρ of the centre's.
+        const CapsuleTerm& c = capsules_[item.index];
+        const double d = c.Distance(region.center);
+        return CapsuleBoundOverDistances(c, std::max(0.0, d - region.radius), d + region.radius);
+    }
+    if (item.affine == 0) return item.node->Bound(region);
+    const FoldedAffine& f = affines_[item.affine];
+    const Ball local{f.localFromWorld.Apply(region.center), region.radius * f.stretch};
+    RegionBound b;
+    if (item.kind == ItemKind::AffineCapsule) {
+        const CapsuleTerm& c = capsules_[item.index];
+        const double d = c.Distance(local.center);
+        b = CapsuleBoundOverDistances(c, std::max(0.0, d - local.radius), d + local.radius);
+    } else {
+        b = item.node->Bound(local);
+    }
+    b.lipschitz *= f.stretch;
+    return b;
+}
+
+RegionBound CompiledField::BoundItemOver(const Item& item, const Ball& region) const noexcept {
+    if (item.warp == 0) return BoundSeenOver(item, region);
+    // The ball through B, then W⁻¹: a ball of radius ρ‖B‖ sup‖J_{W⁻¹}‖ around the centre's image.
+    const FoldedWarp& w = warps_[item.warp];
+    const Ball outer{w.warpFromWorld.Apply(region.center), region.radius * w.stretch};
+    const double stretch = w.warp->InverseStretchBound(outer);
+    RegionBound b =
+        BoundSeenOver(item, Ball{w.warp->Inverse(outer.center), outer.radius * stretch});
+    b.lipschitz *= stretch * w.stretch;
+    return b;
+}
+
+RegionBound CompiledField::BoundItem(const Item& item, const Vec3& a, const Vec3& b,
+                                     const WarpedSegment* warped) const noexcept {
+    if (item.kind == ItemKind::Capsule) return CapsuleBound(capsules_[item.index], a, b);
+    if (item.warp == 0) return BoundSeenAlong(item, a, b, 0);
+    RegionBound r =
+        warped->Bound([&](const Vec3& la, const Vec3& lb,
+                          double deviation) { return BoundSeenAlong(item, la, lb, deviation); },
+                      [&](const Ball& image) { return BoundSeenOver(item, image); });
+    r.lipschitz *= warps_[item.warp].stretch;  // B keeps segments segments
+    return r;
+}
+
 double CompiledField::Value(const Vec3& p, const std::vector<uint32_t>& active) const noexcept {
     double f = 0;
     uint64_t inlined = 0;
+    WarpedPoint last;
     for (uint32_t i : active) {
         const Item& item = items_[i];
         inlined += IsInlined(item);
-        f += ValueItem(item, p);
+        f += ValueItem(item, p, last);
     }
     ThreadEvaluationCounters().fields += inlined;  // the others count themselves
     return f;
@@ -301,10 +423,17 @@ RegionBound CompiledField::BoundAlong(const Vec3& a, const Vec3& b,
                                       const std::vector<uint32_t>& active) const noexcept {
     RegionBound sum;
     uint64_t inlined = 0;
+    uint32_t lastWarp = 0;  // the items below one warp share its image of [a, b]
+    std::optional<WarpedSegment> warped;
     for (uint32_t i : active) {
         const Item& item = items_[i];
         inlined += IsInlined(item);
-        const RegionBound bound = BoundItem(item, a, b);
+        if (item.warp != 0 && item.warp != lastWarp) {
+            const FoldedWarp& w = warps_[item.warp];
+            warped.emplace(*w.warp, w.warpFromWorld.Apply(a), w.warpFromWorld.Apply(b));
+            lastWarp = item.warp;
+        }
+        const RegionBound bound = BoundItem(item, a, b, warped ? &*warped : nullptr);
         sum.value += bound.value;
         sum.lipschitz += bound.lipschitz;
     }
@@ -319,10 +448,11 @@ FieldSample CompiledField::SampleWithShares(const Vec3& p, const std::vector<uin
     Scratch<double> scratch;
     std::vector<double>& values = *scratch;
     uint64_t inlined = 0;
+    WarpedPoint last;
     for (uint32_t i : active) {
         const Item& item = items_[i];
         inlined += IsInlined(item);
-        const FieldSample s = SampleItem(item, p);
+        const FieldSample s = SampleItem(item, p, last);
         sum.value += s.value;
         sum.gradient += s.gradient;
         values.push_back(s.value);
@@ -331,15 +461,14 @@ FieldSample CompiledField::SampleWithShares(const Vec3& p, const std::vector<uin
     if (!rootIsSum_) {  // one item, the root itself: it hands out its own weights
         if (!active.empty()) {
             const Item& item = items_[active[0]];
-            const Vec3 local = item.affine == 0 ? p : affines_[item.affine].localFromWorld.Apply(p);
-            item.node->AccumulateWeights(local, 1.0, weights);
+            item.node->AccumulateWeights(LocalPoint(item, p, last), 1.0, weights);
         }
         return sum;
     }
     // Eq. 3 over the items; a subtree splits its share.
     GiveEq3Shares(values.data(), values.size(), 1.0, [&](size_t k, double share) {
         const Item& item = items_[active[k]];
-        const Vec3 local = item.affine == 0 ? p : affines_[item.affine].localFromWorld.Apply(p);
+        const Vec3 local = LocalPoint(item, p, last);
         if (item.primitive) {
             weights.push_back({item.primitive, share, local});
         } else {
@@ -366,9 +495,10 @@ FieldSample CompiledField::Sample(const Vec3& p) const {
     ActiveAt(p, *scratch);
     FieldSample sum;
     uint64_t inlined = 0;
+    WarpedPoint last;
     for (uint32_t i : active) {
         inlined += IsInlined(items_[i]);
-        const FieldSample s = SampleItem(items_[i], p);
+        const FieldSample s = SampleItem(items_[i], p, last);
         sum.value += s.value;
         sum.gradient += s.gradient;
     }
@@ -404,29 +534,8 @@ RegionBound CompiledField::Bound(const Ball& region) const {
     uint64_t inlined = 0;
     for (uint32_t i : *scratch) {
         const Item& item = items_[i];
-        RegionBound b;
-        if (item.kind == ItemKind::Capsule) {
-            // The distance is 1-Lipschitz: over the ball it is within ρ of the centre's.
-            const CapsuleTerm& c = capsules_[item.index];
-            const double d = c.Distance(region.center);
-            b = CapsuleBoundOverDistances(c, std::max(0.0, d - region.radius), d + region.radius);
-            ++inlined;
-        } else if (item.kind == ItemKind::AffineCapsule) {
-            const FoldedAffine& f = affines_[item.affine];
-            const CapsuleTerm& c = capsules_[item.index];
-            const double d = c.Distance(f.localFromWorld.Apply(region.center)),
-                         rho = region.radius * f.stretch;
-            b = CapsuleBoundOverDistances(c, std::max(0.0, d - rho), d + rho);
-            b.lipschitz *= f.stretch;
-            ++inlined;
-        } else if (item.affine == 0) {
-            b = item.node->Bound(region);
-        } else {
-            const FoldedAffine& f = affines_[item.affine];
-            b = item.node->Bound(
-                Ball{f.localFromWorld.Apply(region.center), region.radius * f.stretch});
-            b.lipschitz *= f.stretch;
-        }
+        inlined += IsInlined(item);
+        const RegionBound b = BoundItemOver(item, region);
         sum.value += b.value;
         sum.lipschitz += b.lipschitz;
     }
@@ -452,6 +561,8 @@ bool RayBall(const Ray& ray, const Vec3& c, double R, double* t0, double* t1) {
 
 bool CompiledField::ClipToSupport(uint32_t i, const Ray& ray, double* t0,
                                   double* t1) const noexcept {
+    if (items_[i].kind == ItemKind::WarpedCapsule)
+        return ClipToWarpedCapsule(items_[i], ray, t0, t1);
     const CapsuleView view = CapsuleOf(i);
     const CapsuleTerm* c = view.term;
     if (!c) return true;
@@ -460,6 +571,43 @@ bool CompiledField::ClipToSupport(uint32_t i, const Ray& ray, double* t0,
         return ClipToCapsule(c, Ray{m.Apply(ray.origin), m.linear * ray.direction}, t0, t1);
     }
     return ClipToCapsule(c, ray, t0, t1);
+}
+
+// The clearance g(t) = dist(W⁻¹(B ray(t)), skeleton) - R moves at most as fast as W⁻¹ carries the
+// ray's point (the distance is 1-Lipschitz), so stepping by g/speed from either end never
+// passes the support: sphere tracing on the clearance, cut short near the surface of the support
+// or after a few steps (what is left is still a valid interval, only wider).
+bool CompiledField::ClipToWarpedCapsule(const Item& item, const Ray& ray, double* t0,
+                                        double* t1) const noexcept {
+    const double lo = *t0, hi = *t1;
+    if (!(lo < hi) || !std::isfinite(lo) || !std::isfinite(hi)) return lo < hi;
+    const FoldedWarp& w = warps_[item.warp];
+    const CapsuleTerm& c = capsules_[item.index];
+    const Vec3 o = w.warpFromWorld.Apply(ray.origin), d = w.warpFromWorld.linear * ray.direction;
+    const Vec3 a = o + lo * d, b = o + hi * d;
+    if (!std::isfinite(w.warp->ChordDeviation(a, b))) return true;  // W⁻¹ jumps (a bend's cut)
+    const double speed = w.warp->InverseStretchAlong(a, b) * glm::length(d);
+    if (!(speed > 0)) return true;
+    const auto clearance = [&](double t) {
+        return c.Distance(w.warp->Inverse(o + t * d)) - c.radius;
+    };
+    constexpr int MaxSteps = 6;
+    const double nearEnough = 0.2 * c.radius;
+    double s = lo, e = hi;
+    for (int k = 0; k < MaxSteps; ++k) {
+        const double g = clearance(s);
+        if (g <= nearEnough) break;
+        s += g / speed;
+        if (!(s < hi)) return false;  // clear all along
+    }
+    for (int k = 0; k < MaxSteps; ++k) {
+        const double g = clearance(e);
+        if (g <= nearEnough) break;
+        e = std::max(s, e - g / speed);
+    }
+    *t0 = s;
+    *t1 = e;
+    return true;
 }
 
 bool CompiledField::ClipToCapsule(const CapsuleTerm* c, const Ray& ray, double* t0,

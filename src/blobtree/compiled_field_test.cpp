@@ -201,6 +201,52 @@ TEST(CompiledField, FoldsSimilaritiesIntoCapsulesAndKeepsOtherMapsBeside) {
     EXPECT_EQ(tree.CapsuleCount(), 0u);
 }
 
+TEST(CompiledField, OpensWarpsIntoItemsSeenThroughThem) {
+    // A twist of a blend (under a transform) opens into its terms: the point and the line as
+    // warped capsules, the non-uniformly scaled point as a primitive seen through the twist; a
+    // twist below the twist stays a term of its own.
+    const Model scene(Blend(
+        Point({3, 0, 0}, 1),
+        Transform({.translate = {0, 1, 0}},
+                  Twist(50, Blend(Point({0.6, 0, 0}, 1), Line({0.4, -1, 0}, {0.4, 1, 0.3}, 0.8),
+                                  Transform({.scale = {1, 2, 1}}, Point({-0.5, 0, 0}, 0.7))))),
+        Twist(30, Twist(30, Point({0.5, -2, 0}, 1)))));
+    const CompiledField field(*scene.model, scene.iso);
+    int capsules = 0, warped = 0, primitives = 0, twists = 0;
+    for (uint32_t i = 0; i < field.ItemCount(); ++i) {
+        capsules += field.Kind(i) == CompiledField::ItemKind::Capsule;
+        warped += field.Kind(i) == CompiledField::ItemKind::WarpedCapsule;
+        primitives += field.Kind(i) == CompiledField::ItemKind::Primitive;
+        twists += field.Kind(i) == CompiledField::ItemKind::Subtree &&
+                  field.ItemNode(i).Kind() == "twist";
+    }
+    EXPECT_EQ(capsules, 1);
+    EXPECT_EQ(warped, 2);
+    EXPECT_EQ(primitives, 1);
+    EXPECT_EQ(twists, 1);
+    // Each item is zero outside its clipped interval along a ray; and the clip does cut: some
+    // rays that cross a warped capsule's box miss its support.
+    test::Rng rng(17);
+    int missed = 0;
+    for (int r = 0; r < 300; ++r) {
+        const Vec3 origin = 8.0 * rng.UnitVector();
+        const Ray ray{origin, glm::normalize(rng.InBox(field.Bounds()) - origin)};
+        for (uint32_t item = 0; item < field.ItemCount(); ++item) {
+            double t0 = 0, t1 = 16;
+            const bool meets = field.ClipToSupport(item, ray, &t0, &t1);
+            missed += !meets && field.Kind(item) == CompiledField::ItemKind::WarpedCapsule;
+            const std::vector<uint32_t> one = {item};
+            for (int k = 0; k <= 800; ++k) {
+                const double t = 16.0 * k / 800;
+                if (meets && t >= t0 && t <= t1) continue;
+                ASSERT_EQ(field.Value(ray.At(t), one), 0)
+                    << "ray " << r << " item " << item << " t " << t << " clip " << t0 << " " << t1;
+            }
+        }
+    }
+    EXPECT_GT(missed, 5);
+}
+
 TEST(CompiledField, SubtreesOverLargeBlendsEvaluateOnlyNearbyTerms) {
     // union(blend of 40 points, blend of 40 points): the union stays a node, its blends become
     // compiled groups. Same field and weights as the tree, and a point evaluates the few

@@ -412,6 +412,33 @@ TEST(Warp, InverseStaysWithinTheChordDeviation) {
     EXPECT_EQ(TwistWarp(0).ChordDeviation({0.3, -1, 0}, {1, 2, 0.5}), 0);
 }
 
+// How fast W⁻¹ carries a point moving along a segment: |J_{W⁻¹}(p) u| ≤ InverseStretchAlong at
+// every sampled p, and that is no more than the stretch over the segment's ball.
+TEST(Warp, InverseStretchAlongBoundsTheJacobianAlongTheSegment) {
+    const TwistWarp twist(50 * Pi / 180);
+    const TaperWarp taper(-0.5, 1, 1.4, 0.5);
+    const BendWarp bend(40 * Pi / 180), bendBack(-30 * Pi / 180);
+    const Warp* warps[] = {&twist, &taper, &bend, &bendBack};
+    test::Rng rng(72);
+    for (const Warp* w : warps) {
+        for (int trial = 0; trial < 2000; ++trial) {
+            const Vec3 a = rng.InBox(Box{Vec3(-2), Vec3(2)});
+            const Vec3 b = a + rng.Uniform(0.01, 2.0) * rng.UnitVector();
+            const Vec3 u = glm::normalize(b - a);
+            const double along = w->InverseStretchAlong(a, b);
+            ASSERT_LE(along, w->InverseStretchBound(Ball::Bounding(a, b)) * (1 + 1e-12))
+                << w->Kind() << " trial " << trial;
+            for (int k = 0; k <= 50; ++k) {
+                const Vec3 p = a + (k / 50.0) * (b - a);
+                ASSERT_LE(glm::length(w->InverseJacobian(p) * u), along * (1 + 1e-12))
+                    << w->Kind() << " trial " << trial << " a " << a << " b " << b;
+            }
+        }
+    }
+    // Across a twist's axis the bound stays near 1, far below the ball's stretch at that range.
+    EXPECT_LT(twist.InverseStretchAlong({-2, 0.1, 0}, {2, 0.1, 0}), 1.0 + 1e-12);
+}
+
 TEST(ControlledBlend, CompleteGraphSumsAndNoEdgesIsAUnion) {
     const auto sum = Controlled({{0, 1}}, Point({-0.5, 0, 0}, 2), Point({0.5, 0, 0}, 2));
     const auto uni = Controlled({}, Point({-0.5, 0, 0}, 2), Point({0.5, 0, 0}, 2));

@@ -27,11 +27,11 @@ void SumBlend::AccumulateWeights(const Vec3& p, double scale,
                                  std::vector<PrimitiveWeight>& out) const {
     // eq. 3 (corrected): shares c_i f_i / Σ c_j f_j, over positive contributions.
     std::vector<SumTerm> terms;
-    ForEachSumTerm(*this, OpenTransforms::Yes, [&](const SumTerm& t) { terms.push_back(t); });
+    ForEachSumTerm(*this, OpenSpaceChanges::Yes, [&](const SumTerm& t) { terms.push_back(t); });
     std::vector<double> v(terms.size());
     std::vector<Vec3> local(terms.size());
     for (size_t i = 0; i < terms.size(); ++i) {
-        local[i] = terms[i].localFromSum.Apply(p);
+        local[i] = terms[i].ToTerm(p);
         v[i] = terms[i].node->Value(local[i]);
     }
     GiveEq3Shares(v.data(), v.size(), scale, [&](size_t i, double share) {

@@ -1,45 +1,64 @@
 #include "blobtex/blobtree/sum_terms.h"
 
+#include "blobtex/blobtree/warp.h"
+
 namespace blobtex {
+
+Vec3 SumTerm::ToTerm(const Vec3& p) const noexcept {
+    return warp ? localFromSum.Apply(warp->Inverse(warpFromSum.Apply(p))) : localFromSum.Apply(p);
+}
 
 namespace {
 
 struct Walk {
-    OpenTransforms open;
+    OpenSpaceChanges open;
     const std::function<void(const SumTerm&)>& visit;
     uint32_t spaces = 0;
     bool openedSum = false;
 
-    void Visit(const Node& n, const Affine& localFromSum, uint32_t space) {
+    // `at` is the term the walk would make of n: its maps and space.
+    void Visit(const Node& n, const SumTerm& at) {
         if (n.Role() == NodeRole::Sum) {
             openedSum = true;
-            n.ForEachChild([&](const Node& c) { Visit(c, localFromSum, space); });
+            n.ForEachChild([&](const Node& c) { Visit(c, at); });
             return;
         }
-        if (open == OpenTransforms::Yes) {
+        if (open == OpenSpaceChanges::Yes) {
+            SumTerm inner = at;
+            bool opened = false;
             if (const Affine* down = n.AffineToChild()) {
-                const Affine composed = Compose(*down, localFromSum);
-                const uint32_t inner = ++spaces;
-                n.ForEachChild([&](const Node& c) { Visit(c, composed, inner); });
+                inner.localFromSum = Compose(*down, at.localFromSum);
+                opened = true;
+            } else if (const Warp* warp = n.WarpToChild(); warp && !at.warp) {
+                inner.warp = warp;
+                inner.warpFromSum = at.localFromSum;
+                inner.localFromSum = Affine{};
+                opened = true;
+            }
+            if (opened) {
+                inner.space = ++spaces;
+                n.ForEachChild([&](const Node& c) { Visit(c, inner); });
                 return;
             }
         }
-        visit({&n, localFromSum, space});
+        SumTerm term = at;
+        term.node = &n;
+        visit(term);
     }
 };
 
 }  // namespace
 
-bool ForEachSumTerm(const Node& n, OpenTransforms open,
+bool ForEachSumTerm(const Node& n, OpenSpaceChanges open,
                     const std::function<void(const SumTerm&)>& visit) {
     Walk walk{open, visit};
-    walk.Visit(n, Affine{}, 0);
+    walk.Visit(n, SumTerm{});
     return walk.openedSum;
 }
 
 size_t SumTermCount(const Node& n) {
     size_t count = 0;
-    ForEachSumTerm(n, OpenTransforms::Yes, [&](const SumTerm&) { ++count; });
+    ForEachSumTerm(n, OpenSpaceChanges::Yes, [&](const SumTerm&) { ++count; });
     return count;
 }
 

@@ -7,14 +7,17 @@
 namespace blobtex {
 
 namespace {
+// √(x² + y²): glibc's hypot guards against overflow at many times the cost of a square root,
+// and these are scene coordinates (an overflow gives ∞, a bound that still holds).
+double Norm2(double x, double y) { return std::sqrt(x * x + y * y); }
 // The largest distance from the y axis over a ball.
-double MaxAxisDistance(const Ball& b) { return std::hypot(b.center.x, b.center.z) + b.radius; }
+double MaxAxisDistance(const Ball& b) { return Norm2(b.center.x, b.center.z) + b.radius; }
 // The largest |x| and |z| over a box, as a symmetric xz box.
 double MaxRadial(const Box& b) {
     double r = 0;
     for (int i = 0; i < 8; ++i) {
         const Vec3 c = b.Corner(i);
-        r = std::max(r, std::hypot(c.x, c.z));
+        r = std::max(r, Norm2(c.x, c.z));
     }
     return r;
 }
@@ -22,7 +25,13 @@ double MaxRadial(const Box& b) {
 constexpr double MaxStretch = 1e9;
 // The largest distance from the y axis along a segment (at an end: the distance is convex).
 double MaxAxisDistance(const Vec3& a, const Vec3& b) {
-    return std::max(std::hypot(a.x, a.z), std::hypot(b.x, b.z));
+    return std::max(Norm2(a.x, a.z), Norm2(b.x, b.z));
+}
+// |J u| for a warp about the y axis whose J u has the y component u_y and an xz component of
+// length at most xzGain |u_xz| + yGain |u_y|.
+double AxialStretch(const Vec3& u, double xzGain, double yGain) {
+    const double xz = xzGain * Norm2(u.x, u.z) + yGain * std::abs(u.y);
+    return std::sqrt(u.y * u.y + xz * xz);
 }
 }  // namespace
 
@@ -41,6 +50,13 @@ Mat3 TwistWarp::InverseJacobian(const Vec3& p) const noexcept {
 
 double TwistWarp::InverseStretchBound(const Ball& region) const noexcept {
     return 1 + std::abs(k_) * MaxAxisDistance(region);
+}
+
+// J u = (R(-k y) u_xz + k u_y v, u_y) with |v| = ρ, the distance from the axis.
+double TwistWarp::InverseStretchAlong(const Vec3& a, const Vec3& b) const noexcept {
+    const double length = glm::length(b - a);
+    if (!(length > 0)) return InverseStretchBound(Ball{a, 0});
+    return AxialStretch((b - a) / length, 1, std::abs(k_) * MaxAxisDistance(a, b));
 }
 
 // f(t) = R(-k y(t)) p(t): |f''| ≤ 2|k| |D_y| |D_xz| + k² D_y² ρ ≤ |D|² (|k| + k² ρ).
@@ -82,6 +98,18 @@ double TaperWarp::InverseStretchBound(const Ball& region) const noexcept {
     return std::max(1.0, 1 / sMin) + slope * MaxAxisDistance(region) / (sMin * sMin);
 }
 
+// J u = (h u_x + x h' u_y, u_y, h u_z + z h' u_y) with h = 1/s: s is monotone in y, so its
+// least value on the segment is at an end, and h' = -σ/s² only where the segment is inside
+// the taper's range.
+double TaperWarp::InverseStretchAlong(const Vec3& a, const Vec3& b) const noexcept {
+    const double length = glm::length(b - a);
+    if (!(length > 0)) return InverseStretchBound(Ball{a, 0});
+    const double sMin = std::min(Scale(a.y), Scale(b.y));
+    const double yLo = std::min(a.y, b.y), yHi = std::max(a.y, b.y);
+    const double slope = (yHi <= y0_ || yLo >= y1_) ? 0.0 : std::abs(s1_ - s0_) / (y1_ - y0_);
+    return AxialStretch((b - a) / length, 1 / sMin, slope * MaxAxisDistance(a, b) / (sMin * sMin));
+}
+
 // f = (x h(y), y, z h(y)) with h = 1/s: where s is linear (slope σ), h' = -σ/s², h'' = 2σ²/s³
 // and |f''| ≤ 2|D_xz||D_y||h'| + ρ D_y² h'' ≤ |D|² (|σ|/s² + 2σ²ρ/s³); at y = from and y = to, h'
 // jumps by up to |σ|/s², so f' by up to ρ |D_y| |σ|/s².
@@ -110,7 +138,7 @@ Box TaperWarp::ForwardBox(const Box& local) const {
 Vec3 BendWarp::Inverse(const Vec3& pWorld) const noexcept {
     const Vec3 p = Mirrored(pWorld);
     const double dx = 1 / k_ - p.x;
-    const double rho = std::hypot(dx, p.y);
+    const double rho = Norm2(dx, p.y);
     const double theta = std::atan2(p.y, dx);
     return Mirrored(Vec3(1 / k_ - rho, theta / k_, p.z));
 }
@@ -133,9 +161,29 @@ Mat3 BendWarp::InverseJacobian(const Vec3& pWorld) const noexcept {
 double BendWarp::InverseStretchBound(const Ball& region) const noexcept {
     // The rows of J are orthogonal with norms 1, 1/(kρ), 1.
     const Vec3 c = Mirrored(region.center);
-    const double rhoMin = std::hypot(1 / k_ - c.x, c.y) - region.radius;
+    const double rhoMin = Norm2(1 / k_ - c.x, c.y) - region.radius;
     if (rhoMin * k_ * MaxStretch <= 1) return MaxStretch;
     return std::max(1.0, 1 / (k_ * rhoMin));
+}
+
+// The least distance from the bend's centre (1/k, 0) to the segment, in the xy plane of the
+// unmirrored warp.
+double BendWarp::LeastCentreDistance(const Vec3& a, const Vec3& b) const noexcept {
+    const double cx = 1 / k_ - a.x, cy = -a.y, dx = b.x - a.x, dy = b.y - a.y;
+    const double dd = dx * dx + dy * dy;
+    const double s = dd > 0 ? std::clamp((cx * dx + cy * dy) / dd, 0.0, 1.0) : 0.0;
+    return Norm2(cx - s * dx, cy - s * dy);
+}
+
+// J's rows are -e_ρ, e_θ/(kρ) and e_z: |J u|² ≤ u_z² + |u_xy|² max(1, 1/(kρ))².
+double BendWarp::InverseStretchAlong(const Vec3& aWorld, const Vec3& bWorld) const noexcept {
+    const double length = glm::length(bWorld - aWorld);
+    if (!(length > 0)) return InverseStretchBound(Ball{aWorld, 0});
+    const double rho = LeastCentreDistance(Mirrored(aWorld), Mirrored(bWorld));
+    if (!(rho * k_ * MaxStretch > 1)) return MaxStretch;
+    const Vec3 u = (bWorld - aWorld) / length;
+    const double xy = Norm2(u.x, u.y) * std::max(1.0, 1 / (k_ * rho));
+    return std::sqrt(u.z * u.z + xy * xy);
 }
 
 // f = (1/k - ρ, θ/k, z) in polar coordinates (ρ, θ) about the centre (1/k, 0): the Hessians of
@@ -148,11 +196,7 @@ double BendWarp::ChordDeviation(const Vec3& aWorld, const Vec3& bWorld) const no
         const double s = a.y / (a.y - b.y);  // where the segment meets y = 0 (if it does)
         if (!(std::abs(a.y - b.y) > 0) || a.x + s * (b.x - a.x) >= 1 / k_) return infinity;
     }
-    // The least distance from the centre to the segment, in the xy plane.
-    const double cx = 1 / k_ - a.x, cy = -a.y, dx = b.x - a.x, dy = b.y - a.y;
-    const double dd = dx * dx + dy * dy;
-    const double s = dd > 0 ? std::clamp((cx * dx + cy * dy) / dd, 0.0, 1.0) : 0.0;
-    const double rho = std::hypot(cx - s * dx, cy - s * dy);
+    const double rho = LeastCentreDistance(a, b);
     if (!(rho * k_ * MaxStretch > 1)) return infinity;
     return LengthSquared(bWorld - aWorld) * (1 / rho + 1 / (k_ * rho * rho)) / 8;
 }
@@ -192,29 +236,34 @@ RegionBound WarpNode::Bound(const Ball& region) const noexcept {
     return r;
 }
 
-// W⁻¹ carries the segment to a curve within δ (ChordDeviation) of the chord between its ends'
-// images, so the child's bound over the chord's ball grown by δ holds along it — a smaller ball
-// than the image of the segment's ball, radius ρ·‖J_{W⁻¹}‖ — and where W⁻¹ is linear along the
-// segment (δ = 0: a taper beyond its range, a twist of rate 0) the child's own segment bound
-// does. Along the segment |dF/dt| ≤ L ‖J_{W⁻¹}‖ |b - a|. (Widening the chord's segment bound by
-// L·δ instead saved more steps but cost a second child bound each: slower on the node
+WarpedSegment::WarpedSegment(const Warp& warp, const Vec3& a, const Vec3& b) noexcept
+    : from(warp.Inverse(a)),
+      to(warp.Inverse(b)),
+      deviation(warp.ChordDeviation(a, b)),
+      stretchAlong(warp.InverseStretchAlong(a, b)) {
+    const Ball segment = Ball::Bounding(a, b);
+    const double tubeRadius = 0.5 * glm::length(to - from) + deviation;  // ∞ for δ = ∞
+    // Every warp stretches by at least 1 somewhere in a ball: no need to ask when the tube's
+    // ball is no wider than the segment's.
+    if (tubeRadius <= segment.radius) return;
+    const double imageRadius = segment.radius * warp.InverseStretchBound(segment);
+    overTube = tubeRadius <= imageRadius;
+    if (!overTube) image = Ball{warp.Inverse(segment.center), imageRadius};
+}
+
+// The child's segment bound where W⁻¹ is linear along the segment (δ = 0: a taper beyond its
+// range, a twist of rate 0), else its bound over the tube's ball. (Widening the chord's segment
+// bound by L·δ instead saved more steps but cost a second child bound each: slower on the node
 // benchmark's twist and bend.)
 RegionBound WarpNode::BoundAlong(const Vec3& a, const Vec3& b) const noexcept {
-    const double deviation = warp_->ChordDeviation(a, b);
-    const Ball ball = Ball::Bounding(a, b);
-    const double stretch = warp_->InverseStretchBound(ball);
-    const Vec3 la = warp_->Inverse(a), lb = warp_->Inverse(b);
-    RegionBound r;
-    if (deviation == 0) {
-        r = child_->BoundAlong(la, lb);
-    } else {
-        const Ball tube = Ball::Bounding(la, lb);
-        const double radius = tube.radius + deviation;
-        if (!(radius < ball.radius * stretch)) return Bound(ball);
-        r = child_->Bound(Ball{tube.center, radius});
-    }
-    r.lipschitz *= stretch;
-    return r;
+    return WarpedSegment(*warp_, a, b)
+        .Bound(
+            [&](const Vec3& la, const Vec3& lb, double deviation) {
+                if (deviation == 0) return child_->BoundAlong(la, lb);
+                const Ball tube = Ball::Bounding(la, lb);
+                return child_->Bound(Ball{tube.center, tube.radius + deviation});
+            },
+            [&](const Ball& image) { return child_->Bound(image); });
 }
 
 // The warp nodes' keys: the warp's own, then the child.

@@ -103,7 +103,7 @@ std::string ExportPovRay(const Scene& scene, int width, int height,
             << Pov(Vec3(l.color.x, l.color.y, -l.color.z)) << " }\n";
     if (scene.iso != 0.5) throw Error("POV-Ray export: the equivalence needs iso 0.5");
     out << "blob {\n  threshold 0.5625\n";
-    ForEachSumTerm(*scene.model, OpenTransforms::No,
+    ForEachSumTerm(*scene.model, OpenSpaceChanges::No,
                    [&](const SumTerm& t) { Component(*t.node, imageFiles, scene.iso, out); });
     out << "  " << Finish << "\n}\n";
     return out.str();

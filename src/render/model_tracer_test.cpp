@@ -159,7 +159,16 @@ INSTANTIATE_TEST_SUITE_P(
         "radius: 0.2}}}\n"
         "    - taper: {from: -1, to: 1, scale_from: 2, scale_to: 0.3, child: {blend: [{line: "
         "{from: [0.3, -1.5, 0.8], to: [0.3, 1.5, 0.8], radius: 0.2}}, {point: {center: [0, 0, "
-        "-0.8], radius: 0.6}}]}}"));
+        "-0.8], radius: 0.6}}]}}",
+        // Warped blends: their terms are items of the part's sum, clipped to their warped
+        // supports by marching; a thin line among them, and a bend bent past its cut.
+        "model:\n  union:\n    - twist:\n        rate: 70\n        child: {blend: [{line: "
+        "{from: [0.7, -1.5, 0], to: [0.7, 1.5, 0.2], radius: 0.2}}, {point: {center: [-0.5, "
+        "0.3, 0.2], radius: 1.2}}, {line: {from: [0, -1, -0.6], to: [0, 1, -0.6], radius: "
+        "0.9}}]}\n    - point: {center: [0, 2.2, 0], radius: 1.2}",
+        "model:\n  union:\n    - bend:\n        rate: 80\n        child: {blend: [{line: "
+        "{from: [-0.3, -3, 0], to: [-0.3, 3, 0], radius: 0.5}}, {point: {center: [0.4, 0, 0], "
+        "radius: 1}}]}\n    - point: {center: [2.5, 0, 0], radius: 1.2}"));
 
 // Points and lines under maps that are not similarities keep their polynomial form along rays,
 // in their own space: the exact spans find the dense-sampled first hit, and each item's clipped

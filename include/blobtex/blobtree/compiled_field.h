@@ -10,9 +10,14 @@
 //   one contiguous array, and evaluated inline: no virtual call, no allocation;
 // - any other primitive is a *primitive item* evaluated through its own skeleton, with the
 //   folded affine map applied to the query point (and the chain rule to the gradient);
-// - a node the flat form cannot express (CSG, Ricci, warps, controlled blends) is a *subtree
-//   item*: the node rebuilt over compiled children, its blends of 8 or more terms each a
-//   CompiledSum (a compiled field of its own), the rest referenced from the tree.
+// - a node the flat form cannot express (CSG, Ricci, controlled blends) is a *subtree item*:
+//   the node rebuilt over compiled children, its blends of 8 or more terms each a CompiledSum
+//   (a compiled field of its own), the rest referenced from the tree.
+// Warps are opened too (one on each path, the sum terms' rule): the items below one are seen
+// through it — their maps start in the warp's child space — and each keeps its own support box
+// (the warp of its box) and its own bounds along rays (its exact distance range along the
+// chord of the ray's image, widened by the chord's deviation), so a warped blend is traced like
+// a plain one, item by item; a point or line blob below it is a *warped capsule*, inline.
 // A BVH over the items' support boxes gives, for a ray or a point, the few items that can be
 // non-zero there; items whose field can be non-zero outside their box (intersection,
 // difference) are always active.
@@ -36,6 +41,8 @@
 
 namespace blobtex {
 
+struct WarpedSegment;
+
 enum class FieldEvaluator { Compiled, Tree };
 
 class CompiledField {
@@ -46,7 +53,8 @@ class CompiledField {
     // Capsule: a point or line blob in world space. AffineCapsule: one seen through an affine
     // map that is not a similarity (a non-uniform scale, a shear), kept in its own space with
     // the map, so that it still has a polynomial form along rays and an exact support.
-    enum class ItemKind : uint8_t { Capsule, AffineCapsule, Primitive, Subtree };
+    // WarpedCapsule: one below a warp, in the warp's child space.
+    enum class ItemKind : uint8_t { Capsule, AffineCapsule, WarpedCapsule, Primitive, Subtree };
 
     using CapsuleTerm = blobtex::CapsuleTerm;  // a point or line blob in world space
 
@@ -110,14 +118,17 @@ class CompiledField {
     bool VanishesOutsideBounds() const { return alwaysActive_.empty(); }
 
     // The ray's parameter interval inside item i's support, tightened from its box to the
-    // exact sphere or capsule for capsule terms; false if the ray misses it.
+    // exact sphere or capsule for capsule terms (and to a safe sub-interval for warped ones);
+    // false if the ray misses it.
     bool ClipToSupport(uint32_t i, const Ray& ray, double* t0, double* t1) const noexcept;
 
   private:
     struct Item {
         ItemKind kind = ItemKind::Subtree;
-        uint32_t index = 0;   // into capsules_ for capsule terms
-        uint32_t affine = 0;  // into affines_: world to the node's own space (0: identity)
+        uint32_t index = 0;  // into capsules_ for capsule terms
+        uint32_t warp = 0;   // into warps_: the warp the item is seen through (0: none)
+        // Into affines_: from world (or the warp's child space) to the node's own (0: identity).
+        uint32_t affine = 0;
         const Node* node = nullptr;
         const Primitive* primitive = nullptr;  // the node, when it is a primitive
     };
@@ -126,24 +137,57 @@ class CompiledField {
         double stretch = 1;     // ‖linear part of localFromWorld‖₂
         double similarity = 1;  // its uniform scale when it is a similarity, else 0
     };
+    // p ↦ W⁻¹(warpFromWorld p): the space the items below a warp start from.
+    struct FoldedWarp {
+        const Warp* warp = nullptr;
+        Affine warpFromWorld, worldFromWarp;
+        double stretch = 1;  // ‖linear part of warpFromWorld‖₂
+    };
+    // The last warp a loop over items mapped a point through, kept for the next item below it.
+    struct WarpedPoint {
+        uint32_t warp = 0;
+        Vec3 point{0};
+        bool hasJacobian = false;
+        Mat3 jacobian{1.0};  // of W⁻¹ at warpFromWorld p
+    };
     // Capsule terms, in world space or their own, are evaluated inline (counted here, not by a
     // primitive), and their index is into capsules_.
     static bool IsInlined(const Item& item) {
-        return item.kind == ItemKind::Capsule || item.kind == ItemKind::AffineCapsule;
+        return item.kind == ItemKind::Capsule || item.kind == ItemKind::AffineCapsule ||
+               item.kind == ItemKind::WarpedCapsule;
     }
     // The ray's interval inside a capsule term's support, intersected into [t0, t1].
     static bool ClipToCapsule(const CapsuleTerm* c, const Ray& ray, double* t0,
                               double* t1) noexcept;
+    // The same for a warped capsule: a sub-interval of [t0, t1] outside which it is zero.
+    bool ClipToWarpedCapsule(const Item& item, const Ray& ray, double* t0,
+                             double* t1) const noexcept;
     void Flatten(const Node& root);
     void Reorder(const std::vector<uint32_t>& order);
     // A copy of a subtree whose large sums are compiled groups (CompiledSum), or null when it
     // has none: the item then evaluates the tree itself.
     std::unique_ptr<Node> CompileSubtree(const Node& n) const;
-    void AddItem(const Node& n, uint32_t affine);
-    FieldSample SampleItem(const Item& item, const Vec3& p) const noexcept;
-    double ValueItem(const Item& item, const Vec3& p) const noexcept;
-    RegionBound BoundItem(const Item& item, const Vec3& a, const Vec3& b) const noexcept;
+    uint32_t WarpIndex(const Warp& warp, const Affine& warpFromWorld);
+    void AddItem(const Node& n, uint32_t affine, uint32_t warp);
+    // The point the item's own map starts from: p itself, or its image through the item's warp.
+    const Vec3& SeenPoint(const Item& item, const Vec3& p, WarpedPoint& last) const noexcept;
+    // The point in the item's own space (its node's).
+    Vec3 LocalPoint(const Item& item, const Vec3& p, WarpedPoint& last) const noexcept;
+    FieldSample SampleItem(const Item& item, const Vec3& p, WarpedPoint& last) const noexcept;
+    double ValueItem(const Item& item, const Vec3& p, WarpedPoint& last) const noexcept;
+    // The item's own map and field from the space it is seen in (world or the warp's child).
+    FieldSample SampleSeen(const Item& item, const Vec3& q) const noexcept;
+    double ValueSeen(const Item& item, const Vec3& q) const noexcept;
+    // `warped`: [a, b] through the item's warp, when it has one.
+    RegionBound BoundItem(const Item& item, const Vec3& a, const Vec3& b,
+                          const WarpedSegment* warped) const noexcept;
+    // In the space the item is seen in: along [a, b], within `deviation` of it, over a ball.
+    RegionBound BoundSeenAlong(const Item& item, const Vec3& a, const Vec3& b,
+                               double deviation) const noexcept;
+    RegionBound BoundSeenOver(const Item& item, const Ball& region) const noexcept;
+    RegionBound BoundItemOver(const Item& item, const Ball& region) const noexcept;
     Box ItemBox(const Item& item) const;
+    Box SeenBox(const Item& item) const;
 
     double iso_;
     FieldEvaluator evaluator_;
@@ -152,6 +196,7 @@ class CompiledField {
     std::vector<CapsuleTerm> capsules_;
     std::vector<std::unique_ptr<Node>> subtrees_;  // the compiled copies items point to
     std::vector<FoldedAffine> affines_;
+    std::vector<FoldedWarp> warps_;
     std::vector<uint32_t> alwaysActive_;
     Bvh bvh_;
     Box bounds_;

@@ -18,6 +18,7 @@
 namespace blobtex {
 
 class Primitive;
+class Warp;
 
 struct FieldSample {
     double value = 0;
@@ -68,6 +69,8 @@ class Node {
         return g;
     }
     virtual const Affine* AffineToChild() const noexcept { return nullptr; }
+    // That map when it is a warp (twist, taper, bend).
+    virtual const Warp* WarpToChild() const noexcept { return nullptr; }
     // For a blend whose field is the power sum (Σ max(F_i, 0)^n)^(1/n) of its children (Ricci):
     // n. The tracer solves such blends of point and line children exactly.
     virtual std::optional<double> PowerSumExponent() const noexcept { return std::nullopt; }
@@ -83,8 +86,10 @@ class Node {
     // Over the ball: an interval containing F, and a bound of |∇F| (so |F(x) - F(y)| ≤ L |x - y|
     // for x, y in it), together: they share the distance queries.
     virtual RegionBound Bound(const Ball& region) const noexcept = 0;
-    // Both bounds along the segment [a, b] (the ray marcher's question); primitives answer it
-    // from exact distance ranges, tighter than the segment's ball.
+    // Both bounds along the segment [a, b] (the ray marcher's question): F's range on it, and a
+    // bound of |dF/ds| along it (s arc length), which |∇F| over it is one of. Primitives answer
+    // from exact distance ranges, tighter than the segment's ball; warps from how fast they move
+    // a point along the segment, not their largest stretch.
     virtual RegionBound BoundAlong(const Vec3& a, const Vec3& b) const noexcept {
         return Bound(Ball::Bounding(a, b));
     }

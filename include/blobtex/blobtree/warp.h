@@ -21,6 +21,10 @@ class Warp {
     virtual Mat3 InverseJacobian(const Vec3& p) const noexcept = 0;
     // An upper bound of ‖J_{W⁻¹}‖₂ over the ball.
     virtual double InverseStretchBound(const Ball& region) const noexcept = 0;
+    // An upper bound of |J_{W⁻¹}(p) u| over p on the segment [a, b], u its unit direction: how
+    // fast W⁻¹ carries a point moving along the segment (at most InverseStretchBound of any
+    // ball around it, and much less for a ray across a twist's axis than along it).
+    virtual double InverseStretchAlong(const Vec3& a, const Vec3& b) const noexcept = 0;
     // How far W⁻¹ along the segment [a, b] strays from the chord W⁻¹(a) → W⁻¹(b), at equal
     // parameters: an upper bound from the second derivative (linear interpolation errs by at
     // most max|f''|/8) and the derivative's jumps (|Δf'|/4 each); +∞ where no chord stands for
@@ -28,6 +32,30 @@ class Warp {
     virtual double ChordDeviation(const Vec3& a, const Vec3& b) const noexcept = 0;
     // A box containing W(local).
     virtual Box ForwardBox(const Box& local) const = 0;
+};
+
+// How W⁻¹ carries the segment [a, b] (in the warp's outer space), for bounds of G∘W⁻¹ along it
+// from bounds of G in the child's space. The segment's image is a curve within δ =
+// ChordDeviation of the chord between the images of a and b, so a bound of G over the points
+// within δ of that chord holds along it; where no chord stands for the curve (δ = ∞), or the
+// tube's ball would be wider than the image of the segment's ball (radius ρ·sup‖J_{W⁻¹}‖), a
+// bound over that image does. Along the segment |dF/ds| ≤ L_G · InverseStretchAlong.
+struct WarpedSegment {
+    Vec3 from{0}, to{0};  // the chord: the images of a and b
+    double deviation = 0;
+    bool overTube = true;  // else over `image`
+    Ball image;
+    double stretchAlong = 1;
+
+    WarpedSegment(const Warp& warp, const Vec3& a, const Vec3& b) noexcept;
+    // `tube(from, to, δ)` bounds G within δ of the chord (δ = 0: along the chord itself),
+    // `ball(image)` over a ball.
+    template <class TubeBound, class BallBound>
+    RegionBound Bound(const TubeBound& tube, const BallBound& ball) const noexcept {
+        RegionBound r = overTube ? tube(from, to, deviation) : ball(image);
+        r.lipschitz *= stretchAlong;
+        return r;
+    }
 };
 
 // Twist: rotates each slice y = const about the y axis by rate·y radians.
@@ -39,6 +67,7 @@ class TwistWarp final : public Warp {
     Vec3 Inverse(const Vec3& p) const noexcept override;
     Mat3 InverseJacobian(const Vec3& p) const noexcept override;
     double InverseStretchBound(const Ball& region) const noexcept override;
+    double InverseStretchAlong(const Vec3& a, const Vec3& b) const noexcept override;
     double ChordDeviation(const Vec3& a, const Vec3& b) const noexcept override;
     Box ForwardBox(const Box& local) const override;
 
@@ -57,6 +86,7 @@ class TaperWarp final : public Warp {
     Vec3 Inverse(const Vec3& p) const noexcept override;
     Mat3 InverseJacobian(const Vec3& p) const noexcept override;
     double InverseStretchBound(const Ball& region) const noexcept override;
+    double InverseStretchAlong(const Vec3& a, const Vec3& b) const noexcept override;
     double ChordDeviation(const Vec3& a, const Vec3& b) const noexcept override;
     Box ForwardBox(const Box& local) const override;
 
@@ -78,11 +108,13 @@ class BendWarp final : public Warp {
     Vec3 Inverse(const Vec3& p) const noexcept override;
     Mat3 InverseJacobian(const Vec3& p) const noexcept override;
     double InverseStretchBound(const Ball& region) const noexcept override;
+    double InverseStretchAlong(const Vec3& a, const Vec3& b) const noexcept override;
     double ChordDeviation(const Vec3& a, const Vec3& b) const noexcept override;
     Box ForwardBox(const Box& local) const override;
 
   private:
     Vec3 Mirrored(const Vec3& p) const noexcept { return mirror_ ? Vec3(-p.x, p.y, p.z) : p; }
+    double LeastCentreDistance(const Vec3& a, const Vec3& b) const noexcept;
     double k_;
     bool mirror_;
 };
@@ -94,6 +126,7 @@ class WarpNode final : public Node {
           warp_(std::move(warp)),
           child_(std::move(child)) {}
     Vec3 ToChild(const Vec3& p) const noexcept override { return warp_->Inverse(p); }
+    const Warp* WarpToChild() const noexcept override { return warp_.get(); }
     Vec3 GradientFromChild(const Vec3& p, const Vec3& g) const noexcept override {
         return glm::transpose(warp_->InverseJacobian(p)) * g;
     }
