@@ -90,13 +90,38 @@ RegionBound CapsuleBoundOverDistances(const CompiledField::CapsuleTerm& c, doubl
     return out;
 }
 
-// Over the points within `deviation` of [a, b] (on it for 0): the distance moves by at most that.
+// The least of d0 + s·u - 4δ·u(1 - u) over u in [0, 1]: the distance along a chord from its
+// end (d0, slope s there: a lower bound, the distance being convex) less the most a curve within
+// 4δ·u(1 - u) of the chord can come closer.
+double LeastNearChordEnd(double d0, double s, double deviation) noexcept {
+    const double u = (4 * deviation - s) / (8 * deviation);
+    if (!(u > 0)) return d0;
+    if (u >= 1) return d0 + s;
+    return d0 - (4 * deviation - s) * (4 * deviation - s) / (16 * deviation);
+}
+
+// Over a curve from a to b within 4δ·u(1 - u) of [a, b] at parameter u (on it for δ = 0): the
+// distance is within δ of the segment's range, and near each end within the profile of its
+// tangent there — a ray leaving a surface is not held back by the deviation it has not yet
+// made.
 RegionBound CapsuleBound(const CompiledField::CapsuleTerm& c, const Vec3& a, const Vec3& b,
                          double deviation = 0) noexcept {
-    const double dLo = detail::SegmentSegmentDistance(a, b, c.a, c.a + c.ab) - deviation;
+    double dLo = detail::SegmentSegmentDistance(a, b, c.a, c.a + c.ab) - deviation;
     if (dLo >= c.radius) return {Interval(0), 0};
+    const SkeletonQuery qa = c.Closest(a), qb = c.Closest(b);
+    if (deviation > 0) {
+        if (qa.distance > 0)
+            dLo = std::max(
+                dLo, LeastNearChordEnd(qa.distance, glm::dot(b - a, a - qa.closest) / qa.distance,
+                                       deviation));
+        if (qb.distance > 0)
+            dLo = std::max(
+                dLo, LeastNearChordEnd(qb.distance, glm::dot(a - b, b - qb.closest) / qb.distance,
+                                       deviation));
+        if (dLo >= c.radius) return {Interval(0), 0};
+    }
     return CapsuleBoundOverDistances(c, std::max(0.0, dLo),
-                                     std::max(c.Distance(a), c.Distance(b)) + deviation);
+                                     std::max(qa.distance, qb.distance) + deviation);
 }
 
 }  // namespace

@@ -378,9 +378,9 @@ TEST(WarpNode, BendOfALineIsAnArcOfATorus) {
     }
 }
 
-// A warp's inverse along a segment stays within ChordDeviation of the chord between its ends'
-// images, at equal parameters: dense sampling over random segments, including tapers across
-// their kinks and bends near their centre line.
+// A warp's inverse along a segment stays within ChordDeviation δ of the chord between its ends'
+// images, at equal parameters — within 4δ·u(1 - u) at parameter u: dense sampling over random
+// segments, including tapers across their kinks and bends near their centre line.
 TEST(Warp, InverseStaysWithinTheChordDeviation) {
     const TwistWarp twist(50 * Pi / 180);
     const TaperWarp taper(-0.5, 1, 1.4, 0.5);
@@ -396,14 +396,12 @@ TEST(Warp, InverseStaysWithinTheChordDeviation) {
             if (!std::isfinite(deviation)) continue;
             ++bounded;
             const Vec3 la = w->Inverse(a), lb = w->Inverse(b);
-            double worst = 0;
             for (int k = 0; k <= 200; ++k) {
                 const double t = k / 200.0;
-                worst = std::max(worst,
-                                 glm::length(w->Inverse(a + t * (b - a)) - (la + t * (lb - la))));
+                const double off = glm::length(w->Inverse(a + t * (b - a)) - (la + t * (lb - la)));
+                ASSERT_LE(off, 4 * deviation * t * (1 - t) * (1 + 1e-9) + 1e-12)
+                    << w->Kind() << " trial " << trial << " a " << a << " b " << b << " t " << t;
             }
-            ASSERT_LE(worst, deviation * (1 + 1e-9) + 1e-12)
-                << w->Kind() << " trial " << trial << " a " << a << " b " << b;
         }
         EXPECT_GT(bounded, 1000) << w->Kind();
     }

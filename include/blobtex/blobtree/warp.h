@@ -26,9 +26,11 @@ class Warp {
     // ball around it, and much less for a ray across a twist's axis than along it).
     virtual double InverseStretchAlong(const Vec3& a, const Vec3& b) const noexcept = 0;
     // How far W⁻¹ along the segment [a, b] strays from the chord W⁻¹(a) → W⁻¹(b), at equal
-    // parameters: an upper bound from the second derivative (linear interpolation errs by at
+    // parameters: an upper bound δ from the second derivative (linear interpolation errs by at
     // most max|f''|/8) and the derivative's jumps (|Δf'|/4 each); +∞ where no chord stands for
-    // the segment (the bend's cut).
+    // the segment (the bend's cut). Both errors vanish at the ends: at parameter u the curve is
+    // within 4δ·u(1 - u) of the chord (max|f''| u(1 - u)/2, and |Δf'| min(u(1 - u_k), u_k(1 - u))
+    // for a jump at u_k).
     virtual double ChordDeviation(const Vec3& a, const Vec3& b) const noexcept = 0;
     // A box containing W(local).
     virtual Box ForwardBox(const Box& local) const = 0;
