@@ -45,6 +45,48 @@ class Scratch {
     std::vector<T>* list_;
 };
 
+// The poly-lines met in a loop over items: each keeps what its segments gave so far, merged
+// (the largest value, or the least for a negative strength). Allocated only when one is met.
+template <class T>
+class PieceMerge {
+  public:
+    struct Entry {
+        uint32_t group;
+        T kept;
+        size_t term;  // the position in the active list of the segment that gave `kept`
+    };
+    template <class Merge>
+    void Add(uint32_t group, const T& x, size_t term, const Merge& merge) {
+        if (!list_) list_.emplace();
+        for (Entry& e : **list_) {
+            if (e.group == group) {
+                merge(e, x, term);
+                return;
+            }
+        }
+        (**list_).push_back({group, x, term});
+    }
+    template <class Visit>
+    void ForEach(const Visit& visit) {
+        if (list_)
+            for (const Entry& e : **list_) visit(e);
+    }
+
+  private:
+    std::optional<Scratch<Entry>> list_;
+};
+
+// Whether a poly-line's segments are better items of their own than the poly-line one item
+// with its own BVH: each point is inside about 2R/ℓ segments' supports (ℓ their mean length),
+// all evaluated at each step, and each cuts the ray's spans. Measured on helices of 25 to 200
+// vertices: split, 2.5× faster at 2R/ℓ = 1, 1.5× at 2, even at 4, 2× slower at 9.
+bool WorthSplitting(const std::vector<CapsuleForm>& pieces) {
+    if (pieces.size() < 2) return false;
+    double length = 0;
+    for (const CapsuleForm& p : pieces) length += glm::length(p.to - p.from);
+    return 2 * pieces[0].radius * static_cast<double>(pieces.size()) <= 6 * length;
+}
+
 // A sum below a node the flat form cannot express is compiled into a group of its own once it
 // has this many terms (below that, its plain loop is as fast as a BVH query).
 constexpr size_t GroupThreshold = 8;
@@ -130,6 +172,7 @@ CompiledField::CompiledField(const Node& root, double iso, FieldEvaluator evalua
     : iso_(iso), evaluator_(evaluator) {
     affines_.push_back({});  // index 0: the identity
     warps_.push_back({});    // index 0: no warp
+    groups_.push_back({});   // index 0: no group
     Flatten(root);
     std::vector<Box> boxes;
     boxes.reserve(items_.size());
@@ -163,20 +206,28 @@ CompiledField::CompiledField(const Node& root, double iso, FieldEvaluator evalua
     }
     const Vec3 all = bounds_.IsEmpty() ? Vec3(0) : bounds_.Center();
     const double allRadius = bounds_.IsEmpty() ? 0 : bounds_.HalfDiagonal();
+    // A poly-line is as Lipschitz as its worst segment, not their sum.
+    std::vector<double> groupLipschitz(groups_.size(), 0.0);
     for (const Item& item : items_) {
+        double l;
         if (item.kind == ItemKind::Capsule) {
-            globalLipschitz_ += capsules_[item.index].lipschitz;
+            l = capsules_[item.index].lipschitz;
         } else if (item.warp != 0) {
-            globalLipschitz_ += BoundItemOver(item, Ball{all, allRadius}).lipschitz;
+            l = BoundItemOver(item, Ball{all, allRadius}).lipschitz;
         } else if (item.kind == ItemKind::AffineCapsule) {
-            globalLipschitz_ += capsules_[item.index].lipschitz * affines_[item.affine].stretch;
+            l = capsules_[item.index].lipschitz * affines_[item.affine].stretch;
         } else {
             const FoldedAffine& f = affines_[item.affine];
-            globalLipschitz_ +=
-                f.stretch *
+            l = f.stretch *
                 item.node->LipschitzBound(Ball{f.localFromWorld.Apply(all), allRadius * f.stretch});
         }
+        if (item.group == 0) {
+            globalLipschitz_ += l;
+        } else {
+            groupLipschitz[item.group] = std::max(groupLipschitz[item.group], l);
+        }
     }
+    for (double l : groupLipschitz) globalLipschitz_ += l;
 }
 
 void CompiledField::Reorder(const std::vector<uint32_t>& order) {
@@ -259,19 +310,32 @@ void CompiledField::AddItem(const Node& n, uint32_t affine, uint32_t warp) {
     item.primitive = n.AsPrimitive();
     item.kind = item.primitive ? ItemKind::Primitive : ItemKind::Subtree;
     if (evaluator_ == FieldEvaluator::Compiled && item.primitive) {
+        // A point or line is one capsule term; a poly-line one per segment, grouped.
+        const Skeleton& skeleton = item.primitive->GetSkeleton();
+        std::vector<CapsuleForm> pieces = skeleton.CapsulePieces();
+        if (!WorthSplitting(pieces)) pieces.clear();
+        if (pieces.empty())
+            if (const std::optional<CapsuleForm> c = skeleton.Capsule()) pieces.push_back(*c);
+        // Folded into the space the item is seen in (a similarity), else kept in its own
+        // (AffineCapsule; not below a warp).
         const FoldedAffine& f = affines_[affine];
-        if (const std::optional<CapsuleTerm> c =
-                MakeCapsuleTerm(*item.primitive, f.worldFromLocal, f.similarity)) {
-            item.kind = warp != 0 ? ItemKind::WarpedCapsule : ItemKind::Capsule;
-            item.index = static_cast<uint32_t>(capsules_.size());
-            capsules_.push_back(*c);
-        } else if (const std::optional<CapsuleTerm> local =
-                       f.similarity == 0 && warp == 0
-                           ? MakeCapsuleTerm(*item.primitive, Affine{}, 1.0)
-                           : std::nullopt) {
-            item.kind = ItemKind::AffineCapsule;
-            item.index = static_cast<uint32_t>(capsules_.size());
-            capsules_.push_back(*local);
+        const bool folded = f.similarity != 0, own = !folded && warp == 0;
+        const Affine& map = folded ? f.worldFromLocal : Affine{};
+        if (!pieces.empty() && (folded || own) &&
+            MakeCapsuleTerm(*item.primitive, pieces[0], map, folded ? f.similarity : 1.0)) {
+            item.kind = own ? ItemKind::AffineCapsule
+                            : (warp != 0 ? ItemKind::WarpedCapsule : ItemKind::Capsule);
+            if (pieces.size() > 1) {
+                item.group = static_cast<uint32_t>(groups_.size());
+                groups_.push_back({item.primitive->Strength() > 0});
+            }
+            for (const CapsuleForm& piece : pieces) {
+                item.index = static_cast<uint32_t>(capsules_.size());
+                capsules_.push_back(
+                    *MakeCapsuleTerm(*item.primitive, piece, map, folded ? f.similarity : 1.0));
+                items_.push_back(item);
+            }
+            return;
         }
     }
     items_.push_back(item);
@@ -431,57 +495,128 @@ RegionBound CompiledField::BoundItem(const Item& item, const Vec3& a, const Vec3
     return r;
 }
 
+// A poly-line's value and gradient are its nearest segment's: the one with the largest value
+// (the least, for a negative strength).
+template <class Merge>
+void CompiledField::AddPieceSample(const Item& item, const FieldSample& s, size_t term,
+                                   Merge& pieces) const {
+    const bool takesMax = groups_[item.group].takesMax;
+    pieces.Add(item.group, s, term, [&](auto& e, const FieldSample& x, size_t k) {
+        if (takesMax ? x.value > e.kept.value : x.value < e.kept.value) e.kept = x, e.term = k;
+    });
+}
+
 double CompiledField::Value(const Vec3& p, const std::vector<uint32_t>& active) const noexcept {
     double f = 0;
     uint64_t inlined = 0;
     WarpedPoint last;
-    for (uint32_t i : active) {
-        const Item& item = items_[i];
+    PieceMerge<double> pieces;
+    for (size_t k = 0; k < active.size(); ++k) {
+        const Item& item = items_[active[k]];
         inlined += IsInlined(item);
-        f += ValueItem(item, p, last);
+        const double v = ValueItem(item, p, last);
+        if (item.group == 0) {
+            f += v;
+        } else {
+            const bool takesMax = groups_[item.group].takesMax;
+            pieces.Add(item.group, v, k, [&](auto& e, double x, size_t) {
+                e.kept = takesMax ? std::max(e.kept, x) : std::min(e.kept, x);
+            });
+        }
     }
+    pieces.ForEach([&](const auto& e) { f += e.kept; });
     ThreadEvaluationCounters().fields += inlined;  // the others count themselves
     return f;
 }
 
-RegionBound CompiledField::BoundAlong(const Vec3& a, const Vec3& b,
-                                      const std::vector<uint32_t>& active) const noexcept {
+// A poly-line's bound from its segments': the largest (least) of functions lies between the
+// largest (least) of their lower and of their upper bounds, and is as Lipschitz as the worst.
+void CompiledField::MergePieceBound(const Item& item, RegionBound& kept,
+                                    const RegionBound& next) const noexcept {
+    if (groups_[item.group].takesMax) {
+        kept.value = Interval(std::max(kept.value.lo, next.value.lo),
+                              std::max(kept.value.hi, next.value.hi));
+    } else {
+        kept.value = Interval(std::min(kept.value.lo, next.value.lo),
+                              std::min(kept.value.hi, next.value.hi));
+    }
+    kept.lipschitz = std::max(kept.lipschitz, next.lipschitz);
+}
+
+// Σ over the terms of the items' bounds, a poly-line's from its segments'.
+template <class BoundOf>
+RegionBound CompiledField::SumOfBounds(const std::vector<uint32_t>& active,
+                                       const BoundOf& boundOf) const noexcept {
     RegionBound sum;
     uint64_t inlined = 0;
+    PieceMerge<RegionBound> pieces;
+    for (size_t k = 0; k < active.size(); ++k) {
+        const Item& item = items_[active[k]];
+        inlined += IsInlined(item);
+        const RegionBound bound = boundOf(item);
+        if (item.group == 0) {
+            sum.value += bound.value;
+            sum.lipschitz += bound.lipschitz;
+        } else {
+            pieces.Add(item.group, bound, k, [&](auto& e, const RegionBound& x, size_t) {
+                MergePieceBound(item, e.kept, x);
+            });
+        }
+    }
+    pieces.ForEach([&](const auto& e) {
+        sum.value += e.kept.value;
+        sum.lipschitz += e.kept.lipschitz;
+    });
+    ThreadEvaluationCounters().bounds += inlined;
+    return sum;
+}
+
+RegionBound CompiledField::BoundAlong(const Vec3& a, const Vec3& b,
+                                      const std::vector<uint32_t>& active) const noexcept {
     uint32_t lastWarp = 0;  // the items below one warp share its image of [a, b]
     std::optional<WarpedSegment> warped;
-    for (uint32_t i : active) {
-        const Item& item = items_[i];
-        inlined += IsInlined(item);
+    return SumOfBounds(active, [&](const Item& item) {
         if (item.warp != 0 && item.warp != lastWarp) {
             const FoldedWarp& w = warps_[item.warp];
             warped.emplace(*w.warp, w.warpFromWorld.Apply(a), w.warpFromWorld.Apply(b));
             lastWarp = item.warp;
         }
-        const RegionBound bound = BoundItem(item, a, b, warped ? &*warped : nullptr);
-        sum.value += bound.value;
-        sum.lipschitz += bound.lipschitz;
-    }
-    ThreadEvaluationCounters().bounds += inlined;
-    return sum;
+        return BoundItem(item, a, b, warped ? &*warped : nullptr);
+    });
 }
 
 FieldSample CompiledField::SampleWithShares(const Vec3& p, const std::vector<uint32_t>& active,
                                             std::vector<PrimitiveWeight>& weights) const {
     weights.clear();
     FieldSample sum;
+    // The terms of the sum: each item, or each poly-line for its segments (`terms` holds the
+    // position in `active` of the item standing for each).
     Scratch<double> scratch;
     std::vector<double>& values = *scratch;
+    Scratch<uint32_t> termScratch;
+    std::vector<uint32_t>& terms = *termScratch;
     uint64_t inlined = 0;
     WarpedPoint last;
-    for (uint32_t i : active) {
-        const Item& item = items_[i];
+    PieceMerge<FieldSample> pieces;
+    for (size_t k = 0; k < active.size(); ++k) {
+        const Item& item = items_[active[k]];
         inlined += IsInlined(item);
         const FieldSample s = SampleItem(item, p, last);
-        sum.value += s.value;
-        sum.gradient += s.gradient;
-        values.push_back(s.value);
+        if (item.group == 0) {
+            sum.value += s.value;
+            sum.gradient += s.gradient;
+            values.push_back(s.value);
+            terms.push_back(static_cast<uint32_t>(k));
+        } else {
+            AddPieceSample(item, s, k, pieces);
+        }
     }
+    pieces.ForEach([&](const auto& e) {
+        sum.value += e.kept.value;
+        sum.gradient += e.kept.gradient;
+        values.push_back(e.kept.value);
+        terms.push_back(static_cast<uint32_t>(e.term));
+    });
     ThreadEvaluationCounters().fields += inlined;
     if (!rootIsSum_) {  // one item, the root itself: it hands out its own weights
         if (!active.empty()) {
@@ -490,9 +625,9 @@ FieldSample CompiledField::SampleWithShares(const Vec3& p, const std::vector<uin
         }
         return sum;
     }
-    // Eq. 3 over the items; a subtree splits its share.
+    // Eq. 3 over the terms; a subtree splits its share.
     GiveEq3Shares(values.data(), values.size(), 1.0, [&](size_t k, double share) {
-        const Item& item = items_[active[k]];
+        const Item& item = items_[active[terms[k]]];
         const Vec3 local = LocalPoint(item, p, last);
         if (item.primitive) {
             weights.push_back({item.primitive, share, local});
@@ -521,12 +656,22 @@ FieldSample CompiledField::Sample(const Vec3& p) const {
     FieldSample sum;
     uint64_t inlined = 0;
     WarpedPoint last;
-    for (uint32_t i : active) {
-        inlined += IsInlined(items_[i]);
-        const FieldSample s = SampleItem(items_[i], p, last);
-        sum.value += s.value;
-        sum.gradient += s.gradient;
+    PieceMerge<FieldSample> pieces;
+    for (size_t k = 0; k < active.size(); ++k) {
+        const Item& item = items_[active[k]];
+        inlined += IsInlined(item);
+        const FieldSample s = SampleItem(item, p, last);
+        if (item.group == 0) {
+            sum.value += s.value;
+            sum.gradient += s.gradient;
+        } else {
+            AddPieceSample(item, s, k, pieces);
+        }
     }
+    pieces.ForEach([&](const auto& e) {
+        sum.value += e.kept.value;
+        sum.gradient += e.kept.gradient;
+    });
     ThreadEvaluationCounters().fields += inlined;
     return sum;
 }
@@ -555,17 +700,7 @@ RegionBound CompiledField::BoundAlong(const Vec3& a, const Vec3& b) const {
 RegionBound CompiledField::Bound(const Ball& region) const {
     Scratch<uint32_t> scratch;
     ActiveOver(Box::Around(region.center, region.radius), *scratch);
-    RegionBound sum;
-    uint64_t inlined = 0;
-    for (uint32_t i : *scratch) {
-        const Item& item = items_[i];
-        inlined += IsInlined(item);
-        const RegionBound b = BoundItemOver(item, region);
-        sum.value += b.value;
-        sum.lipschitz += b.lipschitz;
-    }
-    ThreadEvaluationCounters().bounds += inlined;
-    return sum;
+    return SumOfBounds(*scratch, [&](const Item& item) { return BoundItemOver(item, region); });
 }
 
 namespace {

@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <map>
+
 #include "blobtex/io/scene.h"
 #include "testutil/testutil.h"
 
@@ -39,6 +41,34 @@ struct Traced {
           spans(field),
           plan(*scene.model, field, spans, FieldEvaluator::Compiled) {}
 };
+
+std::vector<uint32_t> AllItems(const CompiledField& field) {
+    std::vector<uint32_t> all(field.ItemCount());
+    for (uint32_t i = 0; i < all.size(); ++i) all[i] = i;
+    return all;
+}
+
+// Rays from a sphere of radius 7 at the middle of the model: the exact intersector finds the
+// dense-sampled first hit on each (within 1e-7); `also(ray)` checks more on each. The hit count.
+template <class Also>
+int ExpectExactFirstHits(const Traced& t, uint64_t seed, const Also& also) {
+    RayTracer exact(t.field, Intersector::Polynomial, &t.spans);
+    test::Rng rng(seed);
+    int hits = 0;
+    for (int i = 0; i < 300; ++i) {
+        const Vec3 origin = 7.0 * rng.UnitVector();
+        const Ray ray{origin, glm::normalize(rng.InBall(Vec3(0), 1.8) - origin)};
+        const auto expected = DenseFirstHit(*t.scene.model, t.scene.iso, ray, 20);
+        const auto hit = exact.Intersect(ray, 0, 20);
+        EXPECT_EQ(hit.has_value(), expected.has_value()) << "ray " << i;
+        if (hit && expected) {
+            ++hits;
+            EXPECT_NEAR(hit->t, *expected, 1e-7) << "ray " << i;
+        }
+        also(ray);
+    }
+    return hits;
+}
 
 class CsgTracing : public ::testing::TestWithParam<std::string> {};
 
@@ -184,22 +214,8 @@ TEST(PolynomialSpans, TermsUnderNonUniformMapsAreExact) {
     for (uint32_t i = 0; i < t.field.ItemCount(); ++i)
         affine += t.field.Kind(i) == CompiledField::ItemKind::AffineCapsule;
     ASSERT_EQ(affine, 2u);
-    std::vector<uint32_t> all(t.field.ItemCount());
-    for (uint32_t i = 0; i < all.size(); ++i) all[i] = i;
-    ASSERT_TRUE(t.spans.Applies(all));
-    RayTracer exact(t.field, Intersector::Polynomial, &t.spans);
-    test::Rng rng(41);
-    int hits = 0;
-    for (int i = 0; i < 300; ++i) {
-        const Vec3 origin = 7.0 * rng.UnitVector();
-        const Ray ray{origin, glm::normalize(rng.InBall(Vec3(0), 1.8) - origin)};
-        const auto expected = DenseFirstHit(*t.scene.model, t.scene.iso, ray, 20);
-        const auto hit = exact.Intersect(ray, 0, 20);
-        ASSERT_EQ(hit.has_value(), expected.has_value()) << "ray " << i;
-        if (hit) {
-            ++hits;
-            EXPECT_NEAR(hit->t, *expected, 1e-7) << "ray " << i;
-        }
+    ASSERT_TRUE(t.spans.Applies(AllItems(t.field)));
+    const int hits = ExpectExactFirstHits(t, 41, [&](const Ray& ray) {
         // The support interval of each item: its field vanishes outside and not inside.
         for (uint32_t item = 0; item < t.field.ItemCount(); ++item) {
             double t0 = 0, t1 = 20;
@@ -211,14 +227,48 @@ TEST(PolynomialSpans, TermsUnderNonUniformMapsAreExact) {
                 const bool inside = meets && s > t0 + 1e-9 && s < t1 - 1e-9;
                 const bool outside = !meets || s < t0 - 1e-9 || s > t1 + 1e-9;
                 if (inside) {
-                    EXPECT_GT(f, 0) << "ray " << i << " item " << item << " t " << s;
+                    EXPECT_GT(f, 0) << "item " << item << " t " << s;
                 } else if (outside) {
-                    EXPECT_EQ(f, 0) << "ray " << i << " item " << item << " t " << s;
+                    EXPECT_EQ(f, 0) << "item " << item << " t " << s;
                 }
             }
         }
-    }
+    });
     EXPECT_GT(hits, 100);
+}
+
+// A poly-line with long segments is one capsule term per segment, its field the largest of
+// theirs: spans over its segments are solved exactly, once per segment (and per choice of one
+// segment of each poly-line where two meet), and find the dense-sampled first hit; a carving
+// (negative) poly-line, whose field is the least of its segments', is segment-traced.
+TEST(PolynomialSpans, PolylinesAreExactAsTheLargestOfTheirSegments) {
+    const Traced t(
+        "model:\n  blend:\n"
+        "    - polyline: {points: [[-2, -1, 0], [-0.5, 1, 0.3], [0.5, -1, -0.2], [2, 1, 0]], "
+        "radius: 1.2}\n"
+        "    - polyline: {points: [[-1.5, 0, 1], [0, 0.3, -1], [1.5, 0, 1]], radius: 1}\n"
+        "    - point: {center: [0, 1.6, 0], radius: 1.3}");
+    std::map<uint32_t, int> segments;
+    for (uint32_t i = 0; i < t.field.ItemCount(); ++i)
+        if (const uint32_t g = t.field.PieceGroup(i)) ++segments[g];
+    ASSERT_EQ(segments.size(), 2u);
+    ASSERT_TRUE(t.spans.Applies(AllItems(t.field)));  // 3 × 2 choices
+    EXPECT_GT(ExpectExactFirstHits(t, 43, [](const Ray&) {}), 100);
+    const Traced carved(
+        "model:\n  blend:\n    - point: {center: [0, 0, 0], radius: 3}\n"
+        "    - polyline: {points: [[-2, 0, 0], [0, 0.5, 0], [2, 0, 0]], radius: 1, strength: "
+        "-1}");
+    EXPECT_FALSE(carved.spans.Applies(AllItems(carved.field)));
+}
+
+// A poly-line whose segments are short beside its radius stays one item: each point would be
+// inside many segments' supports.
+TEST(CompiledFieldItems, DensePolylinesStayOneItem) {
+    std::string points;
+    for (int i = 0; i <= 40; ++i) points += (i ? ", [" : "[") + std::to_string(0.1 * i) + ", 0, 0]";
+    const Traced t("model: {polyline: {points: [" + points + "], radius: 1}}");
+    ASSERT_EQ(t.field.ItemCount(), 1u);
+    EXPECT_EQ(t.field.Kind(0), CompiledField::ItemKind::Primitive);
 }
 
 // Sphere tracing crawls where a ray grazes a surface (steps of (T - F)/L with the global L): after

@@ -125,6 +125,37 @@ std::vector<Poly<TermDegree>>& PowerSumScratch() {
     return terms;
 }
 
+// The items of one choice of a segment per poly-line (scratch per thread, touched only for
+// poly-lines).
+std::vector<uint32_t>& ChoiceScratch() {
+    thread_local std::vector<uint32_t> items;
+    return items;
+}
+
+// The number of ways to pick one segment of each poly-line in `active` (1 with none), or 0
+// when there are more than `limit` (or more poly-lines than the count can follow).
+size_t PieceChoices(const CompiledField& field, const std::vector<uint32_t>& active, size_t limit) {
+    std::array<std::pair<uint32_t, size_t>, 4> groups{};
+    size_t groupCount = 0;
+    for (uint32_t i : active) {
+        const uint32_t g = field.PieceGroup(i);
+        if (g == 0) continue;
+        size_t k = 0;
+        while (k < groupCount && groups[k].first != g) ++k;
+        if (k == groupCount) {
+            if (groupCount == groups.size()) return 0;
+            groups[groupCount++] = {g, 0};
+        }
+        ++groups[k].second;
+    }
+    size_t choices = 1;
+    for (size_t k = 0; k < groupCount; ++k) {
+        choices *= groups[k].second;
+        if (choices > limit) return 0;
+    }
+    return choices;
+}
+
 }  // namespace
 
 PolynomialSpans::PolynomialSpans(const CompiledField& field, int exponent)
@@ -133,14 +164,63 @@ PolynomialSpans::PolynomialSpans(const CompiledField& field, int exponent)
 }
 
 bool PolynomialSpans::Applies(const std::vector<uint32_t>& active) const noexcept {
-    for (uint32_t i : active)
+    bool pieces = false;
+    for (uint32_t i : active) {
         if (!field_.CapsuleOf(i).term) return false;
-    return true;
+        if (const uint32_t g = field_.PieceGroup(i)) {
+            // F ≥ T with F = S + max_i P_i is "S + P_i ≥ T for some i"; a least (negative
+            // strength), or a power of it, has no such form.
+            if (!field_.PieceGroupTakesMax(g) || exponent_ > 1) return false;
+            pieces = true;
+        }
+    }
+    return !pieces || PieceChoices(field_, active, MaxPieceChoices) > 0;
 }
 
+// F = S + Σ_poly-lines max_i P_i reaches T first where some choice of one segment per poly-line
+// does (the largest of functions reaches T where one of them does): the least of the choices'
+// first roots, each a plain sum, searched only before the best so far.
 std::optional<double> PolynomialSpans::FirstRoot(const Ray& ray, double a, double b,
                                                  const std::vector<uint32_t>& active,
-                                                 std::vector<double>& cuts_) const {
+                                                 std::vector<double>& cuts) const {
+    bool pieces = false;
+    for (uint32_t i : active) pieces = pieces || field_.PieceGroup(i) != 0;
+    if (!pieces) return FirstRootOfSum(ray, a, b, active, cuts);
+    std::vector<uint32_t>& chosen = ChoiceScratch();
+    std::vector<uint32_t> order(active);  // grouped: choice c picks digit c_k of poly-line k
+    std::stable_sort(order.begin(), order.end(), [&](uint32_t x, uint32_t y) {
+        return field_.PieceGroup(x) < field_.PieceGroup(y);
+    });
+    size_t firstPiece = 0;
+    while (field_.PieceGroup(order[firstPiece]) == 0) ++firstPiece;
+    std::array<std::pair<size_t, size_t>, 4> runs{};  // [begin, end) in `order` per poly-line
+    size_t runCount = 0;
+    for (size_t k = firstPiece; k < order.size(); ++k) {
+        if (k == firstPiece || field_.PieceGroup(order[k]) != field_.PieceGroup(order[k - 1]))
+            runs[runCount++] = {k, k};
+        ++runs[runCount - 1].second;
+    }
+    size_t choices = 1;
+    for (size_t r = 0; r < runCount; ++r) choices *= runs[r].second - runs[r].first;
+    std::optional<double> first;
+    for (size_t c = 0; c < choices; ++c) {
+        chosen.assign(order.begin(), order.begin() + static_cast<long>(firstPiece));
+        size_t digits = c;
+        for (size_t r = 0; r < runCount; ++r) {
+            const size_t n = runs[r].second - runs[r].first;
+            chosen.push_back(order[runs[r].first + digits % n]);
+            digits /= n;
+        }
+        if (const std::optional<double> t =
+                FirstRootOfSum(ray, a, first ? *first : b, chosen, cuts))
+            first = t;
+    }
+    return first;
+}
+
+std::optional<double> PolynomialSpans::FirstRootOfSum(const Ray& ray, double a, double b,
+                                                      const std::vector<uint32_t>& active,
+                                                      std::vector<double>& cuts_) const {
     // A term in its own space sees the ray mapped there (same parameter t, another direction).
     const auto rayFor = [&](const CompiledField::CapsuleView& v) {
         if (!v.localFromWorld) return ray;

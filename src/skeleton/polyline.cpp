@@ -61,6 +61,14 @@ SkeletonQuery PolylineSkeleton::Closest(const Vec3& p) const noexcept {
     return best;
 }
 
+std::vector<CapsuleForm> PolylineSkeleton::CapsulePieces() const {
+    std::vector<CapsuleForm> pieces;
+    pieces.reserve(vertices_.size() - 1);
+    for (size_t i = 0; i + 1 < vertices_.size(); ++i)
+        pieces.push_back({vertices_[i], vertices_[i + 1], radius_});
+    return pieces;
+}
+
 Box PolylineSkeleton::SupportBox() const {
     Box b;
     for (const Vec3& v : vertices_) b.Extend(v);

@@ -66,5 +66,9 @@ struct CapsuleTerm {
 // no cubic.
 std::optional<CapsuleTerm> MakeCapsuleTerm(const Primitive& primitive, const Affine& worldFromLocal,
                                            double sigma);
+// The same for one capsule piece of the primitive's skeleton (a poly-line's segment), or nothing
+// when its kernel's profile is no cubic.
+std::optional<CapsuleTerm> MakeCapsuleTerm(const Primitive& primitive, const CapsuleForm& piece,
+                                           const Affine& worldFromLocal, double sigma);
 
 }  // namespace blobtex

@@ -7,7 +7,9 @@
 // - a point or line primitive with a polynomial profile (soft, cubic kernels) under rigid or
 //   uniformly scaled transforms becomes a *capsule term* in world space — centre or end points
 //   moved, support radius scaled — stored with its kernel coefficients (strength folded in) in
-//   one contiguous array, and evaluated inline: no virtual call, no allocation;
+//   one contiguous array, and evaluated inline: no virtual call, no allocation; a poly-line
+//   becomes one per segment, grouped: its field is the largest of theirs (the kernel of the
+//   least distance), one term of the sum;
 // - any other primitive is a *primitive item* evaluated through its own skeleton, with the
 //   folded affine map applied to the query point (and the chain rule to the gradient);
 // - a node the flat form cannot express (CSG, Ricci, controlled blends) is a *subtree item*:
@@ -85,6 +87,10 @@ class CompiledField {
         return {};
     }
     size_t CapsuleCount() const { return capsules_.size(); }
+    // The poly-line item i is a segment of (0: none), and whether that poly-line's field is
+    // the largest of its segments' (positive strength) rather than the least.
+    uint32_t PieceGroup(uint32_t i) const { return items_[i].group; }
+    bool PieceGroupTakesMax(uint32_t group) const { return groups_[group].takesMax; }
     // Subtree items rebuilt over compiled groups.
     size_t CompiledSubtreeCount() const { return subtrees_.size(); }
     const Bvh& GetBvh() const { return bvh_; }
@@ -127,6 +133,7 @@ class CompiledField {
         ItemKind kind = ItemKind::Subtree;
         uint32_t index = 0;  // into capsules_ for capsule terms
         uint32_t warp = 0;   // into warps_: the warp the item is seen through (0: none)
+        uint32_t group = 0;  // into groups_: the poly-line the item is a segment of (0: none)
         // Into affines_: from world (or the warp's child space) to the node's own (0: identity).
         uint32_t affine = 0;
         const Node* node = nullptr;
@@ -188,6 +195,14 @@ class CompiledField {
     RegionBound BoundItemOver(const Item& item, const Ball& region) const noexcept;
     Box ItemBox(const Item& item) const;
     Box SeenBox(const Item& item) const;
+    // Folding one segment of a poly-line into what the loop has of it (`pieces`).
+    template <class Merge>
+    void AddPieceSample(const Item& item, const FieldSample& s, size_t term, Merge& pieces) const;
+    void MergePieceBound(const Item& item, RegionBound& kept,
+                         const RegionBound& next) const noexcept;
+    template <class BoundOf>
+    RegionBound SumOfBounds(const std::vector<uint32_t>& active,
+                            const BoundOf& boundOf) const noexcept;
 
     double iso_;
     FieldEvaluator evaluator_;
@@ -197,6 +212,13 @@ class CompiledField {
     std::vector<std::unique_ptr<Node>> subtrees_;  // the compiled copies items point to
     std::vector<FoldedAffine> affines_;
     std::vector<FoldedWarp> warps_;
+    // A poly-line's segments are items of their own (own boxes, exact clips, capsule terms);
+    // its field, a term of the sum, is the largest of theirs (the least for a negative
+    // strength: the kernel of the least distance).
+    struct PolylineGroup {
+        bool takesMax = true;
+    };
+    std::vector<PolylineGroup> groups_;
     std::vector<uint32_t> alwaysActive_;
     Bvh bvh_;
     Box bounds_;

@@ -5,7 +5,9 @@
 // where the projection is clamped), so F(t) - T is a polynomial of degree ≤ 6. Its first root
 // is isolated by Bernstein subdivision (the convex hull property proves pieces root-free;
 // Descartes' rule of signs on the Bernstein coefficients proves a single root) and polished
-// by the Illinois method to |F - T| < 1e-9.
+// by the Illinois method to |F - T| < 1e-9. A poly-line's segments are capsule terms too: its
+// field is the largest of theirs, so F ≥ T first where some choice of one segment per poly-line
+// does, each choice a plain sum.
 #pragma once
 
 #include <optional>
@@ -22,6 +24,9 @@ class PolynomialSpans {
     // (Σ f_i^n)^(1/n), a Ricci blend of positive terms, whose F ≥ T is Σ f_i^n ≥ T^n: a
     // polynomial of degree 6n along the span.
     static constexpr int MaxExponent = 4;
+    // A span over poly-line segments is solved once per choice of one segment of each
+    // poly-line there; with more choices than this it is segment-traced.
+    static constexpr size_t MaxPieceChoices = 64;
     explicit PolynomialSpans(const CompiledField& field, int exponent = 1);
 
     // Whether every item in `active` has a polynomial form along rays.
@@ -34,6 +39,11 @@ class PolynomialSpans {
                                     std::vector<double>& cuts) const;
 
   private:
+    // The same for a plain sum of the items (or their power sum).
+    std::optional<double> FirstRootOfSum(const Ray& ray, double a, double b,
+                                         const std::vector<uint32_t>& items,
+                                         std::vector<double>& cuts) const;
+
     const CompiledField& field_;  // its capsule terms are the polynomial items
     double iso_, tolerance_;
     int exponent_;

@@ -29,6 +29,7 @@ class PolylineSkeleton final : public Skeleton {
         const ParametrizationInputs& inputs) const override;
     EnclosingShape Enclosure() const override;
     std::vector<Vec3> Outline() const override;
+    std::vector<CapsuleForm> CapsulePieces() const override;
 
     const std::vector<Vec3>& Vertices() const { return vertices_; }
     double Length() const { return arcLength_.back(); }

@@ -83,6 +83,9 @@ class Skeleton {
     virtual std::vector<Vec3> Outline() const = 0;
     // The capsule this skeleton is, if it is one (points and lines).
     virtual std::optional<CapsuleForm> Capsule() const { return std::nullopt; }
+    // The capsules whose least distance is this skeleton's, when it is a union of several (a
+    // poly-line's segments); empty otherwise. Its field is then the largest of theirs.
+    virtual std::vector<CapsuleForm> CapsulePieces() const { return {}; }
 
     double Distance(const Vec3& p) const noexcept { return Closest(p).distance; }
     bool InSupport(const Vec3& p) const noexcept {
