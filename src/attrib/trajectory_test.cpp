@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "blobtex/attrib/texture_mapper.h"
 #include "blobtex/blobtree/surface_projection.h"
@@ -95,6 +97,75 @@ TEST(Trajectory, EndsOnTheLZeroSurfaceOfItsPrimitive) {
     }
     EXPECT_GT(traced, 20);
     EXPECT_GT(onSurface, 5);
+}
+
+// Eq. 7 integrated here, independently of the library: two soft points C (origin, R = 2) and D
+// (strength 3, so it bends the paths hard), V = (1 - k)∇f_C + k∇F with k = clamp(f_C, 0, 1),
+// the path dx/ds = -V/|V| stepped by classical Runge–Kutta at 1e-4 and stopped exactly on
+// dist_C = R_C by bisecting the last step. The library's end, traced to a tight tolerance,
+// matches it to 1e-6: the event is at R itself, not merely projected onto it afterwards.
+TEST(Trajectory, EndsWhereAReferenceIntegrationOfEq7MeetsTheSupportBoundary) {
+    const Scene s = Yaml(
+        "model:\n  blend:\n    - point: {name: C, center: [0, 0, 0], radius: 2}\n"
+        "    - point: {name: D, center: [1.4, 0.3, 0], radius: 1.6, strength: 3}\n");
+    const Vec3 d(1.4, 0.3, 0);
+    // A soft point's value and gradient, from eq. 2 written out.
+    const auto soft = [](const Vec3& x, const Vec3& c, double R, double strength) {
+        const double s2 = LengthSquared(x - c) / (R * R);
+        if (s2 >= 1) return FieldSample{};
+        const double f = 1 - 22.0 / 9 * s2 + 17.0 / 9 * s2 * s2 - 4.0 / 9 * s2 * s2 * s2;
+        const double df = -22.0 / 9 + 34.0 / 9 * s2 - 12.0 / 9 * s2 * s2;
+        return FieldSample{strength * f, strength * df * 2 / (R * R) * (x - c)};
+    };
+    const auto direction = [&](const Vec3& x) {
+        const FieldSample c = soft(x, Vec3(0), 2, 1), dd = soft(x, d, 1.6, 3);
+        if (c.value == 0) return glm::normalize(x);  // past R (a stage's probe): radially out
+        const double k = std::clamp(c.value, 0.0, 1.0);
+        const Vec3 v = (1 - k) * c.gradient + k * (c.gradient + dd.gradient);
+        return -v / glm::length(v);
+    };
+    const auto rk4 = [&](const Vec3& x, double h) {
+        const Vec3 k1 = direction(x), k2 = direction(x + 0.5 * h * k1),
+                   k3 = direction(x + 0.5 * h * k2), k4 = direction(x + h * k3);
+        return x + h / 6 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+    };
+    const auto reference = [&](Vec3 x) {
+        const double h = 1e-4;
+        for (int step = 0; step < 100000; ++step) {
+            const Vec3 next = rk4(x, h);
+            if (glm::length(next) < 2) {
+                x = next;
+                continue;
+            }
+            double lo = 0, hi = h;  // the sub-step that lands on |x| = 2
+            for (int i = 0; i < 60; ++i) {
+                const double mid = 0.5 * (lo + hi);
+                (glm::length(rk4(x, mid)) < 2 ? lo : hi) = mid;
+            }
+            return rk4(x, hi);
+        }
+        return Vec3(std::numeric_limits<double>::quiet_NaN());
+    };
+    const auto contexts = BuildPrimitiveContexts(*s.model);
+    const PrimitiveContext& c = ContextOf(contexts, "C");
+    TrajectorySettings tight;
+    tight.toleranceScale = 1e-10;
+    tight.maxSteps = 4000;
+    int compared = 0;
+    double farthest = 0;  // how far the bent ends lie from the radial projection of the start
+    for (const Vec3& p : SurfacePoints(s, 200, 11)) {
+        if (s.primitives[0]->Value(p) <= 0 || s.primitives[1]->Value(p) <= 0) continue;
+        const TrajectoryResult r = TraceToSkeletonSurface(c, p, tight);
+        if (r.status != TrajectoryStatus::Converged) continue;
+        if (std::abs(glm::length(r.endLocal) - 2) > 1e-9) continue;  // an early straight exit
+        ++compared;
+        const Vec3 expected = reference(p);
+        EXPECT_LT(glm::length(r.endLocal - expected), 1e-6)
+            << "start " << p << " end " << r.endLocal << " reference " << expected;
+        farthest = std::max(farthest, glm::length(expected - 2.0 * glm::normalize(p)));
+    }
+    EXPECT_GT(compared, 20);
+    EXPECT_GT(farthest, 0.05);  // the paths do bend: a radial answer would fail
 }
 
 TEST(Trajectory, StraightWhereThePrimitiveActsAlone) {

@@ -271,6 +271,76 @@ TEST(CompiledFieldItems, DensePolylinesStayOneItem) {
     EXPECT_EQ(t.field.Kind(0), CompiledField::ItemKind::Primitive);
 }
 
+// A lone soft point of strength 1 at iso 0.5 has its surface at r = R/2 exactly (f(1/4) = 1/2):
+// the exact intersector's hit is the ray's entry into that sphere to the documented accuracy,
+// |F - T| < 1e-9 — so within 1e-9/|dF/dt| of it in t, dF/dt = f'(1/4)·2(x - c)·d for R = 1.
+TEST(PolynomialSpans, ALonePointIsHitAtHalfItsRadius) {
+    const Traced t("model: {point: {center: [0.3, -0.2, 0.1], radius: 1}}");
+    const Vec3 c(0.3, -0.2, 0.1);
+    const auto soft = [&](const Vec3& x) {
+        const double s2 = LengthSquared(x - c);
+        return 1 - 22.0 / 9 * s2 + 17.0 / 9 * s2 * s2 - 4.0 / 9 * s2 * s2 * s2;
+    };
+    const double slope = -22.0 / 9 + 34.0 / 9 / 4 - 12.0 / 9 / 16;  // f'(s) at s = 1/4
+    RayTracer exact(t.field, Intersector::Polynomial, &t.spans);
+    test::Rng rng(47);
+    int hits = 0;
+    for (int i = 0; i < 500; ++i) {
+        const Vec3 origin = c + 5.0 * rng.UnitVector();
+        const Ray ray{origin, glm::normalize(rng.InBall(c, 0.6) - origin)};
+        // |o + t d - c| = 1/2, the nearer root.
+        const Vec3 oc = origin - c;
+        const double b = glm::dot(oc, ray.direction), disc = b * b - (glm::dot(oc, oc) - 0.25);
+        const auto hit = exact.Intersect(ray, 0, 20);
+        ASSERT_EQ(hit.has_value(), disc > 0) << "ray " << i;
+        if (!hit || disc < 1e-6) continue;  // tangent rays: the root is ill-conditioned
+        ++hits;
+        const double root = -b - std::sqrt(disc);
+        const double dFdt = std::abs(slope * 2 * glm::dot(ray.At(root) - c, ray.direction));
+        EXPECT_LT(std::abs(soft(hit->point) - 0.5), 1e-9) << "ray " << i;
+        EXPECT_NEAR(hit->t, root, 1e-9 / dFdt + 1e-12) << "ray " << i;
+    }
+    EXPECT_GT(hits, 300);
+}
+
+// Segment tracing on thin features whose surfaces lie where the kernel is steepest, so the
+// local bounds are nearly tight and a step longer than they allow would jump the feature: a
+// line of support radius 0.2 (a tube of radius 0.1), and a shell — a point of radius 2 carved
+// by a strong negative one of radius 0.98, F ≥ T only for r from about 0.9 to 1. Rays cross
+// them from every side; each hit is the dense-sampled first hit and F < T all along the ray
+// before it (every step stayed outside).
+class ThinFeature : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(ThinFeature, SegmentTracingNeverStepsOverIt) {
+    const Traced t(GetParam());
+    RayTracer segment(t.field, Intersector::Segment);
+    test::Rng rng(53);
+    int hits = 0;
+    for (int i = 0; i < 400; ++i) {
+        const Vec3 origin = 6.0 * rng.UnitVector();
+        const Vec3 aim(rng.Uniform(-1.8, 1.8), rng.Uniform(-0.12, 0.12), rng.Uniform(-0.12, 0.12));
+        const Ray ray{origin, glm::normalize(aim - origin)};
+        const auto expected = DenseFirstHit(*t.scene.model, t.scene.iso, ray, 12, 1e-4);
+        const auto hit = segment.Intersect(ray, 0, 12);
+        ASSERT_EQ(hit.has_value(), expected.has_value()) << "ray " << i;
+        if (!hit) continue;
+        ++hits;
+        EXPECT_NEAR(hit->t, *expected, 2e-6 * t.field.Size()) << "ray " << i;
+        for (int k = 0; k < 2000; ++k) {
+            const double s = hit->t * k / 2000.0;
+            ASSERT_LT(t.scene.model->Value(ray.At(s)), t.scene.iso) << "ray " << i << " t " << s;
+        }
+    }
+    EXPECT_GT(hits, 200);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Scenes, ThinFeature,
+    ::testing::Values("model: {blend: [{line: {from: [-2, 0, 0], to: [2, 0, 0], radius: 0.2}}, "
+                      "{point: {center: [0, 2.5, 0], radius: 1}}]}",
+                      "model: {blend: [{point: {center: [0, 0, 0], radius: 2}}, {point: {center: "
+                      "[0, 0, 0], radius: 0.98, strength: -3}}]}"));
+
 // Sphere tracing crawls where a ray grazes a surface (steps of (T - F)/L with the global L): after
 // its step budget the ray is finished by segment tracing, counted, and hits what segment
 // tracing hits.
