@@ -26,14 +26,26 @@ TEST(NodesBenchCommand, RendersEveryCaseBesideItsCounterpartAndWritesJson) {
     const nlohmann::json j = nlohmann::json::parse(in);
     ASSERT_EQ(j["nodes"].size(), 11u);
     ASSERT_EQ(j["artist"].size(), 3u);
-    // Every scene was rendered: rays were traced and the field evaluated.
+    // The table reports what each scene's own `blobtex render` measured (its --stats file), and
+    // each rendered image has the size asked for.
+    const auto measured = [&](const std::string& tag) {
+        std::ifstream stats(dir + "/" + tag + ".stats.json");
+        const nlohmann::json js = nlohmann::json::parse(stats);
+        int w = 0, h = 0, n = 0;
+        EXPECT_EQ(stbi_info((dir + "/" + tag + ".png").c_str(), &w, &h, &n), 1) << tag;
+        EXPECT_EQ(w, 24) << tag;
+        EXPECT_EQ(h, 18) << tag;
+        return js["field_evaluations_per_ray"].get<double>();
+    };
     for (const auto& n : j["nodes"]) {
-        EXPECT_GT(n["evaluations_per_ray"].get<double>(), 0) << n["node"];
-        EXPECT_GT(n["plain_evaluations_per_ray"].get<double>(), 0) << n["node"];
+        const std::string name = n["node"], tag = name.substr(0, name.find(' '));
+        EXPECT_DOUBLE_EQ(n["evaluations_per_ray"].get<double>(), measured(tag)) << name;
+        EXPECT_DOUBLE_EQ(n["plain_evaluations_per_ray"].get<double>(), measured(tag + "-blend"))
+            << name;
     }
-    for (const auto& a : j["artist"]) EXPECT_GT(a["evaluations_per_ray"].get<double>(), 0);
-    std::ifstream png(dir + "/snowman.png");
-    EXPECT_TRUE(png.good());
+    for (const auto& a : j["artist"])
+        EXPECT_DOUBLE_EQ(a["evaluations_per_ray"].get<double>(), measured(a["scene"]))
+            << a["scene"];
 }
 
 TEST(Table1Command, MeasuresEveryMethodInOneRunAndWritesJson) {

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 
 #include "blobtex/io/examples.h"
 #include "testutil/testutil.h"
@@ -39,7 +41,15 @@ TEST(PlotCommand, WritesSvgAndRejectsBadPlanes) {
     const test::CommandResult r =
         test::RunBlobtex("plot fig6 --plane z=0 --primitive C -o '" + out + "'");
     ASSERT_EQ(r.exitCode, 0) << r.err;
-    EXPECT_TRUE(std::filesystem::exists(out));
+    // The file is the figure: an SVG with the three skeletons and one polyline per trajectory
+    // the summary line counts.
+    std::ifstream in(out);
+    const std::string svg((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    EXPECT_EQ(svg.rfind("<svg", 0), 0u);
+    EXPECT_EQ(Count(svg, "r=\"4\""), 3u);
+    const size_t at = r.err.find(": ", r.err.find("wrote"));
+    ASSERT_NE(at, std::string::npos) << r.err;
+    EXPECT_EQ(Count(svg, "<polyline"), std::stoul(r.err.substr(at + 2))) << r.err;
     EXPECT_EQ(test::RunBlobtex("plot fig6 --plane w=0").exitCode, 2);
     EXPECT_EQ(test::RunBlobtex("plot fig6 --plane z=abc").exitCode, 2);
     EXPECT_EQ(test::RunBlobtex("plot fig6 --primitive nobody -o '" + out + "'").exitCode, 2);
