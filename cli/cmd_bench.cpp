@@ -13,6 +13,7 @@
 #include "blobtex/io/examples.h"
 #include "blobtex/io/povray_export.h"
 #include "blobtex/render/renderer.h"
+#include "cli_errors.h"
 #include "commands.h"
 #include "povray_log.h"
 
@@ -144,6 +145,7 @@ void RunCase(const BenchOptions& opt, const BenchCase& c, const std::string& dir
 }
 
 void Run(const BenchOptions& opt) {
+    CheckOutputs({{"--json", opt.json}});
     std::vector<BenchCase> cases;  // scenes move, they do not copy
     cases.push_back({"a-default", LoadExample(DefaultExampleName), opt.size});
     cases.push_back({"b-points-1000", RandomPointsScene(1000, 0.4, 1), 32});

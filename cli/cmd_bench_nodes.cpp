@@ -11,6 +11,7 @@
 
 #include "blobtex/bench/node_scenes.h"
 #include "blobtex/io/atomic_file.h"
+#include "cli_errors.h"
 #include "commands.h"
 #include "process_run.h"
 
@@ -64,6 +65,7 @@ std::string WriteScene(const NodesOptions& opt, const std::string& tag, const st
 std::string Tag(const std::string& name) { return name.substr(0, name.find(' ')); }
 
 void Run(NodesOptions opt) {
+    CheckOutputs({{"--json", opt.json}});
     if (opt.dir.empty())
         opt.dir = (std::filesystem::temp_directory_path() / "blobtex-bench-nodes").string();
     std::filesystem::create_directories(opt.dir);

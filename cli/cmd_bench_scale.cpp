@@ -17,6 +17,7 @@
 #include "blobtex/io/povray_export.h"
 #include "blobtex/io/scene.h"
 #include "blobtex/math/rng.h"
+#include "cli_errors.h"
 #include "commands.h"
 #include "povray_log.h"
 #include "process_run.h"
@@ -247,6 +248,7 @@ std::vector<std::string> TargetNotes(const std::vector<Row>& rows) {
 }
 
 void Run(const ScaleOptions& opt) {
+    CheckOutputs({{"--json", opt.json}});
     const std::string dir = (std::filesystem::temp_directory_path() / "blobtex-scale").string();
     std::filesystem::create_directories(dir);
     std::printf(

@@ -11,6 +11,7 @@
 #include "blobtex/io/atomic_file.h"
 #include "blobtex/io/examples.h"
 #include "blobtex/render/renderer.h"
+#include "cli_errors.h"
 #include "commands.h"
 #include "mapping_options.h"
 
@@ -98,6 +99,7 @@ void PrintTargets(const RenderStats (&best)[MethodCount], bool euler) {
 }
 
 void Run(const Table1Options& opt) {
+    CheckOutputs({{"--json", opt.json}});
     // fig7a carries the model, the texture and the global cylinder; the mapping is set per row.
     const Scene scene = LoadExample("fig7a");
     RenderSettings base;

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "blobtex/io/examples.h"
+#include "cli_errors.h"
 #include "commands.h"
 
 namespace blobtex::cli {
@@ -82,8 +83,9 @@ void RegisterCheck(CLI::App& app) {
     auto* cmd = app.add_subcommand("check", "Validate a scene and print a summary");
     auto scene = std::make_shared<std::string>();
     cmd->add_option(
-        "scene", *scene,
-        "Scene file (YAML or JSON), or a built-in example name; default: the default example");
+           "scene", *scene,
+           "Scene file (YAML or JSON), or a built-in example name; default: the default example")
+        ->check(NonEmpty("a scene file or example name"));
     cmd->callback([scene] { PrintSummary(LoadSceneArgument(*scene)); });
 }
 

@@ -17,6 +17,7 @@
 #include "blobtex/io/povray_export.h"
 #include "blobtex/plot/panels.h"
 #include "blobtex/render/renderer.h"
+#include "cli_errors.h"
 #include "commands.h"
 
 namespace blobtex::cli {
@@ -67,6 +68,7 @@ std::optional<Image> PovRayPanel(const Scene& scene, int width, int height) {
 }
 
 void Run(const FigureOptions& opt) {
+    CheckOutputs({{"-o", opt.output}});
     const auto start = std::chrono::steady_clock::now();
     if (opt.name != "fig7") throw Error("unknown figure '" + opt.name + "'; expected fig7");
     const Scene scene = LoadExample("fig7a");  // the model, its texture and the cylinder

@@ -4,6 +4,7 @@
 #include "blobtex/io/atomic_file.h"
 #include "blobtex/io/examples.h"
 #include "blobtex/plot/slice_plot.h"
+#include "cli_errors.h"
 #include "commands.h"
 
 namespace blobtex::cli {
@@ -28,6 +29,7 @@ void Run(PlotOptions opt) {
     } catch (const std::exception&) {
         throw Error("--plane: expected a number after '=', got '" + plane.substr(2) + "'");
     }
+    CheckOutputs({{"-o", opt.output}});
     const Scene scene = LoadSceneArgument(opt.scene);
     PlotStats stats;
     WriteFileAtomically(opt.output, PlotSlice(scene, opt.settings, &stats));
@@ -43,7 +45,9 @@ void RegisterPlot(CLI::App& app) {
                            "A plane slice as SVG: iso contour, skeletons, L = 0 boundary and "
                            "eq.-7 trajectories (Figure 6)");
     auto opt = std::make_shared<PlotOptions>();
-    cmd->add_option("scene", opt->scene, "Scene file or built-in example")->required();
+    cmd->add_option("scene", opt->scene, "Scene file or built-in example")
+        ->required()
+        ->check(NonEmpty("a scene file or example name"));
     cmd->add_option("--plane", opt->plane, "The slice: x=C, y=C or z=C")->capture_default_str();
     cmd->add_option("--primitive", opt->settings.primitive,
                     "The primitive C whose trajectories are drawn");

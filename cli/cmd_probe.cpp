@@ -12,6 +12,7 @@
 #include "blobtex/attrib/texture_mapper.h"
 #include "blobtex/blobtree/surface_projection.h"
 #include "blobtex/io/examples.h"
+#include "cli_errors.h"
 #include "commands.h"
 #include "mapping_options.h"
 
@@ -60,6 +61,7 @@ nlohmann::ordered_json Describe(const CompiledField& field, const TextureMapper&
 }
 
 void Run(const ProbeOptions& opt) {
+    if (!opt.points.empty()) CheckInputFile("--points", opt.points);
     const Scene scene = LoadSceneArgument(opt.scene);
     const CompiledField field(*scene.model, scene.iso);
     const TextureMapper mapper(*scene.model, scene.primitives, scene.textures, scene.iso,
@@ -111,7 +113,9 @@ void RegisterProbe(CLI::App& app) {
                                    "Evaluate field, gradient and eq.-3 weights at points read as "
                                    "'x y z' lines; one JSON object per line");
     auto opt = std::make_shared<ProbeOptions>();
-    cmd->add_option("scene", opt->scene, "Scene file or built-in example name")->required();
+    cmd->add_option("scene", opt->scene, "Scene file or built-in example name")
+        ->required()
+        ->check(NonEmpty("a scene file or example name"));
     cmd->add_option("--points", opt->points, "Read points from FILE instead of stdin");
     AddMappingOptions(cmd, opt->mapping);
     cmd->add_flag("--onto-surface", opt->ontoSurface,

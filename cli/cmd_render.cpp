@@ -11,6 +11,7 @@
 #include "blobtex/io/image_output.h"
 #include "blobtex/render/renderer.h"
 #include "choice_option.h"
+#include "cli_errors.h"
 #include "commands.h"
 #include "mapping_options.h"
 
@@ -71,6 +72,7 @@ nlohmann::ordered_json StatsJson(const RenderStats& s) {
 }
 
 void Run(const RenderOptions& opt) {
+    CheckOutputs({{"-o", opt.output}, {"--stats", opt.stats}});
     const auto parseStart = std::chrono::steady_clock::now();
     const Scene scene = LoadSceneArgument(opt.scene);
     const double secondsParse =
@@ -119,7 +121,8 @@ void RegisterRender(CLI::App& app) {
     auto* cmd = app.add_subcommand("render", "Ray-trace a scene to a PNG or OpenEXR image");
     auto opt = std::make_shared<RenderOptions>();
     cmd->add_option("scene", opt->scene,
-                    "Scene file or built-in example; default: the default example");
+                    "Scene file or built-in example; default: the default example")
+        ->check(NonEmpty("a scene file or example name"));
     cmd->add_option("-o,--output", opt->output, "Output image, .png (sRGB) or .exr (linear)")
         ->capture_default_str();
     cmd->add_option("--width", opt->width, "Override the scene's image width")

@@ -2,8 +2,10 @@
 // Exit codes: 0 success; 2 bad usage or bad input; 1 anything else.
 #include <cstdio>
 #include <exception>
+#include <string>
 
 #include "blobtex/core/error.h"
+#include "cli_errors.h"
 #include "commands.h"
 
 namespace blobtex::cli {
@@ -12,6 +14,14 @@ int& ExitCode() {
     return code;
 }
 }  // namespace blobtex::cli
+
+namespace {
+bool IsCommand(CLI::App& app, const std::string& name) {
+    for (const CLI::App* sub : app.get_subcommands({}))
+        if (sub->get_name() == name) return true;
+    return false;
+}
+}  // namespace
 
 int main(int argc, char** argv) {
     blobtex::cli::ReexecWithHugePages(argv);
@@ -26,11 +36,20 @@ int main(int argc, char** argv) {
     blobtex::cli::RegisterBench(app);
     blobtex::cli::RegisterPlot(app);
     blobtex::cli::RegisterFigure(app);
+    // A first word that names no command (`blobtex rendr`): CLI11 would only say that one is
+    // required.
+    if (argc > 1 && argv[1][0] != '-' && !IsCommand(app, argv[1])) {
+        std::string names;
+        for (const CLI::App* sub : app.get_subcommands({}))
+            names += (names.empty() ? "" : ", ") + sub->get_name();
+        std::fprintf(stderr, "blobtex: unknown command '%s'; expected one of: %s\n",
+                     blobtex::EscapeControlCharacters(argv[1]).c_str(), names.c_str());
+        return 2;
+    }
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
-        const int code = app.exit(e);
-        return code == 0 ? 0 : 2;
+        return blobtex::cli::ReportParseError(app, e);
     } catch (const blobtex::Error& e) {
         std::fprintf(stderr, "blobtex: %s\n", e.what());
         return 2;

@@ -1,6 +1,7 @@
 #include "mapping_options.h"
 
 #include "choice_option.h"
+#include "cli_errors.h"
 
 namespace blobtex::cli {
 
@@ -22,7 +23,7 @@ void AddMappingOptions(CLI::App* cmd, MappingFlags& options, bool withMapping) {
         "Trajectory integrator: rk45 (Dormand-Prince 5(4), default) or euler");
     cmd->add_option("--step", options.trajectory.eulerStep,
                     "Euler's fixed arc-length step δ (scene units)")
-        ->check(CLI::PositiveNumber)
+        ->check(FinitePositive())
         ->capture_default_str();
     cmd->add_flag("--ignore-hidden-partners", options.trajectory.ignoreHiddenPartners,
                   "Beyond the paper: blobs that never reach the surface do not bend trajectories");

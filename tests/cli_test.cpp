@@ -1,6 +1,7 @@
 // The command line: check, examples and probe, through the real executable.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -18,6 +19,53 @@ std::vector<nlohmann::json> JsonLines(const std::string& text) {
     while (std::getline(in, line)) out.push_back(nlohmann::json::parse(line));
     return out;
 }
+
+// Every usage error is one line: `blobtex: `, the option or argument at fault, what was
+// expected — exit 2, and no work done. The table gives the command line and a phrase the
+// message must contain.
+struct BadCommand {
+    std::string label, args, phrase;
+};
+void PrintTo(const BadCommand& c, std::ostream* os) { *os << c.label; }
+
+class BadCommandLine : public ::testing::TestWithParam<BadCommand> {};
+
+TEST_P(BadCommandLine, GivesOneLineAndExitsTwo) {
+    const BadCommand& c = GetParam();
+    const test::CommandResult r = test::RunBlobtex(c.args);
+    EXPECT_EQ(r.exitCode, 2) << r.err;
+    EXPECT_EQ(r.err.rfind("blobtex: ", 0), 0u) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_NE(r.err.find(c.phrase), std::string::npos) << r.err;
+    EXPECT_LT(r.err.size(), 240u) << r.err;  // numbers printed readably, not 309 digits
+    EXPECT_TRUE(r.out.empty()) << r.out;
+}
+
+std::vector<BadCommand> BadCommands() {
+    const std::string dir = test::TempDir();
+    const std::string same = dir + "/same.png";
+    return {
+        {"negative_width", "render --width -5", "--width"},
+        {"zero_step", "render --step 0 -q --width 8 --height 8 -o '" + dir + "/a.png'",
+         "--step: expected a finite number > 0, got '0'"},
+        {"nan_step", "render --step nan -q --width 8 --height 8 -o '" + dir + "/a.png'",
+         "--step: expected a finite number > 0, got 'nan'"},
+        {"unknown_option", "render --bogus", "--bogus"},
+        {"unknown_command", "rendr", "unknown command 'rendr'"},
+        {"no_command", "", "a command is required"},
+        {"empty_scene", "check ''", "not an empty string"},
+        {"points_directory", "probe fig2 --points '" + dir + "'", "a directory, not a file"},
+        {"points_device", "probe fig2 --points /dev/zero", "not a regular file"},
+        {"stats_over_image",
+         "render -q --width 8 --height 8 -o '" + same + "' --stats '" + same + "'",
+         "the same file as -o"},
+        {"no_output_folder", "render -q --width 8 --height 8 -o '" + dir + "/nowhere/a.png'",
+         "no folder"},
+    };
+}
+
+INSTANTIATE_TEST_SUITE_P(Table, BadCommandLine, ::testing::ValuesIn(BadCommands()),
+                         [](const auto& p) { return p.param.label; });
 
 TEST(CheckCommand, SummarisesTheDefaultScene) {
     const test::CommandResult r = test::RunBlobtex("check");

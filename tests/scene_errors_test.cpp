@@ -87,6 +87,14 @@ std::vector<BadScene> Cases() {
          "unknown key 'rat' in 'twist'"},
         {"unknown_node_type", m + "pont: {center: [0, 0, 0], radius: 1}\n", "pont", 1,
          "unknown node type 'pont'"},
+        {"duplicate_key", m + "point: {center: [0, 0, 0], radius: 1, radius: 2}\n", "radius", 2,
+         "key 'radius' given twice in 'point' (first at "},
+        {"duplicate_top_key", "iso: 0.5\nmodel: " + Ball + "\niso: 0.4\n", "iso", 2,
+         "key 'iso' given twice"},
+        // A key with an escape and a newline in it is echoed escaped: the message stays one
+        // printable line.
+        {"control_characters", m + "point: {center: [0, 0, 0], radius: 1, \"a\\x1bb\\n\": 2}\n",
+         "\"a", 1, "unknown key 'a\\x1bb\\x0a'"},
         {"two_node_keys", "model: {point: {center: [0, 0, 0], radius: 1}, line: {}}\n", "{point", 1,
          "exactly one key"},
         {"radius_not_number", m + "point: {center: [0, 0, 0], radius: big}\n", "big", 1,

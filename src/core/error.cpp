@@ -1,5 +1,6 @@
 #include "blobtex/core/error.h"
 
+#include <cstdio>
 #include <sstream>
 
 namespace blobtex {
@@ -11,8 +12,26 @@ std::string FileLoc::ToString() const {
     return s.str();
 }
 
+std::string EscapeControlCharacters(const std::string& text) {
+    std::string out;
+    out.reserve(text.size());
+    for (const char c : text) {
+        const auto u = static_cast<unsigned char>(c);
+        if (u < 0x20 || u == 0x7f) {
+            char hex[8];
+            std::snprintf(hex, sizeof hex, "\\x%02x", u);
+            out += hex;
+        } else {
+            out += c;
+        }
+    }
+    return out;
+}
+
 Error::Error(const FileLoc& loc, const std::string& what)
-    : std::runtime_error(loc.ToString() + ": " + what) {}
+    : std::runtime_error(EscapeControlCharacters(loc.ToString() + ": " + what)) {}
+
+Error::Error(const std::string& what) : std::runtime_error(EscapeControlCharacters(what)) {}
 
 namespace detail {
 void CheckFailed(const char* file, int line, const char* expr, const std::string& values) {

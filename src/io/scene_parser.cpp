@@ -7,6 +7,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <optional>
 #include <set>
 #include <sstream>
@@ -66,6 +67,16 @@ class SceneParser {
             : p_(p), node_(node), what_(std::move(what)) {
             p_.Visit(node);
             if (!node.IsMap()) p_.Fail(node, "expected a mapping for " + what_);
+            // YAML allows a key twice and keeps the first: a scene that says `radius` twice
+            // means one of them by mistake.
+            std::map<std::string, YAML::Mark> seen;
+            for (auto it = node_.begin(); it != node_.end(); ++it) {
+                if (!it->first.IsScalar()) continue;
+                const auto [at, fresh] = seen.emplace(it->first.Scalar(), it->first.Mark());
+                if (!fresh)
+                    p_.Fail(it->first, "key '" + it->first.Scalar() + "' given twice in " + what_ +
+                                           " (first at " + p_.Loc(at->second).ToString() + ")");
+            }
         }
         YAML::Node Optional(const std::string& key) {
             known_.insert(key);

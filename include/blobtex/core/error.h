@@ -21,11 +21,16 @@ struct FileLoc {
     std::string ToString() const;
 };
 
-// Bad input: the message is complete, `FILE:LINE:COL: what`, without the "blobtex: " prefix.
+// The text with control characters (newlines, escapes, NUL) written as \xNN: a message that
+// echoes the user's input stays one printable line.
+std::string EscapeControlCharacters(const std::string& text);
+
+// Bad input: the message is complete, `FILE:LINE:COL: what`, without the "blobtex: " prefix,
+// control characters escaped.
 class Error : public std::runtime_error {
   public:
     Error(const FileLoc& loc, const std::string& what);
-    explicit Error(const std::string& what) : std::runtime_error(what) {}
+    explicit Error(const std::string& what);
 };
 
 namespace detail {
