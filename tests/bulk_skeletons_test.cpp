@@ -121,6 +121,8 @@ INSTANTIATE_TEST_SUITE_P(
         BadBulk{"not_a_number", "a.csv", "0,0,0\n1,x2,3\n", "DATA:2:3",
                 "expected a number, got 'x2'"},
         BadBulk{"nan", "a.xyz", "0 0 0\n1 nan 3\n", "DATA:2:3", "expected a finite number"},
+        BadBulk{"overflowing", "a.xyz", "0 0 0\n1 1e200 3\n", "DATA:2:3",
+                "magnitude at most 1e150"},
         BadBulk{"short_row", "a.xyz", "0 0 0\n1 2\n", "DATA:2:3", "expected 3 columns"},
         BadBulk{"bad_count", "a.csv", "0,0\n", "DATA:1:1", "x y z [radius] [r g b]"},
         BadBulk{"negative_radius", "a.csv", "0,0,0,-1\n", "DATA:1:7", "positive radius"},

@@ -56,6 +56,7 @@ std::vector<BadCommand> BadCommands() {
         {"empty_scene", "check ''", "not an empty string"},
         {"points_directory", "probe fig2 --points '" + dir + "'", "a directory, not a file"},
         {"points_device", "probe fig2 --points /dev/zero", "not a regular file"},
+        {"scene_device", "check /dev/zero", "not a regular file"},
         {"stats_over_image",
          "render -q --width 8 --height 8 -o '" + same + "' --stats '" + same + "'",
          "the same file as -o"},

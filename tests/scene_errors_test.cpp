@@ -87,6 +87,17 @@ std::vector<BadScene> Cases() {
          "unknown key 'rat' in 'twist'"},
         {"unknown_node_type", m + "pont: {center: [0, 0, 0], radius: 1}\n", "pont", 1,
          "unknown node type 'pont'"},
+        // Numbers the tracer cannot compute with, refused at load (no hang later).
+        {"radius_overflows", m + "point: {center: [0, 0, 0], radius: 1e300}\n", "1e300", 1,
+         "magnitude at most 1e150"},
+        {"coordinate_overflows", m + "point: {center: [0, -2e200, 0], radius: 1}\n", "-2e200", 1,
+         "magnitude at most 1e150"},
+        {"radius_ratio",
+         m + "blend: [{point: {center: [0, 0, 0], radius: 1}}, {point: {center: [0, 0, 0], "
+             "radius: 1e7}}]\n",
+         "{center: [0, 0, 0], radius: 1e7", 1, "more than 1e6 times the model's smallest"},
+        {"flow_too_deep", "model: " + std::string(300, '[') + "\n", "[", 257,
+         "brackets nested deeper than 256 levels"},
         {"duplicate_key", m + "point: {center: [0, 0, 0], radius: 1, radius: 2}\n", "radius", 2,
          "key 'radius' given twice in 'point' (first at "},
         {"duplicate_top_key", "iso: 0.5\nmodel: " + Ball + "\niso: 0.4\n", "iso", 2,

@@ -101,6 +101,9 @@ class Collector {
         for (int r = 0; r < RoleCount; ++r) {
             if (columns_.index[r] < 0) continue;
             if (!std::isfinite(values[r])) throw Error(loc(r), "expected a finite number");
+            // As in scenes: beyond it, squared distances overflow.
+            if (std::abs(values[r]) > 1e150)
+                throw Error(loc(r), "expected a number of magnitude at most 1e150");
         }
         out.from.emplace_back(values[X0], values[Y0], values[Z0]);
         if (HasLines(kind_)) {

@@ -32,6 +32,50 @@ constexpr int MaxImageSide = 16384;
 constexpr long long MaxImagePixels = 1LL << 26;
 constexpr int MaxSpp = 4096;
 constexpr size_t MaxSceneBytes = 64u << 20;
+// Coordinates and radii: beyond this their squares (distances², r²/R²) overflow.
+constexpr double MaxMagnitude = 1e150;
+// Flow collections ([ and {) nested deeper than this are refused before YAML reads them (its
+// own guard says only "bad file"); the model's node depth has its own limit, MaxDepth.
+constexpr int MaxFlowDepth = 256;
+// The largest support radius at most this many times the smallest: at larger ratios the
+// tracer's steps and tolerances, scaled to the scene, cannot resolve the small features.
+constexpr double MaxRadiusRatio = 1e6;
+
+// Where flow nesting in `text` first goes deeper than MaxFlowDepth (outside quotes and
+// comments), as 1-based line and column, or nothing.
+std::optional<std::pair<int, int>> TooDeepFlow(const std::string& text) {
+    int depth = 0, line = 1, col = 0;
+    char quote = 0;
+    bool comment = false;
+    for (size_t i = 0; i < text.size(); ++i) {
+        const char c = text[i];
+        ++col;
+        if (c == '\n') {
+            ++line;
+            col = 0;
+            comment = false;
+            continue;
+        }
+        if (comment) continue;
+        if (quote) {
+            if (c == '\\' && quote == '"')
+                ++i, ++col;  // an escape in a double-quoted string
+            else if (c == quote)
+                quote = 0;
+            continue;
+        }
+        if (c == '"' || c == '\'') {
+            quote = c;
+        } else if (c == '#' && (i == 0 || text[i - 1] == ' ' || text[i - 1] == '\t')) {
+            comment = true;
+        } else if (c == '[' || c == '{') {
+            if (++depth > MaxFlowDepth) return std::make_pair(line, col);
+        } else if ((c == ']' || c == '}') && depth > 0) {
+            --depth;
+        }
+    }
+    return std::nullopt;
+}
 
 class SceneParser {
   public:
@@ -121,6 +165,9 @@ class SceneParser {
         }
         if (!std::isfinite(v))
             Fail(n, "expected a finite number for " + what + ", got '" + n.Scalar() + "'");
+        if (std::abs(v) > MaxMagnitude)
+            Fail(n, "expected a number of magnitude at most 1e150 for " + what + ", got '" +
+                        n.Scalar() + "' (beyond it, squared distances overflow)");
         return v;
     }
     double Positive(const YAML::Node& n, const std::string& what) {
@@ -218,12 +265,35 @@ class SceneParser {
     };
     Appearance ParseAppearance(Fields& f);
     std::unique_ptr<Node> ParseBulk(const std::string& type, const YAML::Node& body);
+    // Refuses a model whose largest support radius is more than MaxRadiusRatio times its
+    // smallest, at the primitive with the largest.
+    void CheckRadiusRatio() const {
+        size_t smallest = 0, largest = 0;
+        for (size_t i = 0; i < primitives_.size(); ++i) {
+            const Skeleton& s = primitives_[i]->GetSkeleton();
+            if (s.MinSupportRadius() < primitives_[smallest]->GetSkeleton().MinSupportRadius())
+                smallest = i;
+            if (s.MaxSupportRadius() > primitives_[largest]->GetSkeleton().MaxSupportRadius())
+                largest = i;
+        }
+        if (primitives_.empty()) return;
+        const double lo = primitives_[smallest]->GetSkeleton().MinSupportRadius(),
+                     hi = primitives_[largest]->GetSkeleton().MaxSupportRadius();
+        if (hi > MaxRadiusRatio * lo) {
+            std::ostringstream what;
+            what << "support radius " << hi << " is more than 1e6 times the model's smallest, "
+                 << lo << " (at " << primitiveLocs_[smallest].ToString()
+                 << "): no tracer resolves both scales";
+            throw Error(primitiveLocs_[largest], what.str());
+        }
+    }
 
     std::string source_, baseDir_;
     size_t visited_ = 0;
     size_t visitBudget_ = 0;
     const std::map<std::string, TextureSpec>* textures_ = nullptr;
     std::vector<const Primitive*> primitives_;
+    std::vector<FileLoc> primitiveLocs_;  // where each of primitives_ was written
     std::map<std::string, FileLoc> names_;
     std::map<std::string, int> autoNameCount_;
 };
@@ -245,6 +315,9 @@ Scene SceneParser::Parse(const std::string& text) {
         throw Error(FileLoc{source_, line, col},
                     "binary data (a NUL byte): expected a YAML or JSON scene");
     }
+    if (const auto at = TooDeepFlow(text))
+        throw Error(FileLoc{source_, at->first, at->second},
+                    "brackets nested deeper than " + std::to_string(MaxFlowDepth) + " levels");
     visitBudget_ = 2 * text.size() + 1024;
     YAML::Node root;
     try {
@@ -288,6 +361,7 @@ Scene SceneParser::Parse(const std::string& text) {
     top.Finish();
     if (!model.IsDefined()) Fail(root, "missing key 'model': a scene needs exactly one model node");
     scene.model = ParseNode(model, 1);
+    CheckRadiusRatio();
     scene.primitives = std::move(primitives_);
     return scene;
 }
@@ -472,6 +546,7 @@ std::unique_ptr<Node> SceneParser::ParsePrimitive(const SkeletonType& type,
     auto prim = std::make_unique<Primitive>(name, std::move(skeleton), std::move(look.kernel),
                                             look.strength, std::move(look.attributes));
     primitives_.push_back(prim.get());
+    primitiveLocs_.push_back(Loc(body));
     return prim;
 }
 
@@ -676,6 +751,7 @@ std::unique_ptr<Node> SceneParser::ParseBulk(const std::string& type, const YAML
         auto prim = std::make_unique<Primitive>(std::move(name), std::move(skeleton), look.kernel,
                                                 look.strength, std::move(attr));
         primitives_.push_back(prim.get());
+        primitiveLocs_.push_back(Loc(body));
         children.push_back(std::move(prim));
     }
     return std::make_unique<SumBlend>(std::move(children));
@@ -691,6 +767,13 @@ Scene LoadScene(const std::string& path) {
     std::error_code ec;
     if (std::filesystem::is_directory(path, ec))
         throw Error(FileLoc{path}, "is a directory, expected a scene file");
+    // A device (/dev/zero) or a pipe would be read for ever; a huge file is no scene.
+    if (std::filesystem::exists(path, ec) && !std::filesystem::is_regular_file(path, ec))
+        throw Error(FileLoc{path}, "is not a regular file (a device or a pipe), expected a scene");
+    if (const auto size = std::filesystem::file_size(path, ec); !ec && size > MaxSceneBytes)
+        throw Error(FileLoc{path}, "is " + std::to_string(size >> 20) +
+                                       " MiB; a scene is at most 64 MiB (put bulk data in a "
+                                       "`points: {file: ...}` data file)");
     std::ifstream in(path, std::ios::binary);
     if (!in) throw Error(FileLoc{path}, "cannot open scene file");
     std::ostringstream buf;
