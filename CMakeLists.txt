@@ -12,6 +12,7 @@ endif()
 option(BLOBTEX_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(BLOBTEX_WERROR "Treat warnings as errors" OFF)
 option(BLOBTEX_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(BLOBTEX_FUZZ "Build the libFuzzer harnesses of tests/fuzz (Clang; ASan and UBSan)" OFF)
 
 find_package(glm REQUIRED)
 find_package(yaml-cpp REQUIRED)
@@ -35,6 +36,15 @@ if(BLOBTEX_WERROR)
 endif()
 if(BLOBTEX_SANITIZE)
   target_compile_options(blobtex_warnings INTERFACE -fsanitize=address,undefined
+                                                    -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  target_link_options(blobtex_warnings INTERFACE -fsanitize=address,undefined)
+endif()
+if(BLOBTEX_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "BLOBTEX_FUZZ needs Clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  # Every library object carries the fuzzer's coverage counters; the harnesses link libFuzzer.
+  target_compile_options(blobtex_warnings INTERFACE -fsanitize=fuzzer-no-link,address,undefined
                                                     -fno-omit-frame-pointer -fno-sanitize-recover=all)
   target_link_options(blobtex_warnings INTERFACE -fsanitize=address,undefined)
 endif()
@@ -74,6 +84,15 @@ add_library(blobtex INTERFACE)
 add_library(blobtex::blobtex ALIAS blobtex)
 target_link_libraries(blobtex INTERFACE blobtex_io)
 
+# scripts/fuzz.sh builds and runs these.
+if(BLOBTEX_FUZZ)
+  foreach(harness scene_parser scene_pipeline readers)
+    add_executable(fuzz_${harness} tests/fuzz/${harness}_fuzz.cpp)
+    target_link_libraries(fuzz_${harness} PRIVATE blobtex)
+    target_link_options(fuzz_${harness} PRIVATE -fsanitize=fuzzer)
+  endforeach()
+endif()
+
 file(GLOB BLOBTEX_CLI_SOURCES CONFIGURE_DEPENDS cli/*.cpp)
 add_executable(blobtex_cli ${BLOBTEX_CLI_SOURCES})
 set_target_properties(blobtex_cli PROPERTIES OUTPUT_NAME blobtex)
@@ -84,6 +103,7 @@ if(BLOBTEX_BUILD_TESTS)
   find_package(GTest REQUIRED)
   include(GoogleTest)
   file(GLOB_RECURSE BLOBTEX_TEST_SOURCES CONFIGURE_DEPENDS src/*_test.cpp tests/*.cpp)
+  list(FILTER BLOBTEX_TEST_SOURCES EXCLUDE REGEX "/tests/fuzz/")  # libFuzzer harnesses
   add_executable(blobtex_tests ${BLOBTEX_TEST_SOURCES})
   target_include_directories(blobtex_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tests)
   target_link_libraries(blobtex_tests PRIVATE blobtex GTest::gtest_main nlohmann_json::nlohmann_json

@@ -9,4 +9,5 @@ $SUDO apt-get update
 $SUDO apt-get install -y --no-install-recommends \
   g++ cmake ninja-build pkg-config clang-format \
   libyaml-cpp-dev libcli11-dev libglm-dev libstb-dev nlohmann-json3-dev \
-  libtbb-dev libopenexr-dev libgtest-dev libgmock-dev
+  libtbb-dev libopenexr-dev libgtest-dev libgmock-dev \
+  clang libclang-rt-14-dev

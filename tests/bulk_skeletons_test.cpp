@@ -121,6 +121,13 @@ INSTANTIATE_TEST_SUITE_P(
         BadBulk{"not_a_number", "a.csv", "0,0,0\n1,x2,3\n", "DATA:2:3",
                 "expected a number, got 'x2'"},
         BadBulk{"nan", "a.xyz", "0 0 0\n1 nan 3\n", "DATA:2:3", "expected a finite number"},
+        // Found by fuzzing: an element counting more rows than the file holds looped over
+        // the end of the file for ever.
+        BadBulk{"ply_count_beyond_the_file", "a.ply",
+                "ply\nformat ascii 1.0\nelement face 1000000000000\nproperty float x\n"
+                "element vertex 1\nproperty float x\nproperty float y\nproperty float z\n"
+                "end_header\n0 0 0\n",
+                "DATA:10:1", "PLY element 'face' ends before its 1000000000000 rows"},
         BadBulk{"overflowing", "a.xyz", "0 0 0\n1 1e200 3\n", "DATA:2:3",
                 "magnitude at most 1e150"},
         BadBulk{"short_row", "a.xyz", "0 0 0\n1 2\n", "DATA:2:3", "expected 3 columns"},

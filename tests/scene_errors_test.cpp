@@ -92,6 +92,9 @@ std::vector<BadScene> Cases() {
          "magnitude at most 1e150"},
         {"coordinate_overflows", m + "point: {center: [0, -2e200, 0], radius: 1}\n", "-2e200", 1,
          "magnitude at most 1e150"},
+        // Found by fuzzing: a colour this bright made pixels infinite.
+        {"color_overflows", m + "point: {center: [0, 0, 0], radius: 1, color: [0.9, 7e93, 0.1]}\n",
+         "[0.9, 7e93", 1, "at most 1e6"},
         {"radius_ratio",
          m + "blend: [{point: {center: [0, 0, 0], radius: 1}}, {point: {center: [0, 0, 0], "
              "radius: 1e7}}]\n",

@@ -117,8 +117,11 @@ class Collector {
             out.radius.push_back(values[Radius]);
         }
         if (hasColor_) {
-            for (int c = Red; c <= Blue; ++c)
+            for (int c = Red; c <= Blue; ++c) {
                 if (values[c] < 0) throw Error(loc(c), "expected a non-negative colour component");
+                if (values[c] > 1e6)  // as in scenes: pixels are floats
+                    throw Error(loc(c), "expected a colour component of at most 1e6");
+            }
             out.color.emplace_back(values[Red], values[Green], values[Blue]);
         }
     }
@@ -353,9 +356,18 @@ class PlyReader {
             rowBytes += static_cast<size_t>(p.size);
         }
         std::string line;
+        // A count beyond the rows the file holds must end the read, not loop over nothing (or
+        // overflow the byte offset).
+        const auto truncated = [&] {
+            return Error(Here(), "PLY element '" + e.name + "' ends before its " +
+                                     std::to_string(e.count) + " rows");
+        };
         if (ascii_) {
-            for (size_t i = 0; i < e.count; ++i) NextLine(&line);
+            for (size_t i = 0; i < e.count; ++i)
+                if (!NextLine(&line)) throw truncated();
         } else {
+            if (rowBytes > 0 && e.count > (text_.size() - std::min(pos_, text_.size())) / rowBytes)
+                throw truncated();
             pos_ += rowBytes * e.count;
         }
     }

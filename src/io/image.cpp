@@ -3,6 +3,10 @@
 #include <stb_image.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <sstream>
 
 namespace blobtex {
 
@@ -33,19 +37,46 @@ std::optional<Image> ToLinear(unsigned char* data, int w, int h, std::string* wh
 }
 }  // namespace
 
-// (The loads come first: w and h are only set once they have run.)
-std::optional<Image> DecodeImageFile(const std::string& path, std::string* why) {
-    int w = 0, h = 0, channels = 0;
-    unsigned char* data = stbi_load(path.c_str(), &w, &h, &channels, 3);
-    return ToLinear(data, w, h, why);
-}
+// Only PNG and JPEG are texture formats here (stb reads more, each one more way for a file to
+// go wrong), and at most 2^26 pixels (3 floats each: 768 MiB): a header may claim any size.
+constexpr long long MaxImagePixels = 1LL << 26;
 
 std::optional<Image> DecodeImageBytes(std::string_view bytes, std::string* why) {
+    const auto fail = [&](const char* reason) -> std::optional<Image> {
+        if (why) *why = reason;
+        return std::nullopt;
+    };
+    const bool png = bytes.substr(0, 8) == std::string_view("\x89PNG\r\n\x1a\n", 8);
+    const bool jpeg = bytes.substr(0, 3) == std::string_view("\xff\xd8\xff", 3);
+    if (!png && !jpeg) return fail("not a PNG or JPEG file");
+    if (bytes.size() > static_cast<size_t>(std::numeric_limits<int>::max()))
+        return fail("larger than 2 GiB");
+    const auto* data = reinterpret_cast<const unsigned char*>(bytes.data());
+    const int size = static_cast<int>(bytes.size());
     int w = 0, h = 0, channels = 0;
-    unsigned char* data =
-        stbi_load_from_memory(reinterpret_cast<const unsigned char*>(bytes.data()),
-                              static_cast<int>(bytes.size()), &w, &h, &channels, 3);
-    return ToLinear(data, w, h, why);
+    if (!stbi_info_from_memory(data, size, &w, &h, &channels))
+        return fail(stbi_failure_reason() ? stbi_failure_reason() : "unreadable header");
+    if (w <= 0 || h <= 0 || static_cast<long long>(w) * h > MaxImagePixels)
+        return fail("larger than 2^26 pixels");
+    // (The load comes first: w and h are only set once it has run.)
+    unsigned char* pixels = stbi_load_from_memory(data, size, &w, &h, &channels, 3);
+    return ToLinear(pixels, w, h, why);
+}
+
+std::optional<Image> DecodeImageFile(const std::string& path, std::string* why) {
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(path, ec)) {
+        if (why) *why = "not a regular file";
+        return std::nullopt;
+    }
+    std::ifstream in(path, std::ios::binary);
+    if (!in) {
+        if (why) *why = "cannot open";
+        return std::nullopt;
+    }
+    std::ostringstream buf;
+    buf << in.rdbuf();
+    return DecodeImageBytes(buf.str(), why);
 }
 
 }  // namespace blobtex

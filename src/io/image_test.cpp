@@ -40,5 +40,21 @@ TEST(Srgb, EncodingRoundTripsEveryLevelAndRoundsToNearest) {
     EXPECT_EQ(EncodeSrgb8(std::nanf("")), 0);
 }
 
+// Texture files are PNG or JPEG, and no larger than 2^26 pixels whatever their header claims:
+// fuzzing found a few bytes another stb format read as an image too big to convert in time.
+TEST(DecodeImage, RefusesOtherFormatsAndHugeHeadersBeforeDecoding) {
+    std::string why;
+    const std::string fuzzed("\0{\0\n1,5.,  \0 2X.,  \xff", 20);
+    EXPECT_FALSE(DecodeImageBytes(fuzzed, &why));
+    EXPECT_EQ(why, "not a PNG or JPEG file");
+    // A PNG signature and an IHDR chunk claiming 9000 × 9000 pixels (stb reads no CRC).
+    std::string png("\x89PNG\r\n\x1a\n", 8);
+    png += std::string("\0\0\0\x0dIHDR", 8);
+    png += std::string("\0\0\x23\x28\0\0\x23\x28\x08\x02\0\0\0", 13);
+    png += std::string("\0\0\0\0", 4);
+    EXPECT_FALSE(DecodeImageBytes(png, &why));
+    EXPECT_EQ(why, "larger than 2^26 pixels");
+}
+
 }  // namespace
 }  // namespace blobtex

@@ -34,6 +34,8 @@ constexpr int MaxSpp = 4096;
 constexpr size_t MaxSceneBytes = 64u << 20;
 // Coordinates and radii: beyond this their squares (distances², r²/R²) overflow.
 constexpr double MaxMagnitude = 1e150;
+// Colour components (lights may be brighter than 1): products of a few stay far from FLT_MAX.
+constexpr double MaxColor = 1e6;
 // Flow collections ([ and {) nested deeper than this are refused before YAML reads them (its
 // own guard says only "bad file"); the model's node depth has its own limit, MaxDepth.
 constexpr int MaxFlowDepth = 256;
@@ -213,6 +215,9 @@ class SceneParser {
     Vec3 Color(const YAML::Node& n, const std::string& what) {
         const Vec3 c = Vector3(n, what);
         if (c.x < 0 || c.y < 0 || c.z < 0) Fail(n, "expected non-negative components for " + what);
+        // Pixels are floats: a colour of 1e90 times a light overflows them (found by fuzzing).
+        if (std::max({c.x, c.y, c.z}) > MaxColor)
+            Fail(n, "expected components of at most 1e6 for " + what);
         return c;
     }
     Vec3 NonZero(const YAML::Node& n, const std::string& what) {

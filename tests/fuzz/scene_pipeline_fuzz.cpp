@@ -1,0 +1,63 @@
+// libFuzzer harness: a scene from arbitrary bytes, then what a user runs on it — probes of a few
+// points with every texture mapping and an 8×8 render. Bad input must end in blobtex::Error;
+// a valid scene must give finite numbers everywhere, within libFuzzer's per-input time bound.
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "blobtex/attrib/texture_mapper.h"
+#include "blobtex/blobtree/compiled_field.h"
+#include "blobtex/blobtree/surface_projection.h"
+#include "blobtex/core/error.h"
+#include "blobtex/io/scene.h"
+#include "blobtex/render/renderer.h"
+
+namespace {
+void Expect(bool ok) {
+    if (!ok) __builtin_trap();  // a finding: a NaN reached a probe or a pixel
+}
+bool Finite(const blobtex::Vec3& v) {
+    return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+}
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+    using namespace blobtex;
+    const std::string text(reinterpret_cast<const char*>(data), size);
+    Scene scene;
+    try {
+        scene = ParseScene(text, "<fuzz>", "/nonexistent");
+    } catch (const Error&) {
+        return 0;
+    }
+    const CompiledField field(*scene.model, scene.iso);
+    const Box bounds = field.Bounds();
+    std::vector<Vec3> points = {Vec3(0), bounds.IsEmpty() ? Vec3(1) : bounds.Center()};
+    if (!bounds.IsEmpty()) points.push_back(bounds.lo + 0.3 * (bounds.hi - bounds.lo));
+    for (const Vec3& p : std::vector<Vec3>(points)) {
+        const SurfaceProjection proj = ProjectOntoSurface(*scene.model, scene.iso, p, 0.1);
+        if (proj.point) points.push_back(*proj.point);
+    }
+    for (MappingMode mode : {MappingMode::None, MappingMode::Direct, MappingMode::Field,
+                             MappingMode::ZonenscheinGlobal, MappingMode::ZonenscheinPerPrimitive}) {
+        const TextureMapper mapper(*scene.model, scene.primitives, scene.textures, scene.iso,
+                                   mode, {}, AuxiliaryMappingOf(scene, AuxiliaryWeight::Linear),
+                                   &field);
+        std::vector<PrimitiveWeight> weights;
+        for (const Vec3& p : points) {
+            const FieldSample s = field.SampleWithShares(p, weights);
+            Expect(std::isfinite(s.value) && Finite(s.gradient));
+            Expect(Finite(mapper.Color(weights, p)));
+        }
+    }
+    RenderSettings settings;
+    settings.width = settings.height = 8;
+    settings.spp = 1;
+    settings.threads = 1;
+    settings.mapping = scene.mapping.value_or(MappingMode::Field);
+    const RenderResult r = Render(scene, settings);
+    for (float x : r.rgb) Expect(std::isfinite(x));
+    return 0;
+}
