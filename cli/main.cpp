@@ -2,6 +2,7 @@
 // Exit codes: 0 success; 2 bad usage or bad input; 1 anything else.
 #include <cstdio>
 #include <exception>
+#include <new>
 #include <string>
 
 #include "blobtex/core/error.h"
@@ -52,6 +53,10 @@ int main(int argc, char** argv) {
         return blobtex::cli::ReportParseError(app, e);
     } catch (const blobtex::Error& e) {
         std::fprintf(stderr, "blobtex: %s\n", e.what());
+        return 2;
+    } catch (const std::bad_alloc&) {
+        std::fprintf(stderr,
+                     "blobtex: out of memory (the input asks for more than this machine has)\n");
         return 2;
     } catch (const std::exception& e) {
         std::fprintf(stderr, "blobtex: error: %s\n", e.what());

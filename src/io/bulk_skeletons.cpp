@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <new>
 #include <sstream>
 
 #include "blobtex/core/error.h"
@@ -471,7 +472,8 @@ BulkSkeletons ReadPly(const std::string& path, const std::string& text) {
 
 }  // namespace
 
-BulkSkeletons ReadBulkSkeletons(const std::string& path, BulkKind kind) {
+namespace {
+BulkSkeletons ReadBulkFile(const std::string& path, BulkKind kind) {
     std::error_code ec;
     if (!std::filesystem::is_regular_file(path, ec))
         throw Error(FileLoc{path}, "does not exist or is not a file");
@@ -492,6 +494,15 @@ BulkSkeletons ReadBulkSkeletons(const std::string& path, BulkKind kind) {
     if (ext == ".xyz" || ext == ".txt" || ext == ".tsv") return ReadText(path, text, kind, false);
     throw Error(FileLoc{path},
                 "unknown data file type '" + ext + "'; expected .csv, .xyz, .txt, .tsv or .ply");
+}
+}  // namespace
+
+BulkSkeletons ReadBulkSkeletons(const std::string& path, BulkKind kind) {
+    try {
+        return ReadBulkFile(path, kind);
+    } catch (const std::bad_alloc&) {
+        throw Error(FileLoc{path}, "out of memory while reading the data file");
+    }
 }
 
 }  // namespace blobtex

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <new>
 #include <optional>
 #include <set>
 #include <sstream>
@@ -784,7 +785,13 @@ Scene LoadScene(const std::string& path) {
     std::ostringstream buf;
     buf << in.rdbuf();
     const std::filesystem::path dir = std::filesystem::path(path).parent_path();
-    return ParseScene(buf.str(), path, dir.empty() ? "." : dir.string());
+    // A scene small enough to read can still expand past memory (a model built from it):
+    // that is bad input too, named by its file.
+    try {
+        return ParseScene(buf.str(), path, dir.empty() ? "." : dir.string());
+    } catch (const std::bad_alloc&) {
+        throw Error(FileLoc{path}, "out of memory while building the scene");
+    }
 }
 
 }  // namespace blobtex
