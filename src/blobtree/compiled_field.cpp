@@ -585,18 +585,13 @@ RegionBound CompiledField::BoundAlong(const Vec3& a, const Vec3& b,
     });
 }
 
-FieldSample CompiledField::SampleWithShares(const Vec3& p, const std::vector<uint32_t>& active,
-                                            std::vector<PrimitiveWeight>& weights) const {
-    weights.clear();
+// F and ∇F over the terms, telling `onTerm(value, position in active)` each term's value: an
+// item, or a poly-line for its nearest segment.
+template <class OnTerm>
+FieldSample CompiledField::SumOfSamples(const Vec3& p, const std::vector<uint32_t>& active,
+                                        WarpedPoint& last, const OnTerm& onTerm) const {
     FieldSample sum;
-    // The terms of the sum: each item, or each poly-line for its segments (`terms` holds the
-    // position in `active` of the item standing for each).
-    Scratch<double> scratch;
-    std::vector<double>& values = *scratch;
-    Scratch<uint32_t> termScratch;
-    std::vector<uint32_t>& terms = *termScratch;
     uint64_t inlined = 0;
-    WarpedPoint last;
     PieceMerge<FieldSample> pieces;
     for (size_t k = 0; k < active.size(); ++k) {
         const Item& item = items_[active[k]];
@@ -605,8 +600,7 @@ FieldSample CompiledField::SampleWithShares(const Vec3& p, const std::vector<uin
         if (item.group == 0) {
             sum.value += s.value;
             sum.gradient += s.gradient;
-            values.push_back(s.value);
-            terms.push_back(static_cast<uint32_t>(k));
+            onTerm(s.value, k);
         } else {
             AddPieceSample(item, s, k, pieces);
         }
@@ -614,10 +608,26 @@ FieldSample CompiledField::SampleWithShares(const Vec3& p, const std::vector<uin
     pieces.ForEach([&](const auto& e) {
         sum.value += e.kept.value;
         sum.gradient += e.kept.gradient;
-        values.push_back(e.kept.value);
-        terms.push_back(static_cast<uint32_t>(e.term));
+        onTerm(e.kept.value, e.term);
     });
     ThreadEvaluationCounters().fields += inlined;
+    return sum;
+}
+
+FieldSample CompiledField::SampleWithShares(const Vec3& p, const std::vector<uint32_t>& active,
+                                            std::vector<PrimitiveWeight>& weights) const {
+    weights.clear();
+    // The terms of the sum: each item, or each poly-line for its segments (`terms` holds the
+    // position in `active` of the item standing for each).
+    Scratch<double> scratch;
+    std::vector<double>& values = *scratch;
+    Scratch<uint32_t> termScratch;
+    std::vector<uint32_t>& terms = *termScratch;
+    WarpedPoint last;
+    const FieldSample sum = SumOfSamples(p, active, last, [&](double value, size_t term) {
+        values.push_back(value);
+        terms.push_back(static_cast<uint32_t>(term));
+    });
     if (!rootIsSum_) {  // one item, the root itself: it hands out its own weights
         if (!active.empty()) {
             const Item& item = items_[active[0]];
@@ -651,29 +661,9 @@ double CompiledField::Value(const Vec3& p) const {
 
 FieldSample CompiledField::Sample(const Vec3& p) const {
     Scratch<uint32_t> scratch;
-    const std::vector<uint32_t>& active = *scratch;
     ActiveAt(p, *scratch);
-    FieldSample sum;
-    uint64_t inlined = 0;
     WarpedPoint last;
-    PieceMerge<FieldSample> pieces;
-    for (size_t k = 0; k < active.size(); ++k) {
-        const Item& item = items_[active[k]];
-        inlined += IsInlined(item);
-        const FieldSample s = SampleItem(item, p, last);
-        if (item.group == 0) {
-            sum.value += s.value;
-            sum.gradient += s.gradient;
-        } else {
-            AddPieceSample(item, s, k, pieces);
-        }
-    }
-    pieces.ForEach([&](const auto& e) {
-        sum.value += e.kept.value;
-        sum.gradient += e.kept.gradient;
-    });
-    ThreadEvaluationCounters().fields += inlined;
-    return sum;
+    return SumOfSamples(p, *scratch, last, [](double, size_t) {});
 }
 
 FieldSample CompiledField::SampleWithShares(const Vec3& p,

@@ -40,11 +40,11 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
         const SurfaceProjection proj = ProjectOntoSurface(*scene.model, scene.iso, p, 0.1);
         if (proj.point) points.push_back(*proj.point);
     }
-    for (MappingMode mode : {MappingMode::None, MappingMode::Direct, MappingMode::Field,
-                             MappingMode::ZonenscheinGlobal, MappingMode::ZonenscheinPerPrimitive}) {
-        const TextureMapper mapper(*scene.model, scene.primitives, scene.textures, scene.iso,
-                                   mode, {}, AuxiliaryMappingOf(scene, AuxiliaryWeight::Linear),
-                                   &field);
+    for (MappingMode mode :
+         {MappingMode::None, MappingMode::Direct, MappingMode::Field,
+          MappingMode::ZonenscheinGlobal, MappingMode::ZonenscheinPerPrimitive}) {
+        const TextureMapper mapper(*scene.model, scene.primitives, scene.textures, scene.iso, mode,
+                                   {}, AuxiliaryMappingOf(scene, AuxiliaryWeight::Linear), &field);
         std::vector<PrimitiveWeight> weights;
         for (const Vec3& p : points) {
             const FieldSample s = field.SampleWithShares(p, weights);

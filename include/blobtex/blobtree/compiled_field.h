@@ -203,6 +203,9 @@ class CompiledField {
     template <class BoundOf>
     RegionBound SumOfBounds(const std::vector<uint32_t>& active,
                             const BoundOf& boundOf) const noexcept;
+    template <class OnTerm>
+    FieldSample SumOfSamples(const Vec3& p, const std::vector<uint32_t>& active, WarpedPoint& last,
+                             const OnTerm& onTerm) const;
 
     double iso_;
     FieldEvaluator evaluator_;
