@@ -125,9 +125,13 @@ std::vector<Poly<TermDegree>>& PowerSumScratch() {
     return terms;
 }
 
-// The items of one choice of a segment per poly-line (scratch per thread, touched only for
-// poly-lines).
+// The items of one choice of a segment per poly-line, and the active items grouped by
+// poly-line (scratch per thread, touched only for poly-lines).
 std::vector<uint32_t>& ChoiceScratch() {
+    thread_local std::vector<uint32_t> items;
+    return items;
+}
+std::vector<uint32_t>& OrderScratch() {
     thread_local std::vector<uint32_t> items;
     return items;
 }
@@ -187,7 +191,9 @@ std::optional<double> PolynomialSpans::FirstRoot(const Ray& ray, double a, doubl
     for (uint32_t i : active) pieces = pieces || field_.PieceGroup(i) != 0;
     if (!pieces) return FirstRootOfSum(ray, a, b, active, cuts);
     std::vector<uint32_t>& chosen = ChoiceScratch();
-    std::vector<uint32_t> order(active);  // grouped: choice c picks digit c_k of poly-line k
+    // Grouped by poly-line: choice c picks digit c_k of poly-line k.
+    std::vector<uint32_t>& order = OrderScratch();
+    order.assign(active.begin(), active.end());
     std::stable_sort(order.begin(), order.end(), [&](uint32_t x, uint32_t y) {
         return field_.PieceGroup(x) < field_.PieceGroup(y);
     });
