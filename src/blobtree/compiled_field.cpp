@@ -349,7 +349,7 @@ Box CompiledField::ItemBox(const Item& item) const {
 }
 
 Box CompiledField::SeenBox(const Item& item) const {
-    if (item.kind == ItemKind::Capsule || item.kind == ItemKind::WarpedCapsule) {
+    if (IsCapsuleWhereSeen(item)) {
         const CapsuleTerm& c = capsules_[item.index];
         Box b;
         b.Extend(c.a);
@@ -389,8 +389,7 @@ const Vec3& CompiledField::SeenPoint(const Item& item, const Vec3& p,
 }
 
 FieldSample CompiledField::SampleSeen(const Item& item, const Vec3& q) const noexcept {
-    if (item.kind == ItemKind::Capsule || item.kind == ItemKind::WarpedCapsule)
-        return capsules_[item.index].Sample(q);
+    if (IsCapsuleWhereSeen(item)) return capsules_[item.index].Sample(q);
     if (item.affine == 0) return item.node->Sample(q);
     const FoldedAffine& f = affines_[item.affine];
     FieldSample s = item.kind == ItemKind::AffineCapsule
@@ -417,8 +416,7 @@ FieldSample CompiledField::SampleItem(const Item& item, const Vec3& p,
 }
 
 double CompiledField::ValueSeen(const Item& item, const Vec3& q) const noexcept {
-    if (item.kind == ItemKind::Capsule || item.kind == ItemKind::WarpedCapsule)
-        return capsules_[item.index].Value(q);
+    if (IsCapsuleWhereSeen(item)) return capsules_[item.index].Value(q);
     if (item.affine == 0) return item.node->Value(q);
     const Vec3 local = affines_[item.affine].localFromWorld.Apply(q);
     if (item.kind == ItemKind::AffineCapsule) return capsules_[item.index].Value(local);
@@ -432,8 +430,7 @@ double CompiledField::ValueItem(const Item& item, const Vec3& p, WarpedPoint& la
 
 RegionBound CompiledField::BoundSeenAlong(const Item& item, const Vec3& a, const Vec3& b,
                                           double deviation) const noexcept {
-    if (item.kind == ItemKind::Capsule || item.kind == ItemKind::WarpedCapsule)
-        return CapsuleBound(capsules_[item.index], a, b, deviation);
+    if (IsCapsuleWhereSeen(item)) return CapsuleBound(capsules_[item.index], a, b, deviation);
     if (deviation > 0) {  // the tube's ball (only under warps)
         const Ball tube = Ball::Bounding(a, b);
         return BoundSeenOver(item, Ball{tube.center, tube.radius + deviation});
@@ -450,7 +447,7 @@ RegionBound CompiledField::BoundSeenAlong(const Item& item, const Vec3& a, const
 }
 
 RegionBound CompiledField::BoundSeenOver(const Item& item, const Ball& region) const noexcept {
-    if (item.kind == ItemKind::Capsule || item.kind == ItemKind::WarpedCapsule) {
+    if (IsCapsuleWhereSeen(item)) {
         // The distance is 1-Lipschitz: over the ball it is within ρ of the centre's.
         const CapsuleTerm& c = capsules_[item.index];
         const double d = c.Distance(region.center);

@@ -163,6 +163,11 @@ class CompiledField {
         return item.kind == ItemKind::Capsule || item.kind == ItemKind::AffineCapsule ||
                item.kind == ItemKind::WarpedCapsule;
     }
+    // A capsule term in the space the item is seen in (world, or its warp's child space): no
+    // map of its own to apply.
+    static bool IsCapsuleWhereSeen(const Item& item) {
+        return item.kind == ItemKind::Capsule || item.kind == ItemKind::WarpedCapsule;
+    }
     // The ray's interval inside a capsule term's support, intersected into [t0, t1].
     static bool ClipToCapsule(const CapsuleTerm* c, const Ray& ray, double* t0,
                               double* t1) noexcept;
