@@ -64,6 +64,7 @@ nlohmann::ordered_json StatsJson(const RenderStats& s) {
     j["field_evaluations_per_ray"] = s.FieldEvaluationsPerRay();
     j["bound_evaluations"] = s.boundEvaluations;
     j["sphere_fallbacks"] = s.sphereFallbacks;
+    j["step_budget_fallbacks"] = s.budgetFallbacks;
     j["trajectories"] = s.mapping.trajectories;
     j["trajectory_steps"] = s.mapping.trajectorySteps;
     j["trajectory_fallbacks"] = s.mapping.fallbacks;

@@ -127,9 +127,9 @@ std::optional<Hit> ModelTracer::Intersect(const Ray& ray, double tMin, double tM
     return hit;
 }
 
-uint64_t ModelTracer::SphereFallbacks() const {
+uint64_t ModelTracer::SumOverTracers(uint64_t (RayTracer::*count)() const) const {
     uint64_t n = 0;
-    for (const RayTracer& t : tracers_) n += t.SphereFallbacks();
+    for (const RayTracer& t : tracers_) n += (t.*count)();
     return n;
 }
 

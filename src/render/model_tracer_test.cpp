@@ -368,6 +368,47 @@ TEST(RayTracer, SphereTracingIsBoundedPerRay) {
     EXPECT_EQ(segment.SphereFallbacks(), 0u);
 }
 
+// Past its step budget a query marches the rest of the ray in even steps: still the first hit
+// (refined exactly), counted, and bounded in evaluations.
+TEST(RayTracer, PastItsStepBudgetARayIsMarchedAndCounted) {
+    const Traced t(
+        "model: {blend: [{circle: {center: [0, 0, 0], normal: [0, 1, 0], circle_radius: 1.5, "
+        "radius: 1}}, {point: {center: [0, 0.6, 0], radius: 1.4}}]}");
+    RayTracer tracer(t.field, Intersector::Segment);
+    tracer.SetStepBudget(3);
+    test::Rng rng(11);
+    int hits = 0;
+    for (int i = 0; i < 200; ++i) {
+        const Vec3 origin = 5.0 * rng.UnitVector();
+        const Ray ray{origin, glm::normalize(rng.InBall(Vec3(0, 0, 0), 1.6) - origin)};
+        const auto expected = DenseFirstHit(*t.scene.model, t.scene.iso, ray, 10);
+        const auto hit = tracer.Intersect(ray, 0, 10);
+        ASSERT_EQ(hit.has_value(), expected.has_value()) << "ray " << i;
+        const double rayLength = 2 * std::sqrt(3.0) * t.field.Size();
+        EXPECT_LE(tracer.LastSteps(), 3 + rayLength / tracer.MarchStep() + 2 + 100) << "ray " << i;
+        if (!hit) continue;
+        ++hits;
+        EXPECT_NEAR(hit->t, *expected, 1e-5) << "ray " << i;
+    }
+    EXPECT_GT(hits, 50);
+    EXPECT_GT(tracer.BudgetFallbacks(), 100u);
+    // A ray leaving a lone ball (radius 2: the surface is at 1) from its centre.
+    const Traced ball("model: {point: {center: [0, 0, 0], radius: 2}}");
+    RayTracer leaving(ball.field, Intersector::Segment);
+    leaving.SetStepBudget(1);
+    const auto exit = leaving.Exit({{0, 0, 0}, {1, 0, 0}}, 0, 10);
+    ASSERT_TRUE(exit.has_value());
+    EXPECT_NEAR(*exit, 1.0, 1e-6);
+    EXPECT_EQ(leaving.BudgetFallbacks(), 1u);
+    // The default budget is not reached by ordinary rays.
+    RayTracer plain(t.field, Intersector::Segment);
+    for (int i = 0; i < 200; ++i) {
+        const Vec3 origin = 5.0 * rng.UnitVector();
+        plain.Intersect({origin, glm::normalize(rng.InBall(Vec3(0, 0, 0), 1.6) - origin)}, 0, 10);
+    }
+    EXPECT_EQ(plain.BudgetFallbacks(), 0u);
+}
+
 TEST(RayTracer, ARayStartingInsideTheSurfaceHitsAtOnce) {
     const Traced t(
         "model: {blend: [{point: {center: [0, 0, 0], radius: 2}}, {point: {center: "

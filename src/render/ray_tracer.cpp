@@ -17,6 +17,7 @@ std::optional<Hit> RayTracer::Intersect(const Ray& ray, double tMin, double tMax
     lastSteps_ = 0;
     hit_.steps = 0;
     sphereSpent_ = false;
+    marching_ = false;
     lastT_ = lastEnd_ = -std::numeric_limits<double>::infinity();
     const Vec3 inv = Reciprocal(ray.direction);
     double t0, t1;
@@ -128,7 +129,9 @@ bool RayTracer::TraceSpan(const Ray& ray, double a, double b, const std::vector<
             sphereSpent_ = true;
             ++sphereFallbacks_;
         }
-        if (mode_ == Intersector::Sphere && !sphereSpent_) {
+        if (OverBudget()) {
+            step = MarchStep();
+        } else if (mode_ == Intersector::Sphere && !sphereSpent_) {
             step = globalL > 0 ? (T - f) / globalL : b - t;
         } else {
             const double s = std::min(candidate, b - t);
@@ -162,6 +165,7 @@ std::optional<double> RayTracer::Exit(const Ray& ray, double tMin, double tMax) 
     const double T = field_.Iso();
     BLOBTEX_CHECK(T > 0);  // outside the bounds every item is ≤ 0 (its support box), so F < T
     hit_.steps = 0;
+    marching_ = false;
     const Vec3 inv = Reciprocal(ray.direction);
     double t0, t1;
     const double infinity = std::numeric_limits<double>::infinity();
@@ -191,7 +195,7 @@ std::optional<double> RayTracer::Exit(const Ray& ray, double tMin, double tMax) 
         double step = bound.value.lo >= T || !(bound.lipschitz > 0)
                           ? s
                           : std::min(s, (f - T) / bound.lipschitz);
-        step = std::min(std::max(step, minStep), s);
+        step = std::min(std::max(step, OverBudget() ? MarchStep() : minStep), s);
         const double tNext = t + step;
         const double fNext = field_.Value(ray.At(tNext), active_);
         ++hit_.steps;
@@ -214,6 +218,16 @@ std::optional<double> RayTracer::Exit(const Ray& ray, double tMin, double tMax) 
     if (f < T && t == tMin) exit = tMin;
     lastSteps_ = hit_.steps;
     return exit;
+}
+
+double RayTracer::MarchStep() const { return field_.Size() / 4096; }
+
+bool RayTracer::OverBudget() {
+    if (!marching_ && hit_.steps >= stepBudget_) {
+        marching_ = true;
+        ++budgetFallbacks_;
+    }
+    return marching_;
 }
 
 double RayTracer::Refine(const Ray& ray, double ta, double fa, double tb, double fb,

@@ -75,10 +75,13 @@ class ModelTracer {
     // Field evaluations of the last Intersect, over every part traced.
     int LastSteps() const { return lastSteps_; }
     // Over every part's tracer (RayTracer::SphereFallbacks).
-    uint64_t SphereFallbacks() const;
+    uint64_t SphereFallbacks() const { return SumOverTracers(&RayTracer::SphereFallbacks); }
+    // Over every part's tracer (RayTracer::BudgetFallbacks).
+    uint64_t BudgetFallbacks() const { return SumOverTracers(&RayTracer::BudgetFallbacks); }
 
   private:
     using Part = TracePlan::Part;
+    uint64_t SumOverTracers(uint64_t (RayTracer::*count)() const) const;
     // The first t in [t, tMax] inside (entering) or outside (leaving) the part.
     std::optional<double> Enter(const Part& part, const Ray& ray, double t, double tMax);
     std::optional<double> Leave(const Part& part, const Ray& ray, double t, double tMax);

@@ -10,6 +10,8 @@
 // reference). A sign change is refined by the Illinois method until |F - T| < 1e-7 or the
 // bracket is below 1e-6 of the scene size. Steps never fall below minStep = 1e-6 of the scene
 // size: a sliver of surface thinner than that may be stepped over; nothing thicker is.
+// Every ray's work is bounded: after StepBudget field evaluations in one query the rest of the
+// ray is marched in even steps (MarchStep), counted as a budget fallback.
 // One RayTracer per thread (it owns scratch buffers).
 #pragma once
 
@@ -56,10 +58,24 @@ class RayTracer {
     // After this many steps on one ray the rest of the ray is segment-traced (the same
     // surface, found with local bounds), so the reference stays exact and bounded.
     static constexpr int SphereStepBudget = 4096;
+    // Segment tracing needs few steps except where a ray runs along a surface with loose
+    // bounds, where its steps can shrink to minStep: about 10^6 over a scene. After this many
+    // evaluations in one query the rest of the ray is marched in even steps of MarchStep() (a
+    // sign change is still refined exactly; a part of the surface thinner than the step may be
+    // missed), so no ray costs more than about StepBudget + 7 400 evaluations.
+    static constexpr int StepBudget = 1 << 15;
+    // Rays (queries) that used up StepBudget and were finished by marching.
+    uint64_t BudgetFallbacks() const { return budgetFallbacks_; }
+    // For tests: a smaller budget.
+    void SetStepBudget(int budget) { stepBudget_ = budget; }
+    // The marching step: 1/4096 of the scene's size (a ray crosses the bounds in ≤ 7 100).
+    double MarchStep() const;
 
   private:
     // Searches one span with a fixed active set; on a hit fills hit_.
     bool TraceSpan(const Ray& ray, double a, double b, const std::vector<uint32_t>& active);
+    // Where this query has spent its budget, true (and counted once) from then on.
+    bool OverBudget();
     double Refine(const Ray& ray, double ta, double fa, double tb, double fb,
                   const std::vector<uint32_t>& active);
 
@@ -73,6 +89,9 @@ class RayTracer {
     int lastSteps_ = 0;
     uint64_t sphereFallbacks_ = 0;
     bool sphereSpent_ = false;  // this ray's sphere steps are used up
+    int stepBudget_ = StepBudget;
+    uint64_t budgetFallbacks_ = 0;
+    bool marching_ = false;  // this query's step budget is used up
     // Where the last segment-traced span of this ray ended and F there; where the last span
     // of any kind ended.
     double lastT_ = 0, lastF_ = 0, lastEnd_ = 0;

@@ -46,6 +46,7 @@ struct RenderStats {
     uint64_t fieldEvaluations = 0;  // primitive fields evaluated (Primitive::Value/Sample)
     uint64_t boundEvaluations = 0;  // primitive bounds evaluated (interval + Lipschitz)
     uint64_t sphereFallbacks = 0;   // rays whose sphere tracing ran out of steps (reference)
+    uint64_t budgetFallbacks = 0;   // ray queries that ran out of steps and were marched
     MappingCounters mapping;        // textured look-ups by method
     uint64_t Rays() const { return cameraRays + shadowRays + reflectionRays; }
     double FieldEvaluationsPerRay() const {
