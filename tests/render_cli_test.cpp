@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <stb_image.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -79,6 +80,24 @@ TEST(RenderCommand, BadOptionsAreBadUsage) {
         test::RunBlobtex("render -o /tmp/blobtex_test_image.bmp --width 8 --height 8 -q");
     EXPECT_EQ(r.exitCode, 2);
     EXPECT_NE(r.err.find("expected .png or .exr"), std::string::npos) << r.err;
+}
+
+// An image larger than the memory the process may take is refused before any pixel work, in
+// one line, with the size it needs. (AddressSanitizer needs far more address space than the
+// limit, so the sanitized build skips this.)
+TEST(RenderCommand, AnImageTooLargeForMemoryIsRefusedAtOnce) {
+#if defined(__SANITIZE_ADDRESS__)
+    GTEST_SKIP() << "address-space limits do not apply under AddressSanitizer";
+#endif
+    const std::string dir = test::TempDir();
+    const test::CommandResult r = test::RunBlobtex(
+        "render -q --width 16384 --height 4096 -o '" + dir + "/big.png'", "", "ulimit -v 600000; ");
+    EXPECT_EQ(r.exitCode, 2) << r.err;
+    EXPECT_EQ(r.err.rfind("blobtex: a 16384×4096 image needs about ", 0), 0u) << r.err;
+    EXPECT_NE(r.err.find("available to this process"), std::string::npos) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_LT(r.seconds, 5);
+    EXPECT_FALSE(std::filesystem::exists(dir + "/big.png"));
 }
 
 }  // namespace

@@ -8,6 +8,8 @@
 #include <limits>
 #include <sstream>
 
+#include "blobtex/core/memory_guard.h"
+
 namespace blobtex {
 
 float SrgbToLinear(float v) {
@@ -58,6 +60,12 @@ std::optional<Image> DecodeImageBytes(std::string_view bytes, std::string* why) 
         return fail(stbi_failure_reason() ? stbi_failure_reason() : "unreadable header");
     if (w <= 0 || h <= 0 || static_cast<long long>(w) * h > MaxImagePixels)
         return fail("larger than 2^26 pixels");
+    // Decoded bytes and linear floats side by side while converting.
+    const uint64_t decodedBytes = static_cast<uint64_t>(w) * h * 3 * (1 + sizeof(float));
+    if (const std::optional<std::string> shortfall = MemoryShortfall(decodedBytes)) {
+        if (why) *why = "a " + std::to_string(w) + "×" + std::to_string(h) + " image " + *shortfall;
+        return std::nullopt;
+    }
     // (The load comes first: w and h are only set once it has run.)
     unsigned char* pixels = stbi_load_from_memory(data, size, &w, &h, &channels, 3);
     return ToLinear(pixels, w, h, why);

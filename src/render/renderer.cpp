@@ -15,6 +15,7 @@
 #include "blobtex/attrib/attribute.h"
 #include "blobtex/attrib/texture_mapper.h"
 #include "blobtex/blobtree/primitive.h"
+#include "blobtex/core/memory_guard.h"
 #include "blobtex/math/rng.h"
 #include "blobtex/render/camera.h"
 #include "blobtex/render/model_tracer.h"
@@ -220,6 +221,11 @@ Vec3 FalseColor(size_t index) {
 namespace {
 
 // What the pixel pass writes: colour, and for the scalar AOVs the value and whether it hit.
+// What a pixel costs from here to the written file: the framebuffer, the result's copy, a
+// scalar AOV's sorted values and the encoder's buffers (PNG, or OpenEXR's half or float).
+constexpr size_t BytesPerPixel = 3 * sizeof(float) + sizeof(double) + 1 + 3 * sizeof(float) +
+                                 sizeof(double) + 3 * sizeof(float) + 8;
+
 struct Framebuffer {
     explicit Framebuffer(size_t pixels) : rgb(3 * pixels, 0.0f), scalar(pixels), hit(pixels) {}
     std::vector<float> rgb;
@@ -273,6 +279,7 @@ void AddThreadStats(const ThreadState& ts, RenderStats& s) {
     s.fieldEvaluations += ts.stats.fieldEvaluations;
     s.boundEvaluations += ts.stats.boundEvaluations;
     s.sphereFallbacks += ts.tracer.SphereFallbacks();
+    s.budgetFallbacks += ts.tracer.BudgetFallbacks();
 }
 
 // Scalar AOVs become false colour once their range is known.
@@ -311,7 +318,10 @@ RenderResult Render(const Scene& scene, const RenderSettings& settings) {
     RenderResult result;
     result.width = settings.width;
     result.height = settings.height;
-    Framebuffer fb(static_cast<size_t>(settings.width) * settings.height);
+    const size_t pixels = static_cast<size_t>(settings.width) * settings.height;
+    CheckMemoryFor(pixels * BytesPerPixel, "a " + std::to_string(settings.width) + "×" +
+                                               std::to_string(settings.height) + " image");
+    Framebuffer fb(pixels);
 
     std::unique_ptr<tbb::global_control> limit;
     if (settings.threads > 0)

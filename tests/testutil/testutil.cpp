@@ -37,12 +37,13 @@ std::string WriteFile(const std::string& dir, const std::string& name, const std
     return path;
 }
 
-CommandResult RunBlobtex(const std::string& args, const std::string& stdinText) {
+CommandResult RunBlobtex(const std::string& args, const std::string& stdinText,
+                         const std::string& shellPrefix) {
     const std::string dir = TempDir();
     const std::string in = WriteFile(dir, "stdin.txt", stdinText);
     const std::string out = (std::filesystem::path(dir) / "stdout.txt").string();
     const std::string err = (std::filesystem::path(dir) / "stderr.txt").string();
-    const std::string cmd = std::string("'") + BLOBTEX_CLI_PATH + "' " + args + " <'" + in +
+    const std::string cmd = shellPrefix + "'" + BLOBTEX_CLI_PATH + "' " + args + " <'" + in +
                             "' >'" + out + "' 2>'" + err + "'";
     const auto start = std::chrono::steady_clock::now();
     const int status = std::system(cmd.c_str());

@@ -57,8 +57,10 @@ struct CommandResult {
 };
 
 // Runs the blobtex executable with the given arguments (shell-quoted by the caller) and
-// optional stdin text; captures stdout and stderr.
-CommandResult RunBlobtex(const std::string& args, const std::string& stdinText = "");
+// optional stdin text; captures stdout and stderr. `shellPrefix` runs first in the same shell
+// (e.g. "ulimit -v 400000; ").
+CommandResult RunBlobtex(const std::string& args, const std::string& stdinText = "",
+                         const std::string& shellPrefix = "");
 
 // A fresh temporary directory for the calling test.
 std::string TempDir();
