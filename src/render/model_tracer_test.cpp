@@ -409,6 +409,29 @@ TEST(RayTracer, PastItsStepBudgetARayIsMarchedAndCounted) {
     EXPECT_EQ(plain.BudgetFallbacks(), 0u);
 }
 
+// Windows follow the typical support; a ray inside one support 10^5 times larger (or inside its
+// box, outside the support) lengthens them while nothing changes, so it costs windows in the
+// log of its length: it used to take one per typical support, 10^5 here.
+TEST(RayTracer, ARayThroughAHugeSupportTakesFewWindows) {
+    std::string yaml = "model: {blend: [{point: {center: [0, 0, 0], radius: 100000}}";
+    for (int i = 0; i < 9; ++i)
+        yaml +=
+            ", {point: {center: [" + std::to_string(20000 * (i - 4)) + ", 30000, 0], radius: 1}}";
+    const Traced t(yaml + "]}");
+    for (Intersector mode : {Intersector::Polynomial, Intersector::Segment}) {
+        RayTracer tracer(t.field, mode, &t.spans);
+        // Through the ball's surface (at 50 000), and through the box's corner, missing it.
+        const auto hit = tracer.Intersect({{0, 0, 300000}, {0, 0, -1}}, 0, 1e6);
+        ASSERT_TRUE(hit.has_value());
+        EXPECT_NEAR(hit->t, 250000, 1e-6 * t.field.Size());
+        EXPECT_LT(tracer.LastWindows(), 100);
+        EXPECT_LT(tracer.LastSteps(), 100);
+        const Vec3 corner(95000, -95000, 300000);
+        EXPECT_FALSE(tracer.Intersect({corner, {0, 0, -1}}, 0, 1e6).has_value());
+        EXPECT_LT(tracer.LastWindows(), 100);
+    }
+}
+
 TEST(RayTracer, ARayStartingInsideTheSurfaceHitsAtOnce) {
     const Traced t(
         "model: {blend: [{point: {center: [0, 0, 0], radius: 2}}, {point: {center: "

@@ -14,7 +14,7 @@ Vec3 Reciprocal(const Vec3& d) { return {1 / d.x, 1 / d.y, 1 / d.z}; }
 }  // namespace
 
 std::optional<Hit> RayTracer::Intersect(const Ray& ray, double tMin, double tMax) {
-    lastSteps_ = 0;
+    lastSteps_ = lastWindows_ = 0;
     hit_.steps = 0;
     sphereSpent_ = false;
     marching_ = false;
@@ -27,7 +27,12 @@ std::optional<Hit> RayTracer::Intersect(const Ray& ray, double tMin, double tMax
     // Windows about two supports long keep each BVH query local: the cost per ray follows the
     // density of supports along it, not their number (four supports long cost 7-13% more
     // instructions on the scale scenes: crossings a ray hitting early never reaches).
-    const double window = 2 * field_.TypicalItemSize();
+    // Where a window holds no change of the active set (a ray inside one support much larger
+    // than the typical, or inside its box and outside the support), the next is twice as long:
+    // such a stretch costs windows in proportion to the log of its length, not to its length
+    // (a support 10^6 times the others cost 10^5 evaluations and 10^5 BVH queries per ray).
+    const double baseWindow = 2 * field_.TypicalItemSize();
+    double window = baseWindow;
     const std::vector<uint32_t>& always = field_.AlwaysActive();
     double t = t0;
     // Empty space is skipped with a search for the next support (NextEntry) only after a
@@ -40,6 +45,7 @@ std::optional<Hit> RayTracer::Intersect(const Ray& ray, double tMin, double tMax
             if (!(t < t1)) break;
         }
         const double end = std::min(t1, t + window);
+        ++lastWindows_;
         crossings_.clear();
         field_.GetBvh().Query(ray, inv, t, end, crossings_);
         // Boxes → exact supports where known (fewer, shorter active spans).
@@ -91,6 +97,7 @@ std::optional<Hit> RayTracer::Intersect(const Ray& ray, double tMin, double tMax
         }
         t = stop;
         seek = crossings_.empty();
+        window = cuts_.size() == 2 ? 2 * window : baseWindow;
     }
     lastSteps_ = hit_.steps;
     return std::nullopt;

@@ -51,6 +51,8 @@ class RayTracer {
     std::optional<double> Exit(const Ray& ray, double tMin, double tMax);
 
     int LastSteps() const { return lastSteps_; }
+    // Windows (BVH queries) of the last Intersect.
+    int LastWindows() const { return lastWindows_; }
     // Rays on which sphere tracing used up its step budget and finished by segment tracing.
     uint64_t SphereFallbacks() const { return sphereFallbacks_; }
 
@@ -86,7 +88,7 @@ class RayTracer {
     std::vector<double> cuts_, cuts2_;
     std::vector<uint32_t> active_;
     Hit hit_;
-    int lastSteps_ = 0;
+    int lastSteps_ = 0, lastWindows_ = 0;
     uint64_t sphereFallbacks_ = 0;
     bool sphereSpent_ = false;  // this ray's sphere steps are used up
     int stepBudget_ = StepBudget;
