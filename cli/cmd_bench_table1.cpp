@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <nlohmann/json.hpp>
 
+#include "blobtex/bench/mapping_accuracy.h"
 #include "blobtex/io/atomic_file.h"
 #include "blobtex/io/examples.h"
 #include "blobtex/render/renderer.h"
@@ -47,8 +48,9 @@ constexpr size_t MethodCount = std::size(Methods);
 void PrintMethods(const RenderStats (&best)[MethodCount], nlohmann::ordered_json& json) {
     std::printf(
         "| method | seconds | t_texturing | t_texturing/t_rendering | t_textures/t_notextures | "
-        "trajectories | mean steps | paper (figure: t_tex/t_rend, t_tex/t_notex) |\n"
-        "|---|---|---|---|---|---|---|---|\n");
+        "trajectories | mean steps | direction evaluations per trajectory | paper (figure: "
+        "t_tex/t_rend, t_tex/t_notex) |\n"
+        "|---|---|---|---|---|---|---|---|---|\n");
     const double none = best[0].secondsThreads;
     json["methods"] = nlohmann::ordered_json::array();
     for (size_t i = 0; i < MethodCount; ++i) {
@@ -59,20 +61,26 @@ void PrintMethods(const RenderStats (&best)[MethodCount], nlohmann::ordered_json
         if (method.paperFigure)
             std::snprintf(paper, sizeof paper, "%s: %.2f, %.2f", method.paperFigure,
                           method.paperTexturing, method.paperTextures);
-        std::printf("| %s | %.3f | %.3f | %.2f | %.2f | %llu | %.2f | %s |\n",
+        const auto perTrajectory = [&](uint64_t n) {
+            return m.trajectories ? static_cast<double>(n) / static_cast<double>(m.trajectories)
+                                  : 0.0;
+        };
+        char evaluations[32] = "";  // only eq. 7's trajectories count them
+        if (m.trajectoryEvaluations)
+            std::snprintf(evaluations, sizeof evaluations, "%.2f",
+                          perTrajectory(m.trajectoryEvaluations));
+        std::printf("| %s | %.3f | %.3f | %.2f | %.2f | %llu | %.2f | %s | %s |\n",
                     MappingModeName(method.mode), st.secondsTotal, st.secondsTexturing,
                     st.secondsThreads > 0 ? st.secondsTexturing / st.secondsThreads : 0.0,
                     st.secondsThreads / none, static_cast<unsigned long long>(m.trajectories),
-                    m.trajectories ? static_cast<double>(m.trajectorySteps) /
-                                         static_cast<double>(m.trajectories)
-                                   : 0.0,
-                    paper);
+                    perTrajectory(m.trajectorySteps), evaluations, paper);
         json["methods"].push_back({{"name", MappingModeName(method.mode)},
                                    {"seconds_total", st.secondsTotal},
                                    {"seconds_threads", st.secondsThreads},
                                    {"seconds_texturing", st.secondsTexturing},
                                    {"trajectories", m.trajectories},
                                    {"trajectory_steps", m.trajectorySteps},
+                                   {"trajectory_evaluations", m.trajectoryEvaluations},
                                    {"closed_form", m.closedForm},
                                    {"fallbacks", m.fallbacks}});
     }
@@ -90,8 +98,9 @@ void PrintTargets(const RenderStats (&best)[MethodCount], bool euler) {
         global, perPrimitive, field, MetOrMissed(ordered));
     std::printf("- zonenschein-global / field texturing time: %.1fx (target >= 5): %s\n",
                 global / field, MetOrMissed(global >= 5 * field));
-    std::printf("- field t_textures/t_notextures: %.2f (target <= 1.2%s): %s\n", fieldRatio,
-                euler ? ", set for Dormand-Prince" : "", MetOrMissed(fieldRatio <= 1.2));
+    std::printf("- field t_textures/t_notextures: %.2f (target <= 1.15%s; direct: %.2f): %s\n",
+                fieldRatio, euler ? ", set for Dormand-Prince" : "", best[1].secondsThreads / none,
+                MetOrMissed(fieldRatio <= 1.15));
     std::printf(
         "- t_rendering is the render's time in its tiles (summed over threads), t_texturing the "
         "part of it in mappings and look-ups; both ratios use them. seconds: the whole render's "
@@ -137,6 +146,19 @@ void Run(const Table1Options& opt) {
     json["rounds"] = opt.rounds;
     PrintMethods(best, json);
     PrintTargets(best, euler);
+    // The field row's accuracy, on the surface of the default scene (Figure 7(c)'s).
+    const MappingAccuracy a = MeasureMappingAccuracy(LoadExample("fig7c"), base.trajectory);
+    std::printf(
+        "- field mapping against a 1e-9 R reference integration, %d textured look-ups on the "
+        "default scene's surface: end point worst %.2e R, mean %.2e R (target worst <= 1e-4 "
+        "R): %s; uv worst %.2e, mean %.2e (target mean <= 1e-4): %s\n",
+        a.samples, a.worstEndError, a.meanEndError, MetOrMissed(a.worstEndError <= 1e-4),
+        a.worstUvError, a.meanUvError, MetOrMissed(a.meanUvError <= 1e-4));
+    json["field_accuracy"] = {{"samples", a.samples},
+                              {"worst_end_error_r", a.worstEndError},
+                              {"mean_end_error_r", a.meanEndError},
+                              {"worst_uv_error", a.worstUvError},
+                              {"mean_uv_error", a.meanUvError}};
     if (!opt.json.empty()) WriteFileAtomically(opt.json, json.dump(2) + "\n");
 }
 

@@ -19,10 +19,18 @@ void AddMappingOptions(CLI::App* cmd, MappingFlags& options, bool withMapping) {
     }
     AddChoice<TrajectoryIntegrator>(
         cmd, "--integrator", options.trajectory.integrator,
-        {{"rk45", TrajectoryIntegrator::DormandPrince}, {"euler", TrajectoryIntegrator::Euler}},
-        "Trajectory integrator: rk45 (Dormand-Prince 5(4), default) or euler");
+        {{"rk45", TrajectoryIntegrator::DormandPrince},
+         {"rk23", TrajectoryIntegrator::BogackiShampine},
+         {"euler", TrajectoryIntegrator::Euler}},
+        "Trajectory integrator: rk45 (Dormand-Prince 5(4), default), rk23 (Bogacki-Shampine "
+        "3(2)) or euler");
     cmd->add_option("--step", options.trajectory.eulerStep,
                     "Euler's fixed arc-length step δ (scene units)")
+        ->check(FinitePositive())
+        ->capture_default_str();
+    cmd->add_option("--tolerance", options.trajectory.toleranceScale,
+                    "Dormand-Prince's local error tolerance per step, in units of the "
+                    "primitive's support radius R")
         ->check(FinitePositive())
         ->capture_default_str();
     cmd->add_flag("--ignore-hidden-partners", options.trajectory.ignoreHiddenPartners,

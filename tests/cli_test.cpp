@@ -51,6 +51,8 @@ std::vector<BadCommand> BadCommands() {
         {"nan_step", "render --step nan -q --width 8 --height 8 -o '" + dir + "/a.png'",
          "--step: expected a finite number > 0, got 'nan'"},
         {"unknown_option", "render --bogus", "--bogus"},
+        {"zero_tolerance", "render --tolerance 0 -q --width 8 --height 8 -o '" + dir + "/a.png'",
+         "--tolerance: expected a finite number > 0, got '0'"},
         {"unknown_command", "rendr", "unknown command 'rendr'"},
         {"no_command", "", "a command is required"},
         {"empty_scene", "check ''", "not an empty string"},

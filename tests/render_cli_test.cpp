@@ -82,6 +82,29 @@ TEST(RenderCommand, BadOptionsAreBadUsage) {
     EXPECT_NE(r.err.find("expected .png or .exr"), std::string::npos) << r.err;
 }
 
+// Both embedded pairs texture the default scene; the statistics count eq. 7's direction
+// evaluations, and Bogacki–Shampine's three a step are fewer than Dormand–Prince's six.
+TEST(RenderCommand, StatsCountTrajectoryEvaluationsForEachIntegrator) {
+    const std::string dir = test::TempDir();
+    double perTrajectory[2] = {0, 0};
+    const char* integrators[2] = {"rk45", "rk23"};
+    for (int i = 0; i < 2; ++i) {
+        const std::string stats = dir + "/" + integrators[i] + ".json";
+        const test::CommandResult r =
+            test::RunBlobtex(std::string("render -q --width 24 --height 32 --integrator ") +
+                             integrators[i] + " -o '" + dir + "/x.png' --stats '" + stats + "'");
+        ASSERT_EQ(r.exitCode, 0) << r.err;
+        std::ifstream in(stats);
+        const nlohmann::json j = nlohmann::json::parse(in);
+        const double trajectories = j["trajectories"].get<double>();
+        ASSERT_GT(trajectories, 50) << integrators[i];
+        perTrajectory[i] = j["trajectory_evaluations"].get<double>() / trajectories;
+        // At least the first direction and one step's stages.
+        EXPECT_GE(perTrajectory[i], i == 0 ? 7 : 4) << integrators[i];
+    }
+    EXPECT_LT(perTrajectory[1], perTrajectory[0]);
+}
+
 // An image larger than the memory the process may take is refused before any pixel work, in
 // one line, with the size it needs. (AddressSanitizer needs far more address space than the
 // limit, so the sanitized build skips this.)

@@ -80,8 +80,7 @@ AuxiliaryTrace TraceToAuxiliarySurface(const CompiledField& model, double iso,
     if (!(g.Event(start) < 0)) return r;  // already on or outside G
     AuxiliaryProblem problem(model, iso, g, weight, path);
     OdeSettings ode;
-    ode.method = settings.integrator == TrajectoryIntegrator::Euler ? OdeMethod::Euler
-                                                                    : OdeMethod::DormandPrince;
+    ode.method = OdeMethodOf(settings.integrator);
     ode.eulerStep = settings.eulerStep;
     ode.tolerance = settings.toleranceScale * g.Scale();
     ode.maxStep = settings.maxStepScale * g.Scale();

@@ -192,6 +192,7 @@ PrimitiveMapping TextureMapper::MapUv(const Entry& e, const PrimitiveWeight& w,
         const TrajectoryResult t = TraceToSkeletonSurface(e.context, pWorld, trajectory_);
         p = t.endLocal;
         m.steps = t.steps;
+        m.evaluations = t.evaluations;
         m.method = MethodOf(t.status);
     }
     m.uv = e.parametrization->Map(p);
@@ -213,6 +214,7 @@ Vec3 TextureMapper::BlendColors(const std::vector<PrimitiveWeight>& weights,
             counters->trajectories += m.method == MappingMethod::Trajectory;
             counters->fallbacks += m.method == MappingMethod::Fallback;
             counters->trajectorySteps += static_cast<uint64_t>(m.steps);
+            counters->trajectoryEvaluations += static_cast<uint64_t>(m.evaluations);
         }
         return SampleTexture(texture, m.uv);
     };

@@ -171,11 +171,7 @@ class BlendSpace {
         return ignored_ && std::find(ignored_->begin(), ignored_->end(), j) != ignored_->end();
     }
 
-    Vec3 ToPrimitive(const Vec3& pS) const {
-        Vec3 p = pS;
-        for (const Node* n : ctx_.blendToPrimitive) p = n->ToChild(p);
-        return p;
-    }
+    Vec3 ToPrimitive(const Vec3& pS) const { return PrimitiveFromBlend(ctx_, pS); }
     // c_C f_C and its gradient in S's space (chain rule through the transforms and warps).
     // Beyond C's support, where f_C and its gradient vanish, the gradient is replaced by that
     // of -dist_C: the limit direction of ∇f_C at the support boundary. It keeps the direction
@@ -357,7 +353,11 @@ class SkeletonSurfaceProblem {
           k_(k0),
           exitEvery_(exitEvery) {}
 
-    Vec3 Direction(const Vec3& x) { return space_.Direction(x, &lastK_); }
+    Vec3 Direction(const Vec3& x) {
+        ++evaluations_;
+        return space_.Direction(x, &lastK_);
+    }
+    int Evaluations() const { return evaluations_; }
     double DistanceAhead(const Vec3& p, const Vec3& f) const {
         return space_.DistanceToNextBoundary(p, f);
     }
@@ -424,24 +424,53 @@ class SkeletonSurfaceProblem {
     double lastK_ = 0;  // at the last point the direction was taken
     const int exitEvery_;
     int sinceExitTest_ = 0;
+    int evaluations_ = 0;
     TrajectoryStatus status_ = TrajectoryStatus::Fallback;
     Vec3 endLocal_{0};
 };
 
 }  // namespace
 
+OdeMethod OdeMethodOf(TrajectoryIntegrator integrator) {
+    switch (integrator) {
+        case TrajectoryIntegrator::Euler:
+            return OdeMethod::Euler;
+        case TrajectoryIntegrator::BogackiShampine:
+            return OdeMethod::BogackiShampine;
+        case TrajectoryIntegrator::DormandPrince:
+            break;
+    }
+    return OdeMethod::DormandPrince;
+}
+
+Vec3 BlendFromWorld(const PrimitiveContext& ctx, const Vec3& pWorld) {
+    Vec3 p = pWorld;
+    for (const Node* n : ctx.rootToBlend) p = n->ToChild(p);
+    return p;
+}
+
+Vec3 PrimitiveFromBlend(const PrimitiveContext& ctx, const Vec3& pS) {
+    Vec3 p = pS;
+    for (const Node* n : ctx.blendToPrimitive) p = n->ToChild(p);
+    return p;
+}
+
 TrajectoryResult TraceToSkeletonSurface(const PrimitiveContext& ctx, const Vec3& pWorld,
                                         const TrajectorySettings& settings,
                                         std::vector<Vec3>* path) {
+    return TraceFromBlendSpace(ctx, BlendFromWorld(ctx, pWorld), settings, path);
+}
+
+TrajectoryResult TraceFromBlendSpace(const PrimitiveContext& ctx, const Vec3& p,
+                                     const TrajectorySettings& settings, std::vector<Vec3>* path) {
     TrajectoryResult r;
-    Vec3 p = pWorld;
-    for (const Node* n : ctx.rootToBlend) p = n->ToChild(p);
     if (path) path->assign(1, p);
     const BlendSpace space(ctx, settings.ignoreHiddenPartners);
     r.endLocal = space.ToPrimitive(p);
     if (!ctx.blend) return r;
     double k0, others0;
     const Vec3 f0 = space.Direction(p, &k0, &others0);
+    r.evaluations = 1;
     // §4.2 shortcut: a partner's field is non-zero at p0 itself, so the straight path starts
     // inside its support and the cull cannot succeed. Otherwise try the cull (closed form).
     const bool insidePartner = std::abs(others0) > 0;  // false when unknown (NaN)
@@ -449,8 +478,7 @@ TrajectoryResult TraceToSkeletonSurface(const PrimitiveContext& ctx, const Vec3&
 
     const double R = ctx.primitive->GetSkeleton().MaxSupportRadius();
     OdeSettings ode;
-    ode.method = settings.integrator == TrajectoryIntegrator::Euler ? OdeMethod::Euler
-                                                                    : OdeMethod::DormandPrince;
+    ode.method = OdeMethodOf(settings.integrator);
     ode.eulerStep = settings.eulerStep;
     ode.tolerance = settings.toleranceScale * R;
     ode.maxStep = settings.maxStepScale * R;
@@ -466,6 +494,7 @@ TrajectoryResult TraceToSkeletonSurface(const PrimitiveContext& ctx, const Vec3&
     ode.kinkSlack = problem.Slack();  // support crossings use the event's slack
     const OdeResult run = IntegratePath(problem, p, f0, ode);
     r.steps = run.steps;
+    r.evaluations += problem.Evaluations();
     if (run.end == OdeEnd::Done && problem.Status() == TrajectoryStatus::Converged) {
         r.status = TrajectoryStatus::Converged;
         r.endLocal = problem.EndLocal();

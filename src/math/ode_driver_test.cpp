@@ -57,19 +57,27 @@ OdeSettings Settings(OdeMethod method) {
     return s;
 }
 
-TEST(OdeDriver, DormandPrinceFollowsTheCircleToItsEventWithinTolerance) {
+class EmbeddedPair : public ::testing::TestWithParam<OdeMethod> {};
+
+TEST_P(EmbeddedPair, FollowsTheCircleToItsEventWithinTolerance) {
     CircleProblem c;
     const Vec3 start(1, 0, 0);
-    const OdeResult r =
-        IntegratePath(c, start, c.Direction(start), Settings(OdeMethod::DormandPrince));
+    const OdeResult r = IntegratePath(c, start, c.Direction(start), Settings(GetParam()));
     ASSERT_EQ(r.end, OdeEnd::Done);
     const double h = std::sqrt(0.5);
     EXPECT_NEAR(c.end.x, h, 1e-7);
     EXPECT_NEAR(c.end.y, h, 1e-7);
     // Error control: steps are a fraction of the path, not the cap everywhere nor tiny.
     EXPECT_GT(r.steps, 3);
-    EXPECT_LT(r.steps, 100);
+    EXPECT_LT(r.steps, 1000);
 }
+
+INSTANTIATE_TEST_SUITE_P(Methods, EmbeddedPair,
+                         ::testing::Values(OdeMethod::DormandPrince, OdeMethod::BogackiShampine),
+                         [](const auto& p) {
+                             return p.param == OdeMethod::DormandPrince ? "DormandPrince"
+                                                                        : "BogackiShampine";
+                         });
 
 TEST(OdeDriver, EulerConvergesAtFirstOrder) {
     const Vec3 start(1, 0, 0);

@@ -272,6 +272,7 @@ void AddThreadStats(const ThreadState& ts, RenderStats& s) {
     s.mapping.trajectories += ts.mapping.trajectories;
     s.mapping.fallbacks += ts.mapping.fallbacks;
     s.mapping.trajectorySteps += ts.mapping.trajectorySteps;
+    s.mapping.trajectoryEvaluations += ts.mapping.trajectoryEvaluations;
     s.mapping.seconds += ts.mapping.seconds;
     s.cameraRays += ts.stats.cameraRays;
     s.shadowRays += ts.stats.shadowRays;

@@ -18,6 +18,7 @@
 #include "blobtex/blobtree/compiled_field.h"
 #include "blobtex/blobtree/node.h"
 #include "blobtex/blobtree/primitive_sampler.h"
+#include "blobtex/math/ode_driver.h"
 
 namespace blobtex {
 
@@ -25,8 +26,9 @@ enum class TrajectoryStatus { Straight, Converged, Fallback };
 
 struct TrajectoryResult {
     TrajectoryStatus status = TrajectoryStatus::Straight;
-    Vec3 endLocal{0};  // the end point in C's own space
-    int steps = 0;     // accepted integration steps
+    Vec3 endLocal{0};     // the end point in C's own space
+    int steps = 0;        // accepted integration steps
+    int evaluations = 0;  // of the direction field -V/|V|, the first one included
 };
 
 // Where a primitive sits in the tree, for the trajectory: its blend S and the transforms and
@@ -86,7 +88,8 @@ class PrimitiveContexts {
 // for the textured ones only).
 std::vector<PrimitiveContext> BuildPrimitiveContexts(const Node& root, double iso = -1);
 
-enum class TrajectoryIntegrator { DormandPrince, Euler };
+enum class TrajectoryIntegrator { DormandPrince, BogackiShampine, Euler };
+OdeMethod OdeMethodOf(TrajectoryIntegrator integrator);
 
 struct TrajectorySettings {
     TrajectoryIntegrator integrator = TrajectoryIntegrator::DormandPrince;
@@ -109,5 +112,13 @@ struct TrajectorySettings {
 TrajectoryResult TraceToSkeletonSurface(const PrimitiveContext& ctx, const Vec3& pWorld,
                                         const TrajectorySettings& settings = {},
                                         std::vector<Vec3>* path = nullptr);
+
+// The same from a point already in S's space.
+TrajectoryResult TraceFromBlendSpace(const PrimitiveContext& ctx, const Vec3& pS,
+                                     const TrajectorySettings& settings = {},
+                                     std::vector<Vec3>* path = nullptr);
+// A world point in S's space, and a point of S's space in C's.
+Vec3 BlendFromWorld(const PrimitiveContext& ctx, const Vec3& pWorld);
+Vec3 PrimitiveFromBlend(const PrimitiveContext& ctx, const Vec3& pS);
 
 }  // namespace blobtex

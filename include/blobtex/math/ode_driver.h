@@ -2,8 +2,9 @@
 // and the flows of Zonenschein's baseline to an auxiliary surface are each a direction field
 // with its boundaries and events (a *problem*); this walks the path dp/ds = f(p) in arc length.
 //
-// - Dormand–Prince 5(4) with error control (accept when |error| ≤ tolerance; grow or shrink
-//   the step by 0.9 (tol/err)^(1/5), clamped), or Euler with a fixed step.
+// - An embedded Runge–Kutta pair with error control — Dormand–Prince 5(4) or Bogacki–Shampine
+//   3(2) (accept when |error| ≤ tolerance; grow or shrink the step by 0.9 (tol/err)^(1/(q+1)),
+//   q the lower order, clamped) — or Euler with a fixed step.
 // - Aiming: where the problem predicts a boundary closer than the step, the step ends just past
 //   it (so that a step ends beside a boundary instead of straddling it); the step size is not
 //   grown after an aimed step.
@@ -27,12 +28,13 @@
 #include <cmath>
 #include <limits>
 
+#include "blobtex/math/bogacki_shampine.h"
 #include "blobtex/math/dormand_prince.h"
 #include "blobtex/math/vec.h"
 
 namespace blobtex {
 
-enum class OdeMethod { DormandPrince, Euler };
+enum class OdeMethod { DormandPrince, BogackiShampine, Euler };
 
 struct OdeSettings {
     OdeMethod method = OdeMethod::DormandPrince;
@@ -86,21 +88,23 @@ OdeResult IntegrateEuler(Problem& problem, Vec3 p, Vec3 f, const OdeSettings& s)
     return r;
 }
 
-template <class Problem>
-OdeResult IntegrateDormandPrince(Problem& problem, Vec3 p, Vec3 f, const OdeSettings& s) {
+// `take(direction, p, f, h)` takes one step of the pair, whose lower order is `lowOrder`.
+template <class Problem, class TakeStep>
+OdeResult IntegrateEmbedded(Problem& problem, Vec3 p, Vec3 f, const OdeSettings& s,
+                            const TakeStep& take, int lowOrder) {
     OdeResult r;
     const auto direction = [&](const Vec3& x) { return problem.Direction(x); };
+    using Step = decltype(take(direction, p, f, 1.0));
+    const double exponent = 1.0 / (lowOrder + 1);
     const auto growth = [&](double err) {
-        return 0.9 * std::pow(s.tolerance / std::max(err, 1e-300), 0.2);
+        return 0.9 * std::pow(s.tolerance / std::max(err, 1e-300), exponent);
     };
     double h = 0.5 * s.maxStep, length = 0;
     // Offers a step to the problem; on true the path is done.
-    const auto accept = [&](const DormandPrinceStep<Vec3>& step, double len) {
+    const auto accept = [&](const Step& step, double len) {
         const Vec3 p0 = p, f0 = f;
         const auto curve = [&](double t) { return step.At(t); };
-        const auto exact = [&](double t) {
-            return TakeDormandPrinceStep(direction, p0, f0, t * len).end;
-        };
+        const auto exact = [&](double t) { return take(direction, p0, f0, t * len).end; };
         ++r.steps;
         if (problem.Accept(OdeStep<decltype(curve), decltype(exact)>{p0, step.end, step.endSlope,
                                                                      len, curve, exact}))
@@ -117,7 +121,7 @@ OdeResult IntegrateDormandPrince(Problem& problem, Vec3 p, Vec3 f, const OdeSett
         const double ahead = problem.DistanceAhead(p, f);
         const bool aimed = ahead < h;
         const double len = aimed ? ahead * (1 + 1e-3) + 1e-6 * s.scale : h;  // just past it
-        const DormandPrinceStep<Vec3> step = TakeDormandPrinceStep(direction, p, f, len);
+        const Step step = take(direction, p, f, len);
         const double err = glm::length(step.error);
         if (!(err <= s.tolerance) && len > 1e-9 * s.scale) {
             h = len * std::clamp(growth(err), 0.2, 0.9);
@@ -128,7 +132,7 @@ OdeResult IntegrateDormandPrince(Problem& problem, Vec3 p, Vec3 f, const OdeSett
                               : 1;
         if (kink < 1 && (1 - kink) * len > s.kinkSlack) {
             const double partLength = kink * len;
-            if (accept(TakeDormandPrinceStep(direction, p, f, partLength), partLength))
+            if (accept(take(direction, p, f, partLength), partLength))
                 return {OdeEnd::Done, r.steps};
             continue;  // h stays: the step was accurate, it only met a kink
         }
@@ -143,8 +147,21 @@ OdeResult IntegrateDormandPrince(Problem& problem, Vec3 p, Vec3 f, const OdeSett
 // Walks the path from p, where the direction is f (= problem.Direction(p)).
 template <class Problem>
 OdeResult IntegratePath(Problem& problem, const Vec3& p, const Vec3& f, const OdeSettings& s) {
-    return s.method == OdeMethod::Euler ? detail::IntegrateEuler(problem, p, f, s)
-                                        : detail::IntegrateDormandPrince(problem, p, f, s);
+    const auto dormandPrince = [](const auto& dir, const Vec3& y, const Vec3& slope, double h) {
+        return TakeDormandPrinceStep(dir, y, slope, h);
+    };
+    const auto bogackiShampine = [](const auto& dir, const Vec3& y, const Vec3& slope, double h) {
+        return TakeBogackiShampineStep(dir, y, slope, h);
+    };
+    switch (s.method) {
+        case OdeMethod::Euler:
+            return detail::IntegrateEuler(problem, p, f, s);
+        case OdeMethod::BogackiShampine:
+            return detail::IntegrateEmbedded(problem, p, f, s, bogackiShampine, 2);
+        case OdeMethod::DormandPrince:
+            break;
+    }
+    return detail::IntegrateEmbedded(problem, p, f, s, dormandPrince, 4);
 }
 
 }  // namespace blobtex

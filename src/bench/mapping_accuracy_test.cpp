@@ -1,0 +1,38 @@
+#include "blobtex/bench/mapping_accuracy.h"
+
+#include <gtest/gtest.h>
+
+#include "blobtex/io/examples.h"
+
+namespace blobtex {
+namespace {
+
+// The measure compares against a 1e-9 R integration: the reference itself scores zero, the
+// default settings score within the accuracy they promise, and a coarse Euler run (steps of
+// R/30) scores far worse, as first-order steps must.
+TEST(MappingAccuracy, ScoresTheReferenceAsExactAndCoarseStepsAsInexact) {
+    const Scene scene = LoadExample("fig7c");
+    TrajectorySettings reference;
+    reference.toleranceScale = 1e-9;
+    reference.maxSteps = 100000;
+    const MappingAccuracy exact = MeasureMappingAccuracy(scene, reference, 60);
+    ASSERT_GT(exact.samples, 40);
+    EXPECT_GT(exact.trajectories, 10);
+    EXPECT_EQ(exact.worstEndError, 0);
+
+    const MappingAccuracy plain = MeasureMappingAccuracy(scene, TrajectorySettings{}, 60);
+    EXPECT_EQ(plain.samples, exact.samples);
+    EXPECT_LT(plain.worstEndError, 1e-4);
+    EXPECT_LT(plain.meanUvError, 1e-5);
+    EXPECT_GT(plain.meanEvaluations, 6);  // one Dormand–Prince step at least
+
+    TrajectorySettings euler;
+    euler.integrator = TrajectoryIntegrator::Euler;
+    euler.eulerStep = 0.05;
+    const MappingAccuracy coarse = MeasureMappingAccuracy(scene, euler, 60);
+    EXPECT_GT(coarse.worstEndError, 1e-3);
+    EXPECT_GT(coarse.meanEndError, 10 * plain.meanEndError);
+}
+
+}  // namespace
+}  // namespace blobtex
