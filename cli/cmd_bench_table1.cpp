@@ -65,7 +65,7 @@ void PrintMethods(const RenderStats (&best)[MethodCount], nlohmann::ordered_json
             return m.trajectories ? static_cast<double>(n) / static_cast<double>(m.trajectories)
                                   : 0.0;
         };
-        char evaluations[32] = "";  // only eq. 7's trajectories count them
+        char evaluations[32] = "";  // none for the untextured and direct rows
         if (m.trajectoryEvaluations)
             std::snprintf(evaluations, sizeof evaluations, "%.2f",
                           perTrajectory(m.trajectoryEvaluations));

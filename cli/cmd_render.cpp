@@ -67,7 +67,8 @@ nlohmann::ordered_json StatsJson(const RenderStats& s) {
     j["step_budget_fallbacks"] = s.budgetFallbacks;
     j["trajectories"] = s.mapping.trajectories;
     j["trajectory_steps"] = s.mapping.trajectorySteps;
-    j["trajectory_evaluations"] = s.mapping.trajectoryEvaluations;  // eq. 7's direction field
+    j["trajectory_evaluations"] =
+        s.mapping.trajectoryEvaluations;  // of the paths' direction fields
     j["trajectory_fallbacks"] = s.mapping.fallbacks;
     j["closed_form_mappings"] = s.mapping.closedForm;
     return j;

@@ -26,7 +26,8 @@ class AuxiliaryProblem {
                      AuxiliaryWeight weight, std::vector<Vec3>* path)
         : model_(model), iso_(iso), g_(g), weight_(weight), path_(path) {}
 
-    Vec3 Direction(const Vec3& x) const {
+    Vec3 Direction(const Vec3& x) {
+        ++evaluations_;
         const FieldSample s = model_.Sample(x);  // counts its evaluations
         const double len = glm::length(s.gradient);
         const Vec3 nF = len > 0 ? s.gradient * (-1 / len) : Vec3(0);  // one division
@@ -58,6 +59,7 @@ class AuxiliaryProblem {
         return true;
     }
     const Vec3& End() const { return end_; }
+    int Evaluations() const { return evaluations_; }
 
   private:
     const CompiledField& model_;
@@ -66,6 +68,7 @@ class AuxiliaryProblem {
     const AuxiliaryWeight weight_;
     std::vector<Vec3>* path_;
     Vec3 end_{0};
+    int evaluations_ = 0;
 };
 
 }  // namespace
@@ -89,6 +92,7 @@ AuxiliaryTrace TraceToAuxiliarySurface(const CompiledField& model, double iso,
     ode.scale = g.Scale();
     const OdeResult run = IntegratePath(problem, start, problem.Direction(start), ode);
     r.steps = run.steps;
+    r.evaluations = problem.Evaluations();
     if (run.end == OdeEnd::Done) {
         r.status = TrajectoryStatus::Converged;
         r.end = problem.End();

@@ -166,6 +166,7 @@ PrimitiveMapping TextureMapper::MapOnAuxiliary(const AuxiliarySurface& g,
     PrimitiveMapping m;
     m.uv = g.Map(t.end);
     m.steps = t.steps;
+    m.evaluations = t.evaluations;
     m.end = t.end;
     m.method = MethodOf(t.status);
     return m;

@@ -24,6 +24,7 @@ struct AuxiliaryTrace {
     TrajectoryStatus status = TrajectoryStatus::Straight;  // Straight: p is already outside G
     Vec3 end{0};  // where the path crosses G (or p itself for Straight and Fallback)
     int steps = 0;
+    int evaluations = 0;  // of the flow's direction field, the first one included
 };
 
 // Traces p (the model's space) out to G. The integration's length scale is G's radius (the

@@ -38,7 +38,7 @@ struct PrimitiveMapping {
     Uv uv;
     MappingMethod method = MappingMethod::ClosedForm;
     int steps = 0;
-    int evaluations = 0;  // of eq. 7's direction field
+    int evaluations = 0;  // of the path's direction field (eq. 7's, or Zonenschein's flow)
     // Where the path ends: on C's L = 0 surface in the primitive's own space, or, for the
     // Zonenschein modes, on the auxiliary surface in world space.
     Vec3 end{0};
@@ -53,7 +53,7 @@ struct AuxiliaryMapping {
 
 struct MappingCounters {
     uint64_t closedForm = 0, trajectories = 0, fallbacks = 0, trajectorySteps = 0;
-    uint64_t trajectoryEvaluations = 0;  // of eq. 7's direction field
+    uint64_t trajectoryEvaluations = 0;  // of the paths' direction fields
     double seconds = 0;                  // in texture mappings and look-ups (monotonic clock)
 };
 
