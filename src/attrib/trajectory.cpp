@@ -458,12 +458,8 @@ Vec3 PrimitiveFromBlend(const PrimitiveContext& ctx, const Vec3& pS) {
 TrajectoryResult TraceToSkeletonSurface(const PrimitiveContext& ctx, const Vec3& pWorld,
                                         const TrajectorySettings& settings,
                                         std::vector<Vec3>* path) {
-    return TraceFromBlendSpace(ctx, BlendFromWorld(ctx, pWorld), settings, path);
-}
-
-TrajectoryResult TraceFromBlendSpace(const PrimitiveContext& ctx, const Vec3& p,
-                                     const TrajectorySettings& settings, std::vector<Vec3>* path) {
     TrajectoryResult r;
+    const Vec3 p = BlendFromWorld(ctx, pWorld);
     if (path) path->assign(1, p);
     const BlendSpace space(ctx, settings.ignoreHiddenPartners);
     r.endLocal = space.ToPrimitive(p);

@@ -113,10 +113,6 @@ TrajectoryResult TraceToSkeletonSurface(const PrimitiveContext& ctx, const Vec3&
                                         const TrajectorySettings& settings = {},
                                         std::vector<Vec3>* path = nullptr);
 
-// The same from a point already in S's space.
-TrajectoryResult TraceFromBlendSpace(const PrimitiveContext& ctx, const Vec3& pS,
-                                     const TrajectorySettings& settings = {},
-                                     std::vector<Vec3>* path = nullptr);
 // A world point in S's space, and a point of S's space in C's.
 Vec3 BlendFromWorld(const PrimitiveContext& ctx, const Vec3& pWorld);
 Vec3 PrimitiveFromBlend(const PrimitiveContext& ctx, const Vec3& pS);
