@@ -123,5 +123,32 @@ TEST(RenderCommand, AnImageTooLargeForMemoryIsRefusedAtOnce) {
     EXPECT_FALSE(std::filesystem::exists(dir + "/big.png"));
 }
 
+// A texture whose header claims more pixels than the memory left can hold is refused at load,
+// before it is decoded: a PNG signature and an IHDR chunk of 8192×8192 (1 GB decoded) under a
+// 600 MB address-space limit.
+TEST(RenderCommand, ATextureTooLargeForMemoryIsRefusedBeforeDecoding) {
+#if defined(__SANITIZE_ADDRESS__)
+    GTEST_SKIP() << "address-space limits do not apply under AddressSanitizer";
+#endif
+    const std::string dir = test::TempDir();
+    const unsigned char header[] = {0x89, 'P', 'N',  'G', '\r', '\n', 0x1a, '\n',  // signature
+                                    0,    0,   0,    13,  'I',  'H',  'D',  'R',   // IHDR, 13 bytes
+                                    0,    0,   0x20, 0,   0,    0,    0x20, 0,     // 8192 × 8192
+                                    8,    2,   0,    0,   0,                       // 8-bit RGB
+                                    0,    0,   0,    0};                           // CRC (unread)
+    test::WriteFile(dir, "big.png",
+                    std::string(reinterpret_cast<const char*>(header), sizeof header));
+    const std::string scene = test::WriteFile(
+        dir, "scene.yaml",
+        "textures: {big: {file: big.png}}\nmodel: {point: {center: [0, 0, 0], radius: 1, "
+        "texture: big}}\n");
+    const test::CommandResult r =
+        test::RunBlobtex("check '" + scene + "'", "", "ulimit -v 600000; ");
+    EXPECT_EQ(r.exitCode, 2) << r.err;
+    EXPECT_NE(r.err.find("a 8192×8192 image needs about 1.0 GB"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("available to this process"), std::string::npos) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+}
+
 }  // namespace
 }  // namespace blobtex

@@ -24,7 +24,9 @@ namespace {
 // stb's 8-bit RGB pixels as a linear image; frees them.
 std::optional<Image> ToLinear(unsigned char* data, int w, int h, std::string* why) {
     if (!data) {
-        if (why) *why = stbi_failure_reason() ? stbi_failure_reason() : "unknown format";
+        // stb may give no reason (an empty one for a file cut short after its header).
+        const char* reason = stbi_failure_reason();
+        if (why) *why = reason && *reason ? reason : "corrupt or truncated image data";
         return std::nullopt;
     }
     Image img;

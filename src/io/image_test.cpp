@@ -56,5 +56,17 @@ TEST(DecodeImage, RefusesOtherFormatsAndHugeHeadersBeforeDecoding) {
     EXPECT_EQ(why, "larger than 2^26 pixels");
 }
 
+// A PNG cut short after its header (64 × 64, no pixel data) is refused with a reason: stb gives
+// an empty one, which made the message end in ": " and nothing.
+TEST(DecodeImage, ATruncatedFileSaysWhy) {
+    std::string png("\x89PNG\r\n\x1a\n", 8);
+    png += std::string("\0\0\0\x0dIHDR", 8);
+    png += std::string("\0\0\0\x40\0\0\0\x40\x08\x02\0\0\0", 13);
+    png += std::string("\0\0\0\0", 4);
+    std::string why;
+    EXPECT_FALSE(DecodeImageBytes(png, &why));
+    EXPECT_FALSE(why.empty());
+}
+
 }  // namespace
 }  // namespace blobtex
