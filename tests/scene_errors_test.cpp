@@ -143,7 +143,7 @@ std::vector<BadScene> Cases() {
         {"missing_texture_file", "textures: {t: {file: missing.png}}\nmodel: " + Ball + "\n",
          "missing.png", 1, "does not exist"},
         {"undecodable_texture_file", "textures: {t: {file: garbage.png}}\nmodel: " + Ball + "\n",
-         "garbage.png", 1, "cannot decode"},
+         "garbage.png", 1, "garbage.png': not a PNG or JPEG file"},
         {"unknown_procedural", "textures: {t: {procedural: noise}}\nmodel: " + Ball + "\n", "noise",
          1, "unknown procedural"},
         {"absurd_width", "image: {width: 100000, height: 10}\nmodel: " + Ball + "\n", "100000", 1,

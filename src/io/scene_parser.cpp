@@ -479,8 +479,8 @@ void SceneParser::ParseTextures(const YAML::Node& n, Scene& scene) {
             std::string why;
             auto img = DecodeImageFile(t.file, &why);
             if (!img)
-                Fail(file, "cannot decode texture file '" + t.file + "': " + why +
-                               " (expected PNG or JPEG)");
+                // The reason says what was expected: a PNG or JPEG, whole, that fits in memory.
+                Fail(file, "cannot decode texture file '" + t.file + "': " + why);
             t.image = std::make_shared<const Image>(std::move(*img));
         } else {
             const std::string kind = String(procedural, "texture 'procedural'");
