@@ -30,7 +30,8 @@ TEST(BulkSkeletons, PointRowsAreThePrimitivesASceneWouldSpellOut) {
     const auto& p1 = dynamic_cast<const PointSkeleton&>(s.primitives[1]->GetSkeleton());
     EXPECT_EQ(p1.Center(), Vec3(1.25, -2, 0.3));
     EXPECT_EQ(p1.MaxSupportRadius(), 0.5);
-    EXPECT_EQ(s.primitives[1]->GetAttributes().color, Vec3(0, 0.5, 1));
+    // Row colours are sRGB, like the scene's.
+    EXPECT_EQ(s.primitives[1]->GetAttributes().color, Vec3(0, SrgbToLinear(0.5f), 1));
     EXPECT_EQ(s.primitives[1]->Strength(), 2);
     EXPECT_EQ(s.primitives[1]->GetKernel().Name(), "cubic");
     EXPECT_EQ(s.primitives[0]->Name(), "point#1");

@@ -95,6 +95,18 @@ std::vector<BadScene> Cases() {
         // Found by fuzzing: a colour this bright made pixels infinite.
         {"color_overflows", m + "point: {center: [0, 0, 0], radius: 1, color: [0.9, 7e93, 0.1]}\n",
          "[0.9, 7e93", 1, "at most 1e6"},
+        {"color_bad_hex", m + "point: {center: [0, 0, 0], radius: 1, color: \"#12345\"}\n",
+         "\"#12345", 1, "expected a colour for 'color' as [r, g, b] (sRGB), \"#rrggbb\""},
+        {"color_linear_unknown_key",
+         m + "point: {center: [0, 0, 0], radius: 1, color: {lin: [1, 0, 0]}}\n", "lin", 1,
+         "unknown key 'lin'"},
+        {"color_linear_negative",
+         m + "point: {center: [0, 0, 0], radius: 1, color: {linear: [1, -1, 0]}}\n", "{linear", 1,
+         "non-negative"},
+        {"key_of_another_skeleton", m + "cone: {from: [0, 0, 0], to: [0, 1, 0], radius: 1}\n",
+         "radius", 1,
+         "'radius' is not a key of cone (it is one of point, line, circle, polyline); a cone "
+         "takes from, to, radius_from, radius_to"},
         {"radius_ratio",
          m + "blend: [{point: {center: [0, 0, 0], radius: 1}}, {point: {center: [0, 0, 0], "
              "radius: 1e7}}]\n",

@@ -15,13 +15,13 @@ const char* const Fig7Model =
 camera: {eye: [0, -0.4, 8.5], target: [0, -0.4, 0], up: [0, 1, 0], fov: 40}
 image: {width: 480, height: 640, spp: 4}
 lights: [{position: [6, 8, 10], color: [1, 1, 1]}]
-background: [0.9, 0.9, 1.0]
+background: [0.955, 0.955, 1]
 textures:
   fig7: {file: "builtin:fig7.png"}
 model:
   blend:
-    - line: {name: arm, from: [0, -2.4, 0], to: [0, -0.2, 0], radius: 1.4, color: [0.85, 0.45, 0.1], texture: fig7}
-    - point: {name: ball, center: [0, 1.2, 0], radius: 2.0, color: [0.15, 0.35, 0.85], texture: fig7}
+    - line: {name: arm, from: [0, -2.4, 0], to: [0, -0.2, 0], radius: 1.4, color: [0.931, 0.701, 0.349], texture: fig7}
+    - point: {name: ball, center: [0, 1.2, 0], radius: 2.0, color: [0.424, 0.626, 0.931], texture: fig7}
 )";
 
 const std::string Fig7a =
@@ -58,11 +58,11 @@ const char* const Fig2 =
 camera: {eye: [0, 0, 8], target: [0, 0, 0], up: [0, 1, 0], fov: 40}
 image: {width: 640, height: 480, spp: 4}
 lights: [{position: [6, 8, 10], color: [1, 1, 1]}]
-background: [0.9, 0.9, 1.0]
+background: [0.955, 0.955, 1]
 model:
   blend:
-    - point: {name: yellow, center: [-0.9, 0, 0], radius: 2.2, color: [0.9, 0.8, 0.1]}
-    - point: {name: blue, center: [0.9, 0, 0], radius: 2.2, color: [0.1, 0.2, 0.9]}
+    - point: {name: yellow, center: [-0.9, 0, 0], radius: 2.2, color: [0.955, 0.906, 0.349]}
+    - point: {name: blue, center: [0.9, 0, 0], radius: 2.2, color: [0.349, 0.485, 0.955]}
 )";
 
 const char* const Fig6 =
@@ -74,8 +74,8 @@ textures:
 model:
   blend:
     - point: {name: C, center: [0, 0, 0], radius: 2.4, texture: dbg}
-    - point: {name: left, center: [-1.9, 0.6, 0], radius: 1.8, color: [0.8, 0.3, 0.3]}
-    - point: {name: right, center: [1.7, -0.8, 0], radius: 1.6, color: [0.3, 0.7, 0.3]}
+    - point: {name: left, center: [-1.9, 0.6, 0], radius: 1.8, color: [0.906, 0.584, 0.584]}
+    - point: {name: right, center: [1.7, -0.8, 0], radius: 1.6, color: [0.584, 0.854, 0.584]}
 )";
 
 const char* const Showcase =
@@ -87,7 +87,7 @@ textures:
 model:
   union:
     - blend:
-        - point: {name: head, center: [-3, 1, 0], radius: 1.6, color: [0.9, 0.7, 0.2]}
+        - point: {name: head, center: [-3, 1, 0], radius: 1.6, color: [0.955, 0.854, 0.485]}
         - cone: {name: horn, from: [-3, 1.5, 0], to: [-3, 3.5, 0], radius_from: 1.2, radius_to: 0.5}
         - polyline: {name: worm, points: [[-4, -1, 0], [-3, 0, 0], [-2, -1, 0]], radius: 0.9}
     - ricci:
@@ -96,7 +96,7 @@ model:
           - circle: {name: ring, center: [0, 0, 0], normal: [0, 1, 0], circle_radius: 1.2, radius: 0.8, texture: grid}
           - line: {name: post, from: [0, -1.5, 0], to: [0, 1.5, 0], radius: 0.8}
     - difference:
-        - point: {name: body, center: [3, 0, 0], radius: 2.4, color: [0.3, 0.6, 0.9]}
+        - point: {name: body, center: [3, 0, 0], radius: 2.4, color: [0.584, 0.798, 0.955]}
         - point: {name: bite, center: [4, 0.8, 0.8], radius: 1.4}
     - transform:
         translate: [0, -3, 0]
@@ -110,7 +110,7 @@ model:
                 to: 2
                 scale_from: 1.0
                 scale_to: 0.5
-                child: {line: {name: bar, from: [0, -2, 0], to: [0, 2, 0], radius: 1.0, color: [0.5, 0.8, 0.4]}}
+                child: {line: {name: bar, from: [0, -2, 0], to: [0, 2, 0], radius: 1.0, color: [0.735, 0.906, 0.665]}}
     - bend:
         rate: 15
         child: {line: {name: arch, from: [0, 3, 0], to: [0, 6, 0], radius: 0.8}}

@@ -4,6 +4,8 @@
 // unreferenced properties).
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -137,6 +139,7 @@ class SceneParser {
             return n;
         }
         const YAML::Node& Map() const { return node_; }
+        bool Known(const std::string& key) const { return known_.count(key) > 0; }
         void Finish() const {
             for (auto it = node_.begin(); it != node_.end(); ++it) {
                 if (!it->first.IsScalar()) p_.Fail(it->first, "expected a key name in " + what_);
@@ -213,12 +216,41 @@ class SceneParser {
                  "expected a list of 3 numbers for " + what + ", got " + std::to_string(n.size()));
         return {Number(n[0], what), Number(n[1], what), Number(n[2], what)};
     }
+    // A colour as every colour picker gives it: [r, g, b] in sRGB (0..1), or "#rrggbb"; or
+    // {linear: [r, g, b]} for linear RGB. Returned linear, as the renderer works.
     Vec3 Color(const YAML::Node& n, const std::string& what) {
-        const Vec3 c = Vector3(n, what);
+        Visit(n);
+        Vec3 c;
+        if (n.IsMap()) {
+            Fields f(*this, n, what);
+            const YAML::Node linear = f.Optional("linear");
+            f.Finish();
+            if (!linear.IsDefined()) Fail(n, "missing key 'linear' in " + what);
+            c = Vector3(linear, what + " 'linear'");
+        } else if (n.IsScalar()) {
+            c = HexColor(n, what);
+        } else {
+            c = Vector3(n, what);
+            if (c.x < 0 || c.y < 0 || c.z < 0)
+                Fail(n, "expected non-negative components for " + what);
+            for (int k = 0; k < 3; ++k) c[k] = SrgbToLinear(static_cast<float>(c[k]));
+        }
         if (c.x < 0 || c.y < 0 || c.z < 0) Fail(n, "expected non-negative components for " + what);
         // Pixels are floats: a colour of 1e90 times a light overflows them (found by fuzzing).
         if (std::max({c.x, c.y, c.z}) > MaxColor)
-            Fail(n, "expected components of at most 1e6 for " + what);
+            Fail(n, "expected components of at most 1e6 (in linear RGB) for " + what);
+        return c;
+    }
+    Vec3 HexColor(const YAML::Node& n, const std::string& what) {
+        const std::string& s = n.Scalar();
+        const auto hexDigit = [](char ch) { return std::isxdigit(static_cast<unsigned char>(ch)); };
+        if (s.size() != 7 || s[0] != '#' || !std::all_of(s.begin() + 1, s.end(), hexDigit))
+            Fail(n, "expected a colour for " + what + " as [r, g, b] (sRGB), \"#rrggbb\" or " +
+                        "{linear: [r, g, b]}, got '" + s + "'");
+        Vec3 c;
+        for (int k = 0; k < 3; ++k)
+            c[k] = SrgbToLinear(static_cast<float>(std::stoi(s.substr(1 + 2 * k, 2), nullptr, 16)) /
+                                255.0f);
         return c;
     }
     Vec3 NonZero(const YAML::Node& n, const std::string& what) {
@@ -262,6 +294,7 @@ class SceneParser {
     std::unique_ptr<Node> ParseNode(const YAML::Node& n, int depth);
     std::unique_ptr<Node> ParsePrimitive(const SkeletonType& type, const YAML::Node& body);
     std::unique_ptr<Skeleton> ParseSkeleton(const SkeletonType& type, Fields& f);
+    void RejectOtherTypesKeys(const SkeletonType& type, const Fields& f) const;
     std::unique_ptr<Node> ParseTypedNode(const NodeType& type, const YAML::Node& body, int depth);
     TypeArgs::Value ReadKey(const TypeKey& key, const YAML::Node& n, const std::string& what);
     struct Appearance {
@@ -536,6 +569,10 @@ std::unique_ptr<Node> SceneParser::ParseNode(const YAML::Node& n, int depth) {
 std::unique_ptr<Node> SceneParser::ParsePrimitive(const SkeletonType& type,
                                                   const YAML::Node& body) {
     Fields f(*this, body, "'" + type.name + "'");
+    // The keys every primitive shares first, so that a key of another skeleton type can be told
+    // apart from them before this type's missing keys are reported.
+    Appearance look = ParseAppearance(f);
+    RejectOtherTypesKeys(type, f);
     std::unique_ptr<Skeleton> skeleton = ParseSkeleton(type, f);
     // Name: explicit ones are [A-Za-z0-9_.-]+, so the automatic "type#n" never collides.
     std::string name;
@@ -546,7 +583,6 @@ std::unique_ptr<Node> SceneParser::ParsePrimitive(const SkeletonType& type,
         name = type.name + "#" + std::to_string(++autoNameCount_[type.name]);
     }
 
-    Appearance look = ParseAppearance(f);
     f.Finish();
 
     auto prim = std::make_unique<Primitive>(name, std::move(skeleton), std::move(look.kernel),
@@ -554,6 +590,29 @@ std::unique_ptr<Node> SceneParser::ParsePrimitive(const SkeletonType& type,
     primitives_.push_back(prim.get());
     primitiveLocs_.push_back(Loc(body));
     return prim;
+}
+
+// `cone: {radius: 1}` means the key of a point or a line: say so, and which keys a cone takes,
+// rather than that radius_to is missing.
+void SceneParser::RejectOtherTypesKeys(const SkeletonType& type, const Fields& f) const {
+    const auto hasKey = [](const SkeletonType& t, const std::string& key) {
+        return std::any_of(t.keys.begin(), t.keys.end(),
+                           [&](const TypeKey& k) { return k.name == key; });
+    };
+    for (auto it = f.Map().begin(); it != f.Map().end(); ++it) {
+        if (!it->first.IsScalar()) continue;
+        const std::string key = it->first.Scalar();
+        if (key == "name" || f.Known(key) || hasKey(type, key)) continue;
+        std::string owners;
+        for (const SkeletonType* other : SkeletonTypes())
+            if (hasKey(*other, key)) owners += (owners.empty() ? "" : ", ") + other->name;
+        if (owners.empty()) continue;  // unknown everywhere: Finish says so, with the list
+        std::string takes;
+        for (const TypeKey& k : type.keys)
+            if (k.required) takes += (takes.empty() ? "" : ", ") + k.name;
+        Fail(it->first, "'" + key + "' is not a key of " + type.name + " (it is one of " + owners +
+                            "); a " + type.name + " takes " + takes);
+    }
 }
 
 // A registered skeleton type's keys, read by their kinds; the type builds itself from them.
@@ -751,7 +810,9 @@ std::unique_ptr<Node> SceneParser::ParseBulk(const std::string& type, const YAML
             skeleton = std::make_unique<LineSkeleton>(rows.from[i], rows.to[i], R);
         }
         Attributes attr = look.attributes;
-        if (!rows.color.empty()) attr.color = rows.color[i];
+        if (!rows.color.empty())  // data-file colours are sRGB, as the scene's
+            for (int k = 0; k < 3; ++k)
+                attr.color[k] = SrgbToLinear(static_cast<float>(rows.color[i][k]));
         std::string name = numbered ? prefix + "#" + std::to_string(++autoNameCount_[prefix])
                                     : prefix + "#" + std::to_string(i + 1);
         auto prim = std::make_unique<Primitive>(std::move(name), std::move(skeleton), look.kernel,
