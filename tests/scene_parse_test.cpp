@@ -151,3 +151,42 @@ TEST(Examples, DefaultIsALineBlendedWithAPoint) {  // Figure 7(c)
 
 }  // namespace
 }  // namespace blobtex
+
+namespace blobtex {
+namespace {
+
+TEST(SceneParser, LightsOfEveryTypeGroundAndSky) {
+    const Scene s = ParseScene(R"(
+lights:
+  - {position: [1, 2, 3], radius: 0.5, intensity: 2}
+  - {type: sun, direction: [0, -1, 0], angle: 0.53, color: "#ff8000"}
+  - {type: spot, position: [0, 5, 0], direction: [0, -1, 0], cone_angle: 40}
+  - {type: area, position: [0, 4, 0], direction: [0, -1, 0], size: [2, 1]}
+  - {type: ambient, color: [0.5, 0.5, 0.5], ground_color: {linear: [0.1, 0.1, 0.1]}, occlusion: true}
+sky: {zenith: [0, 0, 1], horizon: [1, 1, 1]}
+textures: {tiles: {procedural: checker}}
+ground: {height: -1.5, texture: {name: tiles, scale: [0.5, 0.5], rotate: 45}}
+model: {point: {center: [0, 0, 0], radius: 1}}
+)",
+                               "<t>", ".");
+    ASSERT_EQ(s.lights.size(), 5u);
+    EXPECT_EQ(s.lights[0].type, LightType::Point);
+    EXPECT_EQ(s.lights[0].radius, 0.5);
+    EXPECT_EQ(s.lights[0].intensity, 2);
+    EXPECT_EQ(s.lights[1].type, LightType::Directional);
+    EXPECT_EQ(s.lights[1].angle, 0.53);
+    EXPECT_EQ(s.lights[1].color, Vec3(1, SrgbToLinear(128 / 255.0f), 0));
+    EXPECT_EQ(s.lights[2].coneAngle, 40);
+    EXPECT_EQ(s.lights[3].width, 2);
+    EXPECT_EQ(s.lights[3].height, 1);
+    EXPECT_TRUE(s.lights[4].occlusion);
+    EXPECT_NEAR(s.lights[4].groundColor.x, 0.1, 1e-15);
+    ASSERT_TRUE(s.sky && s.ground);
+    EXPECT_EQ(s.ground->height, -1.5);
+    EXPECT_EQ(s.ground->texture, "tiles");
+    EXPECT_EQ(s.ground->placement.scaleU, 0.5);
+    EXPECT_EQ(s.ground->placement.rotateDegrees, 45);
+}
+
+}  // namespace
+}  // namespace blobtex

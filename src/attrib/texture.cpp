@@ -14,8 +14,8 @@ Vec3 Texel(const Image& img, int x, int y) {
 
 Vec3 SampleTexture(const TextureSpec& t, Uv uv) noexcept {
     switch (t.kind) {
-        case TextureKind::Uv:
-            return {uv.u, uv.v, 0};
+        case TextureKind::Uv:  // wrapped and clamped like an image (placement moves uv out)
+            return {uv.u - std::floor(uv.u), std::clamp(uv.v, 0.0, 1.0), 0};
         case TextureKind::Checker: {
             const long iu = static_cast<long>(std::floor(uv.u * t.cellsU));
             const long iv =

@@ -209,7 +209,8 @@ Vec3 TextureMapper::BlendColors(const std::vector<PrimitiveWeight>& weights,
     // Timed from the first texture look-up on (one pair of clock reads per textured point:
     // reading the clock per primitive would cost more than a closed-form mapping).
     std::optional<Clock::time_point> start;
-    const auto lookUp = [&](const TextureSpec& texture, const PrimitiveMapping& m) {
+    const auto lookUp = [&](const TextureSpec& texture, const PrimitiveMapping& m,
+                            const TexturePlacement& placement) {
         if (counters) {
             counters->closedForm += m.method == MappingMethod::ClosedForm;
             counters->trajectories += m.method == MappingMethod::Trajectory;
@@ -217,13 +218,13 @@ Vec3 TextureMapper::BlendColors(const std::vector<PrimitiveWeight>& weights,
             counters->trajectorySteps += static_cast<uint64_t>(m.steps);
             counters->trajectoryEvaluations += static_cast<uint64_t>(m.evaluations);
         }
-        return SampleTexture(texture, m.uv);
+        return SampleTexture(texture, placement.Apply(m.uv));
     };
     Vec3 color(0);
     if (mode_ == MappingMode::ZonenscheinGlobal && globalTexture_ && !weights.empty()) {
         // One texture for the whole model: it replaces the colours of all primitives.
         if (counters) start = Clock::now();
-        color = lookUp(*globalTexture_, mappingOf(0));
+        color = lookUp(*globalTexture_, mappingOf(0), TexturePlacement{});
     } else {
         for (size_t i = 0; i < weights.size(); ++i) {  // eq. 3 over looked-up colours
             const PrimitiveWeight& w = weights[i];
@@ -234,7 +235,7 @@ Vec3 TextureMapper::BlendColors(const std::vector<PrimitiveWeight>& weights,
                                  : nullptr;
             if (e && e->texture) {
                 if (counters && !start) start = Clock::now();
-                const Vec3 t = lookUp(*e->texture, mappingOf(i));
+                const Vec3 t = lookUp(*e->texture, mappingOf(i), a.placement);
                 c = a.modulate ? c * t : t;
             }
             color += w.weight * c;
@@ -267,7 +268,8 @@ double TextureMapper::Height(const Vec3& pWorld) const {
     for (const PrimitiveWeight& w : weights) {  // eq. 3 over the heights
         const Entry* e = Textured(w.primitive);
         if (!e || !e->bump) continue;
-        const Vec3 t = SampleTexture(*e->bump, MapUv(*e, w, pWorld).uv);
+        const Vec3 t = SampleTexture(
+            *e->bump, w.primitive->GetAttributes().placement.Apply(MapUv(*e, w, pWorld).uv));
         h += w.weight * w.primitive->GetAttributes().bumpScale *
              (0.2126 * t.x + 0.7152 * t.y + 0.0722 * t.z);
     }

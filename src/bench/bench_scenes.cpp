@@ -29,7 +29,9 @@ Scene RandomPointsScene(size_t count, double density, uint64_t seed) {
     scene.camera.eye = Vec3(0, 0, 2.0 * side);
     scene.camera.target = Vec3(0);
     scene.camera.fov = 40;
-    scene.lights = {Light{Vec3(side, 1.5 * side, 3 * side), Vec3(1)}};
+    Light light;
+    light.position = Vec3(side, 1.5 * side, 3 * side);
+    scene.lights = {light};
     scene.image = {512, 512, 1};
     return scene;
 }

@@ -98,9 +98,15 @@ std::string ExportPovRay(const Scene& scene, int width, int height,
     out << "camera { perspective location " << Pov(scene.camera.eye) << " look_at "
         << Pov(scene.camera.target) << " sky " << Pov(scene.camera.up) << " right x*" << aspect
         << " up y angle " << horizontal << " }\n";
-    for (const Light& l : scene.lights)
-        out << "light_source { " << Pov(l.position) << " color rgb "
-            << Pov(Vec3(l.color.x, l.color.y, -l.color.z)) << " }\n";
+    // POV-Ray's lights do not fade either; its ambient is the finish's, so ambient lights stay.
+    for (const Light& l : scene.lights) {
+        if (l.type == LightType::Ambient) continue;
+        const Vec3 c = l.intensity * l.color;
+        const bool parallel = l.type == LightType::Directional;
+        const Vec3 at = parallel ? -1e6 * glm::normalize(l.direction) : l.position;
+        out << "light_source { " << Pov(at) << " color rgb " << Pov(Vec3(c.x, c.y, -c.z))
+            << (parallel ? " parallel point_at <0, 0, 0>" : "") << " }\n";
+    }
     if (scene.iso != 0.5) throw Error("POV-Ray export: the equivalence needs iso 0.5");
     out << "blob {\n  threshold 0.5625\n";
     ForEachSumTerm(*scene.model, OpenSpaceChanges::No,

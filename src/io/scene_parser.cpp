@@ -289,6 +289,11 @@ class SceneParser {
     void ParseCamera(const YAML::Node& n, Camera& cam);
     void ParseImage(const YAML::Node& n, ImageSettings& img);
     void ParseTextures(const YAML::Node& n, Scene& scene);
+    Light ParseLight(const YAML::Node& n);
+    Sky ParseSky(const YAML::Node& n);
+    Ground ParseGround(const YAML::Node& n);
+    std::string ParseTextureRef(const YAML::Node& n, const std::string& what,
+                                TexturePlacement& placement);
     void ParseAuxiliary(const YAML::Node& n, Scene& scene);
     MappingMode ParseMapping(const YAML::Node& n);
     std::unique_ptr<Node> ParseNode(const YAML::Node& n, int depth);
@@ -378,22 +383,16 @@ Scene SceneParser::Parse(const std::string& text) {
     if (YAML::Node n = top.Optional("lights"); n.IsDefined()) {
         Visit(n);
         if (!n.IsSequence()) Fail(n, "expected a list of lights for 'lights'");
-        for (const YAML::Node& l : n) {
-            Fields f(*this, l, "a light");
-            Light light;
-            light.position = Vector3(f.Required("position"), "light 'position'");
-            if (YAML::Node c = f.Optional("color"); c.IsDefined())
-                light.color = Color(c, "light 'color'");
-            f.Finish();
-            scene.lights.push_back(light);
-        }
+        for (const YAML::Node& l : n) scene.lights.push_back(ParseLight(l));
     } else {
         scene.lights.push_back(Light{});
     }
     if (YAML::Node n = top.Optional("background"); n.IsDefined())
         scene.background = Color(n, "'background'");
+    if (YAML::Node n = top.Optional("sky"); n.IsDefined()) scene.sky = ParseSky(n);
     if (YAML::Node n = top.Optional("textures"); n.IsDefined()) ParseTextures(n, scene);
     textures_ = &scene.textures;
+    if (YAML::Node n = top.Optional("ground"); n.IsDefined()) scene.ground = ParseGround(n);
     if (YAML::Node n = top.Optional("auxiliary"); n.IsDefined()) ParseAuxiliary(n, scene);
     if (YAML::Node n = top.Optional("mapping"); n.IsDefined()) scene.mapping = ParseMapping(n);
     const YAML::Node model = top.Optional("model");
@@ -403,6 +402,139 @@ Scene SceneParser::Parse(const std::string& text) {
     CheckRadiusRatio();
     scene.primitives = std::move(primitives_);
     return scene;
+}
+
+// One light; its `type` decides which keys it takes, so a spot's `cone_angle` on a point light
+// is an unknown key that names the point light's keys.
+Light SceneParser::ParseLight(const YAML::Node& n) {
+    Fields f(*this, n, "a light");
+    Light light;
+    if (YAML::Node t = f.Optional("type"); t.IsDefined()) {
+        const std::string type = String(t, "light 'type'");
+        if (type == "point") {
+            light.type = LightType::Point;
+        } else if (type == "directional" || type == "sun") {
+            light.type = LightType::Directional;
+        } else if (type == "spot") {
+            light.type = LightType::Spot;
+        } else if (type == "area") {
+            light.type = LightType::Area;
+        } else if (type == "ambient") {
+            light.type = LightType::Ambient;
+        } else {
+            Fail(t, "unknown light type '" + type +
+                        "'; expected point, directional (or sun), spot, area or ambient");
+        }
+    }
+    if (YAML::Node c = f.Optional("color"); c.IsDefined()) light.color = Color(c, "light 'color'");
+    if (YAML::Node i = f.Optional("intensity"); i.IsDefined()) {
+        light.intensity = Number(i, "light 'intensity'");
+        if (!(light.intensity >= 0 && light.intensity <= MaxColor))
+            Fail(i, "expected light 'intensity' in [0, 1e6]");
+    }
+    const auto degrees = [&](const YAML::Node& v, const std::string& what, double hi) {
+        const double d = Number(v, what);
+        if (!(d > 0 && d < hi))
+            Fail(v, "expected " + what + " in (0, " + std::to_string(static_cast<int>(hi)) +
+                        ") degrees");
+        return d;
+    };
+    const LightType type = light.type;
+    if (type == LightType::Point || type == LightType::Spot || type == LightType::Area)
+        light.position = Vector3(f.Required("position"), "light 'position'");
+    if (type == LightType::Point || type == LightType::Spot)
+        if (YAML::Node r = f.Optional("radius"); r.IsDefined()) {
+            light.radius = Number(r, "light 'radius'");
+            if (light.radius < 0) Fail(r, "expected a light 'radius' ≥ 0");
+        }
+    if (type == LightType::Directional || type == LightType::Spot || type == LightType::Area)
+        light.direction = NonZero(f.Required("direction"), "light 'direction'");
+    if (type == LightType::Directional)
+        if (YAML::Node a = f.Optional("angle"); a.IsDefined())
+            light.angle = degrees(a, "light 'angle'", 90);
+    if (type == LightType::Spot)
+        if (YAML::Node a = f.Optional("cone_angle"); a.IsDefined())
+            light.coneAngle = degrees(a, "light 'cone_angle'", 180);
+    if (type == LightType::Area) {
+        const YAML::Node size = f.Required("size");
+        Visit(size);
+        if (!size.IsSequence() || size.size() != 2)
+            Fail(size, "expected light 'size' as [width, height]");
+        light.width = Positive(size[0], "light 'size'");
+        light.height = Positive(size[1], "light 'size'");
+    }
+    if (type == LightType::Ambient) {
+        if (YAML::Node g = f.Optional("ground_color"); g.IsDefined())
+            light.groundColor = Color(g, "light 'ground_color'");
+        if (YAML::Node o = f.Optional("occlusion"); o.IsDefined())
+            light.occlusion = Bool(o, "light 'occlusion'");
+        if (YAML::Node d = f.Optional("occlusion_distance"); d.IsDefined())
+            light.occlusionDistance = Positive(d, "light 'occlusion_distance'");
+    }
+    f.Finish();
+    return light;
+}
+
+Sky SceneParser::ParseSky(const YAML::Node& n) {
+    Fields f(*this, n, "'sky'");
+    Sky sky;
+    if (YAML::Node z = f.Optional("zenith"); z.IsDefined()) sky.zenith = Color(z, "sky 'zenith'");
+    if (YAML::Node h = f.Optional("horizon"); h.IsDefined())
+        sky.horizon = Color(h, "sky 'horizon'");
+    f.Finish();
+    return sky;
+}
+
+Ground SceneParser::ParseGround(const YAML::Node& n) {
+    Fields f(*this, n, "'ground'");
+    Ground ground;
+    ground.height = NumberOr(f, "height", 0, "ground 'height'");
+    if (YAML::Node c = f.Optional("color"); c.IsDefined())
+        ground.color = Color(c, "ground 'color'");
+    if (YAML::Node t = f.Optional("texture"); t.IsDefined())
+        ground.texture = ParseTextureRef(t, "ground 'texture'", ground.placement);
+    ground.reflection = NumberOr(f, "reflection", 0, "ground 'reflection'");
+    if (ground.reflection < 0 || ground.reflection > 1)
+        Fail(f.Map(), "expected ground 'reflection' in [0, 1]");
+    f.Finish();
+    return ground;
+}
+
+// `texture: NAME` or `texture: {name: NAME, offset: [du, dv], scale: [su, sv], rotate: DEGREES,
+// mirror_u: BOOL}`: a texture defined under `textures`, and where it sits in (u, v).
+std::string SceneParser::ParseTextureRef(const YAML::Node& n, const std::string& what,
+                                         TexturePlacement& placement) {
+    Visit(n);
+    std::string name;
+    const YAML::Node nameNode = n.IsMap() ? n["name"] : n;
+    if (n.IsMap()) {
+        Fields f(*this, n, what);
+        name = String(f.Required("name"), what + " 'name'");
+        const auto pair = [&](const std::string& key, double& a, double& b) {
+            const YAML::Node v = f.Optional(key);
+            if (!v.IsDefined()) return;
+            Visit(v);
+            if (!v.IsSequence() || v.size() != 2)
+                Fail(v, "expected " + what + " '" + key + "' as a pair [u, v]");
+            a = Number(v[0], what + " '" + key + "'");
+            b = Number(v[1], what + " '" + key + "'");
+        };
+        pair("offset", placement.offsetU, placement.offsetV);
+        pair("scale", placement.scaleU, placement.scaleV);
+        if (YAML::Node s = f.Optional("scale");
+            s.IsDefined() && (placement.scaleU == 0 || placement.scaleV == 0))
+            Fail(s, "expected non-zero factors for " + what + " 'scale'");
+        placement.rotateDegrees = NumberOr(f, "rotate", 0, what + " 'rotate'");
+        if (YAML::Node m = f.Optional("mirror_u"); m.IsDefined())
+            placement.mirrorU = Bool(m, what + " 'mirror_u'");
+        f.Finish();
+    } else {
+        name = String(n, what);
+    }
+    if (!textures_->count(name))
+        Fail(nameNode,
+             "undefined texture '" + name + "' for " + what + ": define it under 'textures'");
+    return name;
 }
 
 void SceneParser::ParseAuxiliary(const YAML::Node& n, Scene& scene) {
@@ -746,11 +878,8 @@ SceneParser::Appearance SceneParser::ParseAppearance(Fields& f) {
     attr.reflection = NumberOr(f, "reflection", attr.reflection, "'reflection'");
     if (attr.specular < 0 || attr.shininess < 0 || attr.reflection < 0 || attr.reflection > 1)
         Fail(f.Map(), "expected specular, shininess ≥ 0 and reflection in [0, 1]");
-    if (YAML::Node t = f.Optional("texture"); t.IsDefined()) {
-        attr.texture = String(t, "'texture'");
-        if (!textures_->count(attr.texture))
-            Fail(t, "undefined texture '" + attr.texture + "': define it under 'textures'");
-    }
+    if (YAML::Node t = f.Optional("texture"); t.IsDefined())
+        attr.texture = ParseTextureRef(t, "'texture'", attr.placement);
     if (YAML::Node m = f.Optional("modulate"); m.IsDefined()) attr.modulate = Bool(m, "'modulate'");
     if (YAML::Node b = f.Optional("bump"); b.IsDefined()) {
         attr.bump = String(b, "'bump'");

@@ -18,6 +18,7 @@
 #include "blobtex/core/memory_guard.h"
 #include "blobtex/math/rng.h"
 #include "blobtex/render/camera.h"
+#include "blobtex/render/light_sampler.h"
 #include "blobtex/render/model_tracer.h"
 
 namespace blobtex {
@@ -35,6 +36,10 @@ struct ThreadState {
     std::vector<PrimitiveWeight> weights;
     RenderStats stats;
     MappingCounters mapping;
+    // The current pixel's sample positions on each light (and for each ambient light's
+    // occlusion rays), one per camera sample, shuffled against the camera's strata.
+    std::vector<std::vector<Vec3>> lightOffsets;
+    int sample = 0;  // the camera sample being traced
 };
 
 // What one camera sample returns: a colour, or the raw value of a scalar AOV.
@@ -57,17 +62,26 @@ class WhittedShader {
         if (settings.aov == Aov::Weights || settings.aov == Aov::Primitive)
             for (size_t i = 0; i < scene.primitives.size(); ++i) index_[scene.primitives[i]] = i;
         epsilon_ = 1e-5 * field.Size();
+        if (scene.ground && !scene.ground->texture.empty())
+            groundTexture_ = &scene.textures.at(scene.ground->texture);
     }
 
     SampleValue Trace(ThreadState& ts, const Ray& ray, int depth) const {
         SampleValue out;
+        const bool lit = settings_.aov == Aov::None;
+        // The ground is seen only in shaded images; debugging images show the model alone.
+        const double tGround = lit ? GroundDistance(ray) : std::numeric_limits<double>::infinity();
         // No clock is read per ray: at ~25 ns a read, timing each intersection cost ~10% of a
         // render. Only texturing is timed (inside TextureMapper::Color, once per point).
-        std::optional<Hit> hit =
-            ts.tracer.Intersect(ray, 0, std::numeric_limits<double>::infinity());
+        std::optional<Hit> hit = ts.tracer.Intersect(ray, 0, tGround);
         const int steps = ts.tracer.LastSteps();
         if (!hit) {
-            out.rgb = settings_.aov == Aov::None ? scene_.background : Vec3(0);
+            if (std::isfinite(tGround)) {
+                out.hit = true;
+                out.rgb = ShadeGround(ts, ray, ray.origin + tGround * ray.direction, depth);
+                return out;
+            }
+            out.rgb = lit ? Background(ray.direction) : Vec3(0);
             out.scalar = settings_.aov == Aov::Steps ? steps : 0;
             return out;
         }
@@ -77,12 +91,19 @@ class WhittedShader {
         const double g = glm::length(s.gradient);
         // The gradient points inward; the outward normal is its opposite.
         const Vec3 n = g > 0 ? -s.gradient / g : -ray.direction;
-        if (settings_.aov != Aov::None) {
+        if (!lit) {
             ShadeAov(ts, p, n, hit->t, steps, out);
         } else {
             out.rgb = ShadeLit(ts, ray, p, n, depth);
         }
         return out;
+    }
+
+    size_t LightCount() const { return scene_.lights.size(); }
+    // Which lights take a position per camera sample (soft shadows, occlusion rays).
+    bool LightIsSampled(size_t k) const {
+        const Light& l = scene_.lights[k];
+        return l.type == LightType::Ambient ? l.occlusion : l.IsSoft();
     }
 
   private:
@@ -128,7 +149,85 @@ class WhittedShader {
         }
     }
 
-    // Whitted shading at the hit point: ambient, Blinn–Phong per light with a hard shadow, one
+    Vec3 Background(const Vec3& direction) const {
+        return scene_.sky ? scene_.sky->Radiance(direction) : scene_.background;
+    }
+
+    // Where the ray meets the ground plane, or infinity.
+    double GroundDistance(const Ray& ray) const {
+        if (!scene_.ground || ray.direction.y == 0) return std::numeric_limits<double>::infinity();
+        const double t = (scene_.ground->height - ray.origin.y) / ray.direction.y;
+        return t > epsilon_ ? t : std::numeric_limits<double>::infinity();
+    }
+
+    // Whether something lies between origin and the light sample: the model, or the ground.
+    bool Shadowed(ThreadState& ts, const Vec3& origin, const Vec3& l, double distance) const {
+        ++ts.stats.shadowRays;
+        if (GroundDistance({origin, l}) < distance) return true;
+        return ts.tracer.Occluded({origin, l}, 0, distance);
+    }
+
+    // The light arriving at p (normal n, rays leaving from origin) from every light, times the
+    // diffuse albedo, plus Blinn–Phong highlights of the given weight and exponent.
+    Vec3 DirectLight(ThreadState& ts, const Ray& ray, const Vec3& p, const Vec3& n,
+                     const Vec3& origin, const Vec3& albedo, double specular,
+                     double shininess) const {
+        Vec3 color(0);
+        bool anyAmbient = false;
+        for (size_t k = 0; k < scene_.lights.size(); ++k) {
+            const Light& light = scene_.lights[k];
+            const Vec3 u = LightIsSampled(k) ? ts.lightOffsets[k][ts.sample] : Vec3(0.5);
+            if (light.type == LightType::Ambient) {
+                anyAmbient = true;
+                double visible = 1;
+                if (light.occlusion) {
+                    ++ts.stats.shadowRays;
+                    const Vec3 d = CosineWeightedDirection(n, u.x, u.y);
+                    const double reach = light.occlusionDistance > 0 ? light.occlusionDistance
+                                                                     : 0.25 * field_.Size();
+                    if (GroundDistance({origin, d}) < reach ||
+                        ts.tracer.Occluded({origin, d}, 0, reach))
+                        visible = 0;
+                }
+                color += visible * AmbientIrradiance(light, n) * albedo;
+                continue;
+            }
+            const std::optional<LightSample> sample = SampleLight(light, p, u.x, u.y);
+            if (!sample) continue;
+            const double ndotl = glm::dot(n, sample->direction);
+            if (ndotl <= 0) continue;
+            if (Shadowed(ts, origin, sample->direction, sample->distance)) continue;
+            const Vec3 h = glm::normalize(sample->direction - ray.direction);
+            const double spec = specular * std::pow(std::max(0.0, glm::dot(n, h)), shininess);
+            color += sample->radiance * (ndotl * albedo + Vec3(spec));
+        }
+        // Scenes without an ambient light keep the renderer's constant ambient term.
+        if (!anyAmbient) color += settings_.ambient * albedo;
+        return color;
+    }
+
+    // The ground plane at p: its colour or texture at (u, v) = (x, z), lit like the model.
+    Vec3 ShadeGround(ThreadState& ts, const Ray& ray, const Vec3& p, int depth) const {
+        const Ground& ground = *scene_.ground;
+        const Vec3 n(0, ray.origin.y >= ground.height ? 1 : -1, 0);
+        const Vec3 origin(p.x, ground.height + epsilon_ * n.y, p.z);
+        Vec3 albedo = ground.color;
+        if (groundTexture_) {  // textures clamp in v; the ground repeats in both directions
+            Uv uv = ground.placement.Apply({p.x, p.z});
+            uv.v -= std::floor(uv.v);
+            albedo = SampleTexture(*groundTexture_, uv);
+        }
+        Vec3 color = DirectLight(ts, ray, p, n, origin, albedo, 0, 1);
+        if (ground.reflection > 0 && depth == 0) {
+            ++ts.stats.reflectionRays;
+            const Vec3 r(ray.direction.x, -ray.direction.y, ray.direction.z);
+            const SampleValue mirror = Trace(ts, {origin, r}, depth + 1);
+            color = (1 - ground.reflection) * color + ground.reflection * mirror.rgb;
+        }
+        return color;
+    }
+
+    // Shading at a hit on the model: the lights (soft where they have size), Blinn–Phong, one
     // mirror bounce; eq.-3 attributes and textures.
     Vec3 ShadeLit(ThreadState& ts, const Ray& ray, const Vec3& p, Vec3 n, int depth) const {
         // Rays leave along the geometric normal; shading uses the bumped one.
@@ -138,19 +237,7 @@ class WhittedShader {
         Attributes a = InterpolateAttributes(ts.weights);  // eq. 3
         // Textures looked up per primitive, then blended by eq. 3.
         a.color = mapper_.Color(ts.weights, p, &ts.mapping);
-        Vec3 color = settings_.ambient * a.color;
-        for (const Light& light : scene_.lights) {
-            const Vec3 toLight = light.position - p;
-            const double dist = glm::length(toLight);
-            const Vec3 l = toLight / dist;
-            const double ndotl = glm::dot(n, l);
-            if (ndotl <= 0) continue;
-            ++ts.stats.shadowRays;
-            if (ts.tracer.Occluded({origin, l}, 0, dist)) continue;
-            const Vec3 h = glm::normalize(l - ray.direction);
-            const double spec = a.specular * std::pow(std::max(0.0, glm::dot(n, h)), a.shininess);
-            color += light.color * (ndotl * a.color + Vec3(spec));
-        }
+        Vec3 color = DirectLight(ts, ray, p, n, origin, a.color, a.specular, a.shininess);
         if (a.reflection > 0 && depth == 0) {
             ++ts.stats.reflectionRays;
             const Vec3 r = ray.direction - 2 * glm::dot(ray.direction, n) * n;
@@ -164,6 +251,7 @@ class WhittedShader {
     const RenderSettings& settings_;
     const CompiledField& field_;
     TextureMapper mapper_;
+    const TextureSpec* groundTexture_ = nullptr;
     std::unordered_map<const Primitive*, size_t> index_;
     double epsilon_;
 };
@@ -239,10 +327,22 @@ void RenderPixel(const WhittedShader& shader, const PinholeCamera& camera,
                  std::vector<Vec3>& offsets, Framebuffer& out) {
     Pcg32 rng(HashSeed(static_cast<uint64_t>(x), static_cast<uint64_t>(y), settings.seed));
     StratifiedOffsets(rng, settings.spp, offsets);
+    // Each sampled light's positions: stratified over the light, and shuffled so that a light's
+    // stratum does not follow the camera sample's (that would correlate them into patterns).
+    ts.lightOffsets.resize(shader.LightCount());
+    for (size_t k = 0; k < shader.LightCount(); ++k) {
+        if (!shader.LightIsSampled(k)) continue;
+        std::vector<Vec3>& set = ts.lightOffsets[k];
+        StratifiedOffsets(rng, settings.spp, set);
+        for (size_t i = set.size(); i > 1; --i)
+            std::swap(set[i - 1], set[rng.Next() % static_cast<uint32_t>(i)]);
+    }
     Vec3 sum(0);
     double sumScalar = 0, sumWeight = 0;
     bool anyHit = false;
-    for (const Vec3& o : offsets) {
+    for (size_t j = 0; j < offsets.size(); ++j) {
+        const Vec3& o = offsets[j];
+        ts.sample = static_cast<int>(j);
         double ox = o.x, oy = o.y, w = 1;
         if (settings.filter == Filter::Gaussian) {
             // A 2-pixel footprint around the pixel centre, σ = 0.5 pixel.

@@ -37,19 +37,27 @@ const SkeletonType& PointSkeleton::Description() {
 
 namespace {
 // World axes about the centre (§4.1.1): u = atan2(z, x)/2π, v = acos(-y/|d|)/π.
+// The poles stay on the world y axis; the seam (made perpendicular to y) turns u about it, as
+// it does for a vertical line.
 class PointMapping final : public Parametrization {
   public:
-    explicit PointMapping(const Vec3& c) : c_(c) {}
-    Uv Map(const Vec3& p) const noexcept override { return detail::SphericalUv(p - c_); }
+    PointMapping(const Vec3& c, const Vec3& seam)
+        : c_(c), frame_(detail::AxisFrame(Vec3(0, 1, 0), seam)) {}
+    Uv Map(const Vec3& p) const noexcept override {
+        const Vec3 d = p - c_;
+        return detail::SphericalUv(
+            {glm::dot(d, frame_.x), glm::dot(d, frame_.y), glm::dot(d, frame_.z)});
+    }
 
   private:
     Vec3 c_;
+    detail::Frame frame_;
 };
 }  // namespace
 
 std::unique_ptr<Parametrization> PointSkeleton::MakeParametrization(
-    const ParametrizationInputs&) const {
-    return std::make_unique<PointMapping>(center_);
+    const ParametrizationInputs& inputs) const {
+    return std::make_unique<PointMapping>(center_, inputs.seam);
 }
 
 EnclosingShape PointSkeleton::Enclosure() const {

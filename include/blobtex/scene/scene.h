@@ -14,6 +14,7 @@
 #include "blobtex/attrib/texture_mapper.h"
 #include "blobtex/blobtree/node.h"
 #include "blobtex/blobtree/primitive.h"
+#include "blobtex/scene/lighting.h"
 
 namespace blobtex {
 
@@ -30,11 +31,6 @@ struct ImageSettings {
     int spp = 4;
 };
 
-struct Light {
-    Vec3 position{6, 8, 10};
-    Vec3 color{1, 1, 1};
-};
-
 // The scene's `auxiliary` section: Zonenschein's global surface (Figure 7(a)) and its texture.
 struct AuxiliarySpec {
     std::optional<AuxiliarySurface> surface;  // absent: fitted to the model
@@ -47,7 +43,9 @@ struct Scene {
     Camera camera;
     ImageSettings image;
     std::vector<Light> lights;
-    Vec3 background{0.9, 0.9, 1.0};
+    Vec3 background{0.9, 0.9, 1.0};  // linear RGB; what a miss sees when there is no sky
+    std::optional<Sky> sky;
+    std::optional<Ground> ground;
     std::map<std::string, TextureSpec> textures;
     AuxiliarySpec auxiliary;
     std::optional<MappingMode> mapping;  // the scene's default for --mapping
