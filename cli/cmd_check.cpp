@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "blobtex/io/examples.h"
+#include "blobtex/render/framing.h"
 #include "cli_errors.h"
 #include "commands.h"
 
@@ -40,6 +41,18 @@ void PrintSummary(const Scene& scene) {
                 Counts(prims).c_str(), textured);
     std::printf("nodes: %d (%s), depth %d\n", nodeCount, Counts(nodes).c_str(), depth);
     std::printf("support bounds: %s\n", box.str().c_str());
+    const SurfaceBounds surface = FindSurfaceBounds(CompiledField(*scene.model, scene.iso));
+    std::ostringstream surfaceBox;
+    surfaceBox << surface.box;
+    if (surface.box.IsEmpty())
+        std::printf(
+            "surface bounds: none (no sample reaches iso %g: the surface is empty or "
+            "thinner than the grid)\n",
+            scene.iso);
+    else
+        std::printf("surface bounds: %s (from a grid of step %g, grown by one step)\n",
+                    surfaceBox.str().c_str(), surface.spacing);
+    if (scene.camera.autoFrame) std::printf("camera: auto (frames the surface bounds)\n");
     std::printf("iso: %g\n", scene.iso);
     std::printf("image: %dx%d, %d spp; %zu light(s)\n", scene.image.width, scene.image.height,
                 scene.image.spp, scene.lights.size());

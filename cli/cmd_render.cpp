@@ -29,6 +29,7 @@ struct RenderOptions {
     Aov aov = Aov::None;
     MappingFlags mapping;
     bool quiet = false;
+    bool frame = false;
 };
 
 // A one-line progress bar with an ETA on stderr.
@@ -77,7 +78,8 @@ nlohmann::ordered_json StatsJson(const RenderStats& s) {
 void Run(const RenderOptions& opt) {
     CheckOutputs({{"-o", opt.output}, {"--stats", opt.stats}});
     const auto parseStart = std::chrono::steady_clock::now();
-    const Scene scene = LoadSceneArgument(opt.scene);
+    Scene scene = LoadSceneArgument(opt.scene);
+    if (opt.frame) scene.camera.autoFrame = true;
     const double secondsParse =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - parseStart).count();
     RenderSettings settings;
@@ -164,6 +166,9 @@ void RegisterRender(CLI::App& app) {
     AddMappingOptions(cmd, opt->mapping);
     cmd->add_option("--stats", opt->stats, "Write render statistics as JSON to FILE");
     cmd->add_flag("-q,--quiet", opt->quiet, "No progress bar and no summary line");
+    cmd->add_flag("--frame", opt->frame,
+                  "Frame the model's surface from a three-quarter view (as camera: {auto: true}), "
+                  "keeping the scene's fov and up");
     cmd->callback([opt] { Run(*opt); });
 }
 

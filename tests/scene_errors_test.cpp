@@ -130,6 +130,8 @@ std::vector<BadScene> Cases() {
          "textures: {t: {procedural: uv}}\nmodel: {point: {center: [0, 0, 0], radius: 1, texture: "
          "{name: t, scale: [0, 1]}}}\n",
          "[0, 1]", 1, "expected non-zero factors for 'texture' 'scale'"},
+        {"camera_auto_with_eye", "camera: {auto: true, eye: [0, 0, 5]}\nmodel: " + Ball + "\n",
+         "[0, 0, 5]", 1, "camera 'auto' chooses the eye: leave it out"},
         {"radius_ratio",
          m + "blend: [{point: {center: [0, 0, 0], radius: 1}}, {point: {center: [0, 0, 0], "
              "radius: 1e7}}]\n",

@@ -590,7 +590,15 @@ void SceneParser::ParseCamera(const YAML::Node& n, Camera& cam) {
         cam.fov = Number(v, "camera 'fov'");
         if (!(cam.fov > 0 && cam.fov < 180)) Fail(v, "expected camera 'fov' in (0, 180) degrees");
     }
+    if (YAML::Node v = f.Optional("auto"); v.IsDefined()) {
+        cam.autoFrame = Bool(v, "camera 'auto'");
+        for (const char* key : {"eye", "target"})
+            if (cam.autoFrame && n[key].IsDefined())
+                Fail(n[key], std::string("camera 'auto' chooses the ") + key +
+                                 ": leave it out, or set auto: false");
+    }
     f.Finish();
+    if (cam.autoFrame) return;  // eye and target are chosen when the image size is known
     const Vec3 view = cam.target - cam.eye;
     if (!(glm::length(view) > 1e-12)) Fail(n, "camera 'eye' and 'target' must differ");
     if (glm::length(glm::cross(glm::normalize(view), glm::normalize(cam.up))) < 1e-6)

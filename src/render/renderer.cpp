@@ -18,6 +18,7 @@
 #include "blobtex/core/memory_guard.h"
 #include "blobtex/math/rng.h"
 #include "blobtex/render/camera.h"
+#include "blobtex/render/framing.h"
 #include "blobtex/render/light_sampler.h"
 #include "blobtex/render/model_tracer.h"
 
@@ -431,7 +432,11 @@ RenderResult Render(const Scene& scene, const RenderSettings& settings) {
     const CompiledField field(*scene.model, scene.iso, settings.evaluator);
     const PolynomialSpans polynomial(field);
     const TracePlan plan(*scene.model, field, polynomial, settings.evaluator);
-    const PinholeCamera camera(scene.camera, settings.width, settings.height);
+    Camera view = scene.camera;
+    if (view.autoFrame)
+        if (const SurfaceBounds surface = FindSurfaceBounds(field); !surface.box.IsEmpty())
+            view = FrameBounds(surface.box, view, settings.width, settings.height);
+    const PinholeCamera camera(view, settings.width, settings.height);
     const WhittedShader shader(scene, settings, field);
     tbb::enumerable_thread_specific<ThreadState> states(
         [&] { return ThreadState(plan, settings.intersector); });

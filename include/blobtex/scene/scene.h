@@ -23,6 +23,9 @@ struct Camera {
     Vec3 target{0, 0, 0};
     Vec3 up{0, 1, 0};
     double fov = 40;  // vertical field of view, degrees
+    // Look at the surface's bounds from a three-quarter view instead (render/framing.h); eye
+    // and target are then chosen by the renderer.
+    bool autoFrame = false;
 };
 
 struct ImageSettings {
