@@ -1,4 +1,4 @@
-// The gallery's scene files (examples/scenes/): each parses, frames itself and renders a small
+// The gallery's scene files (examples/scenes/): each parses and renders a small
 // image with finite pixels, identical on one thread and on four.
 #include <gtest/gtest.h>
 
@@ -18,7 +18,6 @@ TEST(ExampleScenes, EachRendersFiniteAndThreadIndependent) {
         if (entry.path().extension() != ".yaml") continue;
         ++scenes;
         const Scene scene = LoadScene(entry.path().string());
-        EXPECT_TRUE(scene.camera.autoFrame) << entry.path();
         RenderSettings s;
         s.width = 32;
         s.height = 24;

@@ -63,7 +63,14 @@ const NodeType& SumBlend::Description() {
     static const NodeType type{
         .name = "blend",
         .summary = "the sum of its children's fields, Σ F_i (eq. 1)",
-        .keys = {{"children", KeyKind::Children, true, "the nodes blended", ""}},
+        .keys = {{"children", KeyKind::Children, true, "the nodes blended", ""},
+                 // Read by the scene parser before the children, which it builds with their
+                 // supports scaled (docs/scene-format.md, *How wide a blend is*).
+                 {"width", KeyKind::Positive, false,
+                  "how far the blend reaches, about the lone surfaces (which stay put): scales "
+                  "every primitive's support below it by x + W(1 − x), x its surface's fraction "
+                  "of R, and its strength to keep that surface",
+                  "1"}},
         .listForm = true,
         .build = [](NodeArgs& a) -> std::unique_ptr<Node> {
             return std::make_unique<SumBlend>(a.TakeChildren("children"));

@@ -298,7 +298,17 @@ class SceneParser {
     MappingMode ParseMapping(const YAML::Node& n);
     std::unique_ptr<Node> ParseNode(const YAML::Node& n, int depth);
     std::unique_ptr<Node> ParsePrimitive(const SkeletonType& type, const YAML::Node& body);
-    std::unique_ptr<Skeleton> ParseSkeleton(const SkeletonType& type, Fields& f);
+    struct Appearance;
+    std::unique_ptr<Skeleton> ParseSkeleton(const SkeletonType& type, Fields& f, Appearance& look);
+    struct WidenedSupport {
+        double radiusScale = 1;
+        double strength = 1;
+    };
+    WidenedSupport WidenSupport(const Appearance& look) const;
+    // The keys of skeleton types that are support radii (a blend's width scales them).
+    static bool IsSupportRadiusKey(const std::string& key) {
+        return key == "radius" || key == "radius_from" || key == "radius_to";
+    }
     void RejectOtherTypesKeys(const SkeletonType& type, const Fields& f) const;
     std::unique_ptr<Node> ParseTypedNode(const NodeType& type, const YAML::Node& body, int depth);
     TypeArgs::Value ReadKey(const TypeKey& key, const YAML::Node& n, const std::string& what);
@@ -333,6 +343,8 @@ class SceneParser {
     }
 
     std::string source_, baseDir_;
+    double iso_ = 0.5;
+    double blendWidth_ = 1;  // the nearest enclosing blend's width
     size_t visited_ = 0;
     size_t visitBudget_ = 0;
     const std::map<std::string, TextureSpec>* textures_ = nullptr;
@@ -378,6 +390,7 @@ Scene SceneParser::Parse(const std::string& text) {
     scene.source = source_;
     Fields top(*this, root, "the scene");
     if (YAML::Node n = top.Optional("iso"); n.IsDefined()) scene.iso = Positive(n, "'iso'");
+    iso_ = scene.iso;
     if (YAML::Node n = top.Optional("camera"); n.IsDefined()) ParseCamera(n, scene.camera);
     if (YAML::Node n = top.Optional("image"); n.IsDefined()) ParseImage(n, scene.image);
     if (YAML::Node n = top.Optional("lights"); n.IsDefined()) {
@@ -713,7 +726,7 @@ std::unique_ptr<Node> SceneParser::ParsePrimitive(const SkeletonType& type,
     // apart from them before this type's missing keys are reported.
     Appearance look = ParseAppearance(f);
     RejectOtherTypesKeys(type, f);
-    std::unique_ptr<Skeleton> skeleton = ParseSkeleton(type, f);
+    std::unique_ptr<Skeleton> skeleton = ParseSkeleton(type, f, look);
     // Name: explicit ones are [A-Za-z0-9_.-]+, so the automatic "type#n" never collides.
     std::string name;
     const YAML::Node nameNode = f.Optional("name");
@@ -756,13 +769,32 @@ void SceneParser::RejectOtherTypesKeys(const SkeletonType& type, const Fields& f
 }
 
 // A registered skeleton type's keys, read by their kinds; the type builds itself from them.
-std::unique_ptr<Skeleton> SceneParser::ParseSkeleton(const SkeletonType& type, Fields& f) {
+std::unique_ptr<Skeleton> SceneParser::ParseSkeleton(const SkeletonType& type, Fields& f,
+                                                     Appearance& look) {
     TypeArgs args;
+    const WidenedSupport widen = WidenSupport(look);
     for (const TypeKey& key : type.keys) {
         const YAML::Node n = key.required ? f.Required(key.name) : f.Optional(key.name);
-        if (n.IsDefined()) args.Set(key.name, ReadKey(key, n, type.name + " '" + key.name + "'"));
+        if (!n.IsDefined()) continue;
+        TypeArgs::Value v = ReadKey(key, n, type.name + " '" + key.name + "'");
+        if (IsSupportRadiusKey(key.name)) v.number *= widen.radiusScale;
+        args.Set(key.name, std::move(v));
     }
+    look.strength = widen.strength;
     return type.build(args);
+}
+
+// The enclosing blend's width W about a primitive's lone surface (at x·R, where c·h(x²) = T):
+// every support radius scales by λ = x + W(1 − x), so the surface's distance from the edge of
+// the support scales by W, and the strength becomes c·h(x²)/h(x²/λ²), which keeps c·f = T at
+// the surface. Every radius of a skeleton scales alike (a cone's x is the same at both ends).
+SceneParser::WidenedSupport SceneParser::WidenSupport(const Appearance& look) const {
+    if (blendWidth_ == 1) return {1, look.strength};
+    const Kernel& k = *look.kernel;
+    const double x = k.IsoDistance(iso_ / std::abs(look.strength), 1);
+    const double lambda = x + blendWidth_ * (1 - x);
+    const double strength = look.strength * k.Profile(x * x) / k.Profile(x * x / (lambda * lambda));
+    return {lambda, strength};
 }
 
 // A registered node type's keys, read by their kinds (children parsed as nodes); the type
@@ -776,7 +808,16 @@ std::unique_ptr<Node> SceneParser::ParseTypedNode(const NodeType& type, const YA
         return type.build(args);
     }
     Fields f(*this, body, "'" + type.name + "'");
+    // A blend's width applies to the primitives below it, so it is read before them.
+    const double outerWidth = blendWidth_;
+    if (type.name == "blend")
+        if (const YAML::Node w = f.Optional("width"); w.IsDefined()) {
+            blendWidth_ = Positive(w, "blend 'width'");
+            if (blendWidth_ < 0.05 || blendWidth_ > 20)
+                Fail(w, "expected blend 'width' in [0.05, 20]");
+        }
     for (const TypeKey& key : type.keys) {
+        if (type.name == "blend" && key.name == "width") continue;
         const YAML::Node n = key.required ? f.Required(key.name) : f.Optional(key.name);
         if (!n.IsDefined()) continue;
         if (key.kind == KeyKind::Child || key.kind == KeyKind::Children) {
@@ -793,6 +834,7 @@ std::unique_ptr<Node> SceneParser::ParseTypedNode(const NodeType& type, const YA
         }
     }
     f.Finish();
+    blendWidth_ = outerWidth;
     return type.build(args);
 }
 
@@ -927,8 +969,10 @@ std::unique_ptr<Node> SceneParser::ParseBulk(const std::string& type, const YAML
     if (radiusNode.IsDefined()) radius = Positive(radiusNode, "'" + type + "' 'radius'");
     std::string prefix = type == "points" ? "point" : "line";
     if (YAML::Node n = f.Optional("name"); n.IsDefined()) prefix = UniqueName(n);
-    const Appearance look = ParseAppearance(f);
+    Appearance look = ParseAppearance(f);
     f.Finish();
+    const WidenedSupport widen = WidenSupport(look);
+    look.strength = widen.strength;
 
     const BulkSkeletons rows =
         ReadBulkSkeletons(path.string(), type == "points" ? BulkKind::Points : BulkKind::Lines);
@@ -939,7 +983,7 @@ std::unique_ptr<Node> SceneParser::ParseBulk(const std::string& type, const YAML
     children.reserve(rows.Count());
     const bool numbered = prefix == "point" || prefix == "line";
     for (size_t i = 0; i < rows.Count(); ++i) {
-        const double R = rows.radius.empty() ? *radius : rows.radius[i];
+        const double R = widen.radiusScale * (rows.radius.empty() ? *radius : rows.radius[i]);
         std::unique_ptr<Skeleton> skeleton;
         if (type == "points") {
             skeleton = std::make_unique<PointSkeleton>(rows.from[i], R);
