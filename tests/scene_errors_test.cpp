@@ -132,6 +132,11 @@ std::vector<BadScene> Cases() {
          "[0, 1]", 1, "expected non-zero factors for 'texture' 'scale'"},
         {"camera_auto_with_eye", "camera: {auto: true, eye: [0, 0, 5]}\nmodel: " + Ball + "\n",
          "[0, 0, 5]", 1, "camera 'auto' chooses the eye: leave it out"},
+        {"roughness_out_of_range", m + "point: {center: [0, 0, 0], radius: 1, roughness: 1.5}\n",
+         "1.5", 1, "expected 'roughness' in [0, 1], got 1.5"},
+        {"shininess_and_roughness",
+         m + "point: {center: [0, 0, 0], radius: 1, roughness: 0.2, shininess: 40}\n", "40", 1,
+         "give 'roughness' or 'shininess'"},
         {"radius_ratio",
          m + "blend: [{point: {center: [0, 0, 0], radius: 1}}, {point: {center: [0, 0, 0], "
              "radius: 1e7}}]\n",

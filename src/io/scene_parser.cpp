@@ -923,11 +923,28 @@ SceneParser::Appearance SceneParser::ParseAppearance(Fields& f) {
     Appearance look;
     Attributes& attr = look.attributes;
     if (YAML::Node c = f.Optional("color"); c.IsDefined()) attr.color = Color(c, "'color'");
-    attr.specular = NumberOr(f, "specular", attr.specular, "'specular'");
-    attr.shininess = NumberOr(f, "shininess", attr.shininess, "'shininess'");
-    attr.reflection = NumberOr(f, "reflection", attr.reflection, "'reflection'");
-    if (attr.specular < 0 || attr.shininess < 0 || attr.reflection < 0 || attr.reflection > 1)
-        Fail(f.Map(), "expected specular, shininess ≥ 0 and reflection in [0, 1]");
+    const auto unit = [&](const std::string& key, double fallback) {
+        const YAML::Node n = f.Optional(key);
+        if (!n.IsDefined()) return fallback;
+        const double v = Number(n, "'" + key + "'");
+        if (v < 0 || v > 1) Fail(n, "expected '" + key + "' in [0, 1], got " + n.Scalar());
+        return v;
+    };
+    attr.specular = unit("specular", attr.specular);
+    attr.roughness = unit("roughness", attr.roughness);
+    attr.metallic = unit("metallic", attr.metallic);
+    attr.reflection = unit("reflection", attr.reflection);
+    // Blinn–Phong's exponent, still read: the GGX roughness of the same highlight width,
+    // from α² ≈ 2/(n + 2) (Walter et al. 2007).
+    if (YAML::Node s = f.Optional("shininess"); s.IsDefined()) {
+        if (f.Map()["roughness"].IsDefined())
+            Fail(s, "give 'roughness' or 'shininess' (the older Blinn–Phong exponent), not both");
+        const double n = Number(s, "'shininess'");
+        if (n < 0) Fail(s, "expected 'shininess' ≥ 0");
+        attr.roughness = std::pow(2 / (n + 2), 0.25);
+    }
+    if (YAML::Node e = f.Optional("emission"); e.IsDefined())
+        attr.emission = Color(e, "'emission'");
     if (YAML::Node t = f.Optional("texture"); t.IsDefined())
         attr.texture = ParseTextureRef(t, "'texture'", attr.placement);
     if (YAML::Node m = f.Optional("modulate"); m.IsDefined()) attr.modulate = Bool(m, "'modulate'");

@@ -20,6 +20,7 @@
 #include "blobtex/render/camera.h"
 #include "blobtex/render/framing.h"
 #include "blobtex/render/light_sampler.h"
+#include "blobtex/render/microfacet.h"
 #include "blobtex/render/model_tracer.h"
 
 namespace blobtex {
@@ -168,11 +169,11 @@ class WhittedShader {
         return ts.tracer.Occluded({origin, l}, 0, distance);
     }
 
-    // The light arriving at p (normal n, rays leaving from origin) from every light, times the
-    // diffuse albedo, plus Blinn–Phong highlights of the given weight and exponent.
+    // The light arriving at p (normal n, rays leaving from origin) from every light, reflected
+    // by a Lambert lobe of the given albedo and a GGX lobe of reflectance f0 and width alpha
+    // (alpha 0: no specular lobe).
     Vec3 DirectLight(ThreadState& ts, const Ray& ray, const Vec3& p, const Vec3& n,
-                     const Vec3& origin, const Vec3& albedo, double specular,
-                     double shininess) const {
+                     const Vec3& origin, const Vec3& albedo, const Vec3& f0, double alpha) const {
         Vec3 color(0);
         bool anyAmbient = false;
         for (size_t k = 0; k < scene_.lights.size(); ++k) {
@@ -198,9 +199,9 @@ class WhittedShader {
             const double ndotl = glm::dot(n, sample->direction);
             if (ndotl <= 0) continue;
             if (Shadowed(ts, origin, sample->direction, sample->distance)) continue;
-            const Vec3 h = glm::normalize(sample->direction - ray.direction);
-            const double spec = specular * std::pow(std::max(0.0, glm::dot(n, h)), shininess);
-            color += sample->radiance * (ndotl * albedo + Vec3(spec));
+            const Vec3 spec =
+                alpha > 0 ? GgxSpecular(n, -ray.direction, sample->direction, alpha, f0) : Vec3(0);
+            color += sample->radiance * (ndotl * albedo + spec);
         }
         // Scenes without an ambient light keep the renderer's constant ambient term.
         if (!anyAmbient) color += settings_.ambient * albedo;
@@ -218,7 +219,7 @@ class WhittedShader {
             uv.v -= std::floor(uv.v);
             albedo = SampleTexture(*groundTexture_, uv);
         }
-        Vec3 color = DirectLight(ts, ray, p, n, origin, albedo, 0, 1);
+        Vec3 color = DirectLight(ts, ray, p, n, origin, albedo, Vec3(0), 0);
         if (ground.reflection > 0 && depth == 0) {
             ++ts.stats.reflectionRays;
             const Vec3 r(ray.direction.x, -ray.direction.y, ray.direction.z);
@@ -228,8 +229,8 @@ class WhittedShader {
         return color;
     }
 
-    // Shading at a hit on the model: the lights (soft where they have size), Blinn–Phong, one
-    // mirror bounce; eq.-3 attributes and textures.
+    // Shading at a hit on the model: the lights (soft where they have size), Lambert and GGX,
+    // emission, one mirror bounce; eq.-3 attributes and textures.
     Vec3 ShadeLit(ThreadState& ts, const Ray& ray, const Vec3& p, Vec3 n, int depth) const {
         // Rays leave along the geometric normal; shading uses the bumped one.
         const Vec3 origin = p + epsilon_ * n;
@@ -238,7 +239,13 @@ class WhittedShader {
         Attributes a = InterpolateAttributes(ts.weights);  // eq. 3
         // Textures looked up per primitive, then blended by eq. 3.
         a.color = mapper_.Color(ts.weights, p, &ts.mapping);
-        Vec3 color = DirectLight(ts, ray, p, n, origin, a.color, a.specular, a.shininess);
+        // A metal's colour is its reflectance and it has no diffuse lobe; a dielectric
+        // reflects 8 % × specular, untinted (render/microfacet.h).
+        const double metallic = std::clamp(a.metallic, 0.0, 1.0);
+        const Vec3 f0 = (1 - metallic) * Vec3(0.08 * a.specular) + metallic * a.color;
+        Vec3 color = DirectLight(ts, ray, p, n, origin, (1 - metallic) * a.color, f0,
+                                 AlphaOfRoughness(a.roughness)) +
+                     a.emission;
         if (a.reflection > 0 && depth == 0) {
             ++ts.stats.reflectionRays;
             const Vec3 r = ray.direction - 2 * glm::dot(ray.direction, n) * n;

@@ -13,8 +13,8 @@ namespace blobtex {
 // primitive contributes (F ≤ 0).
 std::vector<PrimitiveWeight> AttributeWeights(const Node& root, const Vec3& p);
 
-// The weighted blend of the primitives' linear attributes (colour, specular, shininess,
-// reflection); the texture fields are left empty. Empty weights give defaults.
+// The weighted blend of the primitives' linear attributes (colour, specular, roughness,
+// metallic, emission, reflection); the texture fields are left empty. Empty weights give defaults.
 Attributes InterpolateAttributes(const std::vector<PrimitiveWeight>& weights);
 
 }  // namespace blobtex

@@ -11,10 +11,14 @@
 namespace blobtex {
 
 struct Attributes {
-    Vec3 color{0.8, 0.8, 0.8};   // light grey unless the scene says otherwise
-    double specular = 0.3;       // Blinn–Phong specular weight
-    double shininess = 40;       // Blinn–Phong exponent
-    double reflection = 0;       // mirror weight (renderer issue)
+    Vec3 color{0.8, 0.8, 0.8};  // light grey unless the scene says otherwise
+    // The surface's reflectance (render/microfacet.h): a dielectric reflects 8 % × specular at
+    // normal incidence (0.5: 4 %, glass or plastic); a metal (metallic 1) reflects its colour.
+    double specular = 0.5;
+    double roughness = 0.45;  // of the GGX lobe, α = roughness²: 0 polished … 1 chalk
+    double metallic = 0;
+    Vec3 emission{0};            // linear RGB light the surface gives off (it lights nothing else)
+    double reflection = 0;       // mirror weight (one bounce)
     std::string texture;         // name in the scene's `textures`, empty for none
     TexturePlacement placement;  // where the texture sits on the primitive's (u, v)
     std::string bump;            // a texture used as height (its luminance), empty for none

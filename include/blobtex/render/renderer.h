@@ -1,5 +1,6 @@
-// The renderer: camera rays per pixel, segment-traced intersection, Blinn–Phong shading with
-// hard shadows and eq.-3 attributes, stratified samples, tiles in parallel (oneTBB).
+// The renderer: camera rays per pixel, segment-traced intersection, Lambert and GGX shading
+// (render/microfacet.h) under lights with soft shadows (render/light_sampler.h), a ground plane
+// and a sky, eq.-3 attributes, stratified samples, tiles in parallel (oneTBB).
 // The image is bit-identical whatever the thread count: each pixel's samples come from its
 // own seeded generator and each pixel is written by one task.
 #pragma once
