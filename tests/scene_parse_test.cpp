@@ -6,6 +6,7 @@
 
 #include "blobtex/blobtree/transform.h"
 #include "blobtex/io/examples.h"
+#include "blobtex/io/image_output.h"
 #include "blobtex/io/scene.h"
 #include "testutil/testutil.h"
 
@@ -186,6 +187,33 @@ model: {point: {center: [0, 0, 0], radius: 1}}
     EXPECT_EQ(s.ground->texture, "tiles");
     EXPECT_EQ(s.ground->placement.scaleU, 0.5);
     EXPECT_EQ(s.ground->placement.rotateDegrees, 45);
+}
+
+}  // namespace
+}  // namespace blobtex
+
+
+namespace blobtex {
+namespace {
+
+TEST(SceneParser, ASkyFromAnOpenExrFileKeepsItsLinearValues) {
+    const std::string dir = test::TempDir();
+    // 4 × 2, linear values above 1 (EXR is high dynamic range), one NaN that becomes 0.
+    std::vector<float> rgb(4 * 2 * 3, 0.25f);
+    rgb[0] = 40.0f;
+    rgb[4] = std::nanf("");
+    WriteImage(dir + "/env.exr", 4, 2, rgb);
+    const std::string scene = test::WriteFile(
+        dir, "sky.yaml",
+        "sky: {file: env.exr, strength: 0.5}\nmodel: {point: {center: [0, 0, 0], radius: 1}}\n");
+    const Scene s = LoadScene(scene);
+    ASSERT_TRUE(s.sky && s.sky->image);
+    EXPECT_EQ(s.sky->image->width, 4);
+    EXPECT_EQ(s.sky->image->height, 2);
+    EXPECT_EQ(s.sky->strength, 0.5);
+    EXPECT_NEAR(s.sky->image->rgb[0], 40.0f, 0.05f);  // half floats
+    EXPECT_EQ(s.sky->image->rgb[4], 0.0f);
+    EXPECT_NEAR(s.sky->image->rgb[5], 0.25f, 1e-3f);
 }
 
 }  // namespace

@@ -1,8 +1,9 @@
 # A cup on a table: a tapered body hollowed by CSG difference, a circle for a handle blended
-# onto it, a checker texture on the body's own (u, v), a warm key light and a cool fill.
+# onto it, a checker texture on the body's own (u, v), a warm key light, a cool fill and a
+# bright overcast sky.
 camera: {auto: true, fov: 30}
 image: {width: 640, height: 480, spp: 16}
-sky: {zenith: [0.9, 0.88, 0.85], horizon: [0.98, 0.97, 0.95]}
+sky: {zenith: [0.9, 0.88, 0.85], horizon: [0.98, 0.97, 0.95], strength: 0.45}
 ground: {height: 0, texture: {name: wood, scale: [0.25, 0.5]}}
 textures:
   wood: {procedural: checker, cells: [1, 8], colors: [[0.62, 0.45, 0.3], [0.55, 0.39, 0.26]]}
@@ -10,7 +11,6 @@ textures:
 lights:
   - {type: point, position: [5, 8, 6], radius: 1.2, intensity: 0.9, color: [1, 0.95, 0.88]}
   - {type: directional, direction: [0.7, -0.4, -0.3], angle: 20, intensity: 0.25, color: [0.8, 0.87, 1]}
-  - {type: ambient, color: [0.9, 0.9, 0.92], ground_color: [0.55, 0.45, 0.38], intensity: 0.3, occlusion: true}
 model:
   blend:
     - difference:

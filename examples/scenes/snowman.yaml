@@ -1,15 +1,14 @@
 # A snowman on a tiled floor under a soft sun and a blue sky: the features an artist expects
-# around a blobby model (ground, sky, sun with soft shadows, ambient occlusion, sRGB colours,
+# around a blobby model (ground, a sky that lights it, a sun with soft shadows, sRGB colours,
 # auto framing). `blobtex render examples/scenes/snowman.yaml`
 camera: {auto: true, fov: 32}
 image: {width: 640, height: 480, spp: 16}
-sky: {zenith: [0.32, 0.52, 0.85], horizon: [0.86, 0.91, 0.98]}
+sky: {zenith: [0.32, 0.52, 0.85], horizon: [0.86, 0.91, 0.98], strength: 0.6}
 ground: {height: 0, texture: {name: tiles, scale: [0.5, 0.5]}}
 textures:
   tiles: {procedural: checker, cells: [2, 2], colors: [[0.82, 0.8, 0.76], [0.62, 0.6, 0.57]]}
 lights:
   - {type: sun, direction: [-0.6, -1, -0.5], angle: 5, intensity: 0.95, color: [1, 0.96, 0.88]}
-  - {type: ambient, color: [0.55, 0.65, 0.82], ground_color: [0.42, 0.4, 0.36], intensity: 0.45, occlusion: true}
 model:
   union:
     # strength 3 puts each ball's surface at 0.73 R instead of R/2, so the balls keep their

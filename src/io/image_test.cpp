@@ -46,7 +46,7 @@ TEST(DecodeImage, RefusesOtherFormatsAndHugeHeadersBeforeDecoding) {
     std::string why;
     const std::string fuzzed("\0{\0\n1,5.,  \0 2X.,  \xff", 20);
     EXPECT_FALSE(DecodeImageBytes(fuzzed, &why));
-    EXPECT_EQ(why, "not a PNG or JPEG file");
+    EXPECT_EQ(why, "not a PNG, JPEG or OpenEXR file");
     // A PNG signature and an IHDR chunk claiming 9000 × 9000 pixels (stb reads no CRC).
     std::string png("\x89PNG\r\n\x1a\n", 8);
     png += std::string("\0\0\0\x0dIHDR", 8);

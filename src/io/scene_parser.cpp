@@ -491,9 +491,30 @@ Light SceneParser::ParseLight(const YAML::Node& n) {
 Sky SceneParser::ParseSky(const YAML::Node& n) {
     Fields f(*this, n, "'sky'");
     Sky sky;
-    if (YAML::Node z = f.Optional("zenith"); z.IsDefined()) sky.zenith = Color(z, "sky 'zenith'");
-    if (YAML::Node h = f.Optional("horizon"); h.IsDefined())
-        sky.horizon = Color(h, "sky 'horizon'");
+    const YAML::Node zenith = f.Optional("zenith"), horizon = f.Optional("horizon"),
+                     file = f.Optional("file");
+    if (zenith.IsDefined()) sky.zenith = Color(zenith, "sky 'zenith'");
+    if (horizon.IsDefined()) sky.horizon = Color(horizon, "sky 'horizon'");
+    if (file.IsDefined()) {
+        if (zenith.IsDefined() || horizon.IsDefined())
+            Fail(n, "'sky' takes a 'file' or a gradient ('zenith', 'horizon'), not both");
+        const std::filesystem::path rel(String(file, "sky 'file'"));
+        const std::filesystem::path path =
+            rel.is_absolute() ? rel : std::filesystem::path(baseDir_) / rel;
+        sky.file = path.string();
+        std::error_code ec;
+        if (!std::filesystem::is_regular_file(path, ec))
+            Fail(file, "sky file '" + sky.file + "' does not exist or is not a file");
+        std::string why;
+        auto img = DecodeImageFile(sky.file, &why);
+        if (!img) Fail(file, "cannot decode sky file '" + sky.file + "': " + why);
+        sky.image = std::make_shared<const Image>(std::move(*img));
+    }
+    if (YAML::Node s = f.Optional("strength"); s.IsDefined()) {
+        sky.strength = Number(s, "sky 'strength'");
+        if (!(sky.strength >= 0 && sky.strength <= MaxColor))
+            Fail(s, "expected sky 'strength' in [0, 1e6]");
+    }
     f.Finish();
     return sky;
 }

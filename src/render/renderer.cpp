@@ -18,6 +18,7 @@
 #include "blobtex/core/memory_guard.h"
 #include "blobtex/math/rng.h"
 #include "blobtex/render/camera.h"
+#include "blobtex/render/environment_light.h"
 #include "blobtex/render/framing.h"
 #include "blobtex/render/light_sampler.h"
 #include "blobtex/render/microfacet.h"
@@ -66,6 +67,8 @@ class WhittedShader {
         epsilon_ = 1e-5 * field.Size();
         if (scene.ground && !scene.ground->texture.empty())
             groundTexture_ = &scene.textures.at(scene.ground->texture);
+        if (scene.sky && scene.sky->strength > 0)
+            environment_.emplace(*scene.sky, scene.ground.has_value());
     }
 
     SampleValue Trace(ThreadState& ts, const Ray& ray, int depth) const {
@@ -101,9 +104,11 @@ class WhittedShader {
         return out;
     }
 
-    size_t LightCount() const { return scene_.lights.size(); }
-    // Which lights take a position per camera sample (soft shadows, occlusion rays).
+    // The scene's lights, then the sky when it lights the scene.
+    size_t LightCount() const { return scene_.lights.size() + (environment_ ? 1 : 0); }
+    // Which lights take a position per camera sample (soft shadows, occlusion rays; the sky).
     bool LightIsSampled(size_t k) const {
+        if (k == scene_.lights.size()) return true;  // the sky
         const Light& l = scene_.lights[k];
         return l.type == LightType::Ambient ? l.occlusion : l.IsSoft();
     }
@@ -203,8 +208,20 @@ class WhittedShader {
                 alpha > 0 ? GgxSpecular(n, -ray.direction, sample->direction, alpha, f0) : Vec3(0);
             color += sample->radiance * (ndotl * albedo + spec);
         }
-        // Scenes without an ambient light keep the renderer's constant ambient term.
-        if (!anyAmbient) color += settings_.ambient * albedo;
+        if (environment_) {  // one sample of the sky, drawn where it is bright
+            const Vec3 u = ts.lightOffsets[scene_.lights.size()][ts.sample];
+            const LightSample sample = environment_->Sample(u.x, u.y);
+            const double ndotl = glm::dot(n, sample.direction);
+            if (ndotl > 0 && !Shadowed(ts, origin, sample.direction, sample.distance)) {
+                const Vec3 spec = alpha > 0
+                                      ? GgxSpecular(n, -ray.direction, sample.direction, alpha, f0)
+                                      : Vec3(0);
+                color += sample.radiance * (ndotl * albedo + spec);
+            }
+        }
+        // Scenes lit by neither an ambient light nor the sky keep the renderer's constant
+        // ambient term.
+        if (!anyAmbient && !environment_) color += settings_.ambient * albedo;
         return color;
     }
 
@@ -260,6 +277,7 @@ class WhittedShader {
     const CompiledField& field_;
     TextureMapper mapper_;
     const TextureSpec* groundTexture_ = nullptr;
+    std::optional<EnvironmentLight> environment_;
     std::unordered_map<const Primitive*, size_t> index_;
     double epsilon_;
 };

@@ -1,4 +1,4 @@
-// Decoding texture files (PNG, JPEG) into linear images.
+// Decoding texture and environment files (PNG, JPEG, OpenEXR) into linear images.
 #pragma once
 
 #include <optional>
@@ -9,7 +9,8 @@
 
 namespace blobtex {
 
-// Decodes a PNG or JPEG (anything stb_image reads) and converts sRGB to linear. On failure
+// Decodes a PNG or JPEG (converting sRGB to linear) or an OpenEXR file (linear already; NaN and
+// negative values become 0). On failure
 // returns nullopt and sets *why (if given) to a short reason.
 std::optional<Image> DecodeImageFile(const std::string& path, std::string* why = nullptr);
 // The same for an image held in memory.

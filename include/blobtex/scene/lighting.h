@@ -3,9 +3,11 @@
 // light of intensity 1 shining straight onto a white surface makes it white, wherever it is.
 #pragma once
 
+#include <memory>
 #include <optional>
 #include <string>
 
+#include "blobtex/attrib/image.h"
 #include "blobtex/math/vec.h"
 #include "blobtex/skeleton/texture_placement.h"
 
@@ -47,13 +49,23 @@ struct Ground {
     double reflection = 0;
 };
 
-// What rays that leave the scene see: a gradient from the horizon to the zenith (below the
-// horizon, the horizon's colour).
+// What rays that leave the scene see, and a light from every direction: a gradient from the
+// horizon to the zenith (below the horizon, the horizon's colour), or an equirectangular image
+// (longitude across, +y at the top row; the image's centre column looks along −z). It lights
+// the scene at `strength` times its radiance (0: it is only seen); it is seen at its own.
 struct Sky {
     Vec3 zenith{0.25, 0.45, 0.85};
     Vec3 horizon{0.85, 0.9, 1.0};
-    // The colour seen along unit direction d.
+    std::shared_ptr<const Image> image;  // the environment, when given a file
+    std::string file;
+    double strength = 1;
+    // What is seen looking along unit direction d (before `strength`).
     Vec3 Radiance(const Vec3& d) const;
 };
+
+// Where unit direction d falls in an equirectangular image, (u, v) in [0, 1]², v = 0 at the top
+// row (+y), and back.
+void EquirectangularUv(const Vec3& d, double& u, double& v);
+Vec3 EquirectangularDirection(double u, double v);
 
 }  // namespace blobtex
