@@ -9,6 +9,7 @@
 #include "blobtex/io/atomic_file.h"
 #include "blobtex/io/examples.h"
 #include "blobtex/io/image_output.h"
+#include "blobtex/io/legend.h"
 #include "blobtex/render/renderer.h"
 #include "choice_option.h"
 #include "cli_errors.h"
@@ -30,6 +31,7 @@ struct RenderOptions {
     MappingFlags mapping;
     bool quiet = false;
     bool frame = false;
+    bool noLegend = false;
 };
 
 // A one-line progress bar with an ETA on stderr.
@@ -75,6 +77,39 @@ nlohmann::ordered_json StatsJson(const RenderStats& s) {
     return j;
 }
 
+// What an AOV image's colours mean, for its legend (render/renderer.h's conventions).
+std::string AovCaption(Aov aov, const Scene& scene, const RenderResult& r,
+                       std::vector<LegendEntry>& entries) {
+    char range[160];
+    switch (aov) {
+        case Aov::None:
+            return "";
+        case Aov::Normal:
+            return "normal: (x, y, z) -> (red, green, blue) = (1 + n)/2";
+        case Aov::Depth:
+            std::snprintf(range, sizeof range,
+                          "depth: white at t = %.4g (nearest) to grey at t = %.4g", r.aovLow,
+                          r.aovHigh);
+            return range;
+        case Aov::Steps:
+        case Aov::TrajectorySteps:
+            std::snprintf(range, sizeof range,
+                          "%s per sample: black 0, blue, red, yellow, white %.4g (99th percentile)",
+                          aov == Aov::Steps ? "tracing steps" : "trajectory steps", r.aovHigh);
+            return range;
+        case Aov::Uv:
+            return "uv of the highest-weight primitive: red = u, green = v";
+        case Aov::Weights:
+        case Aov::Primitive:
+            for (size_t i = 0; i < scene.primitives.size(); ++i)
+                entries.push_back({scene.primitives[i]->Name(), FalseColor(i)});
+            return aov == Aov::Weights
+                       ? "weights: each primitive's colour mixed by its eq.-3 weight"
+                       : "primitive: the colour of the highest-weight primitive";
+    }
+    return "";
+}
+
 void Run(const RenderOptions& opt) {
     CheckOutputs({{"-o", opt.output}, {"--stats", opt.stats}});
     const auto parseStart = std::chrono::steady_clock::now();
@@ -102,9 +137,13 @@ void Run(const RenderOptions& opt) {
         bar = std::make_unique<ProgressBar>();
         settings.progress = [&bar](double f) { bar->Update(f); };
     }
-    const RenderResult result = Render(scene, settings);
+    RenderResult result = Render(scene, settings);
     bar.reset();
-    WriteImage(opt.output, result.width, result.height, result.rgb);
+    int height = result.height;
+    std::vector<LegendEntry> entries;
+    const std::string caption = AovCaption(opt.aov, scene, result, entries);
+    if (!opt.noLegend) AppendLegend(result.width, height, result.rgb, caption, entries);
+    WriteImage(opt.output, result.width, height, result.rgb);
     if (!opt.stats.empty()) {
         nlohmann::ordered_json j = StatsJson(result.stats);
         j["seconds_parse"] = secondsParse;  // reading the scene, before Render
@@ -162,7 +201,9 @@ void RegisterRender(CLI::App& app) {
                     {"steps", Aov::Steps},
                     {"uv", Aov::Uv},
                     {"trajectory-steps", Aov::TrajectorySteps}},
-                   "Write a debugging image instead of the shaded one");
+                   "Write a debugging image instead of the shaded one, with a legend strip "
+                   "below it");
+    cmd->add_flag("--no-legend", opt->noLegend, "No legend strip below an --aov image");
     AddMappingOptions(cmd, opt->mapping);
     cmd->add_option("--stats", opt->stats, "Write render statistics as JSON to FILE");
     cmd->add_flag("-q,--quiet", opt->quiet, "No progress bar and no summary line");

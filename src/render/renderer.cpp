@@ -364,7 +364,7 @@ void RenderPixel(const WhittedShader& shader, const PinholeCamera& camera,
             std::swap(set[i - 1], set[rng.Next() % static_cast<uint32_t>(i)]);
     }
     Vec3 sum(0);
-    double sumScalar = 0, sumWeight = 0;
+    double sumScalar = 0, sumWeight = 0, hitScalar = 0, hitWeight = 0;
     bool anyHit = false;
     for (size_t j = 0; j < offsets.size(); ++j) {
         const Vec3& o = offsets[j];
@@ -382,12 +382,16 @@ void RenderPixel(const WhittedShader& shader, const PinholeCamera& camera,
         const Vec3 rgb = IsFinite(v.rgb) ? v.rgb : Vec3(0);  // never happens; never reaches a pixel
         sum += w * rgb;
         sumScalar += w * v.scalar;
+        if (v.hit) hitScalar += w * v.scalar, hitWeight += w;
         sumWeight += w;
         anyHit |= v.hit;
     }
     const size_t idx = static_cast<size_t>(y) * settings.width + x;
     for (int c = 0; c < 3; ++c) out.rgb[3 * idx + c] = static_cast<float>(sum[c] / sumWeight);
-    out.scalar[idx] = sumScalar / sumWeight;
+    // Depth is averaged over the samples that hit: a miss has no depth, and counting it as 0
+    // made a silhouette's pixels the nearest of the image.
+    out.scalar[idx] = settings.aov == Aov::Depth ? (hitWeight > 0 ? hitScalar / hitWeight : 0)
+                                                 : sumScalar / sumWeight;
     out.hit[idx] = anyHit;
 }
 
@@ -410,7 +414,7 @@ void AddThreadStats(const ThreadState& ts, RenderStats& s) {
 }
 
 // Scalar AOVs become false colour once their range is known.
-void ColourScalarAov(Aov aov, Framebuffer& fb) {
+void ColourScalarAov(Aov aov, Framebuffer& fb, RenderResult& result) {
     if (aov != Aov::Depth && aov != Aov::Steps && aov != Aov::TrajectorySteps) return;
     const size_t pixels = fb.scalar.size();
     double lo = std::numeric_limits<double>::infinity(), hi = 0;
@@ -427,6 +431,8 @@ void ColourScalarAov(Aov aov, Framebuffer& fb) {
                          values.end());
         hi = std::max(1.0, values[values.size() * 99 / 100]);
     }
+    result.aovLow = aov == Aov::Depth && std::isfinite(lo) ? lo : 0;
+    result.aovHigh = hi;
     for (size_t i = 0; i < pixels; ++i) {
         Vec3 c(0);
         if (aov == Aov::Depth) {
@@ -499,7 +505,7 @@ RenderResult Render(const Scene& scene, const RenderSettings& settings) {
         });
 
     for (const ThreadState& ts : states) AddThreadStats(ts, result.stats);
-    ColourScalarAov(settings.aov, fb);
+    ColourScalarAov(settings.aov, fb, result);
     result.rgb = std::move(fb.rgb);
     result.stats.secondsTotal = Seconds(Clock::now() - start);
     return result;

@@ -58,6 +58,9 @@ struct RenderStats {
 struct RenderResult {
     int width = 0, height = 0;
     std::vector<float> rgb;  // linear RGB, row-major from the top
+    // A scalar AOV's range: depth from nearest (white) to farthest (dark); steps from 0 (black)
+    // to the 99th percentile (white).
+    double aovLow = 0, aovHigh = 0;
     RenderStats stats;
 };
 
