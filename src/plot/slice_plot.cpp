@@ -90,13 +90,103 @@ class SlicePlotter {
         WriteContours();
         WriteSkeletons();
         const PlotStats st = WriteTrajectories();
+        svg_ << "</g>\n";
+        WriteAxes();
+        WriteLegend();
         svg_ << "</svg>\n";
         if (stats) *stats = st;
         return svg_.str();
     }
 
   private:
-    static constexpr double Width = 800;
+    // The plot's own area, and the margins around it for the axes and the legend.
+    static constexpr double Width = 800, Left = 56, Top = 16, Bottom = 44, LegendWidth = 250;
+
+    // A round step for about `count` ticks over `range`: 1, 2 or 5 times a power of ten.
+    static double TickStep(double range, int count) {
+        const double raw = range / count, power = std::pow(10, std::floor(std::log10(raw)));
+        for (double m : {1.0, 2.0, 5.0})
+            if (m * power >= raw) return m * power;
+        return 10 * power;
+    }
+    static const char* AxisName(int axis) { return axis == 0 ? "x" : axis == 1 ? "y" : "z"; }
+
+    // Ticks and labels in scene units along the bottom (s) and left (t) edges, the axis names,
+    // and a scale bar of one tick step.
+    void WriteAxes() {
+        const double height = scale_ * (t1_ - t0_);
+        svg_ << "<g font-family=\"sans-serif\" font-size=\"12\" fill=\"#333\" stroke=\"#333\">\n";
+        svg_ << "<rect x=\"" << Left << "\" y=\"" << Top << "\" width=\"" << Width << "\" height=\""
+             << height << "\" fill=\"none\" stroke-width=\"1\"/>\n";
+        const double step = TickStep(std::max(s1_ - s0_, t1_ - t0_), 8);
+        for (double s = std::ceil(s0_ / step) * step; s <= s1_; s += step) {
+            const double x = Left + X(s);
+            svg_ << "<line x1=\"" << x << "\" y1=\"" << Top + height << "\" x2=\"" << x
+                 << "\" y2=\"" << Top + height + 5 << "\"/>\n";
+            svg_ << "<text x=\"" << x << "\" y=\"" << Top + height + 18
+                 << "\" stroke=\"none\" text-anchor=\"middle\">" << (std::abs(s) < 1e-12 ? 0 : s)
+                 << "</text>\n";
+        }
+        for (double t = std::ceil(t0_ / step) * step; t <= t1_; t += step) {
+            const double y = Top + Y(t);
+            svg_ << "<line x1=\"" << Left - 5 << "\" y1=\"" << y << "\" x2=\"" << Left << "\" y2=\""
+                 << y << "\"/>\n";
+            svg_ << "<text x=\"" << Left - 8 << "\" y=\"" << y + 4
+                 << "\" stroke=\"none\" text-anchor=\"end\">" << (std::abs(t) < 1e-12 ? 0 : t)
+                 << "</text>\n";
+        }
+        svg_ << "<text x=\"" << Left + Width / 2 << "\" y=\"" << Top + height + 36
+             << "\" stroke=\"none\" text-anchor=\"middle\">" << AxisName(sAxis_) << "</text>\n";
+        svg_ << "<text x=\"" << 14 << "\" y=\"" << Top + height / 2
+             << "\" stroke=\"none\" text-anchor=\"middle\">" << AxisName(tAxis_) << "</text>\n";
+        // The scale bar, inside the plot's lower right corner.
+        const double bar = step * scale_, bx = Left + Width - 16 - bar, by = Top + height - 16;
+        svg_ << "<line x1=\"" << bx << "\" y1=\"" << by << "\" x2=\"" << bx + bar << "\" y2=\""
+             << by << "\" stroke-width=\"3\"/>\n";
+        svg_ << "<text x=\"" << bx + bar / 2 << "\" y=\"" << by - 6
+             << "\" stroke=\"none\" text-anchor=\"middle\">" << step << " unit"
+             << (step == 1 ? "" : "s") << "</text>\n";
+        svg_ << "</g>\n";
+    }
+
+    // What each mark means, beside the plot.
+    void WriteLegend() {
+        const double x = Left + Width + 16;
+        double y = Top + 14;
+        svg_ << "<g font-family=\"sans-serif\" font-size=\"12\" fill=\"#333\">\n";
+        svg_ << "<text x=\"" << x << "\" y=\"" << y << "\" font-weight=\"bold\">"
+             << AxisName(settings_.axis) << " = " << settings_.offset << "; C = " << c_.Name()
+             << "</text>\n";
+        y += 22;
+        const auto entry = [&](const char* style, const char* label, bool dot = false) {
+            if (dot) {
+                svg_ << "<circle cx=\"" << x + 14 << "\" cy=\"" << y - 4 << "\" r=\"3.5\" " << style
+                     << "/>\n";
+            } else {
+                svg_ << "<line x1=\"" << x << "\" y1=\"" << y - 4 << "\" x2=\"" << x + 28
+                     << "\" y2=\"" << y - 4 << "\" " << style << "/>\n";
+            }
+            svg_ << "<text x=\"" << x + 36 << "\" y=\"" << y << "\">" << label << "</text>\n";
+            y += 20;
+        };
+        entry("stroke=\"black\" stroke-width=\"2.5\"", "the surface F = T");
+        if (plain_) entry(SupportStyle, "C's support boundary (L = 0)");
+        entry("fill=\"#c0392b\"", "C's skeleton", true);
+        entry("fill=\"#555\"", "other skeletons", true);
+        entry(BentStyle, "eq. 7 trajectory, bent by blends");
+        entry(StraightStyle, "straight (C alone: closed form)");
+        entry(FallbackStyle, "fallback (radial)");
+        entry("fill=\"black\"", "the trajectory's surface point", true);
+        svg_ << "</g>\n";
+    }
+
+    // (Solid: the contour is a path of cell-sized pieces, on which dashes would restart.)
+    static constexpr const char* SupportStyle = "stroke=\"#3b6fd8\" stroke-width=\"1.2\"";
+    static constexpr const char* BentStyle = "stroke=\"#c0392b\" stroke-width=\"1.2\"";
+    // Light: straight paths are most of them, and drawn dark they hatched the region solid.
+    static constexpr const char* StraightStyle = "stroke=\"#b8bec4\" stroke-width=\"0.7\"";
+    static constexpr const char* FallbackStyle =
+        "stroke=\"#e67e22\" stroke-width=\"1.2\" stroke-dasharray=\"3 2\"";
 
     Vec3 To3(double s, double t) const {
         Vec3 p(0);
@@ -142,12 +232,12 @@ class SlicePlotter {
         iso_ = Contour(field, s0_, t0_, h_);
         const double height = scale_ * (t1_ - t0_);
         svg_.precision(6);
-        svg_ << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << Width << "\" height=\""
-             << height << "\" viewBox=\"0 0 " << Width << " " << height << "\">\n";
+        const double totalWidth = Left + Width + LegendWidth, totalHeight = Top + height + Bottom;
+        svg_ << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << totalWidth << "\" height=\""
+             << totalHeight << "\" viewBox=\"0 0 " << totalWidth << " " << totalHeight << "\">\n";
         svg_ << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
-        if (plain_)
-            Path(Contour(support, s0_, t0_, h_),
-                 "stroke=\"#3b6fd8\" stroke-width=\"1.2\" stroke-dasharray=\"6 4\"");
+        svg_ << "<g transform=\"translate(" << Left << " " << Top << ")\">\n";
+        if (plain_) Path(Contour(support, s0_, t0_, h_), SupportStyle);
         Path(iso_, "stroke=\"black\" stroke-width=\"2.5\"");
     }
 
@@ -200,12 +290,10 @@ class SlicePlotter {
         }
         st.straight += r.status == TrajectoryStatus::Straight;
         st.fallbacks += r.status == TrajectoryStatus::Fallback;
-        Polyline(path, r.status == TrajectoryStatus::Fallback
-                           ? "stroke=\"#e67e22\" stroke-width=\"1.2\" stroke-dasharray=\"3 2\""
-                       : r.status == TrajectoryStatus::Straight
-                           ? "stroke=\"#7f8c8d\" stroke-width=\"1\""
-                           : "stroke=\"#c0392b\" stroke-width=\"1.2\"");
-        Dot(p, 2, "black");
+        Polyline(path, r.status == TrajectoryStatus::Fallback   ? FallbackStyle
+                       : r.status == TrajectoryStatus::Straight ? StraightStyle
+                                                                : BentStyle);
+        Dot(p, 1.5, "black");
     }
 
     const Scene& scene_;
