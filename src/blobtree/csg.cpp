@@ -137,7 +137,10 @@ const NodeType& CsgNode::Description(CsgOp op) {
         describe(CsgOp::Union, "the largest of its children's fields, max F_i", "the nodes joined"),
         describe(CsgOp::Intersection, "the smallest of its children's fields, min F_i",
                  "the nodes intersected"),
-        describe(CsgOp::Difference, "the first child minus the second, min(F_1, 1 − F_2)",
+        describe(CsgOp::Difference,
+                 "the first child minus the second, min(F_1, 1 − F_2): inside where F_1 > T and "
+                 "F_2 < 1 − T, so B's own surface is cut away exactly at the default iso 0.5 "
+                 "(at another iso, B is cut at its F = 1 − T, a little larger or smaller)",
                  "exactly two nodes, A and B of A minus B")};
     return types[static_cast<int>(op)];
 }
