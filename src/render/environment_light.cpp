@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <string>
+
+#include "blobtex/core/memory_guard.h"
 
 namespace blobtex {
 
@@ -29,6 +32,10 @@ EnvironmentLight::EnvironmentLight(const Sky& sky, bool aboveHorizonOnly) {
         width_ = 128;
         height_ = 64;
     }
+    // Per texel: radiance, weight, two cumulative sums and the probability, about 48 bytes.
+    CheckMemoryFor(
+        static_cast<uint64_t>(width_) * height_ * 48,
+        "the sky's " + std::to_string(width_) + "×" + std::to_string(height_) + " sampling table");
     radiance_.resize(static_cast<size_t>(width_) * height_);
     for (int y = 0; y < height_; ++y)
         for (int x = 0; x < width_; ++x) {
