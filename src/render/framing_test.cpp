@@ -58,8 +58,8 @@ TEST(Framing, TheFramedSurfaceFillsTheImageInsideItsMargin) {
         EXPECT_LE(y1, s.height - my) << size;
         const double fillX = (x1 - x0 + 1) / (s.width - 2 * mx),
                      fillY = (y1 - y0 + 1) / (s.height - 2 * my);
-        // (The box's corners, not the silhouette, touch the margin: about 3/4 in a 3/4 view.)
-        EXPECT_GT(std::max(fillX, fillY), 0.6) << size;
+        // The surface's samples (grown by a grid step) touch the margin, not a box's corners.
+        EXPECT_GT(std::max(fillX, fillY), 0.8) << size;  // 0.73 framing the box; 0.84 now
     }
 }
 

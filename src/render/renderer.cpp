@@ -466,7 +466,7 @@ RenderResult Render(const Scene& scene, const RenderSettings& settings) {
     Camera view = scene.camera;
     if (view.autoFrame)
         if (const SurfaceBounds surface = FindSurfaceBounds(field); !surface.box.IsEmpty())
-            view = FrameBounds(surface.box, view, settings.width, settings.height);
+            view = FrameSurface(surface, view, settings.width, settings.height);
     const PinholeCamera camera(view, settings.width, settings.height);
     const WhittedShader shader(scene, settings, field);
     tbb::enumerable_thread_specific<ThreadState> states(

@@ -2,6 +2,8 @@
 // twice as far for a lone point) and a camera that shows them from a three-quarter view.
 #pragma once
 
+#include <vector>
+
 #include "blobtex/blobtree/compiled_field.h"
 #include "blobtex/math/box.h"
 #include "blobtex/scene/scene.h"
@@ -11,6 +13,8 @@ namespace blobtex {
 struct SurfaceBounds {
     Box box;             // contains every sample inside the surface, grown by one grid step
     double spacing = 0;  // the grid step: the box is at most this much larger on each side
+    // The inside samples next to an outside one: the surface lies within a step of them.
+    std::vector<Vec3> boundary;
 };
 
 // The box of the samples with F ≥ iso on a grid of `resolution` steps along the longest side
@@ -26,5 +30,9 @@ inline constexpr double FramingMargin = 0.1;
 // enough that the box's eight corners project inside the image less its margin.
 Camera FrameBounds(const Box& bounds, const Camera& camera, int width, int height,
                    double margin = FramingMargin);
+// The same view of the surface itself: far enough that every boundary sample, grown by the
+// grid step, projects inside (tighter than the box, whose corners stick out in a 3/4 view).
+Camera FrameSurface(const SurfaceBounds& surface, const Camera& camera, int width, int height,
+                    double margin = FramingMargin);
 
 }  // namespace blobtex
