@@ -100,7 +100,11 @@ LightSample EnvironmentLight::Sample(double u1, double u2) const {
     LightSample s;
     s.direction = EquirectangularDirection((x + fx) / width_, (y + fy) / height_);
     s.distance = std::numeric_limits<double>::infinity();
-    const double pdf = Pdf(s.direction);
+    // Pdf(direction), from the texel already known (no trigonometry back to it).
+    const double sinTheta = std::sqrt(std::max(0.0, 1 - s.direction.y * s.direction.y));
+    const double pdf = sinTheta > 0 ? texelProbability_[static_cast<size_t>(y) * width_ + x] *
+                                          width_ * height_ / (2 * Pi * Pi * sinTheta)
+                                    : 0;
     s.radiance = pdf > 0 ? radiance_[static_cast<size_t>(y) * width_ + x] / (Pi * pdf) : Vec3(0);
     return s;
 }
