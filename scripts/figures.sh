@@ -10,6 +10,6 @@ source scripts/povray-build.sh
 mkdir -p docs/figures
 ./build/release/blobtex figure fig7 -o docs/figures/fig7.png "$@"
 # The gallery of the README: the example scenes with ground, sky, soft lights and auto framing.
-for scene in snowman ring cup blend-width; do
+for scene in snowman ring cup blend-width uv-layout; do
   ./build/release/blobtex render "examples/scenes/$scene.yaml" -o "docs/figures/$scene.png" -q
 done
