@@ -7,9 +7,6 @@
 namespace blobtex {
 
 namespace {
-// √(x² + y²): glibc's hypot guards against overflow at many times the cost of a square root,
-// and these are scene coordinates (an overflow gives ∞, a bound that still holds).
-double Norm2(double x, double y) { return std::sqrt(x * x + y * y); }
 // The largest distance from the y axis over a ball.
 double MaxAxisDistance(const Ball& b) { return Norm2(b.center.x, b.center.z) + b.radius; }
 // The largest |x| and |z| over a box, as a symmetric xz box.

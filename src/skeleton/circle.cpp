@@ -21,7 +21,7 @@ CircleSkeleton::CircleSkeleton(const Vec3& center, const Vec3& normal, double ci
 SkeletonQuery CircleSkeleton::Closest(const Vec3& p) const noexcept {
     const Vec3 w = p - center_;
     const double x = glm::dot(w, e1_), z = glm::dot(w, e2_);
-    const double rho = std::hypot(x, z);
+    const double rho = Norm2(x, z);
     SkeletonQuery q;
     if (rho > 0) {
         q.closest = center_ + (circleRadius_ / rho) * (x * e1_ + z * e2_);
@@ -69,7 +69,7 @@ Interval CircleSkeleton::DistanceRange(const Vec3& a, const Vec3& b) const noexc
         std::max(std::abs(rhoLo - circleRadius_), std::abs(rhoHi - circleRadius_));
     const double hLo = (ha <= 0) != (hb <= 0) ? 0.0 : std::min(std::abs(ha), std::abs(hb));
     const double hHi = std::max(std::abs(ha), std::abs(hb));
-    return {std::hypot(rhoOffLo, hLo) * (1 - 1e-15), std::hypot(rhoOffHi, hHi) * (1 + 1e-15)};
+    return {Norm2(rhoOffLo, hLo) * (1 - 1e-15), Norm2(rhoOffHi, hHi) * (1 + 1e-15)};
 }
 
 bool CircleSkeleton::Inside(const Vec3& p) const noexcept {
@@ -134,8 +134,7 @@ class CircleMapping final : public Parametrization {
         const Vec3 w = p - c_;
         const double x = glm::dot(w, frame_.x), y = glm::dot(w, frame_.y),
                      z = glm::dot(w, frame_.z);
-        return {detail::AngleU(x, z),
-                detail::WrapUnit(std::atan2(y, std::hypot(x, z) - a_) / (2 * Pi))};
+        return {detail::AngleU(x, z), detail::WrapUnit(std::atan2(y, Norm2(x, z) - a_) / (2 * Pi))};
     }
 
   private:

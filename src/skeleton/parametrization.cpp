@@ -56,7 +56,7 @@ class CapsuleMapping final : public Parametrization {
         const Vec3 w = p - from_;
         const double x = glm::dot(w, frame_.x), y = glm::dot(w, frame_.y),
                      z = glm::dot(w, frame_.z);
-        return {AngleU(x, z), CapsuleV(y, std::hypot(x, z), l_, d1_, d2_)};  // eq. 4
+        return {AngleU(x, z), CapsuleV(y, Norm2(x, z), l_, d1_, d2_)};  // eq. 4
     }
 
   private:

@@ -14,6 +14,10 @@ using Mat3 = glm::dmat3;
 inline constexpr double Pi = 3.14159265358979323846;
 
 inline double LengthSquared(const Vec3& v) { return glm::dot(v, v); }
+// √(x² + y²): glibc's hypot guards against overflow at many times the cost of a square root
+// (a fifth of a render of circles was spent in it), and these are scene coordinates (at most
+// 1e150, whose squares do not overflow).
+inline double Norm2(double x, double y) { return std::sqrt(x * x + y * y); }
 inline bool IsFinite(const Vec3& v) {
     return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
 }
