@@ -13,39 +13,16 @@
 namespace blobtex {
 namespace {
 
-TEST(RenderCommand, PngBackgroundIsExactSrgb) {
-    const std::string dir = test::TempDir();
-    // The camera looks away from the model: every pixel is background [0, 1, 0].
-    const std::string scene =
-        test::WriteFile(dir, "green.yaml",
-                        "camera: {eye: [0, 0, 8], target: [0, 0, 20]}\nbackground: [0, 1, 0]\n"
-                        "model: {point: {center: [0, 0, 0], radius: 1}}\n");
-    const std::string out = dir + "/green.png";
-    const test::CommandResult r =
-        test::RunBlobtex("render '" + scene + "' -o '" + out + "' --width 16 --height 8 -q");
-    ASSERT_EQ(r.exitCode, 0) << r.err;
-    int w, h, n;
-    unsigned char* px = stbi_load(out.c_str(), &w, &h, &n, 3);
-    ASSERT_NE(px, nullptr);
-    EXPECT_EQ(w, 16);
-    EXPECT_EQ(h, 8);
-    for (int i = 0; i < w * h; ++i) {
-        ASSERT_EQ(px[3 * i], 0);
-        ASSERT_EQ(px[3 * i + 1], 255);
-        ASSERT_EQ(px[3 * i + 2], 0);
-    }
-    stbi_image_free(px);
-}
-
-// Scene colours are sRGB, as a colour picker gives them: a background of 0.5 is written back
-// as the byte 128 (round(0.5 · 255)), "#336699" as those bytes, and {linear: ...} as its
-// sRGB encoding.
-TEST(RenderCommand, SceneColoursAreSrgbAndComeOutAsWritten) {
+// Scene colours are sRGB, as a colour picker gives them, and a PNG is sRGB: with the camera
+// looking away from the model every pixel is the background, written back exactly: 0.5 as the
+// byte 128 (round(0.5 · 255)), "#336699" as those bytes, and {linear: ...} as its encoding.
+TEST(RenderCommand, PngBackgroundIsTheSceneColourAsWritten) {
     const std::string dir = test::TempDir();
     const struct {
         const char* background;
         unsigned char expected[3];
-    } cases[] = {{"[0.5, 0.5, 0.5]", {128, 128, 128}},
+    } cases[] = {{"[0, 1, 0]", {0, 255, 0}},
+                 {"[0.5, 0.5, 0.5]", {128, 128, 128}},
                  {"\"#336699\"", {0x33, 0x66, 0x99}},
                  {"{linear: [0.21586, 1, 0]}", {128, 255, 0}}};
     for (const auto& c : cases) {
@@ -55,11 +32,13 @@ TEST(RenderCommand, SceneColoursAreSrgbAndComeOutAsWritten) {
                 c.background + "\nmodel: {point: {center: [0, 0, 0], radius: 1}}\n");
         const std::string out = dir + "/bg.png";
         const test::CommandResult r =
-            test::RunBlobtex("render '" + scene + "' -o '" + out + "' --width 4 --height 4 -q");
+            test::RunBlobtex("render '" + scene + "' -o '" + out + "' --width 16 --height 8 -q");
         ASSERT_EQ(r.exitCode, 0) << r.err;
         int w, h, n;
         unsigned char* px = stbi_load(out.c_str(), &w, &h, &n, 3);
         ASSERT_NE(px, nullptr);
+        EXPECT_EQ(w, 16);
+        EXPECT_EQ(h, 8);
         for (int i = 0; i < w * h; ++i)
             for (int k = 0; k < 3; ++k) ASSERT_EQ(px[3 * i + k], c.expected[k]) << c.background;
         stbi_image_free(px);

@@ -285,6 +285,24 @@ class SceneParser {
         return name;
     }
 
+    // An image file named by `file` (relative to the scene), decoded whole: its resolved path
+    // in `path`. The reasons say what was expected: a PNG, JPEG or OpenEXR file, whole, that
+    // fits in memory.
+    std::shared_ptr<const Image> LoadImage(const YAML::Node& file, const std::string& what,
+                                           std::string& path) {
+        const std::filesystem::path rel(String(file, what + " 'file'"));
+        const std::filesystem::path resolved =
+            rel.is_absolute() ? rel : std::filesystem::path(baseDir_) / rel;
+        path = resolved.string();
+        std::error_code ec;
+        if (!std::filesystem::is_regular_file(resolved, ec))
+            Fail(file, what + " file '" + path + "' does not exist or is not a file");
+        std::string why;
+        auto img = DecodeImageFile(path, &why);
+        if (!img) Fail(file, "cannot decode " + what + " file '" + path + "': " + why);
+        return std::make_shared<const Image>(std::move(*img));
+    }
+
     // --- sections ----------------------------------------------------------------------
     void ParseCamera(const YAML::Node& n, Camera& cam);
     void ParseImage(const YAML::Node& n, ImageSettings& img);
@@ -498,17 +516,7 @@ Sky SceneParser::ParseSky(const YAML::Node& n) {
     if (file.IsDefined()) {
         if (zenith.IsDefined() || horizon.IsDefined())
             Fail(n, "'sky' takes a 'file' or a gradient ('zenith', 'horizon'), not both");
-        const std::filesystem::path rel(String(file, "sky 'file'"));
-        const std::filesystem::path path =
-            rel.is_absolute() ? rel : std::filesystem::path(baseDir_) / rel;
-        sky.file = path.string();
-        std::error_code ec;
-        if (!std::filesystem::is_regular_file(path, ec))
-            Fail(file, "sky file '" + sky.file + "' does not exist or is not a file");
-        std::string why;
-        auto img = DecodeImageFile(sky.file, &why);
-        if (!img) Fail(file, "cannot decode sky file '" + sky.file + "': " + why);
-        sky.image = std::make_shared<const Image>(std::move(*img));
+        sky.image = LoadImage(file, "sky", sky.file);
     }
     if (YAML::Node s = f.Optional("strength"); s.IsDefined()) {
         sky.strength = Number(s, "sky 'strength'");
@@ -676,19 +684,7 @@ void SceneParser::ParseTextures(const YAML::Node& n, Scene& scene) {
             t.image = std::make_shared<const Image>(std::move(*img));
         } else if (file.IsDefined()) {
             t.kind = TextureKind::File;
-            const std::filesystem::path rel(String(file, "texture 'file'"));
-            const std::filesystem::path path =
-                rel.is_absolute() ? rel : std::filesystem::path(baseDir_) / rel;
-            t.file = path.string();
-            std::error_code ec;
-            if (!std::filesystem::is_regular_file(path, ec))
-                Fail(file, "texture file '" + t.file + "' does not exist or is not a file");
-            std::string why;
-            auto img = DecodeImageFile(t.file, &why);
-            if (!img)
-                // The reason says what was expected: a PNG or JPEG, whole, that fits in memory.
-                Fail(file, "cannot decode texture file '" + t.file + "': " + why);
-            t.image = std::make_shared<const Image>(std::move(*img));
+            t.image = LoadImage(file, "texture", t.file);
         } else {
             const std::string kind = String(procedural, "texture 'procedural'");
             if (kind == "checker") {
