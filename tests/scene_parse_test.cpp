@@ -192,7 +192,6 @@ model: {point: {center: [0, 0, 0], radius: 1}}
 }  // namespace
 }  // namespace blobtex
 
-
 namespace blobtex {
 namespace {
 
