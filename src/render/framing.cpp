@@ -36,9 +36,9 @@ SurfaceBounds FindSurfaceBounds(const CompiledField& field, int resolution) {
                                   !in(i, j, k + 1);
                 if (edge) out.boundary.push_back(b.lo + h * Vec3(i, j, k));
             }
-    if (!out.box.IsEmpty()) {
-        out.box.lo -= Vec3(h);
-        out.box.hi += Vec3(h);
+    if (!out.box.IsEmpty()) {  // grown by a step, but never past the supports
+        out.box.lo = glm::max(out.box.lo - Vec3(h), b.lo);
+        out.box.hi = glm::min(out.box.hi + Vec3(h), b.hi);
     }
     out.spacing = h;
     return out;

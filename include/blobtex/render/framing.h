@@ -11,7 +11,7 @@
 namespace blobtex {
 
 struct SurfaceBounds {
-    Box box;             // contains every sample inside the surface, grown by one grid step
+    Box box;  // every sample inside the surface, grown by one grid step (within the supports)
     double spacing = 0;  // the grid step: the box is at most this much larger on each side
     // The inside samples next to an outside one: the surface lies within a step of them.
     std::vector<Vec3> boundary;
