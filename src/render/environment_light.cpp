@@ -11,13 +11,27 @@ namespace blobtex {
 
 namespace {
 
-// The index i with cdf[i] ≤ x < cdf[i + 1] (cdf ascending from 0 to 1) and x's fraction within.
-int FindInterval(const double* cdf, int n, double x, double& fraction) {
-    const int i = static_cast<int>(std::upper_bound(cdf, cdf + n + 1, x) - cdf) - 1;
-    const int k = std::clamp(i, 0, n - 1);
+// The index i with cdf[i] ≤ x < cdf[i + 1] (cdf ascending from 0 to 1) and x's fraction within,
+// found from the guide (guide[g] = the interval holding g/n) by a short walk: a binary search
+// here was a twelfth of a sky-lit render, its branches unpredictable.
+int FindInterval(const double* cdf, const int* guide, int n, double x, double& fraction) {
+    int k = guide[std::clamp(static_cast<int>(x * n), 0, n - 1)];
+    while (k + 1 < n && cdf[k + 1] <= x) ++k;
     const double width = cdf[k + 1] - cdf[k];
     fraction = width > 0 ? std::clamp((x - cdf[k]) / width, 0.0, 1.0) : 0.5;
     return k;
+}
+
+// For each g in [0, n), the interval of cdf (n intervals) that holds g/n.
+std::vector<int> Guide(const double* cdf, int n) {
+    std::vector<int> guide(n);
+    int k = 0;
+    for (int g = 0; g < n; ++g) {
+        const double x = static_cast<double>(g) / n;
+        while (k + 1 < n && cdf[k + 1] <= x) ++k;
+        guide[g] = k;
+    }
+    return guide;
 }
 
 double Luminance(const Vec3& c) { return 0.2126 * c.x + 0.7152 * c.y + 0.0722 * c.z; }
@@ -89,14 +103,23 @@ EnvironmentLight::EnvironmentLight(const Sky& sky, bool aboveHorizonOnly) {
     const double sum = rowCdf_[height_];
     for (int y = 1; y <= height_; ++y)
         rowCdf_[y] = sum > 0 ? rowCdf_[y] / sum : y / double(height_);
+    rowGuide_ = Guide(rowCdf_.data(), height_);
+    columnGuide_.resize(static_cast<size_t>(height_) * width_);
+    for (int y = 0; y < height_; ++y) {
+        const std::vector<int> g =
+            Guide(&columnCdf_[static_cast<size_t>(y) * (width_ + 1)], width_);
+        std::copy(g.begin(), g.end(), columnGuide_.begin() + static_cast<long>(y) * width_);
+    }
     texelProbability_.resize(weight.size());
     for (size_t i = 0; i < weight.size(); ++i) texelProbability_[i] = sum > 0 ? weight[i] / sum : 0;
 }
 
 LightSample EnvironmentLight::Sample(double u1, double u2) const {
     double fy, fx;
-    const int y = FindInterval(rowCdf_.data(), height_, u2, fy);
-    const int x = FindInterval(&columnCdf_[static_cast<size_t>(y) * (width_ + 1)], width_, u1, fx);
+    const int y = FindInterval(rowCdf_.data(), rowGuide_.data(), height_, u2, fy);
+    const size_t row = static_cast<size_t>(y);
+    const int x =
+        FindInterval(&columnCdf_[row * (width_ + 1)], &columnGuide_[row * width_], width_, u1, fx);
     LightSample s;
     s.direction = EquirectangularDirection((x + fx) / width_, (y + fy) / height_);
     s.distance = std::numeric_limits<double>::infinity();

@@ -31,6 +31,7 @@ class EnvironmentLight {
     std::vector<double> rowCdf_;     // marginal over rows, height_ + 1 entries
     std::vector<double> columnCdf_;  // per row, width_ + 1 entries each
     std::vector<double> texelProbability_;
+    std::vector<int> rowGuide_, columnGuide_;  // where a search of each cdf starts
 };
 
 }  // namespace blobtex
