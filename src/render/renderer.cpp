@@ -167,7 +167,7 @@ class WhittedShader {
         return t > epsilon_ ? t : std::numeric_limits<double>::infinity();
     }
 
-    // Whether something lies between origin and the light sample: the model, or the ground.
+    // Whether something lies within `distance` of origin along l: the model, or the ground.
     bool Shadowed(ThreadState& ts, const Vec3& origin, const Vec3& l, double distance) const {
         ++ts.stats.shadowRays;
         if (GroundDistance({origin, l}) < distance) return true;
@@ -180,44 +180,34 @@ class WhittedShader {
     Vec3 DirectLight(ThreadState& ts, const Ray& ray, const Vec3& p, const Vec3& n,
                      const Vec3& origin, const Vec3& albedo, const Vec3& f0, double alpha) const {
         Vec3 color(0);
+        // One light sample, unless it is below the surface's horizon or in shadow.
+        const auto add = [&](const LightSample& sample) {
+            const double ndotl = glm::dot(n, sample.direction);
+            if (ndotl <= 0 || Shadowed(ts, origin, sample.direction, sample.distance)) return;
+            const Vec3 spec =
+                alpha > 0 ? GgxSpecular(n, -ray.direction, sample.direction, alpha, f0) : Vec3(0);
+            color += sample.radiance * (ndotl * albedo + spec);
+        };
         bool anyAmbient = false;
         for (size_t k = 0; k < scene_.lights.size(); ++k) {
             const Light& light = scene_.lights[k];
             const Vec3 u = LightIsSampled(k) ? ts.lightOffsets[k][ts.sample] : Vec3(0.5);
             if (light.type == LightType::Ambient) {
                 anyAmbient = true;
-                double visible = 1;
-                if (light.occlusion) {
-                    ++ts.stats.shadowRays;
-                    const Vec3 d = CosineWeightedDirection(n, u.x, u.y);
-                    const double reach = light.occlusionDistance > 0 ? light.occlusionDistance
-                                                                     : 0.25 * field_.Size();
-                    if (GroundDistance({origin, d}) < reach ||
-                        ts.tracer.Occluded({origin, d}, 0, reach))
-                        visible = 0;
-                }
-                color += visible * AmbientIrradiance(light, n) * albedo;
+                const double reach =
+                    light.occlusionDistance > 0 ? light.occlusionDistance : 0.25 * field_.Size();
+                const bool occluded =
+                    light.occlusion &&
+                    Shadowed(ts, origin, CosineWeightedDirection(n, u.x, u.y), reach);
+                if (!occluded) color += AmbientIrradiance(light, n) * albedo;
                 continue;
             }
-            const std::optional<LightSample> sample = SampleLight(light, p, u.x, u.y);
-            if (!sample) continue;
-            const double ndotl = glm::dot(n, sample->direction);
-            if (ndotl <= 0) continue;
-            if (Shadowed(ts, origin, sample->direction, sample->distance)) continue;
-            const Vec3 spec =
-                alpha > 0 ? GgxSpecular(n, -ray.direction, sample->direction, alpha, f0) : Vec3(0);
-            color += sample->radiance * (ndotl * albedo + spec);
+            if (const std::optional<LightSample> sample = SampleLight(light, p, u.x, u.y))
+                add(*sample);
         }
         if (environment_) {  // one sample of the sky, drawn where it is bright
             const Vec3 u = ts.lightOffsets[scene_.lights.size()][ts.sample];
-            const LightSample sample = environment_->Sample(u.x, u.y);
-            const double ndotl = glm::dot(n, sample.direction);
-            if (ndotl > 0 && !Shadowed(ts, origin, sample.direction, sample.distance)) {
-                const Vec3 spec = alpha > 0
-                                      ? GgxSpecular(n, -ray.direction, sample.direction, alpha, f0)
-                                      : Vec3(0);
-                color += sample.radiance * (ndotl * albedo + spec);
-            }
+            add(environment_->Sample(u.x, u.y));
         }
         // Scenes lit by neither an ambient light nor the sky keep the renderer's constant
         // ambient term.
