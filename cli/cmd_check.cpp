@@ -56,6 +56,16 @@ void PrintSummary(const Scene& scene) {
     std::printf("iso: %g\n", scene.iso);
     std::printf("image: %dx%d, %d spp; %zu light(s)\n", scene.image.width, scene.image.height,
                 scene.image.spp, scene.lights.size());
+    if (const auto& sky = scene.sky) {
+        if (sky->image)
+            std::printf("sky: %s (%dx%d), strength %g\n", sky->file.c_str(), sky->image->width,
+                        sky->image->height, sky->strength);
+        else
+            std::printf("sky: gradient, strength %g\n", sky->strength);
+    }
+    if (const auto& ground = scene.ground)
+        std::printf("ground: y = %g%s%s\n", ground->height,
+                    ground->texture.empty() ? "" : ", texture ", ground->texture.c_str());
     std::string tex;
     for (const auto& [name, t] : scene.textures) {
         tex += (tex.empty() ? "" : ", ") + name + " (";

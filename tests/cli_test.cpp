@@ -88,6 +88,16 @@ TEST(CheckCommand, ShowsTheSceneMappingAndItsAuxiliarySurface) {
         << r.out;
 }
 
+TEST(CheckCommand, ShowsTheSkyGroundAndSurfaceBounds) {
+    const test::CommandResult r = test::RunBlobtex("check '" + std::string(BLOBTEX_SOURCE_DIR) +
+                                                   "/examples/scenes/cup.yaml'");
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_NE(r.out.find("sky: gradient, strength 0.45\n"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("ground: y = 0, texture wood\n"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("surface bounds: ["), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("camera: auto"), std::string::npos) << r.out;
+}
+
 TEST(ExamplesCommand, ListsAndPrintsParsableYaml) {
     const test::CommandResult list = test::RunBlobtex("examples");
     ASSERT_EQ(list.exitCode, 0);

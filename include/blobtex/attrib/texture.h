@@ -25,6 +25,10 @@ struct TextureSpec {
     FileLoc loc;
 };
 
+// An image's linear RGB at (u, down), both in [0, 1], down = 0 at the top row: bilinear between
+// texel centres, u wrapping, down clamping (textures and equirectangular skies).
+Vec3 SampleImage(const Image& img, double u, double down) noexcept;
+
 // Linear RGB of the texture at (u, v).
 Vec3 SampleTexture(const TextureSpec& texture, Uv uv) noexcept;
 
