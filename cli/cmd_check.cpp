@@ -20,6 +20,17 @@ std::string Counts(const std::map<std::string, int>& counts) {
     return s;
 }
 
+std::string Describe(const AuxiliarySurface& g) {
+    char buf[256];
+    if (g.kind == AuxiliarySurface::Kind::Cylinder)
+        std::snprintf(buf, sizeof buf, "cylinder [%g, %g, %g] .. [%g, %g, %g], radius %g", g.from.x,
+                      g.from.y, g.from.z, g.to.x, g.to.y, g.to.z, g.radius);
+    else
+        std::snprintf(buf, sizeof buf, "sphere [%g, %g, %g], radius %g", g.center.x, g.center.y,
+                      g.center.z, g.radius);
+    return buf;
+}
+
 void PrintSummary(const Scene& scene) {
     std::map<std::string, int> prims, nodes;
     int depth = 0, nodeCount = 0;
@@ -86,16 +97,22 @@ void PrintSummary(const Scene& scene) {
     std::printf("textures: %zu%s%s\n", scene.textures.size(), tex.empty() ? "" : ": ", tex.c_str());
     std::printf("mapping: %s%s\n", MappingModeName(scene.mapping.value_or(MappingMode::Field)),
                 scene.mapping ? "" : " (default)");
-    if (const auto& g = scene.auxiliary.surface) {
-        char buf[256];
-        if (g->kind == AuxiliarySurface::Kind::Cylinder)
-            std::snprintf(buf, sizeof buf, "cylinder [%g, %g, %g] .. [%g, %g, %g], radius %g",
-                          g->from.x, g->from.y, g->from.z, g->to.x, g->to.y, g->to.z, g->radius);
-        else
-            std::snprintf(buf, sizeof buf, "sphere [%g, %g, %g], radius %g", g->center.x,
-                          g->center.y, g->center.z, g->radius);
-        std::printf("auxiliary: %s%s%s\n", buf, scene.auxiliary.texture.empty() ? "" : ", texture ",
+    if (const auto& g = scene.auxiliary.surface)
+        std::printf("auxiliary: %s%s%s\n", Describe(*g).c_str(),
+                    scene.auxiliary.texture.empty() ? "" : ", texture ",
                     scene.auxiliary.texture.c_str());
+    if (!scene.regions.empty()) {
+        std::printf("regions: %zu\n", scene.regions.size());
+        for (const MappingRegion& r : scene.regions) {
+            std::printf("  %s (%s): %s, %zu primitive(s)", r.name.c_str(), r.node->Kind().c_str(),
+                        r.mode ? MappingModeName(*r.mode) : "the scene's mapping",
+                        r.primitives.size());
+            if (r.surface) std::printf(", auxiliary %s", Describe(*r.surface).c_str());
+            if (r.mode == MappingMode::ZonenscheinGlobal && !r.surface)
+                std::printf(", auxiliary fitted to the subtree");
+            if (!r.texture.empty()) std::printf(", texture %s", r.texture.c_str());
+            std::printf("\n");
+        }
     }
     std::printf("ok\n");
 }

@@ -48,6 +48,10 @@ nlohmann::ordered_json Describe(const CompiledField& field, const TextureMapper&
             const PrimitiveMapping& m = mappings.emplace_back(mapper.Map(w, p));
             j["uv"] = nlohmann::ordered_json::array({m.uv.u, m.uv.v});
             j["method"] = MappingMethodName(m.method);
+            const std::string& region = mapper.RegionOf(w.primitive);
+            j["region"] =
+                region.empty() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(region);
+            j["mapping"] = MappingModeName(mapper.ModeOf(w.primitive));
             j["steps"] = m.steps;
             j["end"] = Json(m.end);
         }

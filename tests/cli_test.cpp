@@ -155,6 +155,39 @@ TEST(ProbeCommand, OntoSurfaceLandsOnTheIsoSurface) {
     EXPECT_EQ(lines[3]["input"][0].get<double>(), 20);
 }
 
+TEST(ProbeCommand, ReportsEachPrimitivesRegionAndMethod) {
+    const std::string dir = test::TempDir();
+    const std::string scene = test::WriteFile(dir, "regions.yaml", R"(
+textures: {t: {procedural: uv}}
+model:
+  union:
+    - blend:
+        name: whorl
+        mapping: zonenschein-global
+        texture: t
+        children: [{line: {name: a, from: [-4, -2, 0], to: [-4, 2, 0], radius: 1.2}}]
+    - line: {name: b, from: [4, -2, 0], to: [4, 2, 0], radius: 1.2, texture: t}
+)");
+    const test::CommandResult r = test::RunBlobtex("probe '" + scene + "'", "-4 0 0.6\n4 0 0.6\n");
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const auto lines = JsonLines(r.out);
+    ASSERT_EQ(lines.size(), 2u);
+    const auto& a = lines[0]["primitives"][0];
+    EXPECT_EQ(a["region"], "whorl");
+    EXPECT_EQ(a["mapping"], "zonenschein-global");
+    EXPECT_EQ(a["method"], "auxiliary");
+    const auto& b = lines[1]["primitives"][0];
+    EXPECT_TRUE(b["region"].is_null());
+    EXPECT_EQ(b["mapping"], "field");
+    EXPECT_EQ(b["method"], "closed-form");
+    const test::CommandResult check = test::RunBlobtex("check '" + scene + "'");
+    ASSERT_EQ(check.exitCode, 0) << check.err;
+    EXPECT_NE(check.out.find("regions: 1\n  whorl (blend): zonenschein-global, 1 primitive(s), "
+                             "auxiliary fitted to the subtree, texture t"),
+              std::string::npos)
+        << check.out;
+}
+
 TEST(ProbeCommand, BadPointLineIsBadInputWithLocation) {
     const test::CommandResult r = test::RunBlobtex("probe fig2", "0 0 0\n  1 2 x\n");
     EXPECT_EQ(r.exitCode, 2);

@@ -61,6 +61,35 @@ MappingMethod MethodOf(TrajectoryStatus s) {
            : s == TrajectoryStatus::Converged ? MappingMethod::Trajectory
                                               : MappingMethod::Fallback;
 }
+
+// The nodes from `from` down to `target` (exclusive), outermost first; false if `target` is
+// not in the tree.
+bool FindPath(const Node& from, const Node* target, std::vector<const Node*>& path) {
+    if (&from == target) return true;
+    bool found = false;
+    path.push_back(&from);
+    from.ForEachChild([&](const Node& c) { found = found || FindPath(c, target, path); });
+    if (!found) path.pop_back();
+    return found;
+}
+
+bool NeedsContexts(MappingMode m) {
+    return m == MappingMode::Field || m == MappingMode::ZonenscheinPerPrimitive;
+}
+
+void Count(MappingCounters* counters, const PrimitiveMapping& m) {
+    if (!counters) return;
+    // An auxiliary flow counts as a trajectory, or as a closed form when the point was already
+    // outside the surface (no step), as eq. 7's do.
+    const bool flowed = m.method == MappingMethod::Trajectory ||
+                        (m.method == MappingMethod::Auxiliary && m.steps > 0);
+    counters->closedForm += m.method == MappingMethod::ClosedForm ||
+                            (m.method == MappingMethod::Auxiliary && m.steps == 0);
+    counters->trajectories += flowed;
+    counters->fallbacks += m.method == MappingMethod::Fallback;
+    counters->trajectorySteps += static_cast<uint64_t>(m.steps);
+    counters->trajectoryEvaluations += static_cast<uint64_t>(m.evaluations);
+}
 }  // namespace
 
 const char* MappingModeName(MappingMode m) {
@@ -85,6 +114,8 @@ const char* MappingMethodName(MappingMethod m) {
             return "closed-form";
         case MappingMethod::Trajectory:
             return "trajectory";
+        case MappingMethod::Auxiliary:
+            return "auxiliary";
         case MappingMethod::Fallback:
             return "fallback";
     }
@@ -99,49 +130,97 @@ TextureMapper::TextureMapper(const Node& root, const std::vector<const Primitive
       field_(field),
       textures_(textures),
       iso_(iso),
-      mode_(mode),
       trajectory_(trajectory),
       auxiliaryWeight_(auxiliary.weight) {
     for (const Primitive* p : primitives) hasBump_ |= !p->GetAttributes().bump.empty();
-    const bool zonenschein =
-        mode == MappingMode::ZonenscheinGlobal || mode == MappingMode::ZonenscheinPerPrimitive;
+    RegionState& model = regions_.emplace_back();
+    model.mode = mode;
+    model.node = &root;
+    model.surface = auxiliary.global;
+    model.texture = auxiliary.globalTexture;
+    std::vector<const Primitive*> textured;  // with a texture or a bump of their own or a region's
+    if (mode != MappingMode::None) {
+        for (const MappingRegion& r : auxiliary.regions) {
+            RegionState& s = regions_.emplace_back();
+            s.name = r.name;
+            s.mode = r.mode.value_or(mode);
+            s.node = r.node;
+            s.surface = r.surface;
+            s.placement = r.placement;
+            if (!r.texture.empty()) s.texture = &textures_.at(r.texture);
+            BLOBTEX_CHECK(FindPath(root, r.node, s.path));  // a region of another model
+            for (const Primitive* p : r.primitives) {
+                regionOf_[p] = static_cast<uint32_t>(regions_.size() - 1);
+                if (s.texture && s.mode != MappingMode::None) textured.push_back(p);
+            }
+        }
+    }
+    bool zonenschein = false, contexts = false;
+    for (const RegionState& r : regions_) {
+        zonenschein |= r.mode == MappingMode::ZonenscheinGlobal ||
+                       r.mode == MappingMode::ZonenscheinPerPrimitive;
+        contexts |= NeedsContexts(r.mode);
+    }
     if (!field_ && (zonenschein || hasBump_)) {
         ownField_ = std::make_unique<CompiledField>(root, iso);
         field_ = ownField_.get();
     }
-    if (mode == MappingMode::Field || mode == MappingMode::ZonenscheinPerPrimitive)
+    if (contexts)
         contexts_ =
             std::make_unique<PrimitiveContexts>(root, trajectory.ignoreHiddenPartners ? iso : -1);
-    std::vector<const Primitive*> textured;
+    for (size_t i = 0; i < regions_.size(); ++i) {
+        RegionState& r = regions_[i];
+        if (r.mode != MappingMode::ZonenscheinGlobal) continue;
+        if (i == 0) {
+            r.field = field_;
+        } else {
+            r.ownField = std::make_unique<CompiledField>(*r.node, iso);
+            r.field = r.ownField.get();
+        }
+        if (!r.surface) r.surface = FitAuxiliaryCylinder(*r.node, iso);
+    }
     for (const Primitive* p : primitives) {
         const Attributes& a = p->GetAttributes();
         if (!a.texture.empty() || !a.bump.empty()) textured.push_back(p);
     }
+    std::sort(textured.begin(), textured.end());
+    textured.erase(std::unique(textured.begin(), textured.end()), textured.end());
     // Built in spatial order: consecutive partner queries then meet the same BVH nodes.
     SortSpatially(textured);
     entries_.reserve(textured.size());
     for (const Primitive* p : textured) entries_.emplace(p, MakeEntry(*p));
-    if (mode == MappingMode::ZonenscheinGlobal) {
-        global_ = auxiliary.global ? *auxiliary.global : FitAuxiliaryCylinder(root, iso);
-        globalTexture_ = auxiliary.globalTexture;
-        for (const Primitive* p : primitives)
-            if (const Entry* e = Textured(p); !globalTexture_ && e && e->texture)
-                globalTexture_ = e->texture;
-    }
 }
 
 TextureMapper::~TextureMapper() = default;
 
+const AuxiliarySurface* TextureMapper::RegionSurface(const std::string& name) const {
+    for (const RegionState& r : regions_)
+        if (r.name == name && r.surface) return &*r.surface;
+    return nullptr;
+}
+
 TextureMapper::Entry TextureMapper::MakeEntry(const Primitive& p) const {
     Entry e;
-    if (contexts_) e.context = contexts_->Of(p);
+    const auto it = regionOf_.find(&p);
+    e.region = it == regionOf_.end() ? 0 : it->second;
+    const RegionState& region = regions_[e.region];
+    e.mode = region.mode;
+    if (contexts_ && NeedsContexts(e.mode)) e.context = contexts_->Of(p);
     e.context.primitive = &p;
     e.parametrization = MakeParametrization(p, iso_);
-    const std::string& name = p.GetAttributes().texture;
-    if (!name.empty()) e.texture = &textures_.at(name);
-    const std::string& bump = p.GetAttributes().bump;
-    if (!bump.empty()) e.bump = &textures_.at(bump);
-    if (mode_ == MappingMode::ZonenscheinPerPrimitive)
+    const Attributes& a = p.GetAttributes();
+    if (!a.texture.empty()) {
+        e.texture = &textures_.at(a.texture);
+        e.placement = &a.placement;
+    }
+    // The region's texture: over all of a zonenschein-global region, else for those without.
+    if (region.texture && (e.mode == MappingMode::ZonenscheinGlobal || !e.texture)) {
+        e.texture = region.texture;
+        e.placement = &region.placement;
+    }
+    if (e.mode == MappingMode::None) e.texture = nullptr;  // a region left untextured
+    if (!a.bump.empty()) e.bump = &textures_.at(a.bump);
+    if (e.mode == MappingMode::ZonenscheinPerPrimitive)
         e.auxiliary = WorldAuxiliary(TightAuxiliarySurface(p), e.context);
     return e;
 }
@@ -159,23 +238,29 @@ size_t TextureMapper::EntryCount() const {
     return entries_.size() + lazy_.size();
 }
 
-PrimitiveMapping TextureMapper::MapOnAuxiliary(const AuxiliarySurface& g,
+PrimitiveMapping TextureMapper::MapOnAuxiliary(const CompiledField& field,
+                                               const AuxiliarySurface& g,
+                                               std::span<const Node* const> path,
                                                const Vec3& pWorld) const {
+    Vec3 p = pWorld;
+    for (const Node* n : path) p = n->ToChild(p);
     const AuxiliaryTrace t =
-        TraceToAuxiliarySurface(*field_, iso_, g, pWorld, trajectory_, auxiliaryWeight_);
+        TraceToAuxiliarySurface(field, iso_, g, p, trajectory_, auxiliaryWeight_);
     PrimitiveMapping m;
     m.uv = g.Map(t.end);
     m.steps = t.steps;
     m.evaluations = t.evaluations;
     m.end = t.end;
-    m.method = MethodOf(t.status);
+    m.method =
+        t.status == TrajectoryStatus::Fallback ? MappingMethod::Fallback : MappingMethod::Auxiliary;
     return m;
 }
 
 PrimitiveMapping TextureMapper::Map(const PrimitiveWeight& w, const Vec3& pWorld) const {
-    if (mode_ == MappingMode::ZonenscheinGlobal) return MapOnAuxiliary(*global_, pWorld);
+    const RegionState& r = Region(w.primitive);
+    if (r.mode == MappingMode::ZonenscheinGlobal) return MapOnRegion(r, pWorld);
     const Entry& e = Find(w.primitive);
-    if (e.auxiliary) return MapOnAuxiliary(*e.auxiliary, pWorld);
+    if (e.auxiliary) return MapOnAuxiliary(*field_, *e.auxiliary, {}, pWorld);
     PrimitiveMapping m = MapUv(e, w, pWorld);
     // The path's end on C's L = 0 surface (r = R): radially from p.
     const SkeletonQuery q = w.primitive->GetSkeleton().Closest(m.end);
@@ -185,11 +270,12 @@ PrimitiveMapping TextureMapper::Map(const PrimitiveWeight& w, const Vec3& pWorld
 
 PrimitiveMapping TextureMapper::MapUv(const Entry& e, const PrimitiveWeight& w,
                                       const Vec3& pWorld) const {
-    if (e.auxiliary) return MapOnAuxiliary(*e.auxiliary, pWorld);
+    if (e.mode == MappingMode::ZonenscheinGlobal) return MapOnRegion(regions_[e.region], pWorld);
+    if (e.auxiliary) return MapOnAuxiliary(*field_, *e.auxiliary, {}, pWorld);
     PrimitiveMapping m;
     Vec3 p = w.localPoint;
-    if (mode_ == MappingMode::ZonenscheinPerPrimitive) m.method = MappingMethod::Fallback;
-    if (mode_ == MappingMode::Field) {
+    if (e.mode == MappingMode::ZonenscheinPerPrimitive) m.method = MappingMethod::Fallback;
+    if (e.mode == MappingMode::Field) {
         const TrajectoryResult t = TraceToSkeletonSurface(e.context, pWorld, trajectory_);
         p = t.endLocal;
         m.steps = t.steps;
@@ -202,44 +288,39 @@ PrimitiveMapping TextureMapper::MapUv(const Entry& e, const PrimitiveWeight& w,
 }
 
 // Eq. 3 over the primitives' colours, each textured one looked up at mappingOf(i), its
-// mapping (for ZonenscheinGlobal, mappingOf(0) is the model's one mapping).
+// mapping. A zonenschein-global region's primitives all take its texture (when it has one).
 template <class MappingOf>
 Vec3 TextureMapper::BlendColors(const std::vector<PrimitiveWeight>& weights,
                                 const MappingOf& mappingOf, MappingCounters* counters) const {
     // Timed from the first texture look-up on (one pair of clock reads per textured point:
     // reading the clock per primitive would cost more than a closed-form mapping).
     std::optional<Clock::time_point> start;
-    const auto lookUp = [&](const TextureSpec& texture, const PrimitiveMapping& m,
-                            const TexturePlacement& placement) {
-        if (counters) {
-            counters->closedForm += m.method == MappingMethod::ClosedForm;
-            counters->trajectories += m.method == MappingMethod::Trajectory;
-            counters->fallbacks += m.method == MappingMethod::Fallback;
-            counters->trajectorySteps += static_cast<uint64_t>(m.steps);
-            counters->trajectoryEvaluations += static_cast<uint64_t>(m.evaluations);
-        }
-        return SampleTexture(texture, placement.Apply(m.uv));
-    };
     Vec3 color(0);
-    if (mode_ == MappingMode::ZonenscheinGlobal && globalTexture_ && !weights.empty()) {
-        // One texture for the whole model: it replaces the colours of all primitives.
-        if (counters) start = Clock::now();
-        color = lookUp(*globalTexture_, mappingOf(0), TexturePlacement{});
-    } else {
-        for (size_t i = 0; i < weights.size(); ++i) {  // eq. 3 over looked-up colours
-            const PrimitiveWeight& w = weights[i];
-            const Attributes& a = w.primitive->GetAttributes();
-            Vec3 c = a.color;
-            const Entry* e = mode_ != MappingMode::None && mode_ != MappingMode::ZonenscheinGlobal
-                                 ? Textured(w.primitive)
-                                 : nullptr;
-            if (e && e->texture) {
-                if (counters && !start) start = Clock::now();
-                const Vec3 t = lookUp(*e->texture, mappingOf(i), a.placement);
-                c = a.modulate ? c * t : t;
-            }
-            color += w.weight * c;
+    if (Mode() == MappingMode::None) {
+        for (const PrimitiveWeight& w : weights)
+            color += w.weight * w.primitive->GetAttributes().color;
+        return color;
+    }
+    for (size_t i = 0; i < weights.size(); ++i) {  // eq. 3 over looked-up colours
+        const PrimitiveWeight& w = weights[i];
+        const Attributes& a = w.primitive->GetAttributes();
+        Vec3 c = a.color;
+        const TextureSpec* texture = nullptr;
+        const TexturePlacement* placement = nullptr;
+        if (const Entry* e = Textured(w.primitive)) {
+            texture = e->texture;
+            placement = e->placement;
+        } else if (const RegionState& r = Region(w.primitive);
+                   r.mode == MappingMode::ZonenscheinGlobal && r.texture) {
+            texture = r.texture;  // the model's global texture over untextured primitives
+            placement = &r.placement;
         }
+        if (texture) {
+            if (counters && !start) start = Clock::now();
+            const Vec3 t = SampleTexture(*texture, placement->Apply(mappingOf(i).uv));
+            c = a.modulate ? c * t : t;
+        }
+        color += w.weight * c;
     }
     if (start) counters->seconds += std::chrono::duration<double>(Clock::now() - *start).count();
     return color;
@@ -247,9 +328,27 @@ Vec3 TextureMapper::BlendColors(const std::vector<PrimitiveWeight>& weights,
 
 Vec3 TextureMapper::Color(const std::vector<PrimitiveWeight>& weights, const Vec3& pWorld,
                           MappingCounters* counters) const {
+    // A zonenschein-global region's one flow serves all its primitives at this point.
+    struct Taken {
+        uint32_t region;
+        PrimitiveMapping mapping;
+    };
+    thread_local std::vector<Taken> taken;
+    taken.clear();
     const auto mappingOf = [&](size_t i) {
-        if (mode_ == MappingMode::ZonenscheinGlobal) return MapOnAuxiliary(*global_, pWorld);
-        return MapUv(*Textured(weights[i].primitive), weights[i], pWorld);
+        const PrimitiveWeight& w = weights[i];
+        const auto it = regionOf_.find(w.primitive);
+        const uint32_t region = it == regionOf_.end() ? 0 : it->second;
+        if (regions_[region].mode == MappingMode::ZonenscheinGlobal) {
+            for (const Taken& t : taken)
+                if (t.region == region) return t.mapping;
+            taken.push_back({region, MapOnRegion(regions_[region], pWorld)});
+            Count(counters, taken.back().mapping);
+            return taken.back().mapping;
+        }
+        const PrimitiveMapping m = MapUv(*Textured(w.primitive), w, pWorld);
+        Count(counters, m);
+        return m;
     };
     return BlendColors(weights, mappingOf, counters);
 }

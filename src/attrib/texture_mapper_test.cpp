@@ -57,7 +57,7 @@ TEST(ZonenscheinMapping, PerPrimitiveOnALonePointIsItsClosedForm) {
         s.model->AccumulateWeights(p, 1.0, w);
         ASSERT_EQ(w.size(), 1u);
         const PrimitiveMapping a = z.Map(w[0], p), b = d.Map(w[0], p);
-        EXPECT_EQ(a.method, MappingMethod::Trajectory);
+        EXPECT_EQ(a.method, MappingMethod::Auxiliary);
         EXPECT_NEAR(std::min(std::abs(a.uv.u - b.uv.u), 1 - std::abs(a.uv.u - b.uv.u)), 0, 1e-7);
         EXPECT_NEAR(a.uv.v, b.uv.v, 1e-7);
         EXPECT_NEAR(glm::length(a.end - Vec3(0.5, 0, 0)), 2, 1e-8);  // on the sphere of radius R

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <charconv>
+#include <cmath>
 
 #include "blobtex/blobtree/eq3_shares.h"
 #include "blobtex/blobtree/primitive.h"
@@ -161,7 +162,14 @@ const NodeType& ControlledBlend::Description() {
                  {"edges", KeyKind::Names, false,
                   "which children blend: each end a child's index (from 0) or the `name` of a "
                   "primitive that is a direct child",
-                  "none (a union)"}},
+                  "none (a union)"},
+                 {"neighbours", KeyKind::Word, false,
+                  "`chain`: each child also blends with the `reach` children before and after it "
+                  "in the list (a repeated sequence: a shell's whorls), `ring`: the same with the "
+                  "list closed",
+                  "none"},
+                 {"reach", KeyKind::Positive, false,
+                  "a whole number: how far along the list `neighbours` reaches", "1"}},
         .build = [](NodeArgs& a) -> std::unique_ptr<Node> {
             auto children = a.TakeChildren("children");
             if (children.size() > MaxChildren)
@@ -175,6 +183,27 @@ const NodeType& ControlledBlend::Description() {
                         a.Fail("edges", "expected an edge between two different children", e);
                     edges.emplace_back(from, to);
                 }
+            }
+            const double reach = a.NumberOr("reach", 1);
+            if (reach != std::floor(reach) || reach > static_cast<double>(MaxChildren))
+                a.Fail("reach", "expected 'reach' to be a whole number of children, at most " +
+                                    std::to_string(MaxChildren));
+            if (a.Has("reach") && !a.Has("neighbours"))
+                a.Fail("reach", "'reach' needs 'neighbours: chain' or 'ring' beside it");
+            if (a.Has("neighbours")) {
+                const std::string& kind = a.Word("neighbours");
+                if (kind != "chain" && kind != "ring")
+                    a.Fail("neighbours",
+                           "expected 'neighbours' to be chain or ring, got '" + kind + "'");
+                const size_t n = children.size(), k = static_cast<size_t>(reach);
+                for (size_t i = 0; i < n; ++i)
+                    for (size_t j = 1; j <= k; ++j) {
+                        const size_t next = i + j;
+                        if (next < n)
+                            edges.emplace_back(i, next);
+                        else if (kind == "ring" && next % n != i)
+                            edges.emplace_back(next % n, i);
+                    }
             }
             return std::make_unique<ControlledBlend>(std::move(children), edges);
         }};

@@ -53,17 +53,21 @@ const NodeType& TransformNode::Description() {
                   "1"},
                  {"child", KeyKind::Child, true, "the node moved", ""}},
         .build = [](NodeArgs& a) -> std::unique_ptr<Node> {
-            const Vec3 k = a.VectorOr("scale", Vec3(1));
-            Affine worldFromLocal;
-            worldFromLocal.linear = Mat3(Vec3(k.x, 0, 0), Vec3(0, k.y, 0), Vec3(0, 0, k.z));
-            if (a.Has("rotate"))
-                worldFromLocal.linear = RotationAbout(glm::normalize(a.Vector("rotate")),
-                                                      a.Number("rotate") * Pi / 180) *
-                                        worldFromLocal.linear;
-            worldFromLocal.offset = a.VectorOr("translate", Vec3(0));
-            return std::make_unique<TransformNode>(worldFromLocal, a.TakeChild("child"));
+            return std::make_unique<TransformNode>(WorldFromLocalOf(a), a.TakeChild("child"));
         }};
     return type;
+}
+
+Affine WorldFromLocalOf(const TypeArgs& a) {
+    const Vec3 k = a.VectorOr("scale", Vec3(1));
+    Affine worldFromLocal;
+    worldFromLocal.linear = Mat3(Vec3(k.x, 0, 0), Vec3(0, k.y, 0), Vec3(0, 0, k.z));
+    if (a.Has("rotate"))
+        worldFromLocal.linear =
+            RotationAbout(glm::normalize(a.Vector("rotate")), a.Number("rotate") * Pi / 180) *
+            worldFromLocal.linear;
+    worldFromLocal.offset = a.VectorOr("translate", Vec3(0));
+    return worldFromLocal;
 }
 
 }  // namespace blobtex

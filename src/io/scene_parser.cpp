@@ -18,6 +18,7 @@
 #include "blobtex/blobtree/node_type.h"
 #include "blobtex/blobtree/primitive.h"
 #include "blobtex/blobtree/sum_blend.h"
+#include "blobtex/blobtree/transform.h"
 #include "blobtex/io/bulk_skeletons.h"
 #include "blobtex/io/embedded_files.h"
 #include "blobtex/io/image.h"
@@ -45,6 +46,11 @@ constexpr int MaxFlowDepth = 256;
 // The largest support radius at most this many times the smallest: at larger ratios the
 // tracer's steps and tolerances, scaled to the scene, cannot resolve the small features.
 constexpr double MaxRadiusRatio = 1e6;
+// A `repeat` makes at most this many copies, and all repeats together read at most this many
+// YAML nodes (the copies' nodes counted once per copy): a scene cannot build a model out of
+// proportion to anything a tracer can use.
+constexpr long long MaxRepeatCount = 10000;
+constexpr size_t MaxExpandedNodes = 20'000'000;
 
 // Where flow nesting in `text` first goes deeper than MaxFlowDepth (outside quotes and
 // comments), as 1-based line and column, or nothing.
@@ -265,7 +271,17 @@ class SceneParser {
         if (!seq.IsSequence()) Fail(seq, "expected a list of child nodes for '" + kind + "'");
         if (seq.size() == 0) Fail(seq, "expected at least one child in '" + kind + "'");
         std::vector<std::unique_ptr<Node>> out;
-        for (const YAML::Node& c : seq) out.push_back(ParseNode(c, depth + 1));
+        for (const YAML::Node& c : seq) {
+            if (c.IsMap() && c.size() == 1 && c.begin()->first.IsScalar() &&
+                c.begin()->first.Scalar() == "repeat") {
+                // In a list, a repeat stands for its copies (a controlled blend's neighbours).
+                Visit(c);
+                for (auto& copy : ParseRepeat(c.begin()->second, depth + 1))
+                    out.push_back(std::move(copy));
+            } else {
+                out.push_back(ParseNode(c, depth + 1));
+            }
+        }
         return out;
     }
 
@@ -277,12 +293,13 @@ class SceneParser {
             name.find_first_not_of(
                 "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789_.-") !=
                 std::string::npos)
-            Fail(n, "expected a primitive 'name' of letters, digits, '_', '.' or '-'");
-        if (auto it = names_.find(name); it != names_.end())
-            Fail(n, "duplicate primitive name '" + name + "' (first used at " +
-                        it->second.ToString() + ")");
-        names_[name] = Loc(n);
-        return name;
+            Fail(n, "expected a 'name' of letters, digits, '_', '.' or '-'");
+        // Inside a repeat, each copy's names end in its index (".3", nested: ".3.1").
+        const std::string full = name + nameSuffix_;
+        if (auto it = names_.find(full); it != names_.end())
+            Fail(n, "duplicate name '" + full + "' (first used at " + it->second.ToString() + ")");
+        names_[full] = Loc(n);
+        return full;
     }
 
     // An image file named by `file` (relative to the scene), decoded whole: its resolved path
@@ -312,7 +329,7 @@ class SceneParser {
     Ground ParseGround(const YAML::Node& n);
     std::string ParseTextureRef(const YAML::Node& n, const std::string& what,
                                 TexturePlacement& placement);
-    void ParseAuxiliary(const YAML::Node& n, Scene& scene);
+
     MappingMode ParseMapping(const YAML::Node& n);
     std::unique_ptr<Node> ParseNode(const YAML::Node& n, int depth);
     std::unique_ptr<Node> ParsePrimitive(const SkeletonType& type, const YAML::Node& body);
@@ -337,6 +354,12 @@ class SceneParser {
     };
     Appearance ParseAppearance(Fields& f);
     std::unique_ptr<Node> ParseBulk(const std::string& type, const YAML::Node& body);
+    std::vector<std::unique_ptr<Node>> ParseRepeat(const YAML::Node& body, int depth);
+    AuxiliarySpec ParseAuxiliarySpec(const YAML::Node& n, const std::string& what);
+    // A model node's own mapping keys (`mapping`, `auxiliary`, `texture`): a region, or none.
+    std::optional<MappingRegion> ParseRegion(Fields& f, const std::string& kind);
+    // Gives the primitives parsed since `firstPrimitive` that no inner region took to `region`.
+    void CloseRegion(MappingRegion region, const Node* node, size_t firstPrimitive);
     // Refuses a model whose largest support radius is more than MaxRadiusRatio times its
     // smallest, at the primitive with the largest.
     void CheckRadiusRatio() const {
@@ -368,6 +391,9 @@ class SceneParser {
     const std::map<std::string, TextureSpec>* textures_ = nullptr;
     std::vector<const Primitive*> primitives_;
     std::vector<FileLoc> primitiveLocs_;  // where each of primitives_ was written
+    std::vector<bool> inRegion_;          // whether primitives_[i] has its nearest region
+    std::vector<MappingRegion> regions_;
+    std::string nameSuffix_;  // inside repeats: the copies' indices
     std::map<std::string, FileLoc> names_;
     std::map<std::string, int> autoNameCount_;
 };
@@ -424,7 +450,8 @@ Scene SceneParser::Parse(const std::string& text) {
     if (YAML::Node n = top.Optional("textures"); n.IsDefined()) ParseTextures(n, scene);
     textures_ = &scene.textures;
     if (YAML::Node n = top.Optional("ground"); n.IsDefined()) scene.ground = ParseGround(n);
-    if (YAML::Node n = top.Optional("auxiliary"); n.IsDefined()) ParseAuxiliary(n, scene);
+    if (YAML::Node n = top.Optional("auxiliary"); n.IsDefined())
+        scene.auxiliary = ParseAuxiliarySpec(n, "'auxiliary'");
     if (YAML::Node n = top.Optional("mapping"); n.IsDefined()) scene.mapping = ParseMapping(n);
     const YAML::Node model = top.Optional("model");
     top.Finish();
@@ -432,6 +459,7 @@ Scene SceneParser::Parse(const std::string& text) {
     scene.model = ParseNode(model, 1);
     CheckRadiusRatio();
     scene.primitives = std::move(primitives_);
+    scene.regions = std::move(regions_);
     return scene;
 }
 
@@ -579,11 +607,12 @@ std::string SceneParser::ParseTextureRef(const YAML::Node& n, const std::string&
     return name;
 }
 
-void SceneParser::ParseAuxiliary(const YAML::Node& n, Scene& scene) {
-    Fields f(*this, n, "'auxiliary'");
+AuxiliarySpec SceneParser::ParseAuxiliarySpec(const YAML::Node& n, const std::string& what) {
+    AuxiliarySpec spec;
+    Fields f(*this, n, what);
     const YAML::Node cylinder = f.Optional("cylinder"), sphere = f.Optional("sphere");
     if (cylinder.IsDefined() && sphere.IsDefined())
-        Fail(n, "'auxiliary' takes one of 'cylinder' or 'sphere', not both");
+        Fail(n, what + " takes one of 'cylinder' or 'sphere', not both");
     if (cylinder.IsDefined()) {
         Fields c(*this, cylinder, "auxiliary 'cylinder'");
         const YAML::Node fromNode = c.Required("from");
@@ -595,22 +624,23 @@ void SceneParser::ParseAuxiliary(const YAML::Node& n, Scene& scene) {
         Vec3 seam(1, 0, 0);
         if (YAML::Node s = c.Optional("seam"); s.IsDefined()) seam = NonZero(s, "cylinder 'seam'");
         c.Finish();
-        scene.auxiliary.surface = AuxiliarySurface::Cylinder(from, to, radius, seam);
+        spec.surface = AuxiliarySurface::Cylinder(from, to, radius, seam);
     }
     if (sphere.IsDefined()) {
         Fields c(*this, sphere, "auxiliary 'sphere'");
         const Vec3 center = Vector3(c.Required("center"), "sphere 'center'");
         const double radius = Positive(c.Required("radius"), "sphere 'radius'");
         c.Finish();
-        scene.auxiliary.surface = AuxiliarySurface::Sphere(center, radius);
+        spec.surface = AuxiliarySurface::Sphere(center, radius);
     }
     if (YAML::Node t = f.Optional("texture"); t.IsDefined()) {
-        scene.auxiliary.texture = String(t, "auxiliary 'texture'");
-        if (!textures_->count(scene.auxiliary.texture))
-            Fail(t, "undefined texture '" + scene.auxiliary.texture +
-                        "' for 'auxiliary': define it under 'textures'");
+        spec.texture = String(t, "auxiliary 'texture'");
+        if (!textures_->count(spec.texture))
+            Fail(t, "undefined texture '" + spec.texture + "' for " + what +
+                        ": define it under 'textures'");
     }
     f.Finish();
+    return spec;
 }
 
 MappingMode SceneParser::ParseMapping(const YAML::Node& n) {
@@ -728,10 +758,15 @@ std::unique_ptr<Node> SceneParser::ParseNode(const YAML::Node& n, int depth) {
     if (const SkeletonType* skeleton = FindSkeletonType(type))
         return ParsePrimitive(*skeleton, body);
     if (type == "points" || type == "lines") return ParseBulk(type, body);
+    if (type == "repeat") {  // not in a list: the blend (sum) of its copies
+        auto copies = ParseRepeat(body, depth);
+        if (copies.size() == 1) return std::move(copies[0]);
+        return std::make_unique<SumBlend>(std::move(copies));
+    }
     if (const NodeType* node = FindNodeType(type)) return ParseTypedNode(*node, body, depth);
     std::string expected;
     for (const SkeletonType* t : SkeletonTypes()) expected += t->name + ", ";
-    expected += "points, lines";
+    expected += "points, lines, repeat";
     for (const NodeType* t : NodeTypes()) expected += ", " + t->name;
     Fail(key, "unknown node type '" + type + "'; expected one of: " + expected);
 }
@@ -825,6 +860,8 @@ std::unique_ptr<Node> SceneParser::ParseTypedNode(const NodeType& type, const YA
         return type.build(args);
     }
     Fields f(*this, body, "'" + type.name + "'");
+    const size_t firstPrimitive = primitives_.size();
+    std::optional<MappingRegion> region = ParseRegion(f, type.name);
     // A blend's width applies to the primitives below it, so it is read before them.
     const double outerWidth = blendWidth_;
     if (type.name == "blend")
@@ -852,7 +889,104 @@ std::unique_ptr<Node> SceneParser::ParseTypedNode(const NodeType& type, const YA
     }
     f.Finish();
     blendWidth_ = outerWidth;
-    return type.build(args);
+    std::unique_ptr<Node> node = type.build(args);
+    if (region) CloseRegion(std::move(*region), node.get(), firstPrimitive);
+    return node;
+}
+
+// `name`, `mapping`, `auxiliary` and `texture` on a model node (not a primitive): the subtree
+// is a mapping region when it has any of the last three.
+std::optional<MappingRegion> SceneParser::ParseRegion(Fields& f, const std::string& kind) {
+    MappingRegion region;
+    const YAML::Node nameNode = f.Optional("name"), mapping = f.Optional("mapping"),
+                     auxiliary = f.Optional("auxiliary"), texture = f.Optional("texture");
+    region.name = nameNode.IsDefined()
+                      ? UniqueName(nameNode)
+                      : kind + "#" + std::to_string(++autoNameCount_[kind]) + nameSuffix_;
+    if (!mapping.IsDefined() && !auxiliary.IsDefined() && !texture.IsDefined()) return std::nullopt;
+    if (mapping.IsDefined()) region.mode = ParseMapping(mapping);
+    if (auxiliary.IsDefined()) {
+        if (region.mode != MappingMode::ZonenscheinGlobal)
+            Fail(auxiliary, "'auxiliary' on '" + kind +
+                                "' needs 'mapping: zonenschein-global' beside it (the surface is "
+                                "that mapping's)");
+        const AuxiliarySpec spec = ParseAuxiliarySpec(auxiliary, "'" + kind + "' 'auxiliary'");
+        region.surface = spec.surface;
+        region.texture = spec.texture;
+    }
+    if (texture.IsDefined()) {
+        if (!region.texture.empty())
+            Fail(texture, "give the region's texture once: in 'texture' or in 'auxiliary'");
+        region.texture = ParseTextureRef(texture, "'" + kind + "' 'texture'", region.placement);
+    }
+    return region;
+}
+
+void SceneParser::CloseRegion(MappingRegion region, const Node* node, size_t firstPrimitive) {
+    region.node = node;
+    inRegion_.resize(primitives_.size(), false);
+    for (size_t i = firstPrimitive; i < primitives_.size(); ++i)
+        if (!inRegion_[i]) {
+            inRegion_[i] = true;
+            region.primitives.push_back(primitives_[i]);
+        }
+    regions_.push_back(std::move(region));
+}
+
+// `repeat: {count, step: {translate, rotate, scale}, child}`: the child parsed `count` times,
+// copy i under the transform step^i (world = step^i · local; step as `transform` composes it:
+// translate · rotate · scale), explicit names suffixed with ".i".
+std::vector<std::unique_ptr<Node>> SceneParser::ParseRepeat(const YAML::Node& body, int depth) {
+    if (depth > MaxDepth)
+        Fail(body, "model nested too deep: more than " + std::to_string(MaxDepth) + " levels");
+    Fields f(*this, body, "'repeat'");
+    const YAML::Node countNode = f.Required("count");
+    const long long count = Integer(countNode, "repeat 'count'", 1, MaxRepeatCount);
+    Affine step;
+    if (YAML::Node s = f.Optional("step"); s.IsDefined()) {
+        TypeArgs args;
+        Fields sf(*this, s, "repeat 'step'");
+        for (const TypeKey& key : TransformNode::Description().keys) {
+            if (key.kind == KeyKind::Child) continue;
+            if (const YAML::Node n = sf.Optional(key.name); n.IsDefined())
+                args.Set(key.name, ReadKey(key, n, "repeat step '" + key.name + "'"));
+        }
+        sf.Finish();
+        step = WorldFromLocalOf(args);
+        const double det = glm::determinant(step.linear);
+        if (!(std::abs(det) > 1e-12)) Fail(s, "expected an invertible repeat 'step'");
+    }
+    const YAML::Node child = f.Required("child");
+    f.Finish();
+    std::vector<std::unique_ptr<Node>> copies;
+    Affine worldFromCopy;  // step^i
+    const std::string outerSuffix = nameSuffix_;
+    for (long long i = 0; i < count; ++i) {
+        const size_t visitedBefore = visited_;
+        nameSuffix_ = outerSuffix + "." + std::to_string(i);
+        std::unique_ptr<Node> copy = ParseNode(child, depth + 1);
+        if (i == 0) {
+            // Every copy reads the child's nodes again: budget for them, up to a bound.
+            const size_t perCopy = visited_ - visitedBefore;
+            const size_t more = perCopy * static_cast<size_t>(count - 1);
+            if (visited_ + more > MaxExpandedNodes)
+                Fail(countNode, "repeat expands the model to more than " +
+                                    std::to_string(MaxExpandedNodes) +
+                                    " scene nodes: lower 'count' (or use a bulk data file)");
+            visitBudget_ += more;
+        }
+        if (i > 0) copy = std::make_unique<TransformNode>(worldFromCopy, std::move(copy));
+        copies.push_back(std::move(copy));
+        worldFromCopy = Compose(worldFromCopy, step);
+        // A shrinking or growing step must stay within the model's scale range.
+        if (!IsFinite(worldFromCopy.offset) || !(SpectralNorm(worldFromCopy.linear) < 1e12) ||
+            !(std::abs(glm::determinant(worldFromCopy.linear)) > 1e-36))
+            Fail(countNode, "repeat 'step' to the power " + std::to_string(i + 1) +
+                                " leaves the representable range: lower 'count' or the step's "
+                                "scale");
+    }
+    nameSuffix_ = outerSuffix;
+    return copies;
 }
 
 // One key's value, checked against its kind.
@@ -910,6 +1044,9 @@ TypeArgs::Value SceneParser::ReadKey(const TypeKey& key, const YAML::Node& n,
                     v.elementLocs.push_back(Loc(end));
                 }
             }
+            break;
+        case KeyKind::Word:
+            v.names = {String(n, what)};
             break;
         case KeyKind::Child:
         case KeyKind::Children:

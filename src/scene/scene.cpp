@@ -8,6 +8,7 @@ AuxiliaryMapping AuxiliaryMappingOf(const Scene& scene, AuxiliaryWeight weight) 
     if (!scene.auxiliary.texture.empty())
         a.globalTexture = &scene.textures.at(scene.auxiliary.texture);
     a.weight = weight;
+    a.regions = scene.regions;
     return a;
 }
 

@@ -24,6 +24,8 @@ std::string KindText(KeyKind kind) {
             return "`{axis: non-zero vector, degrees: number}`";
         case KeyKind::Names:
             return "list of pairs `[a, b]`";
+        case KeyKind::Word:
+            return "word";
         case KeyKind::Child:
             return "a node";
         case KeyKind::Children:

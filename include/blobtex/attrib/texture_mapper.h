@@ -8,6 +8,7 @@
 #include <memory>
 #include <mutex>
 #include <optional>
+#include <span>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -31,7 +32,10 @@ enum class MappingMode {
 };
 const char* MappingModeName(MappingMode m);
 
-enum class MappingMethod { ClosedForm, Trajectory, Fallback };
+// How a primitive's (u, v) was found: its closed form; an eq.-7 trajectory; an auxiliary
+// surface's (u, v) where a Zonenschein flow crossed it (or at the point, already outside it);
+// or the closed form after a path that failed.
+enum class MappingMethod { ClosedForm, Trajectory, Auxiliary, Fallback };
 const char* MappingMethodName(MappingMethod m);
 
 struct PrimitiveMapping {
@@ -44,11 +48,32 @@ struct PrimitiveMapping {
     Vec3 end{0};
 };
 
-// The auxiliary surfaces of the Zonenschein modes.
+// A subtree mapped its own way (a model node's `mapping:`), so that the paper's method and
+// Zonenschein et al.'s co-exist in one model (§5: the seashell's whorls through one auxiliary
+// surface each, its spikes and bumps by eq. 7). A primitive belongs to its nearest enclosing
+// region; the rest of the model keeps the mapper's mode. Colours still blend by eq. 3 across
+// the regions' boundaries: only the (u, v) each primitive's texture is looked up at differ.
+struct MappingRegion {
+    std::string name;                 // the node's `name`
+    const Node* node = nullptr;       // the subtree's root, inside the mapped model
+    std::optional<MappingMode> mode;  // absent: the model's (a region for its texture alone)
+    // zonenschein-global: the region's one auxiliary surface, in the node's own space (fitted
+    // to the subtree when absent); the flow follows the subtree's own field.
+    std::optional<AuxiliarySurface> surface;
+    // The region's texture: under zonenschein-global it covers every primitive of the region
+    // (one texture for the whole region); under the other modes it is the texture of the
+    // region's primitives that have none of their own. Empty: none.
+    std::string texture;
+    TexturePlacement placement;
+    std::vector<const Primitive*> primitives;  // those for which it is the nearest region
+};
+
+// The auxiliary surfaces of the Zonenschein modes, and the model's mapping regions.
 struct AuxiliaryMapping {
     std::optional<AuxiliarySurface> global;      // the scene's; fitted to the model when absent
-    const TextureSpec* globalTexture = nullptr;  // else the first primitive texture in the tree
+    const TextureSpec* globalTexture = nullptr;  // else each primitive's own texture
     AuxiliaryWeight weight = AuxiliaryWeight::Linear;
+    std::span<const MappingRegion> regions;  // ignored when the mode is None
 };
 
 struct MappingCounters {
@@ -70,12 +95,18 @@ class TextureMapper {
                   const CompiledField* field = nullptr);
     ~TextureMapper();
 
-    MappingMode Mode() const { return mode_; }
-    // The mapping of one weighted primitive at the surface point pWorld (for
-    // ZonenscheinGlobal, the model's one mapping, the same for every primitive).
+    // The mode of the model outside its regions (None: no texturing anywhere).
+    MappingMode Mode() const { return regions_[0].mode; }
+    // The mapping of one weighted primitive at the surface point pWorld (under
+    // zonenschein-global, its region's one mapping, the same for every primitive there).
     PrimitiveMapping Map(const PrimitiveWeight& w, const Vec3& pWorld) const;
-    // The global auxiliary surface (ZonenscheinGlobal only).
-    const std::optional<AuxiliarySurface>& GlobalSurface() const { return global_; }
+    // The mode of the primitive's region and that region's name (empty outside the regions).
+    MappingMode ModeOf(const Primitive* p) const { return Region(p).mode; }
+    const std::string& RegionOf(const Primitive* p) const { return Region(p).name; }
+    // The global auxiliary surface (when the model's mode is ZonenscheinGlobal).
+    const std::optional<AuxiliarySurface>& GlobalSurface() const { return regions_[0].surface; }
+    // A region's auxiliary surface (in its node's space), by name; null if it has none.
+    const AuxiliarySurface* RegionSurface(const std::string& name) const;
     // Eq. 3 over the primitives' colours, textured ones looked up at their (u, v).
     Vec3 Color(const std::vector<PrimitiveWeight>& weights, const Vec3& pWorld,
                MappingCounters* counters = nullptr) const;
@@ -96,16 +127,41 @@ class TextureMapper {
     size_t EntryCount() const;
 
   private:
+    // The model outside its regions (regions_[0], over the whole tree) or one region.
+    struct RegionState {
+        std::string name;
+        MappingMode mode = MappingMode::Field;
+        const Node* node = nullptr;
+        std::vector<const Node*> path;         // from the model's root down to `node`, exclusive
+        const CompiledField* field = nullptr;  // zonenschein-global: the subtree's field
+        std::unique_ptr<CompiledField> ownField;
+        std::optional<AuxiliarySurface> surface;  // zonenschein-global, in `node`'s space
+        const TextureSpec* texture = nullptr;
+        TexturePlacement placement;
+    };
     struct Entry {
+        uint32_t region = 0;  // in regions_
+        MappingMode mode = MappingMode::Field;
         std::unique_ptr<Parametrization> parametrization;
         const TextureSpec* texture = nullptr;
+        const TexturePlacement* placement = nullptr;  // where `texture` sits on the (u, v)
         const TextureSpec* bump = nullptr;
         PrimitiveContext context;
         // ZonenscheinPerPrimitive: the tight auxiliary surface in world space (absent under
         // warps, where the closed form is used and counted as a fallback).
         std::optional<AuxiliarySurface> auxiliary;
     };
-    PrimitiveMapping MapOnAuxiliary(const AuxiliarySurface& g, const Vec3& pWorld) const;
+    const RegionState& Region(const Primitive* p) const {
+        const auto it = regionOf_.find(p);
+        return regions_[it == regionOf_.end() ? 0 : it->second];
+    }
+    // Zonenschein's flow from pWorld out to a region's auxiliary surface (g, in the space
+    // where `field` is), the point carried down `path` first.
+    PrimitiveMapping MapOnAuxiliary(const CompiledField& field, const AuxiliarySurface& g,
+                                    std::span<const Node* const> path, const Vec3& pWorld) const;
+    PrimitiveMapping MapOnRegion(const RegionState& r, const Vec3& pWorld) const {
+        return MapOnAuxiliary(*r.field, *r.surface, r.path, pWorld);
+    }
     template <class MappingOf>
     Vec3 BlendColors(const std::vector<PrimitiveWeight>& weights, const MappingOf& mappingOf,
                      MappingCounters* counters) const;
@@ -126,13 +182,12 @@ class TextureMapper {
     std::unique_ptr<PrimitiveContexts> contexts_;  // Field and per-primitive modes
     const std::map<std::string, TextureSpec>& textures_;
     double iso_;
-    MappingMode mode_;
     bool hasBump_ = false;
     TrajectorySettings trajectory_;
     AuxiliaryWeight auxiliaryWeight_;
-    std::optional<AuxiliarySurface> global_;
-    const TextureSpec* globalTexture_ = nullptr;
-    std::unordered_map<const Primitive*, Entry> entries_;  // textured primitives
+    std::vector<RegionState> regions_;                         // [0]: outside every region
+    std::unordered_map<const Primitive*, uint32_t> regionOf_;  // the regions' primitives
+    std::unordered_map<const Primitive*, Entry> entries_;      // textured primitives
     mutable std::mutex lazyMutex_;
     mutable std::unordered_map<const Primitive*, std::unique_ptr<Entry>> lazy_;  // the others
 };

@@ -9,6 +9,10 @@
 
 namespace blobtex {
 
+// A transform's keys (translate, rotate, scale; all optional) as the map world = translate ·
+// rotate · scale · local.
+Affine WorldFromLocalOf(const TypeArgs& args);
+
 class TransformNode final : public Node {
   public:
     static const NodeType& Description();

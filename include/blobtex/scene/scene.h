@@ -54,9 +54,12 @@ struct Scene {
     std::optional<MappingMode> mapping;  // the scene's default for --mapping
     std::unique_ptr<Node> model;
     std::vector<const Primitive*> primitives;  // every primitive of the model, in file order
+    // Subtrees with their own `mapping` (or `texture`), innermost first (file order of their
+    // ends): each primitive belongs to at most one, its nearest.
+    std::vector<MappingRegion> regions;
 };
 
-// The scene's auxiliary section as the texture mapper takes it.
+// The scene's auxiliary section and its regions as the texture mapper takes them.
 AuxiliaryMapping AuxiliaryMappingOf(const Scene& scene, AuxiliaryWeight weight);
 
 }  // namespace blobtex

@@ -26,6 +26,7 @@ enum class KeyKind {
     Scale,      // a number > 0, or a list of 3 of them
     Rotation,   // {axis: non-zero vector, degrees: number}
     Names,      // a list of pairs [a, b] of names or indices (edges of a graph)
+    Word,       // one word of the type's choosing (checked by the type)
     Child,      // one model node (model nodes only)
     Children,   // a non-empty list of model nodes (model nodes only)
 };
@@ -47,7 +48,7 @@ class TypeArgs {
                                          // Points: the list
         double number = 0;               // Number, Positive; Rotation: degrees
         bool flag = false;               // Flag
-        std::vector<std::string> names;  // Names: the pairs, flattened
+        std::vector<std::string> names;  // Names: the pairs, flattened; Word: the word
         FileLoc loc;
         std::vector<FileLoc> elementLocs;  // Points, Names: each element's
     };
@@ -69,6 +70,7 @@ class TypeArgs {
     }
     const std::vector<Vec3>& Points(std::string_view key) const { return Get(key).vectors; }
     const std::vector<std::string>& Names(std::string_view key) const { return Get(key).names; }
+    const std::string& Word(std::string_view key) const { return Get(key).names.at(0); }
     // Bad input at the key (or at element `element` of a Points or Names key).
     [[noreturn]] void Fail(std::string_view key, const std::string& what,
                            size_t element = SIZE_MAX) const;
