@@ -66,7 +66,7 @@ blobtex_module(math blobtex_core TBB::tbb)
 blobtex_module(field blobtex_math)
 blobtex_module(skeleton blobtex_field)
 blobtex_module(blobtree blobtex_skeleton)
-blobtex_module(attrib blobtex_blobtree)
+blobtex_module(attrib blobtex_blobtree PkgConfig::STB)  # stb_perlin: noise textures
 blobtex_module(scene blobtex_attrib)
 blobtex_module(render blobtex_scene TBB::tbb)
 blobtex_module(plot blobtex_scene)

@@ -91,6 +91,18 @@ void PrintSummary(const Scene& scene) {
             case TextureKind::Uv:
                 tex += "uv";
                 break;
+            case TextureKind::Stripes: {
+                std::ostringstream d;
+                d << "stripes " << t.count << " along " << (t.axis == 0 ? "u" : "v");
+                tex += d.str();
+                break;
+            }
+            case TextureKind::Noise: {
+                std::ostringstream d;
+                d << "noise scale " << t.scale << (t.objectSpace ? " in object space" : "");
+                tex += d.str();
+                break;
+            }
         }
         tex += ")";
     }

@@ -1,5 +1,8 @@
 #include "blobtex/attrib/texture.h"
 
+#define STB_PERLIN_IMPLEMENTATION
+#include <stb_perlin.h>
+
 #include <algorithm>
 #include <cmath>
 
@@ -28,7 +31,16 @@ Vec3 SampleImage(const Image& img, double u, double down) noexcept {
     return (1 - ay) * top + ay * bottom;
 }
 
-Vec3 SampleTexture(const TextureSpec& t, Uv uv) noexcept {
+namespace {
+// Fractal noise (fBm) at p, mapped from about [-1, 1] to [0, 1] and stretched by `contrast`.
+double NoiseAt(const TextureSpec& t, const Vec3& p) noexcept {
+    const double n = stb_perlin_fbm_noise3(static_cast<float>(p.x), static_cast<float>(p.y),
+                                           static_cast<float>(p.z), 2.0f, 0.5f, t.octaves);
+    return std::clamp(0.5 + 0.5 * t.contrast * n, 0.0, 1.0);
+}
+}  // namespace
+
+Vec3 SampleTexture(const TextureSpec& t, Uv uv, const Vec3& objectPoint) noexcept {
     switch (t.kind) {
         case TextureKind::Uv:  // wrapped and clamped like an image (placement moves uv out)
             return {uv.u - std::floor(uv.u), std::clamp(uv.v, 0.0, 1.0), 0};
@@ -40,6 +52,18 @@ Vec3 SampleTexture(const TextureSpec& t, Uv uv) noexcept {
         }
         case TextureKind::File:
             return SampleImage(*t.image, uv.u, 1 - uv.v);  // v = 1 is the top row
+        case TextureKind::Stripes: {
+            const double x = t.axis == 0 ? uv.u : uv.v;
+            const double c = std::clamp(std::cos(2 * Pi * t.count * x) / t.softness, -1.0, 1.0);
+            return t.colors[0] + (t.colors[1] - t.colors[0]) * (0.5 * (1 + c));
+        }
+        case TextureKind::Noise: {
+            // u around a circle of circumference `scale`: the same noise at u = 0 and u = 1.
+            const double r = t.scale / (2 * Pi), a = 2 * Pi * uv.u;
+            const Vec3 p = t.objectSpace ? t.scale * objectPoint
+                                         : Vec3(r * std::cos(a), r * std::sin(a), t.scale * uv.v);
+            return t.colors[0] + (t.colors[1] - t.colors[0]) * NoiseAt(t, p);
+        }
     }
     return Vec3(0);
 }

@@ -317,7 +317,7 @@ Vec3 TextureMapper::BlendColors(const std::vector<PrimitiveWeight>& weights,
         }
         if (texture) {
             if (counters && !start) start = Clock::now();
-            const Vec3 t = SampleTexture(*texture, placement->Apply(mappingOf(i).uv));
+            const Vec3 t = SampleTexture(*texture, placement->Apply(mappingOf(i).uv), w.localPoint);
             c = a.modulate ? c * t : t;
         }
         color += w.weight * c;
@@ -368,7 +368,8 @@ double TextureMapper::Height(const Vec3& pWorld) const {
         const Entry* e = Textured(w.primitive);
         if (!e || !e->bump) continue;
         const Vec3 t = SampleTexture(
-            *e->bump, w.primitive->GetAttributes().placement.Apply(MapUv(*e, w, pWorld).uv));
+            *e->bump, w.primitive->GetAttributes().placement.Apply(MapUv(*e, w, pWorld).uv),
+            w.localPoint);
         h += w.weight * w.primitive->GetAttributes().bumpScale *
              (0.2126 * t.x + 0.7152 * t.y + 0.0722 * t.z);
     }

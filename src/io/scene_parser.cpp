@@ -52,6 +52,12 @@ constexpr double MaxRadiusRatio = 1e6;
 constexpr long long MaxRepeatCount = 10000;
 constexpr size_t MaxExpandedNodes = 20'000'000;
 
+std::string ShortNumber(double x) {
+    std::ostringstream s;
+    s << x;
+    return s.str();
+}
+
 // Where flow nesting in `text` first goes deeper than MaxFlowDepth (outside quotes and
 // comments), as 1-based line and column, or nothing.
 std::optional<std::pair<int, int>> TooDeepFlow(const std::string& text) {
@@ -717,6 +723,25 @@ void SceneParser::ParseTextures(const YAML::Node& n, Scene& scene) {
             t.image = LoadImage(file, "texture", t.file);
         } else {
             const std::string kind = String(procedural, "texture 'procedural'");
+            const auto colors = [&] {
+                if (YAML::Node c = f.Optional("colors"); c.IsDefined()) {
+                    Visit(c);
+                    if (!c.IsSequence() || c.size() != 2)
+                        Fail(c, "expected 'colors' as two colours [[r, g, b], [r, g, b]]");
+                    t.colors[0] = Color(c[0], "'colors'");
+                    t.colors[1] = Color(c[1], "'colors'");
+                }
+            };
+            const auto bounded = [&](const std::string& key, double lo, double hi,
+                                     double fallback) {
+                const YAML::Node v = f.Optional(key);
+                if (!v.IsDefined()) return fallback;
+                const double x = Number(v, "texture '" + key + "'");
+                if (!(x > lo && x <= hi))  // every such key is positive
+                    Fail(v, "expected texture '" + key + "' in (" + ShortNumber(lo) + ", " +
+                                ShortNumber(hi) + "], got " + v.Scalar());
+                return x;
+            };
             if (kind == "checker") {
                 t.kind = TextureKind::Checker;
                 if (YAML::Node c = f.Optional("cells"); c.IsDefined()) {
@@ -725,18 +750,37 @@ void SceneParser::ParseTextures(const YAML::Node& n, Scene& scene) {
                     t.cellsU = static_cast<int>(Integer(c[0], "'cells'", 1, 4096));
                     t.cellsV = static_cast<int>(Integer(c[1], "'cells'", 1, 4096));
                 }
-                if (YAML::Node c = f.Optional("colors"); c.IsDefined()) {
-                    Visit(c);
-                    if (!c.IsSequence() || c.size() != 2)
-                        Fail(c, "expected 'colors' as two colours [[r, g, b], [r, g, b]]");
-                    t.colors[0] = Color(c[0], "'colors'");
-                    t.colors[1] = Color(c[1], "'colors'");
+                colors();
+            } else if (kind == "stripes") {
+                t.kind = TextureKind::Stripes;
+                t.count = bounded("count", 0, 4096, t.count);
+                t.softness = bounded("softness", 0, 1, t.softness);
+                if (YAML::Node a = f.Optional("axis"); a.IsDefined()) {
+                    const std::string axis = String(a, "texture 'axis'");
+                    if (axis != "u" && axis != "v")
+                        Fail(a, "expected texture 'axis' to be u or v, got '" + axis + "'");
+                    t.axis = axis == "u" ? 0 : 1;
                 }
+                colors();
+            } else if (kind == "noise") {
+                t.kind = TextureKind::Noise;
+                t.scale = bounded("scale", 0, 4096, t.scale);
+                if (YAML::Node o = f.Optional("octaves"); o.IsDefined())
+                    t.octaves = static_cast<int>(Integer(o, "texture 'octaves'", 1, 12));
+                t.contrast = bounded("contrast", 0, 100, t.contrast);
+                if (YAML::Node sp = f.Optional("space"); sp.IsDefined()) {
+                    const std::string space = String(sp, "texture 'space'");
+                    if (space != "uv" && space != "object")
+                        Fail(sp,
+                             "expected texture 'space' to be uv or object, got '" + space + "'");
+                    t.objectSpace = space == "object";
+                }
+                colors();
             } else if (kind == "uv") {
                 t.kind = TextureKind::Uv;
             } else {
-                Fail(procedural,
-                     "unknown procedural texture '" + kind + "'; expected checker or uv");
+                Fail(procedural, "unknown procedural texture '" + kind +
+                                     "'; expected checker, stripes, noise or uv");
             }
         }
         f.Finish();
