@@ -339,6 +339,14 @@ std::vector<PrimitiveContext> BuildPrimitiveContexts(const Node& root, double is
 
 namespace {
 
+// C's support radius in S's space, where the path is integrated: through transforms between S
+// and C, scaled by their largest stretch (a copy of a shell's whorl scaled 13 times has its
+// steps and length guard 13 times longer); through warps, as in C's own space.
+double SupportRadiusInBlend(const PrimitiveContext& ctx) {
+    const double R = ctx.primitive->GetSkeleton().MaxSupportRadius();
+    return ctx.rigid ? R * SpectralNorm(ctx.blendFromPrimitive.linear) : R;
+}
+
 // Eq. 7 as a problem for the path driver (math/ode_driver.h): the direction -V/|V| in S's
 // space, C's and its partners' support boundaries to aim at and split at, and the event
 // dist_C = R_C with the exact early exit.
@@ -349,7 +357,7 @@ class SkeletonSurfaceProblem {
         : ctx_(ctx),
           space_(space),
           path_(path),
-          R_(ctx.primitive->GetSkeleton().MaxSupportRadius()),
+          R_(SupportRadiusInBlend(ctx)),
           k_(k0),
           exitEvery_(exitEvery) {}
 
@@ -472,7 +480,8 @@ TrajectoryResult TraceToSkeletonSurface(const PrimitiveContext& ctx, const Vec3&
     const bool insidePartner = std::abs(others0) > 0;  // false when unknown (NaN)
     if (!insidePartner && space.StraightFrom(p)) return r;
 
-    const double R = ctx.primitive->GetSkeleton().MaxSupportRadius();
+    // The path is integrated in S's space: its length scale is C's support radius seen there.
+    const double R = SupportRadiusInBlend(ctx);
     OdeSettings ode;
     ode.method = OdeMethodOf(settings.integrator);
     ode.eulerStep = settings.eulerStep;

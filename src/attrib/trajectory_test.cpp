@@ -168,6 +168,34 @@ TEST(Trajectory, EndsWhereAReferenceIntegrationOfEq7MeetsTheSupportBoundary) {
     EXPECT_GT(farthest, 0.05);  // the paths do bend: a radial answer would fail
 }
 
+TEST(Trajectory, IsScaleInvariantThroughAScalingTransformBelowTheBlend) {
+    // The same two points, each scaled by 10 below the blend: eq. 7 is invariant under scaling,
+    // so every path ends at the same (u, v) with the same status (an early exit may stop at
+    // another point of the same radial line). (The path is integrated in the blend's space: its
+    // steps and length guard follow C's radius there.)
+    const Scene a = Yaml(TwoPoints);
+    const Scene b = Yaml(
+        "model:\n  blend:\n"
+        "    - transform: {scale: 10, child: {point: {name: C, center: [0, 0, 0], radius: 2}}}\n"
+        "    - transform: {scale: 10, child: {point: {name: D, center: [1.4, 0, 0], radius: "
+        "1.6}}}\n");
+    const auto ctxA = BuildPrimitiveContexts(*a.model), ctxB = BuildPrimitiveContexts(*b.model);
+    const PrimitiveContext &ca = ContextOf(ctxA, "C"), &cb = ContextOf(ctxB, "C");
+    const auto uvOf = MakeParametrization(*ca.primitive, a.iso);
+    int traced = 0;
+    for (const Vec3& p : SurfacePoints(a, 60, 21)) {
+        const TrajectoryResult ra = TraceToSkeletonSurface(ca, p),
+                               rb = TraceToSkeletonSurface(cb, 10.0 * p);
+        EXPECT_EQ(ra.status, rb.status) << p;
+        EXPECT_NE(rb.status, TrajectoryStatus::Fallback) << p;
+        const Uv x = uvOf->Map(ra.endLocal), y = uvOf->Map(rb.endLocal);  // both in C's space
+        EXPECT_LT(std::abs(x.u - y.u), 2e-4) << p;  // the integration tolerance, 1e-4 R
+        EXPECT_LT(std::abs(x.v - y.v), 2e-4) << p;
+        traced += rb.status == TrajectoryStatus::Converged;
+    }
+    EXPECT_GT(traced, 10);  // the blend bends many of them
+}
+
 TEST(Trajectory, StraightWhereThePrimitiveActsAlone) {
     const Scene s = Yaml(TwoPoints);
     const auto contexts = BuildPrimitiveContexts(*s.model);
