@@ -1,7 +1,8 @@
-// `blobtex figure fig7 [-o FILE]`: the paper's Figure 7 remade — Figure 7's model under
-// zonenschein-global (a), zonenschein-per-primitive (b), the paper's field mapping (c) and
+// `blobtex figure fig7|fig8|fig9 [-o FILE]`: a figure of the paper remade. Figure 7: its model
+// under zonenschein-global (a), zonenschein-per-primitive (b), the paper's field mapping (c) and
 // direct projection, side by side, and (when `povray` is on PATH) POV-Ray 3.7's blob of the
-// same model with one image map per component, which POV-Ray blends by field weight.
+// same model with one image map per component, which POV-Ray blends by field weight. Figures 8
+// and 9 (the coffee cup, the seashell): their built-in example rendered.
 #include <unistd.h>
 
 #include <chrono>
@@ -25,7 +26,7 @@ namespace blobtex::cli {
 namespace {
 
 struct FigureOptions {
-    std::string name = "fig7", output = "fig7.png";
+    std::string name = "fig7", output;  // output: NAME.png
     int width = 0, height = 0, spp = 0, threads = 0;
     bool noPovray = false, quiet = false;
 };
@@ -67,16 +68,39 @@ std::optional<Image> PovRayPanel(const Scene& scene, int width, int height) {
     return out;
 }
 
-void Run(const FigureOptions& opt) {
-    CheckOutputs({{"-o", opt.output}});
-    const auto start = std::chrono::steady_clock::now();
-    if (opt.name != "fig7") throw Error("unknown figure '" + opt.name + "'; expected fig7");
-    const Scene scene = LoadExample("fig7a");  // the model, its texture and the cylinder
+RenderSettings SettingsFor(const Scene& scene, const FigureOptions& opt) {
     RenderSettings base;
     base.width = opt.width > 0 ? opt.width : scene.image.width;
     base.height = opt.height > 0 ? opt.height : scene.image.height;
     base.spp = opt.spp > 0 ? opt.spp : scene.image.spp;
     base.threads = opt.threads;
+    base.mapping = scene.mapping.value_or(MappingMode::Field);
+    return base;
+}
+
+// Figures 8 and 9: one render of the example.
+void RunModel(const FigureOptions& opt, const std::string& output) {
+    const auto start = std::chrono::steady_clock::now();
+    const Scene scene = LoadExample(opt.name);
+    const RenderSettings settings = SettingsFor(scene, opt);
+    const RenderResult r = Render(scene, settings);
+    WriteImage(output, r.width, r.height, r.rgb);
+    if (!opt.quiet)
+        std::fprintf(
+            stderr, "blobtex: wrote %s: %d×%d, %d spp, %.2f s\n", output.c_str(), r.width, r.height,
+            settings.spp,
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+}
+
+void Run(const FigureOptions& opt) {
+    const std::string output = opt.output.empty() ? opt.name + ".png" : opt.output;
+    CheckOutputs({{"-o", output}});
+    if (opt.name == "fig8" || opt.name == "fig9") return RunModel(opt, output);
+    const auto start = std::chrono::steady_clock::now();
+    if (opt.name != "fig7")
+        throw Error("unknown figure '" + opt.name + "'; expected fig7, fig8 or fig9");
+    const Scene scene = LoadExample("fig7a");  // the model, its texture and the cylinder
+    const RenderSettings base = SettingsFor(scene, opt);
     const std::pair<MappingMode, const char*> panels[] = {
         {MappingMode::ZonenscheinGlobal, "(a) zonenschein-global"},
         {MappingMode::ZonenscheinPerPrimitive, "(b) zonenschein-per-primitive"},
@@ -94,10 +118,10 @@ void Run(const FigureOptions& opt) {
         if (std::optional<Image> pov = PovRayPanel(scene, base.width, base.height))
             figure.push_back({std::move(*pov), "POV-Ray blob, image maps"});
     const Image out = ComposePanels(figure, Vec3(1), 12, std::max(2, base.width / 160));
-    WriteImage(opt.output, out.width, out.height, out.rgb);
+    WriteImage(output, out.width, out.height, out.rgb);
     if (!opt.quiet)
         std::fprintf(
-            stderr, "blobtex: wrote %s: %d×%d, %zu panels, %d spp, %.2f s\n", opt.output.c_str(),
+            stderr, "blobtex: wrote %s: %d×%d, %zu panels, %d spp, %.2f s\n", output.c_str(),
             out.width, out.height, figure.size(), base.spp,
             std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
 }
@@ -106,11 +130,12 @@ void Run(const FigureOptions& opt) {
 
 void RegisterFigure(CLI::App& app) {
     auto* cmd = app.add_subcommand(
-        "figure", "Remake a figure of the paper: fig7 (Figure 7: the mappings side by side)");
+        "figure",
+        "Remake a figure of the paper: fig7 (Figure 7: the mappings side by side), fig8 (the "
+        "coffee cup) or fig9 (the seashell)");
     auto opt = std::make_shared<FigureOptions>();
-    cmd->add_option("name", opt->name, "The figure: fig7")->capture_default_str();
-    cmd->add_option("-o,--output", opt->output, "Output image (.png or .exr)")
-        ->capture_default_str();
+    cmd->add_option("name", opt->name, "The figure: fig7, fig8 or fig9")->capture_default_str();
+    cmd->add_option("-o,--output", opt->output, "Output image (.png or .exr); default: NAME.png");
     cmd->add_option("--width", opt->width, "Panel width (default: the scene's)")
         ->check(CLI::Range(8, 4096));
     cmd->add_option("--height", opt->height, "Panel height (default: the scene's)")

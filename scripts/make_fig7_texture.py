@@ -66,6 +66,23 @@ def draw_text(pixels, text, x0, y0, scale):
                             pixels[y][x] = LETTERS
 
 
+def write_png(path, pixels):
+    """Writes rows of (r, g, b) bytes as an 8-bit RGB PNG; returns the file's bytes."""
+    raw = b"".join(b"\x00" + bytes(c for p in row for c in p) for row in pixels)
+
+    def chunk(kind, data):
+        return (struct.pack(">I", len(data)) + kind + data +
+                struct.pack(">I", zlib.crc32(kind + data) & 0xFFFFFFFF))
+
+    height, width = len(pixels), len(pixels[0])
+    png = (b"\x89PNG\r\n\x1a\n" +
+           chunk(b"IHDR", struct.pack(">IIBBBBB", width, height, 8, 2, 0, 0, 0)) +
+           chunk(b"IDAT", zlib.compress(raw, 9)) + chunk(b"IEND", b""))
+    with open(path, "wb") as f:
+        f.write(png)
+    return png
+
+
 def main():
     pixels = [[BACKGROUND] * W for _ in range(H)]
     for y in range(H):
@@ -80,17 +97,8 @@ def main():
     draw_text(pixels, "TEX", 340, 100, 6)
     draw_text(pixels, "UV", 8, 8, 3)
     pixels = [row[::-1] for row in pixels]  # mirrored: see the docstring
-    raw = b"".join(b"\x00" + bytes(c for p in row for c in p) for row in pixels)
-
-    def chunk(kind, data):
-        return (struct.pack(">I", len(data)) + kind + data +
-                struct.pack(">I", zlib.crc32(kind + data) & 0xFFFFFFFF))
-
-    png = (b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", struct.pack(">IIBBBBB", W, H, 8, 2, 0, 0, 0)) +
-           chunk(b"IDAT", zlib.compress(raw, 9)) + chunk(b"IEND", b""))
     out = os.path.join(os.path.dirname(__file__), "..", "examples", "textures", "fig7.png")
-    with open(out, "wb") as f:
-        f.write(png)
+    png = write_png(out, pixels)
     print(f"wrote {os.path.normpath(out)} ({len(png)} bytes)")
 
 

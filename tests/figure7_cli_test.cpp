@@ -112,7 +112,7 @@ TEST(FigureCommand, Fig7PutsTheFourMappingsSideBySide) {
         }
     }
     stbi_image_free(px);
-    EXPECT_NE(test::RunBlobtex("figure fig9 -o '" + out + "'").exitCode, 0);
+    EXPECT_NE(test::RunBlobtex("figure fig10 -o '" + out + "'").exitCode, 0);
 }
 
 TEST(RenderCommand, SceneMappingIsTheDefaultAndTheFlagOverridesIt) {

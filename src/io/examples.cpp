@@ -78,6 +78,40 @@ model:
     - point: {name: right, center: [1.7, -0.8, 0], radius: 1.6, color: [0.584, 0.854, 0.584]}
 )";
 
+const char* const Fig8 =
+    R"(# Figure 8: texture mapping an implicit coffee cup. A hierarchy of CSG, warping and blending:
+# the body is a line skeleton hollowed by a second line (difference), both tapered together
+# so that the cup widens towards its rim (taper warp), and a handle, a circle stretched into an
+# ear (transform), is blended onto it. The star texture is on the body's line skeleton; across
+# the handle's blend its (u, v) come from eq.-7 trajectories.
+camera: {auto: true, fov: 30}
+image: {width: 1024, height: 768, spp: 4}
+sky: {zenith: [0.88, 0.9, 0.95], horizon: [0.98, 0.97, 0.95], strength: 0.4}
+ground: {height: -0.72, texture: {name: wood, scale: [0.3, 0.3]}}
+textures:
+  star: {file: "builtin:star.png"}
+  wood: {procedural: stripes, axis: u, count: 2, softness: 1, colors: [[0.62, 0.44, 0.28], [0.52, 0.36, 0.22]]}
+lights:
+  - {type: point, position: [5, 8, 6], radius: 1.2, intensity: 0.9, color: [1, 0.95, 0.88]}
+  - {type: directional, direction: [0.7, -0.4, -0.3], angle: 20, intensity: 0.25, color: [0.8, 0.87, 1]}
+model:
+  blend:
+    - taper:
+        from: 0.4
+        to: 2.6
+        scale_from: 0.86
+        scale_to: 1.08
+        child:
+          difference:
+            - line: {name: body, from: [0, 0.7, 0], to: [0, 2.5, 0], radius: 2.0, strength: 3, texture: {name: star, mirror_u: true, scale: [1, 1.59], offset: [0.05, -0.222]}, specular: 0.6, roughness: 0.3}
+            - line: {name: hollow, from: [0, 1.2, 0], to: [0, 4.2, 0], radius: 1.62, strength: 3, color: [0.94, 0.92, 0.86]}
+    - transform:
+        translate: [1.72, 1.55, 0]
+        scale: [0.75, 1.1, 1]
+        child:
+          circle: {name: handle, center: [0, 0, 0], normal: [0, 0, 1], circle_radius: 0.62, radius: 0.36, strength: 3, color: [0.94, 0.92, 0.86], specular: 0.6, roughness: 0.3}
+)";
+
 const char* const Showcase =
     R"(# Every skeleton and node type in one scene: a test bed for `check`, `probe` and renders.
 camera: {eye: [0, 2, 14], target: [0, 0, 0], up: [0, 1, 0], fov: 45}
@@ -136,6 +170,10 @@ const std::vector<Example>& Examples() {
          Fig7b},
         {"fig2", "Figure 2: colour interpolated across the blend of two points", Fig2},
         {"fig6", "Figure 6: point skeletons in the plane z = 0, for trajectory plots", Fig6},
+        {"fig8",
+         "Figure 8: a coffee cup of CSG, warping and blending, a star texture on its line "
+         "skeleton",
+         Fig8},
         {"showcase", "every skeleton and node type in one scene", Showcase},
     };
     return examples;

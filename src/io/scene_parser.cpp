@@ -713,7 +713,9 @@ void SceneParser::ParseTextures(const YAML::Node& n, Scene& scene) {
             t.file = file.Scalar();
             const std::string builtin = t.file.substr(8);
             const auto bytes = EmbeddedFile(builtin);
-            if (!bytes) Fail(file, "no built-in file '" + builtin + "' (built in: fig7.png)");
+            if (!bytes)
+                Fail(file,
+                     "no built-in file '" + builtin + "' (built in: " + EmbeddedFileNames() + ")");
             std::string why;
             auto img = DecodeImageBytes(*bytes, &why);
             if (!img) Fail(file, "cannot decode built-in file '" + builtin + "': " + why);

@@ -10,5 +10,7 @@ namespace blobtex {
 
 // The bytes of the embedded file NAME (e.g. "fig7.png"), or nothing.
 std::optional<std::string_view> EmbeddedFile(const std::string& name);
+// Their names, comma-separated (for messages).
+std::string EmbeddedFileNames();
 
 }  // namespace blobtex
