@@ -2,6 +2,7 @@
 #include <cstdio>
 #include <functional>
 #include <map>
+#include <set>
 #include <sstream>
 
 #include "blobtex/io/examples.h"
@@ -42,14 +43,19 @@ void PrintSummary(const Scene& scene) {
     };
     walk(*scene.model, 1);
     for (const Primitive* p : scene.primitives) ++prims[p->Kind()];
-    int textured = 0;
-    for (const Primitive* p : scene.primitives) textured += !p->GetAttributes().texture.empty();
+    // Textured: by their own texture or by their region's.
+    std::set<const Primitive*> textured;
+    for (const Primitive* p : scene.primitives)
+        if (!p->GetAttributes().texture.empty()) textured.insert(p);
+    for (const MappingRegion& r : scene.regions)
+        if (!r.texture.empty() && r.mode != MappingMode::None)
+            textured.insert(r.primitives.begin(), r.primitives.end());
 
     std::ostringstream box;
     box << scene.model->SupportBox();
     std::printf("scene: %s\n", scene.source.c_str());
-    std::printf("primitives: %zu (%s), %d textured\n", scene.primitives.size(),
-                Counts(prims).c_str(), textured);
+    std::printf("primitives: %zu (%s), %zu textured\n", scene.primitives.size(),
+                Counts(prims).c_str(), textured.size());
     std::printf("nodes: %d (%s), depth %d\n", nodeCount, Counts(nodes).c_str(), depth);
     std::printf("support bounds: %s\n", box.str().c_str());
     const SurfaceBounds surface = FindSurfaceBounds(CompiledField(*scene.model, scene.iso));

@@ -110,6 +110,30 @@ TEST(ExamplesCommand, ListsAndPrintsParsableYaml) {
     EXPECT_EQ(check.exitCode, 0) << check.err;
 }
 
+TEST(CheckCommand, SummarisesThePapersPracticalModels) {
+    const test::CommandResult cup = test::RunBlobtex("check fig8");
+    ASSERT_EQ(cup.exitCode, 0) << cup.err;
+    EXPECT_NE(cup.out.find("primitives: 3 (circle 1, line 2), 1 textured"), std::string::npos)
+        << cup.out;
+    EXPECT_NE(cup.out.find("difference 1"), std::string::npos) << cup.out;
+    EXPECT_NE(cup.out.find("taper 1"), std::string::npos) << cup.out;
+    const test::CommandResult shell = test::RunBlobtex("check fig9");
+    ASSERT_EQ(shell.exitCode, 0) << shell.err;
+    EXPECT_NE(shell.out.find("primitives: 151 (cone 46, line 45, point 60), 151 textured"),
+              std::string::npos)
+        << shell.out;
+    EXPECT_NE(shell.out.find("regions: 15\n  whorl.0 (blend): zonenschein-global, 3 primitive(s)"),
+              std::string::npos)
+        << shell.out;
+    // The printed example is the scene itself: it checks the same from a file.
+    const std::string dir = test::TempDir();
+    const std::string file =
+        test::WriteFile(dir, "fig9.yaml", test::RunBlobtex("examples fig9").out);
+    const test::CommandResult again = test::RunBlobtex("check '" + file + "'");
+    ASSERT_EQ(again.exitCode, 0) << again.err;
+    EXPECT_EQ(again.out.substr(again.out.find('\n')), shell.out.substr(shell.out.find('\n')));
+}
+
 TEST(ProbeCommand, ReportsFieldGradientAndEq3Weights) {
     const Scene scene = LoadExample("fig2");
     const test::CommandResult r =

@@ -112,6 +112,55 @@ model:
           circle: {name: handle, center: [0, 0, 0], normal: [0, 0, 1], circle_radius: 0.62, radius: 0.36, strength: 3, color: [0.94, 0.92, 0.86], specular: 0.6, roughness: 0.3}
 )";
 
+const char* const Fig9 =
+    R"(# Figure 9: Cabrit's Murex, both mapping methods in one model. The whorls are a controlled
+# blend of a repeated sequence (15 copies of one segment group along a logarithmic spiral,
+# each turned 120° about the axis and grown 1.2 times), chained so that each copy melts into
+# its neighbours but meets the whorl one turn later as a union. Each copy's three tube
+# segments are a mapping region textured through one auxiliary cylinder (Zonenschein et al.);
+# the spikes (cones), the bumps (points) and the canal are textured by the paper's field
+# method, eq. 7 across their blends with the whorls. Subtle procedural textures: growth bands
+# on the whorls, noise on the spikes and bumps. The model is printed by
+# scripts/make_fig9_scene.py (it computes the spiral's coordinates).
+camera: {auto: true, fov: 30}
+image: {width: 1024, height: 768, spp: 4}
+sky: {zenith: [0.62, 0.72, 0.86], horizon: [0.96, 0.94, 0.9], strength: 0}
+textures:
+  shell: {procedural: stripes, axis: v, count: 6, softness: 0.7, colors: [[0.93, 0.88, 0.8], [0.76, 0.6, 0.46]]}
+  horn: {procedural: noise, scale: 8, contrast: 1.6, colors: [[0.96, 0.93, 0.88], [0.5, 0.36, 0.27]]}
+lights:
+  - {type: point, position: [5, 8, 6], radius: 0.6, intensity: 0.85, color: [1, 0.96, 0.9]}
+  - {type: directional, direction: [0.6, -0.3, -0.5], angle: 10, intensity: 0.3, color: [0.85, 0.9, 1]}
+  - {type: ambient, color: [0.3, 0.3, 0.32], ground_color: [0.2, 0.18, 0.16]}
+model:
+  controlled:
+    neighbours: chain
+    children:
+      - repeat:
+          count: 15
+          step: {rotate: {axis: [0, 1, 0], degrees: 120}, scale: 1.20303}
+          child:
+            blend:
+              width: 0.5
+              children:
+                - blend:
+                    name: whorl
+                    mapping: zonenschein-global
+                    texture: shell
+                    children:
+                      - line: {name: tube0, from: [0.1, -0.21, 0], to: [0.08147, -0.2233, -0.06836], radius: 0.1134}
+                      - line: {name: tube1, from: [0.08147, -0.2233, -0.06836], to: [0.01964, -0.2375, -0.1114], radius: 0.1207}
+                      - line: {name: tube2, from: [0.01964, -0.2375, -0.1114], to: [-0.06015, -0.2526, -0.1042], radius: 0.1283}
+                - cone: {name: shoulder, from: [0.1233, -0.188, -0.01296], to: [0.2926, -0.125, -0.03075], radius_from: 0.04037, radius_to: 0.007065, texture: horn}
+                - cone: {name: spike, from: [0.1253, -0.2175, -0.01317], to: [0.2602, -0.228, -0.02735], radius_from: 0.03432, radius_to: 0.007065, texture: horn}
+                - cone: {name: keel, from: [0.1209, -0.2476, -0.01271], to: [0.1991, -0.2814, -0.02092], radius_from: 0.03028, radius_to: 0.007065, texture: horn}
+                - point: {name: knob15u, center: [0.0859, -0.2086, -0.1488], radius: 0.0329, texture: horn}
+                - point: {name: knob15d, center: [0.08636, -0.2492, -0.1496], radius: 0.0329, texture: horn}
+                - point: {name: knob23u, center: [-0.006299, -0.2191, -0.1804], radius: 0.03457, texture: horn}
+                - point: {name: knob23d, center: [-0.006332, -0.2618, -0.1813], radius: 0.03457, texture: horn}
+      - cone: {name: canal, from: [0.56, -3.36, 0], to: [0.96, -7.04, 0], radius_from: 0.992, radius_to: 0.256, texture: horn}
+)";
+
 const char* const Showcase =
     R"(# Every skeleton and node type in one scene: a test bed for `check`, `probe` and renders.
 camera: {eye: [0, 2, 14], target: [0, 0, 0], up: [0, 1, 0], fov: 45}
@@ -174,6 +223,10 @@ const std::vector<Example>& Examples() {
          "Figure 8: a coffee cup of CSG, warping and blending, a star texture on its line "
          "skeleton",
          Fig8},
+        {"fig9",
+         "Figure 9: a Murex seashell, auxiliary surfaces on the whorls and the field method "
+         "on the spikes in one model",
+         Fig9},
         {"showcase", "every skeleton and node type in one scene", Showcase},
     };
     return examples;
