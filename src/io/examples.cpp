@@ -86,21 +86,22 @@ const char* const Fig8 =
 # the handle's blend its (u, v) come from eq.-7 trajectories.
 camera: {auto: true, fov: 30}
 image: {width: 1024, height: 768, spp: 4}
-sky: {zenith: [0.88, 0.9, 0.95], horizon: [0.98, 0.97, 0.95], strength: 0.4}
+sky: {zenith: [0.88, 0.9, 0.95], horizon: [0.98, 0.97, 0.95], strength: 0}
 ground: {height: -0.72, texture: {name: wood, scale: [0.3, 0.3]}}
 textures:
   star: {file: "builtin:star.png"}
   wood: {procedural: stripes, axis: u, count: 2, softness: 1, colors: [[0.62, 0.44, 0.28], [0.52, 0.36, 0.22]]}
 lights:
-  - {type: point, position: [5, 8, 6], radius: 1.2, intensity: 0.9, color: [1, 0.95, 0.88]}
-  - {type: directional, direction: [0.7, -0.4, -0.3], angle: 20, intensity: 0.25, color: [0.8, 0.87, 1]}
+  - {type: point, position: [5, 8, 6], radius: 0.8, intensity: 0.9, color: [1, 0.95, 0.88]}
+  - {type: directional, direction: [0.7, -0.4, -0.3], angle: 10, intensity: 0.25, color: [0.8, 0.87, 1]}
+  - {type: ambient, color: [0.32, 0.32, 0.34], ground_color: [0.22, 0.18, 0.15]}
 model:
   blend:
-    - taper:
-        from: 0.4
-        to: 2.6
-        scale_from: 0.86
-        scale_to: 1.08
+    - taper:  # linear over the whole cup: its kinks (at from and to) are off the surface
+        from: -1
+        to: 3.6
+        scale_from: 0.82
+        scale_to: 1.1
         child:
           difference:
             - line: {name: body, from: [0, 0.7, 0], to: [0, 2.5, 0], radius: 2.0, strength: 3, texture: {name: star, mirror_u: true, scale: [1, 1.59], offset: [0.05, -0.222]}, specular: 0.6, roughness: 0.3}
