@@ -50,7 +50,7 @@ constexpr double MaxRadiusRatio = 1e6;
 // YAML nodes (the copies' nodes counted once per copy): a scene cannot build a model out of
 // proportion to anything a tracer can use.
 constexpr long long MaxRepeatCount = 10000;
-constexpr size_t MaxExpandedNodes = 20'000'000;
+constexpr size_t MaxExpandedNodes = 1'000'000;
 
 std::string ShortNumber(double x) {
     std::ostringstream s;

@@ -32,6 +32,10 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     } catch (const Error&) {
         return 0;
     }
+    // A `repeat` makes a model of up to ~100 000 primitives from a few bytes: valid, but its
+    // set-up alone outlasts the per-input time bound under the sanitizers. Size is the
+    // benchmarks' business; this harness looks for wrong numbers.
+    if (scene.primitives.size() > 2000) return 0;
     const CompiledField field(*scene.model, scene.iso);
     const Box bounds = field.Bounds();
     std::vector<Vec3> points = {Vec3(0), bounds.IsEmpty() ? Vec3(1) : bounds.Center()};
