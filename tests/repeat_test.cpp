@@ -100,6 +100,29 @@ TEST(Repeat, InAControlledChainEachCopyBlendsWithItsNeighboursOnly) {
               (std::vector<std::vector<size_t>>{{0, 1}, {0, 3}, {1, 2}, {2, 3}}));
 }
 
+TEST(Repeat, AControlledChainIsContinuousAlongTheSequence) {
+    // F = max over the chain's cliques of their sums: continuous, so along any line its steps
+    // shrink with the step (a jump where the active clique changes would not).
+    const Scene s = ParseScene(
+        "model:\n  controlled:\n    neighbours: chain\n    children:\n"
+        "      - repeat: {count: 6, step: {translate: [0.9, 0.1, 0], scale: 1.05}, child: {point: "
+        "{center: [0, 0, 0], radius: 2}}}\n",
+        "<chain>", ".");
+    const auto largestStep = [&](int n) {
+        double largest = 0, last = s.model->Value(Vec3(-1, 0.3, 0.2));
+        for (int i = 1; i <= n; ++i) {
+            const double v = s.model->Value(Vec3(-1 + 7.0 * i / n, 0.3, 0.2));
+            largest = std::max(largest, std::abs(v - last));
+            last = v;
+        }
+        return largest;
+    };
+    const double coarse = largestStep(1000), fine = largestStep(2000);
+    EXPECT_GT(coarse, 0);
+    EXPECT_LT(fine, 0.6 * coarse);  // halves with the step: no jump
+    EXPECT_LT(coarse, 0.01);
+}
+
 TEST(Repeat, NamesInsideNestedRepeatsCarryEveryIndex) {
     const Scene s = ParseScene(
         "model: {repeat: {count: 2, child: {repeat: {count: 3, step: {translate: [1, 0, 0]}, "
