@@ -193,16 +193,9 @@ TextureMapper::TextureMapper(const Node& root, const std::vector<const Primitive
 
 TextureMapper::~TextureMapper() = default;
 
-const AuxiliarySurface* TextureMapper::RegionSurface(const std::string& name) const {
-    for (const RegionState& r : regions_)
-        if (r.name == name && r.surface) return &*r.surface;
-    return nullptr;
-}
-
 TextureMapper::Entry TextureMapper::MakeEntry(const Primitive& p) const {
     Entry e;
-    const auto it = regionOf_.find(&p);
-    e.region = it == regionOf_.end() ? 0 : it->second;
+    e.region = RegionIndex(&p);
     const RegionState& region = regions_[e.region];
     e.mode = region.mode;
     if (contexts_ && NeedsContexts(e.mode)) e.context = contexts_->Of(p);
@@ -337,8 +330,7 @@ Vec3 TextureMapper::Color(const std::vector<PrimitiveWeight>& weights, const Vec
     taken.clear();
     const auto mappingOf = [&](size_t i) {
         const PrimitiveWeight& w = weights[i];
-        const auto it = regionOf_.find(w.primitive);
-        const uint32_t region = it == regionOf_.end() ? 0 : it->second;
+        const uint32_t region = RegionIndex(w.primitive);
         if (regions_[region].mode == MappingMode::ZonenscheinGlobal) {
             for (const Taken& t : taken)
                 if (t.region == region) return t.mapping;

@@ -105,8 +105,6 @@ class TextureMapper {
     const std::string& RegionOf(const Primitive* p) const { return Region(p).name; }
     // The global auxiliary surface (when the model's mode is ZonenscheinGlobal).
     const std::optional<AuxiliarySurface>& GlobalSurface() const { return regions_[0].surface; }
-    // A region's auxiliary surface (in its node's space), by name; null if it has none.
-    const AuxiliarySurface* RegionSurface(const std::string& name) const;
     // Eq. 3 over the primitives' colours, textured ones looked up at their (u, v).
     Vec3 Color(const std::vector<PrimitiveWeight>& weights, const Vec3& pWorld,
                MappingCounters* counters = nullptr) const;
@@ -151,10 +149,13 @@ class TextureMapper {
         // warps, where the closed form is used and counted as a fallback).
         std::optional<AuxiliarySurface> auxiliary;
     };
-    const RegionState& Region(const Primitive* p) const {
+    // The index in regions_ of the primitive's region (0 outside them: no look-up without).
+    uint32_t RegionIndex(const Primitive* p) const {
+        if (regionOf_.empty()) return 0;
         const auto it = regionOf_.find(p);
-        return regions_[it == regionOf_.end() ? 0 : it->second];
+        return it == regionOf_.end() ? 0 : it->second;
     }
+    const RegionState& Region(const Primitive* p) const { return regions_[RegionIndex(p)]; }
     // Zonenschein's flow from pWorld out to a region's auxiliary surface (g, in the space
     // where `field` is), the point carried down `path` first.
     PrimitiveMapping MapOnAuxiliary(const CompiledField& field, const AuxiliarySurface& g,
