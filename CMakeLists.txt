@@ -22,6 +22,10 @@ find_package(TBB REQUIRED)
 find_package(OpenEXR REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+# Debian's OpenVDB ships its find module (and those of its dependencies) in its own folder.
+list(APPEND CMAKE_MODULE_PATH /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/cmake/OpenVDB)
+find_package(OpenVDB REQUIRED)
+find_package(TinyGLTF REQUIRED)
 
 # Warning flags shared by every target of ours.
 add_library(blobtex_warnings INTERFACE)
@@ -51,7 +55,7 @@ endif()
 
 # One library per module, each linked only to the module below it, so that a call upwards
 # does not link (scripts/check-layers.sh also rejects the include):
-#   core ← math ← field ← skeleton ← blobtree ← attrib ← scene ← render | plot | bench ← io ← cli
+#   core ← math ← field ← skeleton ← blobtree ← attrib ← scene ← render | plot | bench | mesh ← io ← cli
 # blobtex_<module>(NAME BELOW [PRIVATE deps...]) builds src/NAME/*.cpp without the tests.
 function(blobtex_module name below)
   file(GLOB sources CONFIGURE_DEPENDS src/${name}/*.cpp)
@@ -71,13 +75,14 @@ blobtex_module(scene blobtex_attrib)
 blobtex_module(render blobtex_scene TBB::tbb)
 blobtex_module(plot blobtex_scene)
 blobtex_module(bench blobtex_scene)
+blobtex_module(mesh blobtex_scene TBB::tbb OpenVDB::openvdb)
 # The example textures, built into io for the built-in scenes.
 include(cmake/EmbedFiles.cmake)
 file(GLOB BLOBTEX_EMBEDDED CONFIGURE_DEPENDS examples/textures/*.png)
 blobtex_embed_files(${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_files.cpp ${BLOBTEX_EMBEDDED})
 set(BLOBTEX_MODULE_EXTRA_SOURCES ${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_files.cpp)
-blobtex_module(io "blobtex_render;blobtex_plot;blobtex_bench" yaml-cpp PkgConfig::STB
-               OpenEXR::OpenEXR)
+blobtex_module(io "blobtex_render;blobtex_plot;blobtex_bench;blobtex_mesh" yaml-cpp PkgConfig::STB
+               OpenEXR::OpenEXR TinyGLTF::TinyGLTF)
 unset(BLOBTEX_MODULE_EXTRA_SOURCES)
 # The whole library.
 add_library(blobtex INTERFACE)

@@ -21,5 +21,6 @@ void RegisterPlot(CLI::App& app);
 // Re-executes the process once with glibc's huge-page tunable set (cli/huge_pages.cpp).
 void ReexecWithHugePages(char** argv);
 void RegisterFigure(CLI::App& app);
+void RegisterMesh(CLI::App& app);
 
 }  // namespace blobtex::cli

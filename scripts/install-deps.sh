@@ -10,4 +10,14 @@ $SUDO apt-get install -y --no-install-recommends \
   g++ cmake ninja-build pkg-config clang-format \
   libyaml-cpp-dev libcli11-dev libglm-dev libstb-dev nlohmann-json3-dev \
   libtbb-dev libopenexr-dev libgtest-dev libgmock-dev \
+  libopenvdb-dev libboost-iostreams-dev libtinygltf-dev \
   clang libclang-rt-14-dev
+# The Khronos glTF-Validator, which the mesh tests run on every exported glTF through Node.js;
+# from the npm registry into the ignored .tools/ folder.
+if ! command -v node > /dev/null || ! command -v npm > /dev/null; then
+  $SUDO apt-get install -y --no-install-recommends nodejs npm
+fi
+cd "$(dirname "$0")/.."
+if [ ! -f .tools/node_modules/gltf-validator/package.json ]; then
+  npm install --prefix .tools --no-audit --no-fund --no-save gltf-validator@2.0.0-dev.3.10
+fi

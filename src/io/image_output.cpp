@@ -11,6 +11,7 @@
 
 #include "blobtex/core/error.h"
 #include "blobtex/io/atomic_file.h"
+#include "blobtex/io/file_extension.h"
 #include "blobtex/io/image.h"
 
 namespace blobtex {
@@ -21,13 +22,6 @@ unsigned char EncodeSrgb8(float linear) {
 }
 
 namespace {
-
-std::string Extension(const std::string& path) {
-    std::string ext = std::filesystem::path(path).extension().string();
-    std::transform(ext.begin(), ext.end(), ext.begin(),
-                   [](unsigned char c) { return std::tolower(c); });
-    return ext;
-}
 
 void WritePng(const std::string& path, int width, int height, const std::vector<float>& rgb) {
     std::vector<unsigned char> bytes(rgb.size());
@@ -48,7 +42,7 @@ void WriteExr(const std::string& path, int width, int height, const std::vector<
 }  // namespace
 
 void WriteImage(const std::string& path, int width, int height, const std::vector<float>& rgb) {
-    const std::string ext = Extension(path);
+    const std::string ext = LowercaseExtension(path);
     if (ext != ".png" && ext != ".exr")
         throw Error(FileLoc{path}, "unsupported image type '" + ext + "': expected .png or .exr");
     WriteAtomically(path, [&](const std::string& tmp) {

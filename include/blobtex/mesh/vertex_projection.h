@@ -1,0 +1,25 @@
+// Moving a mesh vertex from its lattice estimate onto the exact iso-surface F = T, and giving
+// it the analytic normal. Newton's method along the gradient, each step capped at one cell;
+// where it does not converge within a cell and a half of the start (a crease of a CSG
+// model, a vanishing gradient), bisection along the start's gradient line over ±1.5 cells,
+// whose ends the lattice guarantees to bracket the surface in all but degenerate cases.
+#pragma once
+
+#include "blobtex/blobtree/compiled_field.h"
+
+namespace blobtex {
+
+struct VertexProjection {
+    Vec3 point{0};
+    Vec3 normal{0};  // unit, outward (-∇F), or 0 where ∇F vanishes
+    // |F − T| / |∇F| at `point`: its distance from the surface to first order.
+    double residual = 0;
+    bool converged = false;  // residual ≤ tolerance
+    bool bisected = false;   // Newton failed and bisection was used
+};
+
+// `tolerance` is the residual to reach (a small fraction of `cell`).
+VertexProjection ProjectVertex(const CompiledField& field, const Vec3& start, double cell,
+                               double tolerance);
+
+}  // namespace blobtex

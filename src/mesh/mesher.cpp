@@ -1,0 +1,198 @@
+#include "blobtex/mesh/mesher.h"
+
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/global_control.h>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <memory>
+
+#include "blobtex/core/error.h"
+#include "blobtex/core/memory_guard.h"
+#include "blobtex/mesh/narrow_band.h"
+#include "blobtex/mesh/texture_atlas.h"
+#include "blobtex/mesh/vertex_projection.h"
+
+namespace blobtex {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double SecondsSince(Clock::time_point start) {
+    return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+// The lattice of the coarse pass that measures the surface's extent.
+constexpr int CoarseCellsAcross = 64;
+
+std::string Number(double x) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.6g", x);
+    return text;
+}
+
+// The job's phases and their shares of the progress bar.
+struct Phase {
+    double from, to;
+};
+constexpr Phase BandPhase{0.0, 0.4}, ColorPhase{0.4, 0.55}, BakePhase{0.55, 1.0};
+
+std::function<void(double)> Within(const std::function<void(double)>& progress, Phase phase) {
+    if (!progress) return {};
+    return [progress, phase](double f) { progress(phase.from + f * (phase.to - phase.from)); };
+}
+
+// The vertex normal where ∇F vanishes (or is not finite): the area-weighted mean of the normals
+// of the triangles around it.
+void FillMissingNormals(SurfaceMesh& mesh) {
+    std::vector<Vec3> sums(mesh.positions.size(), Vec3(0));
+    bool any = false;
+    for (const Vec3& n : mesh.normals) any = any || n == Vec3(0);
+    if (!any) return;
+    for (const auto& t : mesh.triangles) {
+        const Vec3 n = glm::cross(mesh.positions[t[1]] - mesh.positions[t[0]],
+                                  mesh.positions[t[2]] - mesh.positions[t[0]]);
+        for (uint32_t v : t) sums[v] += n;
+    }
+    for (size_t v = 0; v < mesh.normals.size(); ++v) {
+        if (mesh.normals[v] != Vec3(0)) continue;
+        const double l = glm::length(sums[v]);
+        mesh.normals[v] = l > 0 && std::isfinite(l) ? sums[v] / l : Vec3(0, 0, 1);
+    }
+}
+
+}  // namespace
+
+double MeshCell(const CompiledField& field, const MeshSettings& settings) {
+    if (settings.cell > 0) return settings.cell;
+    const Box& supports = field.Bounds();
+    if (supports.IsEmpty()) throw Error("the model has no primitives, so no surface to mesh");
+    const Vec3 e = supports.Extent();
+    const double supportSize = std::max({e.x, e.y, e.z});
+    if (!(supportSize > 0) || !std::isfinite(supportSize))
+        throw Error("the model's supports have no extent to mesh");
+    const NarrowBandPolygons coarse = PolygonizeNarrowBand(field, supportSize / CoarseCellsAcross);
+    Box surface;
+    for (const Vec3& p : coarse.points) surface.Extend(p);
+    // A surface thinner than the coarse cell is not seen: then the supports' extent is used.
+    double size = supportSize;
+    if (!surface.IsEmpty()) {
+        const Vec3 s = surface.Extent();
+        size = std::max({s.x, s.y, s.z, supportSize / CoarseCellsAcross});
+    }
+    return size / settings.resolution;
+}
+
+MeshResult BuildMesh(const Scene& scene, const MeshSettings& settings) {
+    const auto start = Clock::now();
+    std::unique_ptr<tbb::global_control> limit;
+    if (settings.threads > 0)
+        limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
+                                                      static_cast<size_t>(settings.threads));
+    MeshResult result;
+    MeshStats& stats = result.stats;
+    SurfaceMesh& mesh = result.mesh;
+    const CompiledField field(*scene.model, scene.iso);
+    const double cell = MeshCell(field, settings);
+    stats.cell = cell;
+
+    // 1. The narrow band and its polygons.
+    NarrowBandStats band;
+    NarrowBandPolygons polygons =
+        PolygonizeNarrowBand(field, cell, &band, Within(settings.progress, BandPhase));
+    stats.blocksStraddling = band.blocksStraddling;
+    stats.voxelsActive = band.voxelsActive;
+    stats.pointsEvaluated = band.pointsEvaluated;
+    stats.secondsBand = band.secondsClassify + band.secondsEvaluate;
+    stats.secondsPolygonize = band.secondsPolygonize;
+    if (polygons.points.empty())
+        throw Error("the model has no surface (F ≥ " + Number(scene.iso) +
+                    " nowhere) on a lattice of cell " + Number(cell));
+
+    // 2. Every vertex onto the exact surface, with its analytic normal.
+    auto phaseStart = Clock::now();
+    const size_t n = polygons.points.size();
+    mesh.positions.resize(n);
+    mesh.normals.resize(n);
+    std::vector<VertexProjection> projections(n);
+    tbb::parallel_for(size_t{0}, n, [&](size_t v) {
+        projections[v] = ProjectVertex(field, polygons.points[v], cell, VertexTolerance * cell);
+    });
+    for (size_t v = 0; v < n; ++v) {
+        const VertexProjection& p = projections[v];
+        mesh.positions[v] = p.point;
+        mesh.normals[v] = p.normal;
+        stats.verticesBisected += p.bisected;
+        stats.verticesUnconverged += !p.converged;
+        if (p.converged && std::isfinite(p.residual))
+            stats.maxResidualCells = std::max(stats.maxResidualCells, p.residual / cell);
+    }
+    projections = {};
+    polygons.points = {};
+
+    // 3. Faces and their triangles (quads split along their shorter diagonal).
+    std::vector<AtlasFace> faces;
+    faces.reserve(polygons.quads.size() + polygons.triangles.size());
+    for (const auto& q : polygons.quads) {
+        const auto& P = mesh.positions;
+        faces.push_back(
+            {q, true, glm::distance(P[q[0]], P[q[2]]) <= glm::distance(P[q[1]], P[q[3]])});
+    }
+    for (const auto& t : polygons.triangles) faces.push_back({{t[0], t[1], t[2], 0}, false, true});
+    polygons = {};
+    mesh.triangles.reserve(2 * faces.size());
+    for (const AtlasFace& f : faces) AppendFaceTriangles(f, mesh.triangles);
+    FillMissingNormals(mesh);
+    stats.vertices = mesh.positions.size();
+    stats.triangles = mesh.triangles.size();
+    stats.secondsProjection = SecondsSince(phaseStart);
+
+    // 4. Colours: the renderer's eq.-3 blend through each primitive's mapping.
+    phaseStart = Clock::now();
+    const TextureMapper mapper(*scene.model, scene.primitives, scene.textures, scene.iso,
+                               settings.mapping, settings.trajectory,
+                               AuxiliaryMappingOf(scene, settings.auxiliaryWeight), &field);
+    tbb::enumerable_thread_specific<MappingCounters> counters;
+    tbb::enumerable_thread_specific<std::vector<PrimitiveWeight>> weightBuffers;
+    const auto colourAt = [&](const Vec3& p) {
+        std::vector<PrimitiveWeight>& weights = weightBuffers.local();
+        field.SampleWithShares(p, weights);
+        return mapper.Color(weights, p, &counters.local());
+    };
+    mesh.colors.resize(n);
+    tbb::parallel_for(size_t{0}, n,
+                      [&](size_t v) { mesh.colors[v] = colourAt(mesh.positions[v]); });
+    if (settings.progress) settings.progress(ColorPhase.to);
+    stats.secondsColoring = SecondsSince(phaseStart);
+
+    // 5. The atlas.
+    phaseStart = Clock::now();
+    if (settings.textureSize > 0) {
+        if (const auto layout = LayOutAtlas(faces.size(), settings.textureSize, &stats.atlasNote)) {
+            CheckMemoryFor(static_cast<uint64_t>(layout->size) * layout->size * 3 * sizeof(float),
+                           "a " + std::to_string(layout->size) + "² texture atlas");
+            const auto project = [&](const Vec3& p) {
+                return ProjectVertex(field, p, cell, 1e-4 * cell).point;
+            };
+            BakeAtlas(*layout, faces, project, colourAt, mesh,
+                      Within(settings.progress, BakePhase));
+            stats.atlasSize = layout->size;
+            stats.atlasTile = layout->tile;
+        }
+    }
+    stats.secondsBaking = SecondsSince(phaseStart);
+    for (const MappingCounters& c : counters) {
+        stats.mapping.closedForm += c.closedForm;
+        stats.mapping.trajectories += c.trajectories;
+        stats.mapping.fallbacks += c.fallbacks;
+        stats.mapping.trajectorySteps += c.trajectorySteps;
+        stats.mapping.trajectoryEvaluations += c.trajectoryEvaluations;
+        stats.mapping.seconds += c.seconds;
+    }
+    stats.secondsTotal = SecondsSince(start);
+    return result;
+}
+
+}  // namespace blobtex
