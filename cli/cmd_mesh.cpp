@@ -76,11 +76,11 @@ void Run(const MeshOptions& opt) {
         bar = std::make_unique<ProgressBar>();
         settings.progress = [&bar](double f) { bar->Update(f); };
     }
-    const MeshResult result = BuildMesh(scene, settings);
+    MeshResult result = BuildMesh(scene, settings);
     bar.reset();
     if (!opt.quiet && !result.stats.atlasNote.empty())
         std::fprintf(stderr, "blobtex: no atlas: %s\n", result.stats.atlasNote.c_str());
-    WriteMesh(opt.output, result.mesh);
+    WriteMesh(opt.output, std::move(result.mesh));
     if (!opt.stats.empty()) {
         nlohmann::ordered_json j = StatsJson(result.stats);
         rusage usage{};

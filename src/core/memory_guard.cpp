@@ -1,5 +1,8 @@
 #include "blobtex/core/memory_guard.h"
 
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
 #include <sys/resource.h>
 #include <unistd.h>
 
@@ -67,6 +70,12 @@ std::optional<std::string> MemoryShortfall(uint64_t bytes) {
 void CheckMemoryFor(uint64_t bytes, const std::string& what) {
     if (const std::optional<std::string> shortfall = MemoryShortfall(bytes))
         throw Error(what + " " + *shortfall);
+}
+
+void ReleaseFreedMemory() {
+#if defined(__GLIBC__)
+    malloc_trim(0);
+#endif
 }
 
 }  // namespace blobtex

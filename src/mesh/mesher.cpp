@@ -1,5 +1,6 @@
 #include "blobtex/mesh/mesher.h"
 
+#include <tbb/combinable.h>
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
@@ -8,6 +9,7 @@
 #include <chrono>
 #include <cmath>
 #include <memory>
+#include <optional>
 
 #include "blobtex/core/error.h"
 #include "blobtex/core/memory_guard.h"
@@ -47,19 +49,19 @@ std::function<void(double)> Within(const std::function<void(double)>& progress, 
 // The vertex normal where ∇F vanishes (or is not finite): the area-weighted mean of the normals
 // of the triangles around it.
 void FillMissingNormals(SurfaceMesh& mesh) {
-    std::vector<Vec3> sums(mesh.positions.size(), Vec3(0));
     bool any = false;
-    for (const Vec3& n : mesh.normals) any = any || n == Vec3(0);
+    for (const glm::vec3& n : mesh.normals) any = any || n == glm::vec3(0);
     if (!any) return;
+    std::vector<Vec3> sums(mesh.positions.size(), Vec3(0));
     for (const auto& t : mesh.triangles) {
         const Vec3 n = glm::cross(mesh.positions[t[1]] - mesh.positions[t[0]],
                                   mesh.positions[t[2]] - mesh.positions[t[0]]);
         for (uint32_t v : t) sums[v] += n;
     }
     for (size_t v = 0; v < mesh.normals.size(); ++v) {
-        if (mesh.normals[v] != Vec3(0)) continue;
+        if (mesh.normals[v] != glm::vec3(0)) continue;
         const double l = glm::length(sums[v]);
-        mesh.normals[v] = l > 0 && std::isfinite(l) ? sums[v] / l : Vec3(0, 0, 1);
+        mesh.normals[v] = glm::vec3(l > 0 && std::isfinite(l) ? sums[v] / l : Vec3(0, 0, 1));
     }
 }
 
@@ -111,39 +113,54 @@ MeshResult BuildMesh(const Scene& scene, const MeshSettings& settings) {
         throw Error("the model has no surface (F ≥ " + Number(scene.iso) +
                     " nowhere) on a lattice of cell " + Number(cell));
 
-    // 2. Every vertex onto the exact surface, with its analytic normal.
-    auto phaseStart = Clock::now();
-    const size_t n = polygons.points.size();
-    mesh.positions.resize(n);
-    mesh.normals.resize(n);
-    std::vector<VertexProjection> projections(n);
-    tbb::parallel_for(size_t{0}, n, [&](size_t v) {
-        projections[v] = ProjectVertex(field, polygons.points[v], cell, VertexTolerance * cell);
-    });
-    for (size_t v = 0; v < n; ++v) {
-        const VertexProjection& p = projections[v];
-        mesh.positions[v] = p.point;
-        mesh.normals[v] = p.normal;
-        stats.verticesBisected += p.bisected;
-        stats.verticesUnconverged += !p.converged;
-        if (p.converged && std::isfinite(p.residual))
-            stats.maxResidualCells = std::max(stats.maxResidualCells, p.residual / cell);
-    }
-    projections = {};
-    polygons.points = {};
+    // The grid's many small leaves are freed now; hand their pages back before the mesh grows.
+    ReleaseFreedMemory();
 
-    // 3. Faces and their triangles (quads split along their shorter diagonal).
+    // 2. Every vertex onto the exact surface, with its analytic normal (in place: the band's
+    // points become the positions).
+    auto phaseStart = Clock::now();
+    mesh.positions = std::move(polygons.points);
+    const size_t n = mesh.positions.size();
+    mesh.normals.resize(n);
+    enum : uint8_t { Bisected = 1, Unconverged = 2 };
+    std::vector<uint8_t> outcome(n);
+    tbb::combinable<double> worstResidual([] { return 0.0; });
+    tbb::parallel_for(size_t{0}, n, [&](size_t v) {
+        const VertexProjection p =
+            ProjectVertex(field, mesh.positions[v], cell, VertexTolerance * cell);
+        mesh.positions[v] = p.point;
+        mesh.normals[v] = glm::vec3(p.normal);
+        outcome[v] = (p.bisected ? Bisected : 0) | (p.converged ? 0 : Unconverged);
+        if (p.converged && std::isfinite(p.residual))
+            worstResidual.local() = std::max(worstResidual.local(), p.residual / cell);
+    });
+    for (const uint8_t o : outcome) {
+        stats.verticesBisected += (o & Bisected) != 0;
+        stats.verticesUnconverged += (o & Unconverged) != 0;
+    }
+    outcome = {};
+    stats.maxResidualCells =
+        worstResidual.combine([](double a, double b) { return std::max(a, b); });
+
+    // 3. Faces and their triangles (quads split along their shorter diagonal). The faces are
+    // kept only for the atlas, whose size bounds their number.
+    const size_t faceCount = polygons.quads.size() + polygons.triangles.size();
+    std::optional<AtlasLayout> layout;
+    if (settings.textureSize > 0)
+        layout = LayOutAtlas(faceCount, settings.textureSize, &stats.atlasNote);
     std::vector<AtlasFace> faces;
-    faces.reserve(polygons.quads.size() + polygons.triangles.size());
+    if (layout) faces.reserve(faceCount);
+    mesh.triangles.reserve(2 * polygons.quads.size() + polygons.triangles.size());
+    const auto addFace = [&](const AtlasFace& f) {
+        AppendFaceTriangles(f, mesh.triangles);
+        if (layout) faces.push_back(f);
+    };
     for (const auto& q : polygons.quads) {
         const auto& P = mesh.positions;
-        faces.push_back(
-            {q, true, glm::distance(P[q[0]], P[q[2]]) <= glm::distance(P[q[1]], P[q[3]])});
+        addFace({q, true, glm::distance(P[q[0]], P[q[2]]) <= glm::distance(P[q[1]], P[q[3]])});
     }
-    for (const auto& t : polygons.triangles) faces.push_back({{t[0], t[1], t[2], 0}, false, true});
+    for (const auto& t : polygons.triangles) addFace({{t[0], t[1], t[2], 0}, false, true});
     polygons = {};
-    mesh.triangles.reserve(2 * faces.size());
-    for (const AtlasFace& f : faces) AppendFaceTriangles(f, mesh.triangles);
     FillMissingNormals(mesh);
     stats.vertices = mesh.positions.size();
     stats.triangles = mesh.triangles.size();
@@ -159,7 +176,8 @@ MeshResult BuildMesh(const Scene& scene, const MeshSettings& settings) {
     const auto colourAt = [&](const Vec3& p) {
         std::vector<PrimitiveWeight>& weights = weightBuffers.local();
         field.SampleWithShares(p, weights);
-        return mapper.Color(weights, p, &counters.local());
+        const Vec3 c = mapper.Color(weights, p, &counters.local());
+        return std::isfinite(c.x + c.y + c.z) ? c : Vec3(0);  // no NaN reaches a vertex
     };
     mesh.colors.resize(n);
     tbb::parallel_for(size_t{0}, n,
@@ -169,18 +187,15 @@ MeshResult BuildMesh(const Scene& scene, const MeshSettings& settings) {
 
     // 5. The atlas.
     phaseStart = Clock::now();
-    if (settings.textureSize > 0) {
-        if (const auto layout = LayOutAtlas(faces.size(), settings.textureSize, &stats.atlasNote)) {
-            CheckMemoryFor(static_cast<uint64_t>(layout->size) * layout->size * 3 * sizeof(float),
-                           "a " + std::to_string(layout->size) + "² texture atlas");
-            const auto project = [&](const Vec3& p) {
-                return ProjectVertex(field, p, cell, 1e-4 * cell).point;
-            };
-            BakeAtlas(*layout, faces, project, colourAt, mesh,
-                      Within(settings.progress, BakePhase));
-            stats.atlasSize = layout->size;
-            stats.atlasTile = layout->tile;
-        }
+    if (layout) {
+        CheckMemoryFor(static_cast<uint64_t>(layout->size) * layout->size * 3 * sizeof(float),
+                       "a " + std::to_string(layout->size) + "² texture atlas");
+        const auto project = [&](const Vec3& p) {
+            return ProjectVertex(field, p, cell, 1e-4 * cell).point;
+        };
+        BakeAtlas(*layout, faces, project, colourAt, mesh, Within(settings.progress, BakePhase));
+        stats.atlasSize = layout->size;
+        stats.atlasTile = layout->tile;
     }
     stats.secondsBaking = SecondsSince(phaseStart);
     for (const MappingCounters& c : counters) {

@@ -110,7 +110,7 @@ TEST(Mesher, LonePointIsAClosedSphereOnTheKernelsRadius) {
         const Vec3 d = mesh.positions[v] - centre;
         ASSERT_NEAR(glm::length(d), radius, 1e-6 * cell) << v;
         // The analytic normal is the sphere's: outward and radial.
-        ASSERT_NEAR(glm::dot(mesh.normals[v], glm::normalize(d)), 1.0, 1e-9) << v;
+        ASSERT_NEAR(glm::dot(Vec3(mesh.normals[v]), glm::normalize(d)), 1.0, 1e-6) << v;  // float
     }
     EXPECT_EQ(r.stats.verticesUnconverged, 0u);
     EXPECT_LE(r.stats.maxResidualCells, 1e-6);
@@ -118,7 +118,7 @@ TEST(Mesher, LonePointIsAClosedSphereOnTheKernelsRadius) {
     for (const auto& tri : mesh.triangles) {
         const Vec3 n = glm::cross(mesh.positions[tri[1]] - mesh.positions[tri[0]],
                                   mesh.positions[tri[2]] - mesh.positions[tri[0]]);
-        const Vec3 vn = mesh.normals[tri[0]] + mesh.normals[tri[1]] + mesh.normals[tri[2]];
+        const Vec3 vn(mesh.normals[tri[0]] + mesh.normals[tri[1]] + mesh.normals[tri[2]]);
         ASSERT_GT(glm::dot(glm::normalize(n), glm::normalize(vn)), 0.9);
     }
 }

@@ -12,15 +12,18 @@ double Residual(const FieldSample& s, double iso) {
     return g > 0 ? std::abs(s.value - iso) / g : std::numeric_limits<double>::infinity();
 }
 
-VertexProjection Finish(const CompiledField& field, const Vec3& p, double tolerance) {
-    const FieldSample s = field.Sample(p);
+VertexProjection Finish(const FieldSample& s, const Vec3& p, double iso, double tolerance) {
     VertexProjection out;
     out.point = p;
-    out.residual = Residual(s, field.Iso());
+    out.residual = Residual(s, iso);
     out.converged = out.residual <= tolerance;
     const double g = glm::length(s.gradient);
     if (g > 0 && std::isfinite(g)) out.normal = -s.gradient / g;
     return out;
+}
+
+VertexProjection Finish(const CompiledField& field, const Vec3& p, double tolerance) {
+    return Finish(field.Sample(p), p, field.Iso(), tolerance);
 }
 
 }  // namespace
@@ -35,7 +38,7 @@ VertexProjection ProjectVertex(const CompiledField& field, const Vec3& start, do
         const double g2 = glm::dot(s.gradient, s.gradient);
         if (!(g2 > 0) || !std::isfinite(g2)) break;
         if (std::abs(s.value - iso) <= tolerance * std::sqrt(g2)) {
-            if (glm::length(p - start) <= reach) return Finish(field, p, tolerance);
+            if (glm::length(p - start) <= reach) return Finish(s, p, iso, tolerance);
             break;
         }
         Vec3 step = -(s.value - iso) / g2 * s.gradient;  // Newton along the gradient

@@ -21,6 +21,12 @@ std::optional<std::string> MemoryShortfall(uint64_t bytes);
 // Throws Error "WHAT needs about ..." (MemoryShortfall) when `bytes` do not fit.
 void CheckMemoryFor(uint64_t bytes, const std::string& what);
 
+// Hands the heap's free pages back to the kernel. glibc's malloc keeps what a program frees
+// for its next allocations; between the phases of a large job (a mesh of 50 million
+// triangles: its lattice, then its arrays, then its file) that kept memory adds up to the
+// peak (measured: 1.3 GB of 4.1 GB). Does nothing where the C library has no such call.
+void ReleaseFreedMemory();
+
 // "3.8 GB", "640 MB": sizes as people read them.
 std::string ReadableBytes(uint64_t bytes);
 

@@ -28,7 +28,9 @@ void CheckMeshPath(const std::string& path);
 // The files WriteMesh writes beside `path` for this mesh (the atlas PNG, the .mtl).
 std::vector<std::string> MeshCompanionFiles(const std::string& path, const SurfaceMesh& mesh);
 
-// Throws Error for an unsupported extension and std::runtime_error when writing fails.
-void WriteMesh(const std::string& path, const SurfaceMesh& mesh);
+// Throws Error for an unsupported extension or a mesh too large for the format, and
+// std::runtime_error when writing fails. Takes the mesh (std::move it in): the glTF writer
+// releases its arrays as it packs them.
+void WriteMesh(const std::string& path, SurfaceMesh mesh);
 
 }  // namespace blobtex

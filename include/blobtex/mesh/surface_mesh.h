@@ -22,8 +22,10 @@ struct TextureAtlas {
 
 struct SurfaceMesh {
     std::vector<Vec3> positions;
-    std::vector<Vec3> normals;  // unit, outward (along -∇F)
-    std::vector<Vec3> colors;   // linear RGB: the renderer's eq.-3 blend at each vertex
+    // Single precision, as every mesh format stores them (positions stay double until written,
+    // so that the vertices' accuracy can be checked against the field).
+    std::vector<glm::vec3> normals;  // unit, outward (along -∇F)
+    std::vector<glm::vec3> colors;   // linear RGB: the renderer's eq.-3 blend at each vertex
     // Counter-clockwise seen from outside (the normal's side).
     std::vector<std::array<uint32_t, 3>> triangles;
     TextureAtlas atlas;
