@@ -112,7 +112,7 @@ if(BLOBTEX_BUILD_TESTS)
   add_executable(blobtex_tests ${BLOBTEX_TEST_SOURCES})
   target_include_directories(blobtex_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tests)
   target_link_libraries(blobtex_tests PRIVATE blobtex GTest::gtest_main nlohmann_json::nlohmann_json
-                                              PkgConfig::STB OpenEXR::OpenEXR)
+                                              PkgConfig::STB OpenEXR::OpenEXR TinyGLTF::TinyGLTF)
   target_compile_definitions(blobtex_tests PRIVATE
     BLOBTEX_CLI_PATH="$<TARGET_FILE:blobtex_cli>"
     BLOBTEX_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")

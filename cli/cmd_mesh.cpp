@@ -25,7 +25,7 @@ struct MeshOptions {
     std::string scene, output = "blobtex.glb", stats;
     double cell = 0;
     int resolution = 256;
-    int textureSize = 2048;
+    int textureSize = 1024;
     int threads = 0;
     MappingFlags mapping;
     bool quiet = false;

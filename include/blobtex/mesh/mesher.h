@@ -18,7 +18,7 @@ namespace blobtex {
 struct MeshSettings {
     double cell = 0;         // lattice spacing in scene units; 0: from `resolution`
     int resolution = 256;    // cells across the surface's largest extent
-    int textureSize = 2048;  // the atlas's side in texels; 0: no atlas
+    int textureSize = 1024;  // the atlas's side in texels; 0: no atlas
     int threads = 0;         // 0: all cores
     MappingMode mapping = MappingMode::Field;
     TrajectorySettings trajectory;
