@@ -194,6 +194,7 @@ void RegisterBench(CLI::App& app) {
     RegisterTable1(*bench);
     RegisterBenchScale(*bench);
     RegisterBenchNodes(*bench);
+    RegisterBenchMesh(*bench);
     // One summary line when the benchmark is done; -q may follow the benchmark's name.
     auto quiet = std::make_shared<bool>(false);
     bench->add_flag("-q,--quiet", *quiet, "No summary line");

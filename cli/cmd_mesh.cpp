@@ -25,7 +25,7 @@ struct MeshOptions {
     std::string scene, output = "blobtex.glb", stats;
     double cell = 0;
     int resolution = 256;
-    int textureSize = 1024;
+    int textureSize = AutoTextureSize;
     int threads = 0;
     MappingFlags mapping;
     bool quiet = false;
@@ -118,9 +118,9 @@ void RegisterMesh(CLI::App& app) {
         ->capture_default_str()
         ->excludes(cell);
     cmd->add_option("--texture-size", opt->textureSize,
-                    "Side of the baked colour atlas in texels; 0: none (vertex colours only)")
-        ->check(CLI::Range(0, 16384))
-        ->capture_default_str();
+                    "Side of the baked colour atlas in texels; 0: none (vertex colours only); "
+                    "default: 1024, or up to 4096 when the faces need tiles of 4×4 texels")
+        ->check(CLI::Range(0, 16384));
     cmd->add_option("--threads", opt->threads, "Worker threads (0: all cores)")
         ->check(CLI::Range(0, 1024));
     AddMappingOptions(cmd, opt->mapping);

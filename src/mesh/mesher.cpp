@@ -146,8 +146,15 @@ MeshResult BuildMesh(const Scene& scene, const MeshSettings& settings) {
     // kept only for the atlas, whose size bounds their number.
     const size_t faceCount = polygons.quads.size() + polygons.triangles.size();
     std::optional<AtlasLayout> layout;
-    if (settings.textureSize > 0)
+    if (settings.textureSize == AutoTextureSize) {
+        const auto perRow =
+            static_cast<int64_t>(std::ceil(std::sqrt(static_cast<double>(faceCount))));
+        const int64_t needed =
+            std::clamp<int64_t>(perRow * MinTileTexels, AutoTextureSmallest, AutoTextureLargest);
+        layout = LayOutAtlas(faceCount, static_cast<int>(needed), &stats.atlasNote);
+    } else if (settings.textureSize > 0) {
         layout = LayOutAtlas(faceCount, settings.textureSize, &stats.atlasNote);
+    }
     std::vector<AtlasFace> faces;
     if (layout) faces.reserve(faceCount);
     mesh.triangles.reserve(2 * polygons.quads.size() + polygons.triangles.size());

@@ -60,7 +60,8 @@ std::optional<AtlasLayout> LayOutAtlas(size_t faces, int requestedSize, std::str
             *why = std::to_string(faces) + " faces need tiles of at least " +
                    std::to_string(MinTileTexels) + "×" + std::to_string(MinTileTexels) +
                    " texels: an atlas of " + std::to_string(perRow * MinTileTexels) +
-                   " texels square, more than --texture-size " + std::to_string(requestedSize);
+                   " texels square, more than the " + std::to_string(requestedSize) +
+                   " of the atlas asked for (--texture-size)";
         return std::nullopt;
     }
     const int64_t rows = (static_cast<int64_t>(faces) + perRow - 1) / perRow;

@@ -15,11 +15,16 @@
 
 namespace blobtex {
 
+inline constexpr int AutoTextureSize = -1;
+inline constexpr int AutoTextureSmallest = 1024, AutoTextureLargest = 4096;
+
 struct MeshSettings {
-    double cell = 0;         // lattice spacing in scene units; 0: from `resolution`
-    int resolution = 256;    // cells across the surface's largest extent
-    int textureSize = 1024;  // the atlas's side in texels; 0: no atlas
-    int threads = 0;         // 0: all cores
+    double cell = 0;       // lattice spacing in scene units; 0: from `resolution`
+    int resolution = 256;  // cells across the surface's largest extent
+    // The atlas's side in texels; 0: no atlas; AutoTextureSize: 1024, or larger (up to 4096)
+    // when the faces need it for tiles of MinTileTexels.
+    int textureSize = AutoTextureSize;
+    int threads = 0;  // 0: all cores
     MappingMode mapping = MappingMode::Field;
     TrajectorySettings trajectory;
     AuxiliaryWeight auxiliaryWeight = AuxiliaryWeight::Linear;
