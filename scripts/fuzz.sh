@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer harnesses of tests/fuzz (Clang, AddressSanitizer and
 # UndefinedBehaviorSanitizer) and runs each for SECONDS (default 60): the scene parser, the
-# pipeline a user runs on a scene (probes with every mapping, an 8×8 render), and the bulk-data
+# pipeline a user runs on a scene (probes with every mapping, an 8×8 render, a coarse mesh), and the bulk-data
 # and texture readers. An input taking over 5 s is a finding, like a crash or a sanitizer
 # report: the script then fails and leaves the input in build/fuzz/artifacts/ (turn it into a
 # regression test). Corpora grow in build/fuzz/corpus/, seeded from tests/fuzz/corpus/ and, for

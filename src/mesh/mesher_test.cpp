@@ -181,6 +181,25 @@ TEST(Mesher, CsgDifferenceIsClosedWithVerticesOnTheSurface) {
     }
 }
 
+// A tube thinner than a cell: the lattice sees it only here and there and puts some vertices
+// beside it, where even its gradient line misses the surface; each still ends on F = T (the
+// search around the vertex).
+TEST(Mesher, UnderResolvedFeaturesStillHaveTheirVerticesOnTheSurface) {
+    const Scene scene = SceneOf(
+        "  blend:\n"
+        "    - point: {center: [0, 0, 0], radius: 1}\n"
+        "    - line: {from: [0.3, 0.1, 0.05], to: [1.4, 0.7, 0.3], radius: 0.03}\n");
+    const double cell = 0.05;  // a lattice on which one vertex lands beside the tube
+    const MeshResult r = MeshOf(scene, cell);
+    EXPECT_GT(r.stats.verticesBisected, 0u);  // the guards were needed
+    EXPECT_EQ(r.stats.verticesUnconverged, 0u);
+    const CompiledField field(*scene.model, scene.iso);
+    for (const Vec3& p : r.mesh.positions) {
+        const FieldSample s = field.Sample(p);
+        ASSERT_LE(std::abs(s.value - scene.iso), 1e-6 * cell * glm::length(s.gradient) + 1e-12);
+    }
+}
+
 TEST(Mesher, TheSameBytesForAnyThreadCount) {
     const Scene scene = ParseScene(
         "textures: {checker: {procedural: checker, cells: [8, 8]}}\n"

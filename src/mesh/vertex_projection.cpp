@@ -26,6 +26,58 @@ VertexProjection Finish(const CompiledField& field, const Vec3& p, double tolera
     return Finish(field.Sample(p), p, field.Iso(), tolerance);
 }
 
+// The surface between start + a·dir and start + b·dir (F − T of opposite signs there), by
+// bisection to the tolerance.
+VertexProjection Bisect(const CompiledField& field, const Vec3& start, const Vec3& dir, double a,
+                        double b, double tolerance) {
+    const double iso = field.Iso();
+    double fa = field.Value(start + a * dir) - iso;
+    for (int iteration = 0; iteration < 80 && b - a > 0.25 * tolerance; ++iteration) {
+        const double m = 0.5 * (a + b);
+        const double fm = field.Value(start + m * dir) - iso;
+        if ((fm > 0) == (fa > 0)) {
+            a = m;
+            fa = fm;
+        } else {
+            b = m;
+        }
+    }
+    VertexProjection out = Finish(field, start + 0.5 * (a + b) * dir, tolerance);
+    out.bisected = true;
+    // At a crease the gradient jumps, so |F − T| / |∇F| need not be small though the point is
+    // within the bracket's width of the surface: the bracket is what bisection guarantees.
+    out.converged = out.converged || b - a <= tolerance;
+    return out;
+}
+
+// The last resort, where the gradient line does not cross the surface within reach (a
+// feature thinner than a cell, whose vertex the lattice put beside it, or a start outside
+// every support): the nearest crossing along the 26 directions to a cube's faces, edges and
+// corners, each walked in 8 steps out to `reach`.
+VertexProjection SearchAround(const CompiledField& field, const Vec3& start, double reach,
+                              double tolerance) {
+    const double iso = field.Iso();
+    const bool inside = field.Value(start) > iso;
+    constexpr int Steps = 8;
+    double bestT = std::numeric_limits<double>::infinity();
+    Vec3 bestDir(0);
+    for (int d = 0; d < 27; ++d) {
+        const Vec3 dir = Vec3(d % 3 - 1, d / 3 % 3 - 1, d / 9 - 1);
+        if (dir == Vec3(0)) continue;
+        const Vec3 unit = glm::normalize(dir);
+        for (int k = 1; k <= Steps && k * reach / Steps < bestT; ++k) {
+            const double t = k * reach / Steps;
+            if ((field.Value(start + t * unit) > iso) != inside) {
+                bestT = t;
+                bestDir = unit;
+                break;
+            }
+        }
+    }
+    if (!std::isfinite(bestT)) return Finish(field, start, tolerance);
+    return Bisect(field, start, bestDir, bestT - reach / Steps, bestT, tolerance);
+}
+
 }  // namespace
 
 VertexProjection ProjectVertex(const CompiledField& field, const Vec3& start, double cell,
@@ -47,30 +99,25 @@ VertexProjection ProjectVertex(const CompiledField& field, const Vec3& start, do
         p += step;
         if (glm::length(p - start) > reach) break;
     }
-    // Bisection on the gradient line through the start, over ±reach.
+    // Bisection on the gradient line through the start, over ±reach: between the start and
+    // the end beyond which F has the other sign, against the sign of F − T at the start first
+    // (a feature thinner than the cell may be crossed on both sides).
     const FieldSample s0 = field.Sample(start);
     const double g0 = glm::length(s0.gradient);
-    if (!(g0 > 0) || !std::isfinite(g0)) return Finish(field, start, tolerance);
+    if (!(g0 > 0) || !std::isfinite(g0)) return SearchAround(field, start, reach, tolerance);
     const Vec3 dir = s0.gradient / g0;
-    double a = -reach, b = reach;
-    double fa = field.Value(start + a * dir) - iso, fb = field.Value(start + b * dir) - iso;
-    if (fa * fb > 0) return Finish(field, start, tolerance);
-    for (int iteration = 0; iteration < 80 && b - a > 0.25 * tolerance; ++iteration) {
-        const double m = 0.5 * (a + b);
-        const double fm = field.Value(start + m * dir) - iso;
-        if ((fm < 0) == (fa < 0)) {
-            a = m;
-            fa = fm;
-        } else {
-            b = m;
-        }
+    const double f0 = s0.value - iso;
+    const double fLow = field.Value(start - reach * dir) - iso;
+    const double fHigh = field.Value(start + reach * dir) - iso;
+    // The side against the sign of F − T first (from inside, down the gradient), then the other.
+    const auto opposite = [](double x, double y) { return (x > 0) != (y > 0); };
+    bool lower = f0 > 0;
+    if (!opposite(f0, lower ? fLow : fHigh)) {
+        if (!opposite(f0, lower ? fHigh : fLow))
+            return SearchAround(field, start, reach, tolerance);
+        lower = !lower;  // only the other half brackets the surface
     }
-    VertexProjection out = Finish(field, start + 0.5 * (a + b) * dir, tolerance);
-    out.bisected = true;
-    // At a crease the gradient jumps, so |F − T| / |∇F| need not be small though the point is
-    // within the bracket's width of the surface: the bracket is what bisection guarantees.
-    out.converged = out.converged || b - a <= tolerance;
-    return out;
+    return Bisect(field, start, dir, lower ? -reach : 0, lower ? 0 : reach, tolerance);
 }
 
 }  // namespace blobtex

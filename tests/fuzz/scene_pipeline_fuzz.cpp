@@ -1,5 +1,6 @@
 // libFuzzer harness: a scene from arbitrary bytes, then what a user runs on it — probes of a few
-// points with every texture mapping and an 8×8 render. Bad input must end in blobtex::Error;
+// points with every texture mapping, an 8×8 render and a mesh of 8 cells across with a small
+// atlas. Bad input must end in blobtex::Error;
 // a valid scene must give finite numbers everywhere, within libFuzzer's per-input time bound.
 #include <cmath>
 #include <cstddef>
@@ -12,6 +13,7 @@
 #include "blobtex/blobtree/surface_projection.h"
 #include "blobtex/core/error.h"
 #include "blobtex/io/scene.h"
+#include "blobtex/mesh/mesher.h"
 #include "blobtex/render/renderer.h"
 
 namespace {
@@ -63,5 +65,20 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     settings.mapping = scene.mapping.value_or(MappingMode::Field);
     const RenderResult r = Render(scene, settings);
     for (float x : r.rgb) Expect(std::isfinite(x));
+    MeshSettings mesh;
+    mesh.resolution = 8;
+    mesh.textureSize = 64;
+    mesh.threads = 1;
+    mesh.mapping = settings.mapping;
+    try {
+        const MeshResult m = BuildMesh(scene, mesh);
+        for (size_t v = 0; v < m.mesh.positions.size(); ++v)
+            Expect(Finite(m.mesh.positions[v]) && Finite(Vec3(m.mesh.normals[v])) &&
+                   Finite(Vec3(m.mesh.colors[v])));
+        for (const auto& t : m.mesh.triangles)
+            for (uint32_t i : t) Expect(i < m.mesh.positions.size());
+        for (float x : m.mesh.atlas.rgb) Expect(std::isfinite(x));
+    } catch (const Error&) {  // no surface, or a lattice beyond the bound: bad input
+    }
     return 0;
 }

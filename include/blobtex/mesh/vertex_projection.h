@@ -1,8 +1,10 @@
 // Moving a mesh vertex from its lattice estimate onto the exact iso-surface F = T, and giving
 // it the analytic normal. Newton's method along the gradient, each step capped at one cell;
 // where it does not converge within a cell and a half of the start (a crease of a CSG
-// model, a vanishing gradient), bisection along the start's gradient line over ±1.5 cells,
-// whose ends the lattice guarantees to bracket the surface in all but degenerate cases.
+// model, a feature thinner than a cell), bisection on the start's gradient line over ±1.5
+// cells, on the half against the sign of F − T first; where that line misses the surface too
+// (a vertex the lattice put beside a thin feature, or outside every support), the nearest
+// crossing along 26 directions around the start, then bisection.
 #pragma once
 
 #include "blobtex/blobtree/compiled_field.h"
