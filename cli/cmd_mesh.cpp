@@ -29,6 +29,7 @@ struct MeshOptions {
     int threads = 0;
     MappingFlags mapping;
     bool quiet = false;
+    bool sharp = false;
 };
 
 nlohmann::ordered_json StatsJson(const MeshStats& s) {
@@ -48,6 +49,7 @@ nlohmann::ordered_json StatsJson(const MeshStats& s) {
     j["vertices_bisected"] = s.verticesBisected;
     j["vertices_unconverged"] = s.verticesUnconverged;
     j["max_residual_cells"] = s.maxResidualCells;
+    j["crease_vertices"] = s.creaseVertices;
     j["atlas_size"] = s.atlasSize;
     j["atlas_tile"] = s.atlasTile;
     if (!s.atlasNote.empty()) j["atlas_note"] = s.atlasNote;
@@ -68,6 +70,7 @@ void Run(const MeshOptions& opt) {
     settings.resolution = opt.resolution;
     settings.textureSize = opt.textureSize;
     settings.threads = opt.threads;
+    settings.sharp = opt.sharp;
     settings.mapping = opt.mapping.ModeFor(scene);
     settings.trajectory = opt.mapping.trajectory;
     settings.auxiliaryWeight = opt.mapping.auxiliaryWeight;
@@ -123,6 +126,9 @@ void RegisterMesh(CLI::App& app) {
         ->check(CLI::Range(0, 16384));
     cmd->add_option("--threads", opt->threads, "Worker threads (0: all cores)")
         ->check(CLI::Range(0, 1024));
+    cmd->add_flag("--sharp", opt->sharp,
+                  "Place the vertices of cells that hold a crease (CSG edges) on it, by the "
+                  "QEF of their cell's exact crossings and normals, as dual contouring does");
     AddMappingOptions(cmd, opt->mapping);
     cmd->add_option("--stats", opt->stats, "Write mesh statistics as JSON to FILE");
     cmd->add_flag("-q,--quiet", opt->quiet, "No progress bar and no summary line");

@@ -6,14 +6,17 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
+#include <map>
 #include <memory>
 #include <optional>
 
 #include "blobtex/core/error.h"
 #include "blobtex/core/memory_guard.h"
 #include "blobtex/mesh/narrow_band.h"
+#include "blobtex/mesh/sharp_features.h"
 #include "blobtex/mesh/texture_atlas.h"
 #include "blobtex/mesh/vertex_projection.h"
 
@@ -63,6 +66,32 @@ void FillMissingNormals(SurfaceMesh& mesh) {
         const double l = glm::length(sums[v]);
         mesh.normals[v] = glm::vec3(l > 0 && std::isfinite(l) ? sums[v] / l : Vec3(0, 0, 1));
     }
+}
+
+// --sharp: the vertices whose cells hold a crease moved onto it (sharp_features.h). A cell
+// with more than one vertex (two sheets of the surface crossing it) is left alone: its
+// crossings belong to different vertices. Returns how many moved.
+uint64_t MoveOntoCreases(const CompiledField& field, const std::vector<Vec3>& latticeVertices,
+                         double cell, SurfaceMesh& mesh) {
+    const auto cellOf = [&](const Vec3& p) {
+        const glm::dvec3 c = glm::floor(p / cell);
+        return std::array<int64_t, 3>{static_cast<int64_t>(c.x), static_cast<int64_t>(c.y),
+                                      static_cast<int64_t>(c.z)};
+    };
+    std::map<std::array<int64_t, 3>, int> perCell;
+    for (const Vec3& p : latticeVertices) ++perCell[cellOf(p)];
+    std::vector<uint8_t> moved(latticeVertices.size());
+    tbb::parallel_for(size_t{0}, latticeVertices.size(), [&](size_t v) {
+        if (perCell.at(cellOf(latticeVertices[v])) != 1) return;
+        if (const auto crease = FindCreaseVertex(field, latticeVertices[v], cell)) {
+            mesh.positions[v] = crease->point;
+            mesh.normals[v] = glm::vec3(crease->normal);
+            moved[v] = 1;
+        }
+    });
+    uint64_t count = 0;
+    for (uint8_t m : moved) count += m;
+    return count;
 }
 
 }  // namespace
@@ -121,6 +150,8 @@ MeshResult BuildMesh(const Scene& scene, const MeshSettings& settings) {
     auto phaseStart = Clock::now();
     mesh.positions = std::move(polygons.points);
     const size_t n = mesh.positions.size();
+    std::vector<Vec3> latticeVertices;  // --sharp: where the lattice put them
+    if (settings.sharp) latticeVertices = mesh.positions;
     mesh.normals.resize(n);
     enum : uint8_t { Bisected = 1, Unconverged = 2 };
     std::vector<uint8_t> outcome(n);
@@ -141,6 +172,7 @@ MeshResult BuildMesh(const Scene& scene, const MeshSettings& settings) {
     outcome = {};
     stats.maxResidualCells =
         worstResidual.combine([](double a, double b) { return std::max(a, b); });
+    if (settings.sharp) stats.creaseVertices = MoveOntoCreases(field, latticeVertices, cell, mesh);
 
     // 3. Faces and their triangles (quads split along their shorter diagonal). The faces are
     // kept only for the atlas, whose size bounds their number.

@@ -200,6 +200,46 @@ TEST(Mesher, UnderResolvedFeaturesStillHaveTheirVerticesOnTheSurface) {
     }
 }
 
+// --sharp puts the vertices of a CSG crease on it: a sphere minus another meets it on a circle
+// (the intersection of the two iso spheres, in closed form); the vertices near it lie much
+// closer to it than the projected ones, which land on either sphere beside it.
+TEST(Mesher, SharpPutsCreaseVerticesOnTheCrease) {
+    const Scene scene = SceneOf(
+        "  difference:\n"
+        "    - point: {center: [0, 0, 0], radius: 1}\n"
+        "    - point: {center: [0.5, 0, 0], radius: 0.8}\n");
+    const double rA = LonePointRadius(1, 0.5), rB = LonePointRadius(0.8, 0.5), d = 0.5;
+    const double x0 = (rA * rA - rB * rB + d * d) / (2 * d), rho = std::sqrt(rA * rA - x0 * x0);
+    const auto toCircle = [&](const Vec3& p) {
+        return std::hypot(p.x - x0, std::hypot(p.y, p.z) - rho);
+    };
+    const double cell = 0.02;
+    for (bool sharp : {false, true}) {
+        MeshSettings settings;
+        settings.cell = cell;
+        settings.textureSize = 0;
+        settings.sharp = sharp;
+        const MeshResult r = BuildMesh(scene, settings);
+        const Topology t = TopologyOf(r.mesh);
+        EXPECT_TRUE(t.closed && t.oriented) << sharp;
+        // The vertices nearest the circle: for each angle around it, the closest one.
+        std::vector<double> nearest(72, std::numeric_limits<double>::infinity());
+        for (const Vec3& p : r.mesh.positions) {
+            const double angle = std::atan2(p.z, p.y) + Pi;
+            size_t bin = std::min<size_t>(71, static_cast<size_t>(angle / (2 * Pi) * 72));
+            nearest[bin] = std::min(nearest[bin], toCircle(p));
+        }
+        double worst = 0;
+        for (double x : nearest) worst = std::max(worst, x);
+        if (sharp) {
+            EXPECT_GT(r.stats.creaseVertices, 100u);
+            EXPECT_LT(worst, 0.05 * cell);  // measured: 0.037 cells
+        } else {
+            EXPECT_GT(worst, 0.1 * cell);  // without it, the crease is cut off (0.76 cells)
+        }
+    }
+}
+
 TEST(Mesher, TheSameBytesForAnyThreadCount) {
     const Scene scene = ParseScene(
         "textures: {checker: {procedural: checker, cells: [8, 8]}}\n"

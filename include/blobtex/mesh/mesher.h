@@ -25,6 +25,9 @@ struct MeshSettings {
     // when the faces need it for tiles of MinTileTexels.
     int textureSize = AutoTextureSize;
     int threads = 0;  // 0: all cores
+    // Vertices whose cells hold a crease (CSG) placed on it by their cell's QEF
+    // (mesh/sharp_features.h) instead of projected beside it.
+    bool sharp = false;
     MappingMode mapping = MappingMode::Field;
     TrajectorySettings trajectory;
     AuxiliaryWeight auxiliaryWeight = AuxiliaryWeight::Linear;
@@ -42,6 +45,7 @@ struct MeshStats {
     uint64_t vertices = 0, triangles = 0;
     uint64_t verticesBisected = 0;     // Newton failed; bisection along the gradient line
     uint64_t verticesUnconverged = 0;  // neither reached the tolerance
+    uint64_t creaseVertices = 0;       // --sharp: vertices placed on creases
     double maxResidualCells = 0;       // the largest |F − T| / |∇F| / cell over the vertices
     int atlasSize = 0, atlasTile = 0;
     std::string atlasNote;  // why there is no atlas, when one was asked for
