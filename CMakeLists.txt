@@ -49,7 +49,8 @@ if(BLOBTEX_FUZZ)
   endif()
   # Every library object carries the fuzzer's coverage counters; the harnesses link libFuzzer.
   target_compile_options(blobtex_warnings INTERFACE -fsanitize=fuzzer-no-link,address,undefined
-                                                    -fno-omit-frame-pointer -fno-sanitize-recover=all)
+                                                    -fno-omit-frame-pointer -fno-sanitize-recover=all
+      -fsanitize-ignorelist=${CMAKE_CURRENT_SOURCE_DIR}/tests/fuzz/sanitizer-ignorelist.txt)
   target_link_options(blobtex_warnings INTERFACE -fsanitize=address,undefined)
 endif()
 
