@@ -1,9 +1,9 @@
 // `blobtex bench mesh`: what meshing costs a user. Each model is written to a file and meshed by
 // a separate `blobtex mesh FILE` process (parsing, set-up and writing the .glb included) at three
-// lattices, each half the cell of the one before: the default scene with its atlas, and 1 000
-// and 100 000 blended points (support radius 0.1857, uniform in [-1, 1]³ for 1 000 and in a
-// cube of the same density for 100 000) with vertex colours only. Reported: process seconds
-// and peak memory (wait4), voxels, vertices, triangles, and each halving's time ratio. With
+// lattices, each half the cell of the one before: the default scene with its automatic atlas,
+// and 1 000 and 100 000 blended points (support radius 0.1857, uniform in [-1, 1]³ for 1 000
+// and in a cube of the same density for 100 000) with vertex colours only. Reported: process
+// seconds and peak memory (wait4), voxels, vertices, triangles, and each halving's time ratio. With
 // --blender SCRIPT (scripts/blender_peer.py), Blender's metaball polygonizer meshes the 1 000
 // points at the same cells in the same run, and Blender's glTF importer reads two of the
 // files written (what came through is reported).
@@ -41,7 +41,7 @@ struct Lattice {
 struct MeshCase {
     std::string model, scene, points;  // points: the .xyz file, for the peer
     std::vector<Lattice> lattices;     // coarse to fine, halving the cell
-    int textureSize = 0;
+    int textureSize = 0;               // -1: the automatic atlas (no --texture-size)
 };
 
 // Points uniform in the cube of side `side` centred at 0, written as `x y z` lines.
@@ -81,9 +81,10 @@ Measured MeasureMesh(const MeshBenchOptions& opt, const MeshCase& c, const Latti
     if (!c.scene.empty()) argv.push_back(c.scene);
     for (const std::string& a :
          {std::string("-o"), output, std::string("-q"), std::string("--stats"), stats,
-          std::string("--threads"), std::to_string(threads), lattice.flag, lattice.value,
-          std::string("--texture-size"), std::to_string(c.textureSize)})
+          std::string("--threads"), std::to_string(threads), lattice.flag, lattice.value})
         argv.push_back(a);
+    if (c.textureSize >= 0)
+        argv.insert(argv.end(), {"--texture-size", std::to_string(c.textureSize)});
     Measured best;
     for (int round = 0; round < opt.rounds; ++round) {
         const ProcessRun run = RunProcess(argv, log);
@@ -122,11 +123,11 @@ void Run(MeshBenchOptions opt) {
         opt.dir = (std::filesystem::temp_directory_path() / "blobtex-bench-mesh").string();
     std::filesystem::create_directories(opt.dir);
     std::vector<MeshCase> cases;
-    cases.push_back({"default scene (atlas 1024²)",
+    cases.push_back({"default scene (automatic atlas)",
                      "",
                      "",
                      {{"--resolution", "64"}, {"--resolution", "128"}, {"--resolution", "256"}},
-                     1024});
+                     -1});
     const std::string points1k = WritePoints(opt.dir, 1000, 2.0);
     cases.push_back({"1 000 points",
                      WritePointsScene(opt.dir, points1k),

@@ -656,11 +656,15 @@ double CompiledField::Value(const Vec3& p) const {
     return Value(p, *scratch);
 }
 
+FieldSample CompiledField::Sample(const Vec3& p, const std::vector<uint32_t>& active) const {
+    WarpedPoint last;
+    return SumOfSamples(p, active, last, [](double, size_t) {});
+}
+
 FieldSample CompiledField::Sample(const Vec3& p) const {
     Scratch<uint32_t> scratch;
     ActiveAt(p, *scratch);
-    WarpedPoint last;
-    return SumOfSamples(p, *scratch, last, [](double, size_t) {});
+    return Sample(p, *scratch);
 }
 
 FieldSample CompiledField::SampleWithShares(const Vec3& p,

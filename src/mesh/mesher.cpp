@@ -38,6 +38,10 @@ std::string Number(double x) {
     return text;
 }
 
+// Vertices are projected and coloured in runs of this many consecutive ones, sharing one
+// look-up of the items active around them.
+constexpr size_t Run = 64;
+
 // The job's phases and their shares of the progress bar.
 struct Phase {
     double from, to;
@@ -156,14 +160,23 @@ MeshResult BuildMesh(const Scene& scene, const MeshSettings& settings) {
     enum : uint8_t { Bisected = 1, Unconverged = 2 };
     std::vector<uint8_t> outcome(n);
     tbb::combinable<double> worstResidual([] { return 0.0; });
-    tbb::parallel_for(size_t{0}, n, [&](size_t v) {
-        const VertexProjection p =
-            ProjectVertex(field, mesh.positions[v], cell, VertexTolerance * cell);
-        mesh.positions[v] = p.point;
-        mesh.normals[v] = glm::vec3(p.normal);
-        outcome[v] = (p.bisected ? Bisected : 0) | (p.converged ? 0 : Unconverged);
-        if (p.converged && std::isfinite(p.residual))
-            worstResidual.local() = std::max(worstResidual.local(), p.residual / cell);
+    // In runs of consecutive vertices (volumeToMesh emits them leaf by leaf, so a run is a few
+    // neighbouring cells), with the items active over the run's reach fetched once.
+    tbb::parallel_for(size_t{0}, (n + Run - 1) / Run, [&](size_t run) {
+        const size_t begin = run * Run, end = std::min(n, begin + Run);
+        Box reach;
+        for (size_t v = begin; v < end; ++v) reach.Extend(mesh.positions[v]);
+        std::vector<uint32_t> active;
+        field.ActiveOver(reach.Expanded(ProjectionReachCells * cell * 1.01), active);
+        for (size_t v = begin; v < end; ++v) {
+            const VertexProjection p =
+                ProjectVertex(field, mesh.positions[v], cell, VertexTolerance * cell, &active);
+            mesh.positions[v] = p.point;
+            mesh.normals[v] = glm::vec3(p.normal);
+            outcome[v] = (p.bisected ? Bisected : 0) | (p.converged ? 0 : Unconverged);
+            if (p.converged && std::isfinite(p.residual))
+                worstResidual.local() = std::max(worstResidual.local(), p.residual / cell);
+        }
     });
     for (const uint8_t o : outcome) {
         stats.verticesBisected += (o & Bisected) != 0;
@@ -212,15 +225,28 @@ MeshResult BuildMesh(const Scene& scene, const MeshSettings& settings) {
                                AuxiliaryMappingOf(scene, settings.auxiliaryWeight), &field);
     tbb::enumerable_thread_specific<MappingCounters> counters;
     tbb::enumerable_thread_specific<std::vector<PrimitiveWeight>> weightBuffers;
-    const auto colourAt = [&](const Vec3& p) {
+    // The colour at p from the eq.-3 weights there, over `active` when given (items that can
+    // be non-zero at p), else through the BVH.
+    const auto colourOver = [&](const Vec3& p, const std::vector<uint32_t>* active) {
         std::vector<PrimitiveWeight>& weights = weightBuffers.local();
-        field.SampleWithShares(p, weights);
+        if (active)
+            field.SampleWithShares(p, *active, weights);
+        else
+            field.SampleWithShares(p, weights);
         const Vec3 c = mapper.Color(weights, p, &counters.local());
         return std::isfinite(c.x + c.y + c.z) ? c : Vec3(0);  // no NaN reaches a vertex
     };
+    const auto colourAt = [&](const Vec3& p) { return colourOver(p, nullptr); };
     mesh.colors.resize(n);
-    tbb::parallel_for(size_t{0}, n,
-                      [&](size_t v) { mesh.colors[v] = colourAt(mesh.positions[v]); });
+    tbb::parallel_for(size_t{0}, (n + Run - 1) / Run, [&](size_t run) {  // as the projection
+        const size_t begin = run * Run, end = std::min(n, begin + Run);
+        Box box;
+        for (size_t v = begin; v < end; ++v) box.Extend(mesh.positions[v]);
+        std::vector<uint32_t> active;
+        field.ActiveOver(box, active);
+        for (size_t v = begin; v < end; ++v)
+            mesh.colors[v] = glm::vec3(colourOver(mesh.positions[v], &active));
+    });
     if (settings.progress) settings.progress(ColorPhase.to);
     stats.secondsColoring = SecondsSince(phaseStart);
 

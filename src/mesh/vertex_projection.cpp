@@ -7,6 +7,18 @@ namespace blobtex {
 
 namespace {
 
+// The field as the projection evaluates it: over the caller's active items when it has them
+// (exact within their reach), else through the BVH at every sample.
+struct LocalField {
+    const CompiledField& field;
+    const std::vector<uint32_t>* active;
+    double Iso() const { return field.Iso(); }
+    double Value(const Vec3& p) const { return active ? field.Value(p, *active) : field.Value(p); }
+    FieldSample Sample(const Vec3& p) const {
+        return active ? field.Sample(p, *active) : field.Sample(p);
+    }
+};
+
 double Residual(const FieldSample& s, double iso) {
     const double g = glm::length(s.gradient);
     return g > 0 ? std::abs(s.value - iso) / g : std::numeric_limits<double>::infinity();
@@ -22,13 +34,13 @@ VertexProjection Finish(const FieldSample& s, const Vec3& p, double iso, double 
     return out;
 }
 
-VertexProjection Finish(const CompiledField& field, const Vec3& p, double tolerance) {
+VertexProjection Finish(const LocalField& field, const Vec3& p, double tolerance) {
     return Finish(field.Sample(p), p, field.Iso(), tolerance);
 }
 
 // The surface between start + a·dir and start + b·dir (F − T of opposite signs there), by
 // bisection to the tolerance.
-VertexProjection Bisect(const CompiledField& field, const Vec3& start, const Vec3& dir, double a,
+VertexProjection Bisect(const LocalField& field, const Vec3& start, const Vec3& dir, double a,
                         double b, double tolerance) {
     const double iso = field.Iso();
     double fa = field.Value(start + a * dir) - iso;
@@ -54,7 +66,7 @@ VertexProjection Bisect(const CompiledField& field, const Vec3& start, const Vec
 // feature thinner than a cell, whose vertex the lattice put beside it, or a start outside
 // every support): the nearest crossing along the 26 directions to a cube's faces, edges and
 // corners, each walked in 8 steps out to `reach`.
-VertexProjection SearchAround(const CompiledField& field, const Vec3& start, double reach,
+VertexProjection SearchAround(const LocalField& field, const Vec3& start, double reach,
                               double tolerance) {
     const double iso = field.Iso();
     const bool inside = field.Value(start) > iso;
@@ -80,10 +92,11 @@ VertexProjection SearchAround(const CompiledField& field, const Vec3& start, dou
 
 }  // namespace
 
-VertexProjection ProjectVertex(const CompiledField& field, const Vec3& start, double cell,
-                               double tolerance) {
+VertexProjection ProjectVertex(const CompiledField& compiled, const Vec3& start, double cell,
+                               double tolerance, const std::vector<uint32_t>* active) {
+    const LocalField field{compiled, active};
     const double iso = field.Iso();
-    const double reach = 1.5 * cell;
+    const double reach = ProjectionReachCells * cell;
     Vec3 p = start;
     for (int iteration = 0; iteration < 12; ++iteration) {
         const FieldSample s = field.Sample(p);

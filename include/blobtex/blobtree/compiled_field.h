@@ -103,6 +103,7 @@ class CompiledField {
 
     // --- over a given active set (exact where the other items are zero) ----------------
     double Value(const Vec3& p, const std::vector<uint32_t>& active) const noexcept;
+    FieldSample Sample(const Vec3& p, const std::vector<uint32_t>& active) const;
     RegionBound BoundAlong(const Vec3& a, const Vec3& b,
                            const std::vector<uint32_t>& active) const noexcept;
     // F, ∇F and the eq.-3 weights at p (the same as AttributeWeights(root, p)) in one pass.

@@ -7,6 +7,8 @@
 // crossing along 26 directions around the start, then bisection.
 #pragma once
 
+#include <vector>
+
 #include "blobtex/blobtree/compiled_field.h"
 
 namespace blobtex {
@@ -20,8 +22,13 @@ struct VertexProjection {
     bool bisected = false;   // Newton failed and bisection was used
 };
 
-// `tolerance` is the residual to reach (a small fraction of `cell`).
+// How far from its start a vertex may move (in cells): every sample lies within this of it.
+inline constexpr double ProjectionReachCells = 1.5;
+
+// `tolerance` is the residual to reach (a small fraction of `cell`). `active`, when given, are
+// the items that can be non-zero within ProjectionReachCells · cell of `start` (the compiled
+// field's ActiveOver a box that holds that ball): evaluated without a BVH query per sample.
 VertexProjection ProjectVertex(const CompiledField& field, const Vec3& start, double cell,
-                               double tolerance);
+                               double tolerance, const std::vector<uint32_t>* active = nullptr);
 
 }  // namespace blobtex
