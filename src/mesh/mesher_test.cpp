@@ -91,6 +91,16 @@ void ExpectAllFinite(const SurfaceMesh& mesh) {
         }
 }
 
+// Every vertex within 1e-6 cells of F = T to first order: |F − T| ≤ 1e-6 h |∇F|.
+void ExpectOnSurface(const Scene& scene, const SurfaceMesh& mesh, double cell) {
+    const CompiledField field(*scene.model, scene.iso);
+    for (const Vec3& p : mesh.positions) {
+        const FieldSample s = field.Sample(p);
+        ASSERT_LE(std::abs(s.value - scene.iso), 1e-6 * cell * glm::length(s.gradient) + 1e-12)
+            << p.x << " " << p.y << " " << p.z;
+    }
+}
+
 TEST(Mesher, LonePointIsAClosedSphereOnTheKernelsRadius) {
     const Scene scene =
         SceneOf("  point: {center: [0.1, -0.2, 0.3], radius: 1, color: [1, 0, 0]}\n");
@@ -171,14 +181,7 @@ TEST(Mesher, CsgDifferenceIsClosedWithVerticesOnTheSurface) {
     const Topology t = TopologyOf(r.mesh);
     EXPECT_TRUE(t.closed && t.oriented);
     EXPECT_EQ(t.eulerCharacteristic, 2);
-    const CompiledField field(*scene.model, scene.iso);
-    // Every vertex within the tolerance of F = T (at the crease, where ∇F jumps, the distance
-    // to the surface is what bisection bounds: |F − T| there is below the gradient's jump
-    // times the bracket).
-    for (const Vec3& p : r.mesh.positions) {
-        const FieldSample s = field.Sample(p);
-        ASSERT_LE(std::abs(s.value - scene.iso), 1e-6 * cell * glm::length(s.gradient) + 1e-12);
-    }
+    ExpectOnSurface(scene, r.mesh, cell);
 }
 
 // A tube thinner than a cell: the lattice sees it only here and there and puts some vertices
@@ -193,11 +196,7 @@ TEST(Mesher, UnderResolvedFeaturesStillHaveTheirVerticesOnTheSurface) {
     const MeshResult r = MeshOf(scene, cell);
     EXPECT_GT(r.stats.verticesBisected, 0u);  // the guards were needed
     EXPECT_EQ(r.stats.verticesUnconverged, 0u);
-    const CompiledField field(*scene.model, scene.iso);
-    for (const Vec3& p : r.mesh.positions) {
-        const FieldSample s = field.Sample(p);
-        ASSERT_LE(std::abs(s.value - scene.iso), 1e-6 * cell * glm::length(s.gradient) + 1e-12);
-    }
+    ExpectOnSurface(scene, r.mesh, cell);
 }
 
 // --sharp puts the vertices of a CSG crease on it: a sphere minus another meets it on a circle

@@ -11,14 +11,12 @@
 
 namespace blobtex::test {
 
-namespace {
 std::string ReadAll(const std::string& path) {
     std::ifstream in(path, std::ios::binary);
     std::ostringstream s;
     s << in.rdbuf();
     return s.str();
 }
-}  // namespace
 
 std::string TempDir() {
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();

@@ -62,6 +62,9 @@ struct CommandResult {
 CommandResult RunBlobtex(const std::string& args, const std::string& stdinText = "",
                          const std::string& shellPrefix = "");
 
+// A file's bytes (empty when it cannot be read).
+std::string ReadAll(const std::string& path);
+
 // A fresh temporary directory for the calling test.
 std::string TempDir();
 // Writes text to dir/name and returns the path.
