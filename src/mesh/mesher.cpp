@@ -236,7 +236,6 @@ MeshResult BuildMesh(const Scene& scene, const MeshSettings& settings) {
         const Vec3 c = mapper.Color(weights, p, &counters.local());
         return std::isfinite(c.x + c.y + c.z) ? c : Vec3(0);  // no NaN reaches a vertex
     };
-    const auto colourAt = [&](const Vec3& p) { return colourOver(p, nullptr); };
     mesh.colors.resize(n);
     tbb::parallel_for(size_t{0}, (n + Run - 1) / Run, [&](size_t run) {  // as the projection
         const size_t begin = run * Run, end = std::min(n, begin + Run);
@@ -255,10 +254,17 @@ MeshResult BuildMesh(const Scene& scene, const MeshSettings& settings) {
     if (layout) {
         CheckMemoryFor(static_cast<uint64_t>(layout->size) * layout->size * 3 * sizeof(float),
                        "a " + std::to_string(layout->size) + "² texture atlas");
-        const auto project = [&](const Vec3& p) {
-            return ProjectVertex(field, p, cell, 1e-4 * cell).point;
+        // A tile's points, over the items active within reach of them (fetched once per face).
+        const auto shade = [&](const std::vector<Vec3>& points, std::vector<Vec3>& colours) {
+            Box box;
+            for (const Vec3& p : points) box.Extend(p);
+            std::vector<uint32_t> active;
+            field.ActiveOver(box.Expanded(ProjectionReachCells * cell * 1.01), active);
+            for (size_t i = 0; i < points.size(); ++i)
+                colours[i] = colourOver(
+                    ProjectVertex(field, points[i], cell, 1e-4 * cell, &active).point, &active);
         };
-        BakeAtlas(*layout, faces, project, colourAt, mesh, Within(settings.progress, BakePhase));
+        BakeAtlas(*layout, faces, shade, mesh, Within(settings.progress, BakePhase));
         stats.atlasSize = layout->size;
         stats.atlasTile = layout->tile;
     }

@@ -82,8 +82,7 @@ void AppendFaceTriangles(const AtlasFace& face, std::vector<std::array<uint32_t,
 }
 
 void BakeAtlas(const AtlasLayout& layout, const std::vector<AtlasFace>& faces,
-               const std::function<Vec3(const Vec3&)>& project,
-               const std::function<Vec3(const Vec3&)>& colour, SurfaceMesh& mesh,
+               const ShadeFacePoints& shade, SurfaceMesh& mesh,
                const std::function<void(double)>& progress) {
     TextureAtlas& atlas = mesh.atlas;
     atlas.size = layout.size;
@@ -110,15 +109,23 @@ void BakeAtlas(const AtlasLayout& layout, const std::vector<AtlasFace>& faces,
     std::mutex progressMutex;
     tbb::parallel_for(size_t{0}, rows, [&](size_t row) {
         const size_t end = std::min(faces.size(), (row + 1) * layout.tilesPerRow);
+        std::vector<Vec3> points, colours;
         for (size_t f = row * layout.tilesPerRow; f < end; ++f) {
             const auto [x0, y0] = tileOrigin(f);
+            points.clear();
             for (int b = -1; b <= inner; ++b)
-                for (int a = -1; a <= inner; ++a) {
-                    const double s = (a + 0.5) / inner, t = (b + 0.5) / inner;
-                    const Vec3 c = colour(project(FacePoint(faces[f], mesh.positions, s, t)));
+                for (int a = -1; a <= inner; ++a)
+                    points.push_back(
+                        FacePoint(faces[f], mesh.positions, (a + 0.5) / inner, (b + 0.5) / inner));
+            colours.resize(points.size());
+            shade(points, colours);
+            size_t i = 0;
+            for (int b = -1; b <= inner; ++b)
+                for (int a = -1; a <= inner; ++a, ++i) {
                     const size_t texel =
                         (static_cast<size_t>(y0 + 1 + b) * layout.size + (x0 + 1 + a)) * 3;
-                    for (int k = 0; k < 3; ++k) atlas.rgb[texel + k] = static_cast<float>(c[k]);
+                    for (int k = 0; k < 3; ++k)
+                        atlas.rgb[texel + k] = static_cast<float>(colours[i][k]);
                 }
         }
         const size_t finished = ++done;

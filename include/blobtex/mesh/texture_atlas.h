@@ -42,13 +42,17 @@ std::optional<AtlasLayout> LayOutAtlas(size_t faces, int requestedSize, std::str
 // The face's triangles, counter-clockwise as its corners: two for a quad, one for a triangle.
 void AppendFaceTriangles(const AtlasFace& face, std::vector<std::array<uint32_t, 3>>& out);
 
-// Fills mesh.atlas: cornerUv for mesh.triangles (which must be AppendFaceTriangles of the faces, in
-// order) and the texels, colour(p) for the surface point p of each
-// (`project` moves a point of a face onto the surface). Runs in parallel over tile rows;
-// `progress`, when set, gets the fraction of rows done.
+// The colours of the surface at the points of one face's tile (points on the face, within a
+// texel of it; colours[i] for points[i]): the caller moves each onto the surface and colours it,
+// sharing what the points of one face share.
+using ShadeFacePoints =
+    std::function<void(const std::vector<Vec3>& points, std::vector<Vec3>& colours)>;
+
+// Fills mesh.atlas: cornerUv for mesh.triangles (which must be AppendFaceTriangles of the faces,
+// in order) and the texels, each the colour `shade` gives its face point. Runs in parallel over
+// tile rows; `progress`, when set, gets the fraction of rows done.
 void BakeAtlas(const AtlasLayout& layout, const std::vector<AtlasFace>& faces,
-               const std::function<Vec3(const Vec3&)>& project,
-               const std::function<Vec3(const Vec3&)>& colour, SurfaceMesh& mesh,
+               const ShadeFacePoints& shade, SurfaceMesh& mesh,
                const std::function<void(double)>& progress = {});
 
 }  // namespace blobtex
