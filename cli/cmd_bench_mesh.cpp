@@ -58,12 +58,11 @@ std::string WritePoints(const std::string& dir, size_t n, double side) {
     return path;
 }
 
-std::string WritePointsScene(const std::string& dir, const std::string& points) {
+std::string WritePointsScene(const std::string& points) {
     const std::string path = points.substr(0, points.size() - 4) + ".yaml";
     std::ofstream(path) << "# blobtex bench mesh\nmodel:\n  points: {file: "
                         << std::filesystem::path(points).filename().string()
                         << ", radius: " << SupportRadius << "}\n";
-    (void)dir;
     return path;
 }
 
@@ -130,14 +129,14 @@ void Run(MeshBenchOptions opt) {
                      -1});
     const std::string points1k = WritePoints(opt.dir, 1000, 2.0);
     cases.push_back({"1 000 points",
-                     WritePointsScene(opt.dir, points1k),
+                     WritePointsScene(points1k),
                      points1k,
                      {{"--cell", "0.04"}, {"--cell", "0.02"}, {"--cell", "0.01"}}});
     if (opt.maxPoints >= 100000) {
         const std::string points = WritePoints(opt.dir, 100000, 2.0 * std::cbrt(100.0));
         cases.push_back(
             {"100 000 points",
-             WritePointsScene(opt.dir, points),
+             WritePointsScene(points),
              points,
              {{"--resolution", "128"}, {"--resolution", "256"}, {"--resolution", "512"}}});
     }

@@ -8,7 +8,6 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <stdexcept>
 #include <unordered_map>
 
@@ -383,14 +382,6 @@ void CheckMeshPath(const std::string& path) {
     if (ext != ".glb" && ext != ".gltf" && ext != ".ply" && ext != ".obj")
         throw Error(FileLoc{path},
                     "unsupported mesh type '" + ext + "': expected " + std::string(MeshExtensions));
-}
-
-std::vector<std::string> MeshCompanionFiles(const std::string& path, const SurfaceMesh& mesh) {
-    const std::string ext = LowercaseExtension(path);
-    if (!HasAtlas(mesh)) return {};
-    if (ext == ".gltf") return {AtlasPath(path)};
-    if (ext == ".obj") return {AtlasPath(path), MtlPath(path)};
-    return {};
 }
 
 void WriteMesh(const std::string& path, SurfaceMesh mesh) {

@@ -13,7 +13,6 @@
 #pragma once
 
 #include <string>
-#include <vector>
 
 #include "blobtex/mesh/surface_mesh.h"
 
@@ -24,9 +23,6 @@ inline constexpr const char* MeshExtensions = ".glb, .gltf, .ply or .obj";
 
 // Throws Error (bad usage) unless the extension is one of MeshExtensions.
 void CheckMeshPath(const std::string& path);
-
-// The files WriteMesh writes beside `path` for this mesh (the atlas PNG, the .mtl).
-std::vector<std::string> MeshCompanionFiles(const std::string& path, const SurfaceMesh& mesh);
 
 // Throws Error for an unsupported extension or a mesh too large for the format, and
 // std::runtime_error when writing fails. Takes the mesh (std::move it in): the glTF writer
