@@ -13,6 +13,31 @@ option(BLOBTEX_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(BLOBTEX_WERROR "Treat warnings as errors" OFF)
 option(BLOBTEX_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(BLOBTEX_FUZZ "Build the libFuzzer harnesses of tests/fuzz (Clang; ASan and UBSan)" OFF)
+set(python_default ON)
+if(BLOBTEX_SANITIZE OR BLOBTEX_FUZZ)
+  set(python_default OFF)  # an extension module under ASan needs the runtime preloaded
+endif()
+option(BLOBTEX_PYTHON "Build the Python module (python/) when pybind11 is found" ${python_default})
+if(BLOBTEX_PYTHON)
+  # Debian's python3, not whatever `python3` comes first on PATH (a pyenv shim, say): the
+  # module's ABI is that interpreter's, and Debian's NumPy is installed for it.
+  if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python_EXECUTABLE /usr/bin/python3)
+  endif()
+  set(PYBIND11_FINDPYTHON ON)
+  find_package(pybind11 CONFIG QUIET)
+  if(pybind11_FOUND)
+    # The libraries go into a shared module, so every object is position-independent; and
+    # calls within them are not interposable (ELF's default would cost inlining; the module
+    # also binds its functions to its own copies, python/CMakeLists.txt).
+    set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+    if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+      add_compile_options(-fno-semantic-interposition)
+    endif()
+  else()
+    message(STATUS "pybind11 not found: the Python module is not built")
+  endif()
+endif()
 
 find_package(glm REQUIRED)
 find_package(yaml-cpp REQUIRED)
@@ -56,7 +81,7 @@ endif()
 
 # One library per module, each linked only to the module below it, so that a call upwards
 # does not link (scripts/check-layers.sh also rejects the include):
-#   core ← math ← field ← skeleton ← blobtree ← attrib ← scene ← render | plot | bench | mesh ← io ← cli
+#   core ← math ← field ← skeleton ← blobtree ← attrib ← scene ← render | plot | bench | mesh | query ← io ← cli
 # blobtex_<module>(NAME BELOW [PRIVATE deps...]) builds src/NAME/*.cpp without the tests.
 function(blobtex_module name below)
   file(GLOB sources CONFIGURE_DEPENDS src/${name}/*.cpp)
@@ -77,12 +102,13 @@ blobtex_module(render blobtex_scene TBB::tbb)
 blobtex_module(plot blobtex_scene)
 blobtex_module(bench blobtex_scene)
 blobtex_module(mesh blobtex_scene TBB::tbb OpenVDB::openvdb)
+blobtex_module(query blobtex_scene TBB::tbb)
 # The example textures, built into io for the built-in scenes.
 include(cmake/EmbedFiles.cmake)
 file(GLOB BLOBTEX_EMBEDDED CONFIGURE_DEPENDS examples/textures/*.png)
 blobtex_embed_files(${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_files.cpp ${BLOBTEX_EMBEDDED})
 set(BLOBTEX_MODULE_EXTRA_SOURCES ${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_files.cpp)
-blobtex_module(io "blobtex_render;blobtex_plot;blobtex_bench;blobtex_mesh" yaml-cpp PkgConfig::STB
+blobtex_module(io "blobtex_render;blobtex_plot;blobtex_bench;blobtex_mesh;blobtex_query" yaml-cpp PkgConfig::STB
                OpenEXR::OpenEXR TinyGLTF::TinyGLTF)
 unset(BLOBTEX_MODULE_EXTRA_SOURCES)
 # The whole library.
@@ -97,6 +123,10 @@ if(BLOBTEX_FUZZ)
     target_link_libraries(fuzz_${harness} PRIVATE blobtex)
     target_link_options(fuzz_${harness} PRIVATE -fsanitize=fuzzer)
   endforeach()
+endif()
+
+if(BLOBTEX_PYTHON AND pybind11_FOUND)
+  add_subdirectory(python)
 endif()
 
 file(GLOB BLOBTEX_CLI_SOURCES CONFIGURE_DEPENDS cli/*.cpp)

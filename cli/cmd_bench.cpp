@@ -195,6 +195,7 @@ void RegisterBench(CLI::App& app) {
     RegisterBenchScale(*bench);
     RegisterBenchNodes(*bench);
     RegisterBenchMesh(*bench);
+    RegisterBenchQueries(*bench);
     // One summary line when the benchmark is done; -q may follow the benchmark's name.
     auto quiet = std::make_shared<bool>(false);
     bench->add_flag("-q,--quiet", *quiet, "No summary line");

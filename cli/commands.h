@@ -14,10 +14,11 @@ void RegisterProbe(CLI::App& app);
 void RegisterExamples(CLI::App& app);
 void RegisterRender(CLI::App& app);
 void RegisterBench(CLI::App& app);
-void RegisterTable1(CLI::App& bench);      // `blobtex bench table1`, under `bench`
-void RegisterBenchScale(CLI::App& bench);  // `blobtex bench scale`
-void RegisterBenchNodes(CLI::App& bench);  // `blobtex bench nodes`
-void RegisterBenchMesh(CLI::App& bench);   // `blobtex bench mesh`
+void RegisterTable1(CLI::App& bench);        // `blobtex bench table1`, under `bench`
+void RegisterBenchScale(CLI::App& bench);    // `blobtex bench scale`
+void RegisterBenchNodes(CLI::App& bench);    // `blobtex bench nodes`
+void RegisterBenchMesh(CLI::App& bench);     // `blobtex bench mesh`
+void RegisterBenchQueries(CLI::App& bench);  // `blobtex bench queries`
 void RegisterPlot(CLI::App& app);
 // Re-executes the process once with glibc's huge-page tunable set (cli/huge_pages.cpp).
 void ReexecWithHugePages(char** argv);

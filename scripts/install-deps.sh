@@ -11,7 +11,8 @@ $SUDO apt-get install -y --no-install-recommends \
   libyaml-cpp-dev libcli11-dev libglm-dev libstb-dev nlohmann-json3-dev \
   libtbb-dev libopenexr-dev libgtest-dev libgmock-dev \
   libopenvdb-dev libboost-iostreams-dev libtinygltf-dev \
-  clang libclang-rt-14-dev
+  clang libclang-rt-14-dev \
+  python3 python3-dev pybind11-dev python3-pybind11 python3-numpy python3-pytest python3-matplotlib
 # The Khronos glTF-Validator, which the mesh tests run on every exported glTF through Node.js;
 # from the npm registry into the ignored .tools/ folder.
 if ! command -v node > /dev/null || ! command -v npm > /dev/null; then

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Builds blobtex twice (Release with warnings as errors; Debug with AddressSanitizer and
 # UndefinedBehaviorSanitizer) and runs the whole test suite in both, after checking that no
-# library file includes a module above its own (scripts/check-layers.sh).
+# library file includes a module above its own (scripts/check-layers.sh); then the Python
+# module's tests (pytest).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs="$(nproc 2>/dev/null || echo 2)"
@@ -17,3 +18,6 @@ for variant in release sanitize; do
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
     ctest --test-dir "build/$variant" --output-on-failure -j "$jobs"
 done
+# The Python module (built in the Release tree only) against the command line built beside it,
+# with Debian's python3 (PATH may put another python3 first).
+/usr/bin/python3 -m pytest -q -p no:cacheprovider python/tests

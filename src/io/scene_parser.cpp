@@ -1228,7 +1228,7 @@ Scene ParseScene(const std::string& text, const std::string& source, const std::
     return SceneParser(source, baseDir).Parse(text);
 }
 
-Scene LoadScene(const std::string& path) {
+std::string ReadSceneText(const std::string& path) {
     std::error_code ec;
     if (std::filesystem::is_directory(path, ec))
         throw Error(FileLoc{path}, "is a directory, expected a scene file");
@@ -1243,11 +1243,20 @@ Scene LoadScene(const std::string& path) {
     if (!in) throw Error(FileLoc{path}, "cannot open scene file");
     std::ostringstream buf;
     buf << in.rdbuf();
+    return buf.str();
+}
+
+std::string SceneBaseDir(const std::string& path) {
     const std::filesystem::path dir = std::filesystem::path(path).parent_path();
+    return dir.empty() ? "." : dir.string();
+}
+
+Scene LoadScene(const std::string& path) {
+    const std::string text = ReadSceneText(path);
     // A scene small enough to read can still expand past memory (a model built from it):
     // that is bad input too, named by its file.
     try {
-        return ParseScene(buf.str(), path, dir.empty() ? "." : dir.string());
+        return ParseScene(text, path, SceneBaseDir(path));
     } catch (const std::bad_alloc&) {
         throw Error(FileLoc{path}, "out of memory while building the scene");
     }

@@ -12,6 +12,12 @@ namespace blobtex {
 // to `baseDir`. Throws Error with file:line:column on any bad input.
 Scene ParseScene(const std::string& text, const std::string& source, const std::string& baseDir);
 
+// A scene file's text, refused (Error naming the file) when it is a directory, a device or a
+// pipe, larger than a scene may be, or unreadable.
+std::string ReadSceneText(const std::string& path);
+// The folder a scene file's relative paths start from ("." for a bare file name).
+std::string SceneBaseDir(const std::string& path);
+
 // Reads and parses a scene file. Throws Error if it cannot be read or is bad.
 Scene LoadScene(const std::string& path);
 
