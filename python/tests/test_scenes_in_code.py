@@ -1,5 +1,7 @@
 """Scenes built in code are the documents their YAML reads as: equal, and rendered identically."""
 
+import subprocess
+
 import numpy as np
 import pytest
 
@@ -148,3 +150,18 @@ def test_write_image(tmp_path):
     image = blobtex.Scene.example().render(width=20, height=10, spp=1).image
     blobtex.write_image(tmp_path / "x.png", image)
     assert (tmp_path / "x.png").read_bytes()[:4] == b"\x89PNG"
+
+
+def test_examples_run(root, python_dir, tmp_path):
+    env = {"PYTHONPATH": str(python_dir), "MPLCONFIGDIR": str(tmp_path)}
+    for script, extra in (("fig6_trajectories.py", ["--trajectories", "12"]),
+                          ("spiral.py", ["--width", "64", "--height", "48", "--spp", "1",
+                                         "--scene", str(tmp_path / "spiral.yaml")])):
+        out = tmp_path / (script + ".png")
+        run = subprocess.run(["/usr/bin/python3", str(root / "examples/python" / script), "-o",
+                              str(out), *extra], env=env, capture_output=True, text=True)
+        assert run.returncode == 0, run.stderr
+        assert out.read_bytes()[:4] == b"\x89PNG"
+    # The spiral's scene file renders as the module rendered it.
+    spiral = blobtex.Scene.load(tmp_path / "spiral.yaml")
+    assert len(spiral.primitive_names) == 70
