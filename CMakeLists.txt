@@ -96,6 +96,9 @@ blobtex_module(math blobtex_core TBB::tbb)
 blobtex_module(field blobtex_math)
 blobtex_module(skeleton blobtex_field)
 blobtex_module(blobtree blobtex_skeleton)
+# Lets GCC vectorise the point batches' comparisons (the file's header says why).
+set_source_files_properties(src/blobtree/point_batch.cpp PROPERTIES COMPILE_OPTIONS
+                            -fno-trapping-math)
 blobtex_module(attrib blobtex_blobtree PkgConfig::STB)  # stb_perlin: noise textures
 blobtex_module(scene blobtex_attrib)
 blobtex_module(render blobtex_scene TBB::tbb)

@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <memory>
 #include <nlohmann/json.hpp>
 
 #include "blobtex/io/atomic_file.h"
@@ -65,10 +66,12 @@ void Run(const QueryBenchOptions& opt) {
     j["scene"] = scene.source;
     j["threads"] = opt.threads;
     const PointArray p{xyz.data(), xyz.size() / 3};
-    std::vector<double> values(p.count);
     j["field_points"] = p.count;
-    j["field_points_per_second"] =
-        BestRate(opt.rounds, p.count, [&] { queries.Values(p, values.data(), opt.threads); });
+    // A new result array each time, as a caller of the core's query gets one.
+    j["field_points_per_second"] = BestRate(opt.rounds, p.count, [&] {
+        const std::unique_ptr<double[]> values(new double[p.count]);
+        (void)queries.Values(p, values.get(), opt.threads);
+    });
     if (!opt.surfacePoints.empty()) {
         const std::vector<double> sxyz = ReadPoints("--surface-points", opt.surfacePoints);
         const PointArray s{sxyz.data(), sxyz.size() / 3};
@@ -80,7 +83,7 @@ void Run(const QueryBenchOptions& opt) {
         nlohmann::ordered_json rates;
         for (size_t c = 0; c < scene.primitives.size(); ++c)
             rates[scene.primitives[c]->Name()] = BestRate(opt.rounds, s.count, [&] {
-                queries.Uvs(s, c, MappingMode::Field, out, opt.threads);
+                (void)queries.Uvs(s, c, MappingMode::Field, out, opt.threads);
             });
         j["uv_points_per_second"] = rates;
     }

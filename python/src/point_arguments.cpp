@@ -22,12 +22,13 @@ PointArray PointsArgument(const py::handle& obj, const std::string& what,
     }
     held = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(any);
     if (!held) throw py::value_error(what + ": cannot be read as float64");
-    const PointArray p{held.data(), static_cast<size_t>(held.shape(0))};
-    for (size_t i = 0; i < 3 * p.count; ++i)
-        if (!std::isfinite(p.xyz[i]))
-            throw py::value_error(what + ": point " + std::to_string(i / 3) +
-                                  " is not finite (NaN or infinite coordinates)");
-    return p;
+    return {held.data(), static_cast<size_t>(held.shape(0))};
+}
+
+void CheckFinite(const std::string& what, const std::optional<size_t>& firstBad) {
+    if (firstBad)
+        throw py::value_error(what + ": point " + std::to_string(*firstBad) +
+                              " is not finite (NaN or infinite coordinates)");
 }
 
 py::array_t<double> NewArray(std::initializer_list<py::ssize_t> shape) {

@@ -41,10 +41,12 @@ py::array_t<double> Field(const CompiledScene& s, const py::handle& points, int 
     const PointArray p = PointsArgument(points, "points", held);
     py::array_t<double> out = NewArray({static_cast<py::ssize_t>(p.count)});
     double* o = out.mutable_data();
+    PointQueries::Checked bad;
     {
         py::gil_scoped_release free;
-        s.queries->Values(p, o, threads);
+        bad = s.queries->Values(p, o, threads);
     }
+    CheckFinite("points", bad);
     return out;
 }
 
@@ -53,10 +55,12 @@ py::array_t<double> Gradient(const CompiledScene& s, const py::handle& points, i
     const PointArray p = PointsArgument(points, "points", held);
     py::array_t<double> out = NewArray({static_cast<py::ssize_t>(p.count), 3});
     double* o = out.mutable_data();
+    PointQueries::Checked bad;
     {
         py::gil_scoped_release free;
-        s.queries->Gradients(p, o, threads);
+        bad = s.queries->Gradients(p, o, threads);
     }
+    CheckFinite("points", bad);
     return out;
 }
 
@@ -66,10 +70,12 @@ py::array_t<double> Weights(const CompiledScene& s, const py::handle& points, in
     const auto n = static_cast<py::ssize_t>(s.scene.primitives.size());
     py::array_t<double> out = NewArray({static_cast<py::ssize_t>(p.count), n});
     double* o = out.mutable_data();
+    PointQueries::Checked bad;
     {
         py::gil_scoped_release free;
-        s.queries->Weights(p, o, threads);
+        bad = s.queries->Weights(p, o, threads);
     }
+    CheckFinite("points", bad);
     return out;
 }
 
@@ -81,10 +87,12 @@ py::tuple Project(const CompiledScene& s, const py::handle& points, int threads)
     double* o = out.mutable_data();
     auto* k = reinterpret_cast<uint8_t*>(ok.mutable_data());
     static_assert(sizeof(bool) == sizeof(uint8_t));
+    PointQueries::Checked bad;
     {
         py::gil_scoped_release free;
-        s.queries->Project(p, o, k, threads);
+        bad = s.queries->Project(p, o, k, threads);
     }
+    CheckFinite("points", bad);
     return py::make_tuple(out, ok);
 }
 
@@ -100,10 +108,12 @@ py::tuple Uv(const CompiledScene& s, const py::handle& points, const py::handle&
     py::array_t<int32_t> steps(count);
     const UvArrays out{uv.mutable_data(), method.mutable_data(), steps.mutable_data(),
                        end.mutable_data()};
+    PointQueries::Checked bad;
     {
         py::gil_scoped_release free;
-        s.queries->Uvs(p, c, mode, out, threads);
+        bad = s.queries->Uvs(p, c, mode, out, threads);
     }
+    CheckFinite("points", bad);
     return py::make_tuple(uv, method, steps, end);
 }
 
@@ -114,10 +124,12 @@ py::array_t<double> Color(const CompiledScene& s, const py::handle& points,
     const MappingMode mode = Choose("mapping", mapping, MappingChoices());
     py::array_t<double> out = NewArray({static_cast<py::ssize_t>(p.count), 3});
     double* o = out.mutable_data();
+    PointQueries::Checked bad;
     {
         py::gil_scoped_release free;
-        s.queries->Colors(p, mode, o, threads);
+        bad = s.queries->Colors(p, mode, o, threads);
     }
+    CheckFinite("points", bad);
     return out;
 }
 
@@ -126,6 +138,7 @@ py::array_t<double> Trajectory(const CompiledScene& s, const py::handle& point,
     Points held;
     const PointArray p = PointsArgument(point, "point", held);
     if (p.count != 1) throw py::value_error("point: expected one point, shape (3,) or (1, 3)");
+    CheckFinite("point", FirstNonFinite(p, 0, 1));
     const size_t c = PrimitiveIndex(s, primitive);
     std::vector<Vec3> path;
     {

@@ -8,6 +8,7 @@
 #include "blobtex/blobtree/compiled_sum.h"
 #include "blobtex/blobtree/eq3_shares.h"
 #include "blobtex/blobtree/node_ref.h"
+#include "blobtex/blobtree/point_batch.h"
 #include "blobtex/blobtree/primitive.h"
 #include "blobtex/blobtree/sum_terms.h"
 #include "blobtex/blobtree/warp.h"
@@ -195,6 +196,7 @@ CompiledField::CompiledField(const Node& root, double iso, FieldEvaluator evalua
     const size_t inBvh = bvh_.LeafOrder().size();
     for (uint32_t i = 0; i < items_.size(); ++i) {
         if (i >= inBvh && !items_[i].node->VanishesOutsideSupport()) alwaysActive_.push_back(i);
+        if (i < inBvh || !items_[i].node->VanishesOutsideSupport()) everyItem_.push_back(i);
         const Box b = ItemBox(items_[i]);
         if (!b.IsEmpty()) sizes.push_back(2 * b.HalfDiagonal());
     }
@@ -654,6 +656,46 @@ double CompiledField::Value(const Vec3& p) const {
     Scratch<uint32_t> scratch;
     ActiveAt(p, *scratch);
     return Value(p, *scratch);
+}
+
+void CompiledField::Values(const double* xyz, size_t n, double* out) const {
+    static_assert(ValuesBatch == PointBatch::Capacity);
+    // A batch whose box meets more items than this is evaluated point by point, each point
+    // looking up its own few items.
+    constexpr size_t MaxShared = 32;
+    Scratch<uint32_t> scratch, others;
+    std::vector<uint32_t>& rest = *others;
+    // A small model's items are all evaluated over every batch (those a point is outside add
+    // exact zeros): no box, no look-up.
+    const bool few = everyItem_.size() <= MaxShared;
+    PointBatch batch;
+    for (size_t begin = 0; begin < n; begin += ValuesBatch) {
+        const size_t m = std::min(ValuesBatch, n - begin);
+        batch.Gather(xyz + 3 * begin, m, !few);
+        double* o = out + begin;
+        if (!few) ActiveOver(batch.box, *scratch);
+        const std::vector<uint32_t>& active = few ? everyItem_ : *scratch;
+        if (active.size() > MaxShared) {
+            for (size_t i = 0; i < m; ++i) o[i] = Value(Vec3(batch.x[i], batch.y[i], batch.z[i]));
+            continue;
+        }
+        std::fill(o, o + m, 0.0);
+        rest.clear();
+        uint64_t inlined = 0;
+        for (uint32_t k : active) {
+            const Item& item = items_[k];
+            if (item.kind == ItemKind::Capsule && item.group == 0) {
+                AddCapsuleValues(capsules_[item.index], batch, o);
+                inlined += m;
+            } else {
+                rest.push_back(k);
+            }
+        }
+        ThreadEvaluationCounters().fields += inlined;
+        if (!rest.empty())
+            for (size_t i = 0; i < m; ++i)
+                o[i] += Value(Vec3(batch.x[i], batch.y[i], batch.z[i]), rest);
+    }
 }
 
 FieldSample CompiledField::Sample(const Vec3& p, const std::vector<uint32_t>& active) const {

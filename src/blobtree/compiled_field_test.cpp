@@ -138,6 +138,49 @@ TEST(CompiledField, AgreesWithTheTreeOnRandomTrees) {
     EXPECT_GE(withGroups, 5);   // subtrees over compiled groups were compared too
 }
 
+// The batched evaluation (array queries) against the tree point by point: on random trees of
+// every node type (small models, all items over every batch), on a model of many points (each
+// batch's own items, or point by point where a batch is spread out), over batch ends and
+// partial batches, and at points far outside every support (no overflow into NaN).
+TEST(CompiledField, BatchedValuesAgreeWithTheTree) {
+    const auto check = [](const Model& scene, const std::vector<Vec3>& points,
+                          const std::string& what) {
+        const CompiledField field(*scene.model, scene.iso);
+        std::vector<double> xyz;
+        for (const Vec3& p : points) xyz.insert(xyz.end(), {p.x, p.y, p.z});
+        std::vector<double> out(points.size(), -1);
+        field.Values(xyz.data(), points.size(), out.data());
+        for (size_t i = 0; i < points.size(); ++i) {
+            const double expected = scene.model->Value(points[i]);
+            ASSERT_NEAR(out[i], expected, Tolerance(expected)) << what << " point " << i;
+        }
+    };
+    for (uint64_t seed = 1; seed <= 40; ++seed) {
+        const Model scene = RandomTree(seed).Make(3);
+        const Box box = scene.model->SupportBox().Expanded(0.2);
+        test::Rng rng(seed * 31);
+        std::vector<Vec3> points(300 + seed);  // a partial last batch
+        for (Vec3& p : points) p = rng.InBox(box);
+        points[7] = Vec3(1e150, -1e150, 3);  // s overflows to infinity far away
+        check(scene, points, "seed " + std::to_string(seed) + ": " + Outline(*scene.model));
+    }
+    // 2 000 points on a grid: batches of neighbours meet a few items each; shuffled, they are
+    // spread over many and fall back to the points' own look-ups.
+    std::vector<std::unique_ptr<Node>> blobs;
+    test::Rng rng(5);
+    for (int i = 0; i < 2000; ++i) blobs.push_back(Point(rng.InBox(Box{Vec3(-4), Vec3(4)}), 0.5));
+    const Model many(std::make_unique<SumBlend>(std::move(blobs)));
+    std::vector<Vec3> grid;
+    for (int i = 0; i < 40; ++i)
+        for (int j = 0; j < 40; ++j)
+            for (int k = 0; k < 4; ++k)
+                grid.push_back(Vec3(-0.2 + 0.01 * i, -0.2 + 0.01 * j, 0.01 * k));
+    check(many, grid, "grid");
+    std::vector<Vec3> spread;
+    for (int i = 0; i < 700; ++i) spread.push_back(rng.InBox(Box{Vec3(-4), Vec3(4)}));
+    check(many, spread, "spread");
+}
+
 TEST(CompiledField, SegmentBoundsHoldOnRandomTrees) {
     for (uint64_t seed = 100; seed < 130; ++seed) {
         const Model scene = RandomTree(seed).Make(3);

@@ -4,7 +4,9 @@
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
+#include <atomic>
 #include <cmath>
+#include <cstring>
 #include <limits>
 
 #include "blobtex/blobtree/surface_projection.h"
@@ -17,12 +19,29 @@ namespace {
 
 constexpr double NaN = std::numeric_limits<double>::quiet_NaN();
 
-// Calls body(begin, end) over [0, n) in chunks, on `threads` threads (0: all cores).
+// Calls body(begin, end) over the points in chunks of at least `grain` points (chunks start at
+// multiples of `align`), on `threads` threads (0: all cores), after checking each chunk's
+// points; returns the first point that is not finite (its chunk is skipped).
 template <class Body>
-void ForChunks(size_t n, int threads, const Body& body) {
+std::optional<size_t> ForCheckedChunks(PointArray p, int threads, const Body& body,
+                                       size_t grain = 64, size_t align = 1) {
+    constexpr size_t None = std::numeric_limits<size_t>::max();
+    std::atomic<size_t> firstBad{None};
+    const size_t blocks = (p.count + align - 1) / align;
     const auto run = [&] {
-        tbb::parallel_for(tbb::blocked_range<size_t>(0, n, 64),
-                          [&](const tbb::blocked_range<size_t>& r) { body(r.begin(), r.end()); });
+        tbb::parallel_for(
+            tbb::blocked_range<size_t>(0, blocks, std::max<size_t>(1, grain / align)),
+            [&](const tbb::blocked_range<size_t>& r) {
+                const size_t begin = r.begin() * align;
+                const size_t end = std::min(p.count, r.end() * align);
+                if (const auto bad = FirstNonFinite(p, begin, end)) {
+                    size_t seen = firstBad.load();
+                    while (*bad < seen && !firstBad.compare_exchange_weak(seen, *bad)) {
+                    }
+                    return;
+                }
+                body(begin, end);
+            });
     };
     if (threads > 0) {
         tbb::task_arena arena(threads);
@@ -30,6 +49,8 @@ void ForChunks(size_t n, int threads, const Body& body) {
     } else {
         run();
     }
+    const size_t bad = firstBad.load();
+    return bad == None ? std::nullopt : std::optional<size_t>(bad);
 }
 
 // The point whose image under the node's space change (Node::ToChild) is q: exact for affine
@@ -56,6 +77,23 @@ Vec3 OutOf(const std::vector<const Node*>& path, Vec3 p) {
 }
 
 }  // namespace
+
+std::optional<size_t> FirstNonFinite(PointArray p, size_t begin, size_t end) {
+    // Exponent bits all set: an infinity or a NaN. Integer tests over the whole range first (a
+    // loop the compiler vectorises); the point itself only when there is one.
+    constexpr uint64_t Exponent = 0x7ff0000000000000ull;
+    uint64_t any = 0;
+    for (size_t i = 3 * begin; i < 3 * end; ++i) {
+        uint64_t bits;
+        std::memcpy(&bits, p.xyz + i, sizeof bits);
+        any |= static_cast<uint64_t>((bits & Exponent) == Exponent);
+    }
+    if (!any) return std::nullopt;
+    for (size_t i = begin; i < end; ++i)
+        for (int k = 0; k < 3; ++k)
+            if (!std::isfinite(p.xyz[3 * i + k])) return i;
+    return std::nullopt;
+}
 
 PointQueries::PointQueries(const Scene& scene, const QuerySettings& settings)
     : scene_(scene), settings_(settings), field_(*scene.model, scene.iso) {
@@ -85,14 +123,19 @@ const TextureMapper& PointQueries::Mapper(MappingMode mode) const {
     return *m;
 }
 
-void PointQueries::Values(PointArray p, double* out, int threads) const {
-    ForChunks(p.count, threads, [&](size_t begin, size_t end) {
-        for (size_t i = begin; i < end; ++i) out[i] = field_.Value(p[i]);
-    });
+PointQueries::Checked PointQueries::Values(PointArray p, double* out, int threads) const {
+    // Whole batches of the field's per task, so that the batches (and the order in which each
+    // point's terms are summed) do not depend on the thread count.
+    return ForCheckedChunks(
+        p, threads,
+        [&](size_t begin, size_t end) {
+            field_.Values(p.xyz + 3 * begin, end - begin, out + begin);
+        },
+        4 * CompiledField::ValuesBatch, CompiledField::ValuesBatch);
 }
 
-void PointQueries::Gradients(PointArray p, double* out3, int threads) const {
-    ForChunks(p.count, threads, [&](size_t begin, size_t end) {
+PointQueries::Checked PointQueries::Gradients(PointArray p, double* out3, int threads) const {
+    return ForCheckedChunks(p, threads, [&](size_t begin, size_t end) {
         for (size_t i = begin; i < end; ++i) {
             const Vec3 g = field_.Sample(p[i]).gradient;
             out3[3 * i] = g.x, out3[3 * i + 1] = g.y, out3[3 * i + 2] = g.z;
@@ -100,9 +143,9 @@ void PointQueries::Gradients(PointArray p, double* out3, int threads) const {
     });
 }
 
-void PointQueries::Weights(PointArray p, double* out, int threads) const {
+PointQueries::Checked PointQueries::Weights(PointArray p, double* out, int threads) const {
     const size_t n = scene_.primitives.size();
-    ForChunks(p.count, threads, [&](size_t begin, size_t end) {
+    return ForCheckedChunks(p, threads, [&](size_t begin, size_t end) {
         std::vector<PrimitiveWeight> weights;
         for (size_t i = begin; i < end; ++i) {
             double* row = out + i * n;
@@ -113,8 +156,9 @@ void PointQueries::Weights(PointArray p, double* out, int threads) const {
     });
 }
 
-void PointQueries::Project(PointArray p, double* out3, uint8_t* ok, int threads) const {
-    ForChunks(p.count, threads, [&](size_t begin, size_t end) {
+PointQueries::Checked PointQueries::Project(PointArray p, double* out3, uint8_t* ok,
+                                            int threads) const {
+    return ForCheckedChunks(p, threads, [&](size_t begin, size_t end) {
         for (size_t i = begin; i < end; ++i) {
             const SurfaceProjection s =
                 ProjectOntoSurface(*scene_.model, scene_.iso, p[i], projectionStep_);
@@ -125,11 +169,11 @@ void PointQueries::Project(PointArray p, double* out3, uint8_t* ok, int threads)
     });
 }
 
-void PointQueries::Uvs(PointArray p, size_t primitive, MappingMode mode, const UvArrays& out,
-                       int threads) const {
+PointQueries::Checked PointQueries::Uvs(PointArray p, size_t primitive, MappingMode mode,
+                                        const UvArrays& out, int threads) const {
     const Primitive* c = scene_.primitives.at(primitive);
     const TextureMapper& mapper = Mapper(mode);
-    ForChunks(p.count, threads, [&](size_t begin, size_t end) {
+    return ForCheckedChunks(p, threads, [&](size_t begin, size_t end) {
         std::vector<PrimitiveWeight> weights;
         for (size_t i = begin; i < end; ++i) {
             field_.SampleWithShares(p[i], weights);
@@ -148,9 +192,10 @@ void PointQueries::Uvs(PointArray p, size_t primitive, MappingMode mode, const U
     });
 }
 
-void PointQueries::Colors(PointArray p, MappingMode mode, double* out3, int threads) const {
+PointQueries::Checked PointQueries::Colors(PointArray p, MappingMode mode, double* out3,
+                                           int threads) const {
     const TextureMapper& mapper = Mapper(mode);
-    ForChunks(p.count, threads, [&](size_t begin, size_t end) {
+    return ForCheckedChunks(p, threads, [&](size_t begin, size_t end) {
         std::vector<PrimitiveWeight> weights;
         for (size_t i = begin; i < end; ++i) {
             field_.SampleWithShares(p[i], weights);

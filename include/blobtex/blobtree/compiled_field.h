@@ -114,6 +114,13 @@ class CompiledField {
     // The items that can be non-zero at p.
     void ActiveAt(const Vec3& p, std::vector<uint32_t>& active) const;
     double Value(const Vec3& p) const;
+    // F at n points given as x, y, z triples (out[i] = Value(point i), up to the order of the
+    // sum's terms): the items that can reach the batch's box are found once, and the capsule
+    // terms in world space are evaluated over all the points in one loop each, which the
+    // compiler vectorises. For the array queries (query/point_queries.h); a batch spread over
+    // many items (points scattered through a large model) is evaluated point by point.
+    void Values(const double* xyz, size_t n, double* out) const;
+    static constexpr size_t ValuesBatch = 256;  // the batches start at multiples of this
     FieldSample Sample(const Vec3& p) const;
     FieldSample SampleWithShares(const Vec3& p, std::vector<PrimitiveWeight>& weights) const;
     // The items that can be non-zero somewhere in the box.
@@ -229,6 +236,7 @@ class CompiledField {
     };
     std::vector<PolylineGroup> groups_;
     std::vector<uint32_t> alwaysActive_;
+    std::vector<uint32_t> everyItem_;  // every item that can be non-zero somewhere
     Bvh bvh_;
     Box bounds_;
     double size_ = 1;

@@ -29,6 +29,9 @@ struct PointArray {
     Vec3 operator[](size_t i) const { return {xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]}; }
 };
 
+// The index of the first point of [begin, end) with a coordinate that is not finite.
+std::optional<size_t> FirstNonFinite(PointArray p, size_t begin, size_t end);
+
 // A primitive's mapping at each point: (u, v) pairs, the method (a MappingMethod, or
 // UvOutside where the primitive has no eq.-3 weight: (u, v) and end are NaN there), the
 // trajectory's accepted steps and the path's end point (PrimitiveMapping::end).
@@ -56,18 +59,21 @@ class PointQueries {
     // The index in scene.primitives of the primitive named `name`.
     std::optional<size_t> FindPrimitive(std::string_view name) const;
 
-    // Each writes one result per point; `threads` 0 means all cores.
-    void Values(PointArray p, double* out, int threads) const;
-    void Gradients(PointArray p, double* out3, int threads) const;
+    // Each writes one result per point; `threads` 0 means all cores. Each checks its points as
+    // it goes (in the pass that reads them anyway) and returns the index of the first one with
+    // a coordinate that is not finite, if any: the results are then incomplete.
+    using Checked = std::optional<size_t>;
+    Checked Values(PointArray p, double* out, int threads) const;
+    Checked Gradients(PointArray p, double* out3, int threads) const;
     // out is count × primitives (the scene's primitives in file order); 0 where one has none.
-    void Weights(PointArray p, double* out, int threads) const;
+    Checked Weights(PointArray p, double* out, int threads) const;
     // The point moved onto F = iso along the gradient (as `probe --onto-surface`); where that
     // fails, NaN and ok = 0.
-    void Project(PointArray p, double* out3, uint8_t* ok, int threads) const;
-    void Uvs(PointArray p, size_t primitive, MappingMode mode, const UvArrays& out,
-             int threads) const;
+    Checked Project(PointArray p, double* out3, uint8_t* ok, int threads) const;
+    Checked Uvs(PointArray p, size_t primitive, MappingMode mode, const UvArrays& out,
+                int threads) const;
     // The eq.-3 colour (linear RGB) of the mapped textures; NaN where no primitive has weight.
-    void Colors(PointArray p, MappingMode mode, double* out3, int threads) const;
+    Checked Colors(PointArray p, MappingMode mode, double* out3, int threads) const;
     // The eq.-7 path of primitive's trajectory from p in world space, start to end on its L = 0
     // surface (a straight finish included); just {p} where the primitive has no weight at p.
     std::vector<Vec3> Trajectory(const Vec3& p, size_t primitive) const;
