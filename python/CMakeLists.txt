@@ -24,9 +24,11 @@ endforeach()
 add_custom_target(blobtex_python_package ALL DEPENDS ${copied})
 add_dependencies(blobtex_python blobtex_python_package)
 
-# Debian's site-packages for its python3 by default; a virtual environment's with
+# By default the prefix's dist-packages for Debian's python3 (/usr/local/lib/python3.11/
+# dist-packages, on its sys.path); a virtual environment's with
 # -DBLOBTEX_PYTHON_INSTALL_DIR=$VIRTUAL_ENV/lib/python3.11/site-packages (docs/python.md).
-set(BLOBTEX_PYTHON_INSTALL_DIR "lib/python3/dist-packages" CACHE PATH
+set(BLOBTEX_PYTHON_INSTALL_DIR
+    "lib/python${Python_VERSION_MAJOR}.${Python_VERSION_MINOR}/dist-packages" CACHE STRING
     "Where `cmake --install` puts the blobtex package (relative to the prefix, or absolute)")
 install(TARGETS blobtex_python LIBRARY DESTINATION ${BLOBTEX_PYTHON_INSTALL_DIR}/blobtex
         COMPONENT python)

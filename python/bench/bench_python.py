@@ -57,7 +57,8 @@ def main():
     parser.add_argument("--cli", default="build/release/blobtex")
     parser.add_argument("--points", type=int, default=10**6)
     parser.add_argument("--surface-points", type=int, default=10**5)
-    parser.add_argument("--threads", type=int, default=1, help="for both (0: all cores)")
+    parser.add_argument("--threads", type=int, nargs="+", default=[1, 0],
+                        help="thread counts to run both at (0: all cores)")
     parser.add_argument("--rounds", type=int, default=5)
     parser.add_argument("--json", help="write the results here too")
     args = parser.parse_args()
@@ -75,53 +76,48 @@ def main():
     points.tofile(work / "points.f64")
     surface.tofile(work / "surface.f64")
 
-    cpp_json = work / "cpp.json"
-    subprocess.run([args.cli, "bench", "queries", str(scene_file), "--points",
-                    str(work / "points.f64"), "--surface-points", str(work / "surface.f64"),
-                    "--threads", str(args.threads), "--rounds", str(args.rounds), "--json",
-                    str(cpp_json)], check=True)
-    cpp = json.loads(cpp_json.read_text())
-
     model = scene.to_dict()["model"]["blend"]
     line = next(p["line"] for p in model if "line" in p)
     point = next(p["point"] for p in model if "point" in p)
     reference = numpy_field(points, line, point)
     np.testing.assert_allclose(scene.field(points), reference, rtol=0, atol=1e-12)
-
     t_numpy = best_seconds(args.rounds, lambda: numpy_field(points, line, point))
-    t_field = best_seconds(args.rounds, lambda: scene.field(points, threads=args.threads))
-    t_field_all = best_seconds(args.rounds, lambda: scene.field(points, threads=0))
-    results = {
-        "date": time.strftime("%Y-%m-%d"),
-        "machine": f"{os.cpu_count()} cores",
-        "threads": args.threads,
-        "field_points": len(points),
-        "numpy_field_seconds": t_numpy,
-        "python_field_seconds": t_field,
-        "python_field_seconds_all_cores": t_field_all,
-        "cpp_field_seconds": len(points) / cpp["field_points_per_second"],
-        "uv_points": len(surface),
-        "uv": {},
-    }
-    results["field_speedup_over_numpy"] = t_numpy / t_field
-    results["field_python_over_cpp"] = t_field / results["cpp_field_seconds"]
-    for name in scene.primitive_names:
-        t_uv = best_seconds(args.rounds, lambda: scene.uv(surface, name, threads=args.threads))
-        t_cpp = len(surface) / cpp["uv_points_per_second"][name]
-        trajectories = int(np.sum(scene.uv(surface, name).method == "trajectory"))
-        results["uv"][name] = {"python_seconds": t_uv, "cpp_seconds": t_cpp,
-                               "python_over_cpp": t_uv / t_cpp, "trajectories": trajectories}
 
-    print(f"field, {len(points)} points, {args.threads} thread(s):")
-    print(f"  NumPy eq. 2       {t_numpy:8.4f} s")
-    print(f"  scene.field       {t_field:8.4f} s   {t_numpy / t_field:6.1f}x NumPy "
-          f"(target >= 30)   (all cores: {t_field_all:.4f} s)")
-    print(f"  C++ core          {results['cpp_field_seconds']:8.4f} s   python/C++ "
-          f"{results['field_python_over_cpp']:.3f} (target <= 1.5)")
-    for name, r in results["uv"].items():
-        print(f"uv of {name}, {len(surface)} surface points ({r['trajectories']} trajectories): "
-              f"python {r['python_seconds']:.4f} s, C++ {r['cpp_seconds']:.4f} s, "
-              f"ratio {r['python_over_cpp']:.3f} (target <= 1.2)")
+    results = {"date": time.strftime("%Y-%m-%d"), "cores": os.cpu_count(),
+               "field_points": len(points), "uv_points": len(surface),
+               "numpy_field_seconds": t_numpy, "runs": []}
+    print(f"field, {len(points)} points: NumPy eq. 2 {t_numpy:.4f} s (one thread)")
+    for threads in args.threads:
+        cpp_json = work / f"cpp-{threads}.json"
+        subprocess.run([args.cli, "bench", "queries", str(scene_file), "--points",
+                        str(work / "points.f64"), "--surface-points", str(work / "surface.f64"),
+                        "--threads", str(threads), "--rounds", str(args.rounds), "--json",
+                        str(cpp_json)], check=True, stderr=subprocess.DEVNULL)
+        cpp = json.loads(cpp_json.read_text())
+        t_field = best_seconds(args.rounds, lambda: scene.field(points, threads=threads))
+        run = {"threads": threads, "python_field_seconds": t_field,
+               "cpp_field_seconds": len(points) / cpp["field_points_per_second"], "uv": {}}
+        run["field_speedup_over_numpy"] = t_numpy / t_field
+        run["field_python_over_cpp"] = t_field / run["cpp_field_seconds"]
+        for name in scene.primitive_names:
+            t_uv = best_seconds(args.rounds, lambda: scene.uv(surface, name, threads=threads))
+            t_cpp = len(surface) / cpp["uv_points_per_second"][name]
+            run["uv"][name] = {"python_seconds": t_uv, "cpp_seconds": t_cpp,
+                               "python_over_cpp": t_uv / t_cpp}
+        results["runs"].append(run)
+        label = "all cores" if threads == 0 else f"{threads} thread(s)"
+        print(f"{label}:")
+        print(f"  scene.field  {t_field:.4f} s  {t_numpy / t_field:6.1f}x NumPy (target >= 30); "
+              f"C++ core {run['cpp_field_seconds']:.4f} s, python/C++ "
+              f"{run['field_python_over_cpp']:.3f} (target <= 1.5)")
+        for name, r in run["uv"].items():
+            print(f"  uv of {name:6s} python {r['python_seconds']:.4f} s, C++ "
+                  f"{r['cpp_seconds']:.4f} s, python/C++ {r['python_over_cpp']:.3f} "
+                  "(target <= 1.2)")
+    trajectories = {name: int(np.sum(scene.uv(surface, name).method == "trajectory"))
+                    for name in scene.primitive_names}
+    results["uv_trajectories"] = trajectories
+    print(f"uv points that follow a trajectory: {trajectories}")
     if args.json:
         pathlib.Path(args.json).write_text(json.dumps(results, indent=2) + "\n")
     return 0
