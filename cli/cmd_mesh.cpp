@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cstdio>
 #include <nlohmann/json.hpp>
+#include <variant>
 
 #include "blobtex/io/atomic_file.h"
 #include "blobtex/io/examples.h"
@@ -32,32 +33,10 @@ struct MeshOptions {
     bool sharp = false;
 };
 
-nlohmann::ordered_json StatsJson(const MeshStats& s) {
+nlohmann::ordered_json StatsJson(const MeshStats& stats) {
     nlohmann::ordered_json j;
-    j["seconds_total"] = s.secondsTotal;
-    j["seconds_band"] = s.secondsBand;
-    j["seconds_polygonize"] = s.secondsPolygonize;
-    j["seconds_projection"] = s.secondsProjection;
-    j["seconds_coloring"] = s.secondsColoring;
-    j["seconds_baking"] = s.secondsBaking;
-    j["cell"] = s.cell;
-    j["blocks_straddling"] = s.blocksStraddling;
-    j["voxels_active"] = s.voxelsActive;
-    j["points_evaluated"] = s.pointsEvaluated;
-    j["vertices"] = s.vertices;
-    j["triangles"] = s.triangles;
-    j["vertices_bisected"] = s.verticesBisected;
-    j["vertices_unconverged"] = s.verticesUnconverged;
-    j["max_residual_cells"] = s.maxResidualCells;
-    j["crease_vertices"] = s.creaseVertices;
-    j["atlas_size"] = s.atlasSize;
-    j["atlas_tile"] = s.atlasTile;
-    if (!s.atlasNote.empty()) j["atlas_note"] = s.atlasNote;
-    j["trajectories"] = s.mapping.trajectories;
-    j["trajectory_steps"] = s.mapping.trajectorySteps;
-    j["trajectory_evaluations"] = s.mapping.trajectoryEvaluations;
-    j["trajectory_fallbacks"] = s.mapping.fallbacks;
-    j["closed_form_mappings"] = s.mapping.closedForm;
+    for (const StatField& f : FieldsOf(stats))
+        std::visit([&](const auto& v) { j[f.name] = v; }, f.value);
     return j;
 }
 

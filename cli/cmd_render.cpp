@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cstdio>
 #include <nlohmann/json.hpp>
+#include <variant>
 
 #include "blobtex/io/atomic_file.h"
 #include "blobtex/io/examples.h"
@@ -35,27 +36,10 @@ struct RenderOptions {
     bool noLegend = false;
 };
 
-nlohmann::ordered_json StatsJson(const RenderStats& s) {
+nlohmann::ordered_json StatsJson(const RenderStats& stats) {
     nlohmann::ordered_json j;
-    j["seconds_total"] = s.secondsTotal;
-    j["seconds_setup"] = s.secondsSetup;
-    j["seconds_threads"] = s.secondsThreads;
-    j["seconds_texturing"] = s.secondsTexturing;
-    j["rays"] = s.Rays();
-    j["camera_rays"] = s.cameraRays;
-    j["shadow_rays"] = s.shadowRays;
-    j["reflection_rays"] = s.reflectionRays;
-    j["field_evaluations"] = s.fieldEvaluations;
-    j["field_evaluations_per_ray"] = s.FieldEvaluationsPerRay();
-    j["bound_evaluations"] = s.boundEvaluations;
-    j["sphere_fallbacks"] = s.sphereFallbacks;
-    j["step_budget_fallbacks"] = s.budgetFallbacks;
-    j["trajectories"] = s.mapping.trajectories;
-    j["trajectory_steps"] = s.mapping.trajectorySteps;
-    j["trajectory_evaluations"] =
-        s.mapping.trajectoryEvaluations;  // of the paths' direction fields
-    j["trajectory_fallbacks"] = s.mapping.fallbacks;
-    j["closed_form_mappings"] = s.mapping.closedForm;
+    for (const StatField& f : FieldsOf(stats))
+        std::visit([&](const auto& v) { j[f.name] = v; }, f.value);
     return j;
 }
 

@@ -10,6 +10,7 @@
 #include <cstring>
 #include <filesystem>
 #include <optional>
+#include <variant>
 
 #include "bindings.h"
 #include "blobtex/io/image_output.h"
@@ -28,27 +29,15 @@ MappingMode SceneMapping(const Scene& scene, const std::optional<std::string>& m
     return scene.mapping.value_or(MappingMode::Field);
 }
 
-py::dict RenderStatsDict(const RenderResult& r) {
-    const RenderStats& s = r.stats;
+py::dict StatsDict(const StatFields& fields) {
     py::dict d;
-    d["seconds_total"] = s.secondsTotal;
-    d["seconds_setup"] = s.secondsSetup;
-    d["seconds_threads"] = s.secondsThreads;
-    d["seconds_texturing"] = s.secondsTexturing;
-    d["rays"] = s.Rays();
-    d["camera_rays"] = s.cameraRays;
-    d["shadow_rays"] = s.shadowRays;
-    d["reflection_rays"] = s.reflectionRays;
-    d["field_evaluations"] = s.fieldEvaluations;
-    d["field_evaluations_per_ray"] = s.FieldEvaluationsPerRay();
-    d["bound_evaluations"] = s.boundEvaluations;
-    d["sphere_fallbacks"] = s.sphereFallbacks;
-    d["step_budget_fallbacks"] = s.budgetFallbacks;
-    d["trajectories"] = s.mapping.trajectories;
-    d["trajectory_steps"] = s.mapping.trajectorySteps;
-    d["trajectory_evaluations"] = s.mapping.trajectoryEvaluations;
-    d["trajectory_fallbacks"] = s.mapping.fallbacks;
-    d["closed_form_mappings"] = s.mapping.closedForm;
+    for (const StatField& f : fields)
+        std::visit([&](const auto& v) { d[py::str(f.name)] = v; }, f.value);
+    return d;
+}
+
+py::dict RenderStatsDict(const RenderResult& r) {
+    py::dict d = StatsDict(FieldsOf(r.stats));
     d["aov_low"] = r.aovLow;  // a scalar AOV's range (render/renderer.h)
     d["aov_high"] = r.aovHigh;
     return d;
@@ -100,22 +89,6 @@ py::array_t<T> Rows(const std::vector<Element>& rows, py::ssize_t width) {
     for (size_t i = 0; i < rows.size(); ++i)
         for (py::ssize_t k = 0; k < width; ++k) o[i * width + k] = static_cast<T>(rows[i][k]);
     return out;
-}
-
-py::dict MeshStatsDict(const MeshStats& s) {
-    py::dict d;
-    d["cell"] = s.cell;
-    d["seconds_total"] = s.secondsTotal;
-    d["vertices"] = s.vertices;
-    d["triangles"] = s.triangles;
-    d["vertices_bisected"] = s.verticesBisected;
-    d["vertices_unconverged"] = s.verticesUnconverged;
-    d["crease_vertices"] = s.creaseVertices;
-    d["max_residual_cells"] = s.maxResidualCells;
-    d["points_evaluated"] = s.pointsEvaluated;
-    d["atlas_size"] = s.atlasSize;
-    d["atlas_note"] = s.atlasNote;
-    return d;
 }
 
 MeshHandle MeshScene(const CompiledScene& s, std::optional<int> resolution,
@@ -196,7 +169,8 @@ void BindOutputs(py::module_& m, py::class_<CompiledScene>& cls) {
                             a.cornerUv.size() * sizeof(float) * 2);
                 return out;
             })
-        .def_property_readonly("stats", [](const MeshHandle& h) { return MeshStatsDict(h.stats); })
+        .def_property_readonly("stats",
+                               [](const MeshHandle& h) { return StatsDict(FieldsOf(h.stats)); })
         .def(
             "save",
             [](const MeshHandle& h, const std::filesystem::path& file) {

@@ -36,63 +36,62 @@ size_t PrimitiveIndex(const CompiledScene& s, const py::handle& primitive) {
     throw py::type_error("primitive: expected a name (str) or an index (int)");
 }
 
-py::array_t<double> Field(const CompiledScene& s, const py::handle& points, int threads) {
-    Points held;
-    const PointArray p = PointsArgument(points, "points", held);
-    py::array_t<double> out = NewArray({static_cast<py::ssize_t>(p.count)});
-    double* o = out.mutable_data();
+// Runs query(points) with the GIL released, then raises for a point that was not finite.
+template <class Query>
+void RunChecked(const Query& query) {
     PointQueries::Checked bad;
     {
         py::gil_scoped_release free;
-        bad = s.queries->Values(p, o, threads);
+        bad = query();
     }
     CheckFinite("points", bad);
+}
+
+// A query writing `width` doubles per point (none: one, and a 1-D result).
+template <class Query>
+py::array_t<double> PerPoint(const py::handle& points, py::ssize_t width, const Query& query) {
+    Points held;
+    const PointArray p = PointsArgument(points, "points", held);
+    const auto n = static_cast<py::ssize_t>(p.count);
+    py::array_t<double> out = width ? NewArray({n, width}) : NewArray({n});
+    double* o = out.mutable_data();
+    RunChecked([&] { return query(p, o); });
     return out;
+}
+
+py::array_t<double> Field(const CompiledScene& s, const py::handle& points, int threads) {
+    return PerPoint(points, 0,
+                    [&](PointArray p, double* o) { return s.queries->Values(p, o, threads); });
 }
 
 py::array_t<double> Gradient(const CompiledScene& s, const py::handle& points, int threads) {
-    Points held;
-    const PointArray p = PointsArgument(points, "points", held);
-    py::array_t<double> out = NewArray({static_cast<py::ssize_t>(p.count), 3});
-    double* o = out.mutable_data();
-    PointQueries::Checked bad;
-    {
-        py::gil_scoped_release free;
-        bad = s.queries->Gradients(p, o, threads);
-    }
-    CheckFinite("points", bad);
-    return out;
+    return PerPoint(points, 3,
+                    [&](PointArray p, double* o) { return s.queries->Gradients(p, o, threads); });
 }
 
 py::array_t<double> Weights(const CompiledScene& s, const py::handle& points, int threads) {
-    Points held;
-    const PointArray p = PointsArgument(points, "points", held);
     const auto n = static_cast<py::ssize_t>(s.scene.primitives.size());
-    py::array_t<double> out = NewArray({static_cast<py::ssize_t>(p.count), n});
-    double* o = out.mutable_data();
-    PointQueries::Checked bad;
-    {
-        py::gil_scoped_release free;
-        bad = s.queries->Weights(p, o, threads);
-    }
-    CheckFinite("points", bad);
-    return out;
+    return PerPoint(points, n,
+                    [&](PointArray p, double* o) { return s.queries->Weights(p, o, threads); });
+}
+
+py::array_t<double> Color(const CompiledScene& s, const py::handle& points,
+                          const std::string& mapping, int threads) {
+    const MappingMode mode = Choose("mapping", mapping, MappingChoices());
+    return PerPoint(
+        points, 3, [&](PointArray p, double* o) { return s.queries->Colors(p, mode, o, threads); });
 }
 
 py::tuple Project(const CompiledScene& s, const py::handle& points, int threads) {
     Points held;
     const PointArray p = PointsArgument(points, "points", held);
-    py::array_t<double> out = NewArray({static_cast<py::ssize_t>(p.count), 3});
-    py::array_t<bool> ok(static_cast<py::ssize_t>(p.count));
+    const auto n = static_cast<py::ssize_t>(p.count);
+    py::array_t<double> out = NewArray({n, 3});
+    py::array_t<bool> ok(n);
     double* o = out.mutable_data();
-    auto* k = reinterpret_cast<uint8_t*>(ok.mutable_data());
     static_assert(sizeof(bool) == sizeof(uint8_t));
-    PointQueries::Checked bad;
-    {
-        py::gil_scoped_release free;
-        bad = s.queries->Project(p, o, k, threads);
-    }
-    CheckFinite("points", bad);
+    auto* k = reinterpret_cast<uint8_t*>(ok.mutable_data());
+    RunChecked([&] { return s.queries->Project(p, o, k, threads); });
     return py::make_tuple(out, ok);
 }
 
@@ -108,29 +107,8 @@ py::tuple Uv(const CompiledScene& s, const py::handle& points, const py::handle&
     py::array_t<int32_t> steps(count);
     const UvArrays out{uv.mutable_data(), method.mutable_data(), steps.mutable_data(),
                        end.mutable_data()};
-    PointQueries::Checked bad;
-    {
-        py::gil_scoped_release free;
-        bad = s.queries->Uvs(p, c, mode, out, threads);
-    }
-    CheckFinite("points", bad);
+    RunChecked([&] { return s.queries->Uvs(p, c, mode, out, threads); });
     return py::make_tuple(uv, method, steps, end);
-}
-
-py::array_t<double> Color(const CompiledScene& s, const py::handle& points,
-                          const std::string& mapping, int threads) {
-    Points held;
-    const PointArray p = PointsArgument(points, "points", held);
-    const MappingMode mode = Choose("mapping", mapping, MappingChoices());
-    py::array_t<double> out = NewArray({static_cast<py::ssize_t>(p.count), 3});
-    double* o = out.mutable_data();
-    PointQueries::Checked bad;
-    {
-        py::gil_scoped_release free;
-        bad = s.queries->Colors(p, mode, o, threads);
-    }
-    CheckFinite("points", bad);
-    return out;
 }
 
 py::array_t<double> Trajectory(const CompiledScene& s, const py::handle& point,

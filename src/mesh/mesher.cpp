@@ -281,4 +281,37 @@ MeshResult BuildMesh(const Scene& scene, const MeshSettings& settings) {
     return result;
 }
 
+StatFields FieldsOf(const MeshStats& s) {
+    StatFields f = {
+        {"seconds_total", s.secondsTotal},
+        {"seconds_band", s.secondsBand},
+        {"seconds_polygonize", s.secondsPolygonize},
+        {"seconds_projection", s.secondsProjection},
+        {"seconds_coloring", s.secondsColoring},
+        {"seconds_baking", s.secondsBaking},
+        {"cell", s.cell},
+        {"blocks_straddling", s.blocksStraddling},
+        {"voxels_active", s.voxelsActive},
+        {"points_evaluated", s.pointsEvaluated},
+        {"vertices", s.vertices},
+        {"triangles", s.triangles},
+        {"vertices_bisected", s.verticesBisected},
+        {"vertices_unconverged", s.verticesUnconverged},
+        {"max_residual_cells", s.maxResidualCells},
+        {"crease_vertices", s.creaseVertices},
+        {"atlas_size", int64_t{s.atlasSize}},
+        {"atlas_tile", int64_t{s.atlasTile}},
+    };
+    if (!s.atlasNote.empty()) f.push_back({"atlas_note", s.atlasNote});
+    const StatFields mapping = {
+        {"trajectories", s.mapping.trajectories},
+        {"trajectory_steps", s.mapping.trajectorySteps},
+        {"trajectory_evaluations", s.mapping.trajectoryEvaluations},
+        {"trajectory_fallbacks", s.mapping.fallbacks},
+        {"closed_form_mappings", s.mapping.closedForm},
+    };
+    f.insert(f.end(), mapping.begin(), mapping.end());
+    return f;
+}
+
 }  // namespace blobtex

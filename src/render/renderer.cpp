@@ -501,4 +501,27 @@ RenderResult Render(const Scene& scene, const RenderSettings& settings) {
     return result;
 }
 
+StatFields FieldsOf(const RenderStats& s) {
+    return {
+        {"seconds_total", s.secondsTotal},
+        {"seconds_setup", s.secondsSetup},
+        {"seconds_threads", s.secondsThreads},
+        {"seconds_texturing", s.secondsTexturing},
+        {"rays", s.Rays()},
+        {"camera_rays", s.cameraRays},
+        {"shadow_rays", s.shadowRays},
+        {"reflection_rays", s.reflectionRays},
+        {"field_evaluations", s.fieldEvaluations},
+        {"field_evaluations_per_ray", s.FieldEvaluationsPerRay()},
+        {"bound_evaluations", s.boundEvaluations},
+        {"sphere_fallbacks", s.sphereFallbacks},
+        {"step_budget_fallbacks", s.budgetFallbacks},
+        {"trajectories", s.mapping.trajectories},
+        {"trajectory_steps", s.mapping.trajectorySteps},
+        {"trajectory_evaluations", s.mapping.trajectoryEvaluations},
+        {"trajectory_fallbacks", s.mapping.fallbacks},
+        {"closed_form_mappings", s.mapping.closedForm},
+    };
+}
+
 }  // namespace blobtex

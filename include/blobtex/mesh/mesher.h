@@ -10,6 +10,7 @@
 #include <string>
 
 #include "blobtex/attrib/texture_mapper.h"
+#include "blobtex/core/stat_fields.h"
 #include "blobtex/mesh/surface_mesh.h"
 #include "blobtex/scene/scene.h"
 
@@ -63,5 +64,9 @@ double MeshCell(const CompiledField& field, const MeshSettings& settings);
 
 // Throws Error for an empty surface and for a lattice beyond MaxCellsAcross.
 MeshResult BuildMesh(const Scene& scene, const MeshSettings& settings);
+
+// The statistics by name, as `mesh --stats` reports them (core/stat_fields.h); the atlas note
+// only when there is one.
+StatFields FieldsOf(const MeshStats& stats);
 
 }  // namespace blobtex

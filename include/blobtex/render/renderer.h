@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "blobtex/attrib/texture_mapper.h"
+#include "blobtex/core/stat_fields.h"
 #include "blobtex/render/ray_tracer.h"
 #include "blobtex/scene/scene.h"
 
@@ -65,6 +66,9 @@ struct RenderResult {
 };
 
 RenderResult Render(const Scene& scene, const RenderSettings& settings);
+
+// The statistics by name, as `render --stats` reports them (core/stat_fields.h).
+StatFields FieldsOf(const RenderStats& stats);
 
 // A distinct, stable colour per primitive index (for the weights and primitive AOVs).
 Vec3 FalseColor(size_t index);
