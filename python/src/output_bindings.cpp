@@ -118,7 +118,16 @@ MeshHandle MeshScene(const CompiledScene& s, std::optional<int> resolution,
     return {std::move(r.mesh), r.stats};
 }
 
+// Bad usage, as the command line reports it before any work: a file in a folder that is not there.
+void CheckOutputFolder(const std::string& path) {
+    const std::filesystem::path folder = std::filesystem::path(path).parent_path();
+    std::error_code ec;
+    if (!folder.empty() && !std::filesystem::is_directory(folder, ec))
+        throw Error(FileLoc{path}, "the folder '" + folder.string() + "' does not exist");
+}
+
 void WriteImageArray(const std::string& path, const py::handle& image) {
+    CheckOutputFolder(path);
     const auto a = py::array_t<float, py::array::c_style | py::array::forcecast>::ensure(image);
     if (!a || a.ndim() != 3 || a.shape(2) != 3)
         throw py::value_error("image: expected a float array of shape (H, W, 3)");
@@ -176,6 +185,7 @@ void BindOutputs(py::module_& m, py::class_<CompiledScene>& cls) {
             [](const MeshHandle& h, const std::filesystem::path& file) {
                 const std::string path = file.string();
                 CheckMeshPath(path);
+                CheckOutputFolder(path);
                 SurfaceMesh copy = h.mesh;
                 py::gil_scoped_release free;
                 WriteMesh(path, std::move(copy));

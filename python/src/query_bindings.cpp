@@ -26,8 +26,8 @@ size_t PrimitiveIndex(const CompiledScene& s, const py::handle& primitive) {
         throw py::key_error("no primitive named '" + name + "'; the scene's primitives are " +
                             names);
     }
-    if (py::isinstance<py::int_>(primitive)) {
-        const long long i = primitive.cast<long long>();
+    if (PyIndex_Check(primitive.ptr())) {  // an int, or NumPy's integers
+        const auto i = py::int_(py::reinterpret_borrow<py::object>(primitive)).cast<long long>();
         if (i < 0 || static_cast<size_t>(i) >= n)
             throw py::index_error("primitive index " + std::to_string(i) + " is not in [0, " +
                                   std::to_string(n) + ")");

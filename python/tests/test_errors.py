@@ -48,6 +48,8 @@ def test_unknown_primitives(scene):
         scene.trajectory([0, 0, 0], 2)
     with pytest.raises(TypeError):
         scene.uv(np.zeros((1, 3)), 1.5)
+    np.testing.assert_array_equal(scene.uv(np.zeros((1, 3)), np.int64(1)).uv,
+                                  scene.uv(np.zeros((1, 3)), "ball").uv)
 
 
 def test_bad_names_of_choices(scene):
@@ -68,6 +70,8 @@ def test_malformed_yaml_names_line_and_column():
         blobtex.Scene.from_yaml("model: {point: {center: [0, 0], radius: 1}}", source="scene.yaml")
     with pytest.raises(ValueError):  # blobtex.Error is a ValueError
         blobtex.Scene.from_yaml("model: [")
+    with pytest.raises(blobtex.Error, match="expected a mapping with a 'model' key"):
+        blobtex.Scene()
 
 
 def test_same_message_as_the_command_line(cli, tmp_path):
@@ -87,6 +91,25 @@ def test_errors_in_a_built_scene_name_the_key():
         blobtex.Scene(blobtex.point([0, 0, 0], 1, colour=[1, 0, 0]))
     with pytest.raises(TypeError, match="cannot put"):
         blobtex.Scene(blobtex.point([0, 0, 0], object()))
+
+
+def test_outputs_that_cannot_be_written(tmp_path):
+    scene = blobtex.Scene.example()
+    image = np.zeros((2, 2, 3))
+    with pytest.raises(blobtex.Error, match="does not exist"):
+        blobtex.write_image(tmp_path / "missing" / "x.png", image)
+    with pytest.raises(blobtex.Error, match="unsupported image type '.bmp'"):
+        blobtex.write_image(tmp_path / "x.bmp", image)
+    with pytest.raises(ValueError, match=r"shape \(H, W, 3\)"):
+        blobtex.write_image(tmp_path / "x.png", np.zeros((2, 2)))
+    mesh = scene.mesh(resolution=8)
+    with pytest.raises(blobtex.Error, match="unsupported mesh type '.stl'"):
+        mesh.save(tmp_path / "x.stl")
+    with pytest.raises(blobtex.Error, match="does not exist"):
+        mesh.save(tmp_path / "missing" / "x.glb")
+    with pytest.raises(blobtex.Error, match="no surface"):
+        blobtex.Scene(blobtex.point([0, 0, 0], 1, strength=-1)).mesh(resolution=8)
+    assert list(tmp_path.iterdir()) == []  # nothing half-written
 
 
 def test_files_that_are_not_scenes(tmp_path):
