@@ -144,10 +144,7 @@ void RegisterRender(CLI::App& app) {
     cmd->add_option("--threads", opt->threads, "Worker threads (0: all cores)")
         ->check(CLI::Range(0, 1024));
     cmd->add_option("--seed", opt->seed, "Sampling seed");
-    AddChoice<Intersector>(cmd, "--intersector", opt->intersector,
-                           {{"polynomial", Intersector::Polynomial},
-                            {"segment", Intersector::Segment},
-                            {"sphere", Intersector::Sphere}},
+    AddChoice<Intersector>(cmd, "--intersector", opt->intersector, IntersectorNames(),
                            "polynomial (default: exact roots where every active term is a point or "
                            "line blob, segment tracing elsewhere), segment (local Lipschitz "
                            "bounds) or sphere (global bound)");
@@ -156,17 +153,8 @@ void RegisterRender(CLI::App& app) {
         {{"compiled", FieldEvaluator::Compiled}, {"tree", FieldEvaluator::Tree}},
         "compiled (default: the flat compiled field) or tree (every item "
         "through the tree: the reference, for comparisons)");
-    AddChoice<Filter>(cmd, "--filter", opt->filter,
-                      {{"box", Filter::Box}, {"gaussian", Filter::Gaussian}},
-                      "Pixel filter (default box)");
-    AddChoice<Aov>(cmd, "--aov", opt->aov,
-                   {{"normal", Aov::Normal},
-                    {"depth", Aov::Depth},
-                    {"weights", Aov::Weights},
-                    {"primitive", Aov::Primitive},
-                    {"steps", Aov::Steps},
-                    {"uv", Aov::Uv},
-                    {"trajectory-steps", Aov::TrajectorySteps}},
+    AddChoice<Filter>(cmd, "--filter", opt->filter, FilterNames(), "Pixel filter (default box)");
+    AddChoice<Aov>(cmd, "--aov", opt->aov, AovNames(),
                    "Write a debugging image instead of the shaded one, with a legend strip "
                    "below it");
     cmd->add_flag("--no-legend", opt->noLegend, "No legend strip below an --aov image");

@@ -7,12 +7,8 @@ namespace blobtex::cli {
 
 void AddMappingOptions(CLI::App* cmd, MappingFlags& options, bool withMapping) {
     if (withMapping) {
-        std::vector<std::pair<std::string, MappingMode>> modes;
-        for (MappingMode m : {MappingMode::Field, MappingMode::Direct, MappingMode::None,
-                              MappingMode::ZonenscheinGlobal, MappingMode::ZonenscheinPerPrimitive})
-            modes.emplace_back(MappingModeName(m), m);
         AddChoice<MappingMode>(
-            cmd, "--mapping", options.mapping, modes,
+            cmd, "--mapping", options.mapping, MappingModeNames(),
             "Texture mapping: field (the paper's, eq. 7), direct (closed form per "
             "primitive), none, or Zonenschein et al.'s auxiliary surfaces; default: the "
             "scene's `mapping`, else field");

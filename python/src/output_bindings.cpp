@@ -25,7 +25,7 @@ namespace blobtex::python {
 namespace {
 
 MappingMode SceneMapping(const Scene& scene, const std::optional<std::string>& mapping) {
-    if (mapping) return Choose("mapping", *mapping, MappingChoices());
+    if (mapping) return Choose("mapping", *mapping, MappingModeNames());
     return scene.mapping.value_or(MappingMode::Field);
 }
 
@@ -62,9 +62,9 @@ py::tuple RenderScene(const CompiledScene& s, std::optional<int> width, std::opt
     settings.threads = threads;
     settings.seed = seed;
     settings.mapping = SceneMapping(s.scene, mapping);
-    settings.aov = Choose("aov", aov, AovChoices());
-    settings.intersector = Choose("intersector", intersector, IntersectorChoices());
-    settings.filter = Choose("filter", filter, FilterChoices());
+    settings.aov = Choose("aov", aov, AovNames());
+    settings.intersector = Choose("intersector", intersector, IntersectorNames());
+    settings.filter = Choose("filter", filter, FilterNames());
     RenderResult r;
     {
         py::gil_scoped_release free;

@@ -77,7 +77,7 @@ py::array_t<double> Weights(const CompiledScene& s, const py::handle& points, in
 
 py::array_t<double> Color(const CompiledScene& s, const py::handle& points,
                           const std::string& mapping, int threads) {
-    const MappingMode mode = Choose("mapping", mapping, MappingChoices());
+    const MappingMode mode = Choose("mapping", mapping, MappingModeNames());
     return PerPoint(
         points, 3, [&](PointArray p, double* o) { return s.queries->Colors(p, mode, o, threads); });
 }
@@ -100,7 +100,7 @@ py::tuple Uv(const CompiledScene& s, const py::handle& points, const py::handle&
     Points held;
     const PointArray p = PointsArgument(points, "points", held);
     const size_t c = PrimitiveIndex(s, primitive);
-    const MappingMode mode = Choose("mapping", mapping, MappingChoices());
+    const MappingMode mode = Choose("mapping", mapping, MappingModeNames());
     const auto count = static_cast<py::ssize_t>(p.count);
     py::array_t<double> uv = NewArray({count, 2}), end = NewArray({count, 3});
     py::array_t<int8_t> method(count);

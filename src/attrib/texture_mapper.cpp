@@ -108,6 +108,17 @@ const char* MappingModeName(MappingMode m) {
     return "?";
 }
 
+const NamedChoices<MappingMode>& MappingModeNames() {
+    static const NamedChoices<MappingMode> names = [] {
+        NamedChoices<MappingMode> all;
+        for (MappingMode m : {MappingMode::Field, MappingMode::Direct, MappingMode::None,
+                              MappingMode::ZonenscheinGlobal, MappingMode::ZonenscheinPerPrimitive})
+            all.emplace_back(MappingModeName(m), m);
+        return all;
+    }();
+    return names;
+}
+
 const char* MappingMethodName(MappingMethod m) {
     switch (m) {
         case MappingMethod::ClosedForm:

@@ -501,6 +501,31 @@ RenderResult Render(const Scene& scene, const RenderSettings& settings) {
     return result;
 }
 
+const NamedChoices<Aov>& AovNames() {
+    static const NamedChoices<Aov> names = {{"none", Aov::None},
+                                            {"normal", Aov::Normal},
+                                            {"depth", Aov::Depth},
+                                            {"weights", Aov::Weights},
+                                            {"primitive", Aov::Primitive},
+                                            {"steps", Aov::Steps},
+                                            {"uv", Aov::Uv},
+                                            {"trajectory-steps", Aov::TrajectorySteps}};
+    return names;
+}
+
+const NamedChoices<Filter>& FilterNames() {
+    static const NamedChoices<Filter> names = {{"box", Filter::Box},
+                                               {"gaussian", Filter::Gaussian}};
+    return names;
+}
+
+const NamedChoices<Intersector>& IntersectorNames() {
+    static const NamedChoices<Intersector> names = {{"polynomial", Intersector::Polynomial},
+                                                    {"segment", Intersector::Segment},
+                                                    {"sphere", Intersector::Sphere}};
+    return names;
+}
+
 StatFields FieldsOf(const RenderStats& s) {
     return {
         {"seconds_total", s.secondsTotal},

@@ -17,6 +17,7 @@
 #include "blobtex/attrib/mapping.h"
 #include "blobtex/attrib/texture.h"
 #include "blobtex/attrib/trajectory.h"
+#include "blobtex/core/named_choices.h"
 
 namespace blobtex {
 
@@ -31,6 +32,8 @@ enum class MappingMode {
     ZonenscheinPerPrimitive,
 };
 const char* MappingModeName(MappingMode m);
+// Every mode by its name (core/named_choices.h), field first.
+const NamedChoices<MappingMode>& MappingModeNames();
 
 // How a primitive's (u, v) was found: its closed form; an eq.-7 trajectory; an auxiliary
 // surface's (u, v) where a Zonenschein flow crossed it (or at the point, already outside it);

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "blobtex/attrib/texture_mapper.h"
+#include "blobtex/core/named_choices.h"
 #include "blobtex/core/stat_fields.h"
 #include "blobtex/render/ray_tracer.h"
 #include "blobtex/scene/scene.h"
@@ -66,6 +67,11 @@ struct RenderResult {
 };
 
 RenderResult Render(const Scene& scene, const RenderSettings& settings);
+
+// The choices' names (core/named_choices.h).
+const NamedChoices<Aov>& AovNames();
+const NamedChoices<Filter>& FilterNames();
+const NamedChoices<Intersector>& IntersectorNames();
 
 // The statistics by name, as `render --stats` reports them (core/stat_fields.h).
 StatFields FieldsOf(const RenderStats& stats);
