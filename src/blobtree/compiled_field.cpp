@@ -679,18 +679,21 @@ void CompiledField::Values(const double* xyz, size_t n, double* out) const {
             for (size_t i = 0; i < m; ++i) o[i] = Value(Vec3(batch.x[i], batch.y[i], batch.z[i]));
             continue;
         }
-        std::fill(o, o + m, 0.0);
         rest.clear();
         uint64_t inlined = 0;
         for (uint32_t k : active) {
             const Item& item = items_[k];
             if (item.kind == ItemKind::Capsule && item.group == 0) {
-                AddCapsuleValues(capsules_[item.index], batch, o);
+                if (inlined == 0)
+                    SetCapsuleValues(capsules_[item.index], batch, o);
+                else
+                    AddCapsuleValues(capsules_[item.index], batch, o);
                 inlined += m;
             } else {
                 rest.push_back(k);
             }
         }
+        if (inlined == 0) std::fill(o, o + m, 0.0);
         ThreadEvaluationCounters().fields += inlined;
         if (!rest.empty())
             for (size_t i = 0; i < m; ++i)

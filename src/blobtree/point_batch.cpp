@@ -1,8 +1,8 @@
 // The batch's loops are written without branches (clamps as selects, "zero outside the
 // support" as a mask) so that they vectorise. This file is compiled with -fno-trapping-math
 // (CMakeLists.txt), without which GCC keeps floating-point comparisons out of vector code, and
-// for AVX2 beside the baseline, chosen when the process starts (target_clones): four points per
-// instruction where the CPU has it.
+// for AVX-512 and AVX2 beside the baseline, chosen when the process starts (target_clones):
+// eight or four points per instruction where the CPU has them.
 #include "blobtex/blobtree/point_batch.h"
 
 namespace blobtex {
@@ -10,7 +10,7 @@ namespace blobtex {
 namespace {
 
 #if defined(__GNUC__) && defined(__x86_64__) && !defined(__clang__)
-#define BLOBTEX_VECTOR_CLONES __attribute__((target_clones("avx2", "default")))
+#define BLOBTEX_VECTOR_CLONES __attribute__((target_clones("avx512f", "avx2", "default")))
 #else
 #define BLOBTEX_VECTOR_CLONES
 #endif
@@ -35,11 +35,15 @@ void Range(const double* __restrict v, size_t n, double* lo, double* hi) noexcep
     *lo = a, *hi = b;
 }
 
-BLOBTEX_VECTOR_CLONES
-void AddValues(double ax, double ay, double az, double bx, double by, double bz, double inv,
-               double invRSq, double k0, double k1, double k2, double k3,
-               const double* __restrict x, const double* __restrict y, const double* __restrict z,
-               size_t n, double* __restrict out) noexcept {
+// c·f of the capsule at each point, added to out[i] or (Assign) written there.
+template <bool Assign>
+[[gnu::always_inline]] inline void CapsuleValues(const CapsuleTerm& c, const double* __restrict x,
+                                                 const double* __restrict y,
+                                                 const double* __restrict z, size_t n,
+                                                 double* __restrict out) noexcept {
+    const double ax = c.a.x, ay = c.a.y, az = c.a.z, bx = c.ab.x, by = c.ab.y, bz = c.ab.z;
+    const double inv = c.invAbLengthSq, invRSq = c.invRSq;
+    const double k0 = c.k[0], k1 = c.k[1], k2 = c.k[2], k3 = c.k[3];
     for (size_t i = 0; i < n; ++i) {
         const double dx = x[i] - ax, dy = y[i] - ay, dz = z[i] - az;
         double t = (dx * bx + dy * by + dz * bz) * inv;
@@ -50,9 +54,21 @@ void AddValues(double ax, double ay, double az, double bx, double by, double bz,
         // Outside (s ≥ 1) the cubic is taken at s = 1, finite however far the point, and masked.
         const double inside = s < 1.0 ? 1.0 : 0.0;
         const double sc = s < 1.0 ? s : 1.0;
-        const double v = k0 + sc * (k1 + sc * (k2 + sc * k3));
-        out[i] += inside * v;
+        const double v = inside * (k0 + sc * (k1 + sc * (k2 + sc * k3)));
+        out[i] = Assign ? v : out[i] + v;
     }
+}
+
+BLOBTEX_VECTOR_CLONES
+void AddValues(const CapsuleTerm& c, const double* __restrict x, const double* __restrict y,
+               const double* __restrict z, size_t n, double* __restrict out) noexcept {
+    CapsuleValues<false>(c, x, y, z, n, out);
+}
+
+BLOBTEX_VECTOR_CLONES
+void SetValues(const CapsuleTerm& c, const double* __restrict x, const double* __restrict y,
+               const double* __restrict z, size_t n, double* __restrict out) noexcept {
+    CapsuleValues<true>(c, x, y, z, n, out);
 }
 
 }  // namespace
@@ -69,8 +85,11 @@ void PointBatch::Gather(const double* xyz, size_t n, bool withBox) noexcept {
 }
 
 void AddCapsuleValues(const CapsuleTerm& c, const PointBatch& b, double* out) noexcept {
-    AddValues(c.a.x, c.a.y, c.a.z, c.ab.x, c.ab.y, c.ab.z, c.invAbLengthSq, c.invRSq, c.k[0],
-              c.k[1], c.k[2], c.k[3], b.x, b.y, b.z, b.size, out);
+    AddValues(c, b.x, b.y, b.z, b.size, out);
+}
+
+void SetCapsuleValues(const CapsuleTerm& c, const PointBatch& b, double* out) noexcept {
+    SetValues(c, b.x, b.y, b.z, b.size, out);
 }
 
 }  // namespace blobtex

@@ -23,5 +23,7 @@ struct PointBatch {
 // Adds the term's c·f at each point of the batch to out[i], each exactly as CapsuleTerm::Value
 // gives it.
 void AddCapsuleValues(const CapsuleTerm& c, const PointBatch& batch, double* out) noexcept;
+// The same written to out[i] (the first term of a sum).
+void SetCapsuleValues(const CapsuleTerm& c, const PointBatch& batch, double* out) noexcept;
 
 }  // namespace blobtex
