@@ -104,7 +104,8 @@ class Scene:
     def _from_text(cls, text, source, base_dir):
         scene = cls.__new__(cls)
         scene._core = _blobtex._CompiledScene(text, source, base_dir)
-        scene._document = _blobtex.yaml_to_python(text)
+        scene._text = text  # read into a document when first asked for (a large scene's costs)
+        scene._document = None
         scene._base_dir = base_dir
         return scene
 
@@ -118,19 +119,25 @@ class Scene:
         self._document = document
         self._base_dir = base_dir
 
+    def _doc(self):
+        if self._document is None:
+            self._document = _blobtex.yaml_to_python(self._text)
+            del self._text
+        return self._document
+
     # The document.
     def to_dict(self):
         """The scene's document (a copy): the dict its YAML reads as."""
-        return plain(self._document)
+        return plain(self._doc())
 
     def to_yaml(self):
         """The scene as YAML text, which Scene.from_yaml reads back to an equal scene."""
-        return to_yaml(self._document)[0]
+        return to_yaml(self._doc())[0]
 
     def __eq__(self, other):
         if not isinstance(other, Scene):
             return NotImplemented
-        return canonical(self._document) == canonical(other._document)
+        return canonical(self._doc()) == canonical(other._doc())
 
     def __repr__(self):
         return f"<blobtex.Scene {self.source} with {len(self.primitive_names)} primitives>"
@@ -205,7 +212,7 @@ class Scene:
 
         NaN rows where no primitive has weight. mapping: the scene's, or field, by default."""
         p, single = _points(points)
-        out = self._core.color(p, self._mapping(mapping), threads)
+        out = self._core.color(p, mapping or self._core.mapping, threads)
         return out[0] if single else out
 
     def trajectory(self, point, primitive):
@@ -238,11 +245,6 @@ class Scene:
         the atlas's side. Mesh has vertices, normals, colors, triangles, atlas, corner_uv,
         stats and save(path) (.glb, .gltf, .ply, .obj)."""
         return self._core.mesh(resolution, cell, texture_size, sharp, mapping, threads)
-
-    def _mapping(self, mapping):
-        if mapping is not None:
-            return mapping
-        return self._document.get("mapping", "field") if isinstance(self._document, dict) else "field"
 
 
 def write_image(path, image):

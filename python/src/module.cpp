@@ -106,6 +106,11 @@ PYBIND11_MODULE(_blobtex, m) {
                                })
         .def_property_readonly("iso", [](const CompiledScene& s) { return s.scene.iso; })
         .def_property_readonly("source", [](const CompiledScene& s) { return s.scene.source; })
+        .def_property_readonly(
+            "mapping",
+            [](const CompiledScene& s) {
+                return MappingModeName(s.scene.mapping.value_or(MappingMode::Field));
+            })
         .def_property_readonly("bounds", [](const CompiledScene& s) {
             const Box& b = s.queries->Field().Bounds();
             return py::make_tuple(py::make_tuple(b.lo.x, b.lo.y, b.lo.z),

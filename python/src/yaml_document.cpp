@@ -4,7 +4,8 @@
 // strings.
 #include <yaml-cpp/yaml.h>
 
-#include <regex>
+#include <initializer_list>
+#include <string>
 
 #include "bindings.h"
 
@@ -12,20 +13,54 @@ namespace blobtex::python {
 
 namespace {
 
+bool IsOneOf(const std::string& s, std::initializer_list<const char*> words) {
+    for (const char* w : words)
+        if (s == w) return true;
+    return false;
+}
+
+// YAML 1.2 core schema: [-+]?[0-9]+.
+bool IsInteger(const std::string& s) {
+    const size_t start = !s.empty() && (s[0] == '-' || s[0] == '+');
+    if (start == s.size()) return false;
+    for (size_t i = start; i < s.size(); ++i)
+        if (s[i] < '0' || s[i] > '9') return false;
+    return true;
+}
+
+// [-+]?(\.[0-9]+|[0-9]+(\.[0-9]*)?)([eE][-+]?[0-9]+)?, or an infinity or NaN.
+bool IsReal(const std::string& s) {
+    size_t i = !s.empty() && (s[0] == '-' || s[0] == '+');
+    const std::string rest = s.substr(i);
+    if (IsOneOf(rest, {".inf", ".Inf", ".INF"})) return true;
+    if (i == 0 && IsOneOf(s, {".nan", ".NaN", ".NAN"})) return true;
+    const auto digits = [&] {
+        const size_t from = i;
+        while (i < s.size() && s[i] >= '0' && s[i] <= '9') ++i;
+        return i - from;
+    };
+    size_t mantissa = digits();
+    if (i < s.size() && s[i] == '.') {
+        ++i;
+        mantissa += digits();
+    }
+    if (mantissa == 0) return false;
+    if (i < s.size() && (s[i] == 'e' || s[i] == 'E')) {
+        ++i;
+        if (i < s.size() && (s[i] == '-' || s[i] == '+')) ++i;
+        if (digits() == 0) return false;
+    }
+    return i == s.size();
+}
+
 py::object Scalar(const YAML::Node& node) {
     const std::string& s = node.Scalar();
     if (node.Tag() == "!") return py::str(s);  // quoted: a string whatever it spells
-    static const std::regex null("~|null|Null|NULL|");
-    static const std::regex yes("true|True|TRUE"), no("false|False|FALSE");
-    static const std::regex integer("[-+]?[0-9]+");
-    static const std::regex real(
-        "[-+]?(\\.[0-9]+|[0-9]+(\\.[0-9]*)?)([eE][-+]?[0-9]+)?|[-+]?\\.(inf|Inf|INF)|\\.(nan|NaN|"
-        "NAN)");
-    if (std::regex_match(s, null)) return py::none();
-    if (std::regex_match(s, yes)) return py::bool_(true);
-    if (std::regex_match(s, no)) return py::bool_(false);
-    if (std::regex_match(s, integer)) return py::int_(py::str(s));  // any size
-    if (std::regex_match(s, real)) return py::float_(node.as<double>());
+    if (IsOneOf(s, {"", "~", "null", "Null", "NULL"})) return py::none();
+    if (IsOneOf(s, {"true", "True", "TRUE"})) return py::bool_(true);
+    if (IsOneOf(s, {"false", "False", "FALSE"})) return py::bool_(false);
+    if (IsInteger(s)) return py::int_(py::str(s));  // any size
+    if (IsReal(s)) return py::float_(node.as<double>());
     return py::str(s);
 }
 
