@@ -2,9 +2,13 @@
 # Builds the libFuzzer harnesses of tests/fuzz (Clang, AddressSanitizer and
 # UndefinedBehaviorSanitizer) and runs each for SECONDS (default 60): the scene parser, the
 # pipeline a user runs on a scene (probes with every mapping, an 8×8 render, a coarse mesh), and the bulk-data
-# and texture readers. An input taking over 5 s is a finding, like a crash or a sanitizer
-# report: the script then fails and leaves the input in build/fuzz/artifacts/ (turn it into a
-# regression test). Corpora grow in build/fuzz/corpus/, seeded from tests/fuzz/corpus/ and, for
+# and texture readers. An input taking over 5 s (15 s for the pipeline) is a finding, like a
+# crash or a sanitizer report: the script then fails and leaves the input in
+# build/fuzz/artifacts/ (turn it into a regression test). The pipeline does a user's set-up for
+# its model (framing grid, auxiliary fits, compiled fields) under ASan, UBSan and coverage, some
+# 20× slower than a release build: a seashell of 150 primitives took 2 s here and over 5 s on a
+# CI machine three times slower, while a real blow-up (an exponential clique search, a lattice
+# without bound) runs for minutes. Corpora grow in build/fuzz/corpus/, seeded from tests/fuzz/corpus/ and, for
 # scenes, the built-in examples. With FUZZ_SEED set (CI sets 1) the inputs are the same on every
 # run, so that a finding is the code's and not the luck of the draw; FUZZ_RUNS then caps each
 # harness's inputs (the time limit still applies).
@@ -31,7 +35,7 @@ export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 for harness in scene_parser scene_pipeline readers; do
   found=(tests/fuzz/regressions/"$harness"-*)
   [ -e "${found[0]}" ] || continue
-  "build/fuzz/fuzz_$harness" -timeout=5 -rss_limit_mb=2048 "${found[@]}" \
+  "build/fuzz/fuzz_$harness" -timeout=15 -rss_limit_mb=2048 "${found[@]}" \
     >"build/fuzz/$harness-regressions.log" 2>&1 ||
     { tail -n 40 "build/fuzz/$harness-regressions.log"; echo "fuzz_$harness: a regression"; exit 1; }
   echo "fuzz_$harness: ${#found[@]} regression inputs pass"
@@ -40,8 +44,10 @@ for harness in scene_parser scene_pipeline readers; do
   corpus=build/fuzz/corpus/scene
   [ "$harness" = readers ] && corpus=build/fuzz/corpus/readers
   log="build/fuzz/$harness.log"
+  timeout=5
+  [ "$harness" = scene_pipeline ] && timeout=15
   echo "fuzz_$harness: ${seconds} s on $corpus"
-  if ! "build/fuzz/fuzz_$harness" -max_total_time="$seconds" -timeout=5 -rss_limit_mb=2048 \
+  if ! "build/fuzz/fuzz_$harness" -max_total_time="$seconds" -timeout="$timeout" -rss_limit_mb=2048 \
       -max_len=8192 -print_final_stats=1 -artifact_prefix="build/fuzz/artifacts/$harness-" \
       "${extra[@]}" "$corpus" >"$log" 2>&1; then
     tail -n 40 "$log"

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "blobtex/blobtree/compiled_field.h"
+
 namespace blobtex {
 
 namespace {
@@ -94,24 +96,32 @@ double AuxiliarySurface::Reach() const noexcept {
     return 2 * radius + glm::length(to - from);
 }
 
-AuxiliarySurface FitAuxiliaryCylinder(const Node& model, double iso) {
+AuxiliarySurface FitAuxiliaryCylinder(const Node& model, const CompiledField& field) {
     const Box box = model.SupportBox();
     const Vec3 extent = box.Extent();
     const Vec3 longest = extent.x >= extent.y && extent.x >= extent.z ? Vec3(1, 0, 0)
                          : extent.y >= extent.z                       ? Vec3(0, 1, 0)
                                                                       : Vec3(0, 0, 1);
     // Grid samples: those inside the surface give the axis, those where the field is non-zero
-    // (the support) the cylinder's extent, padded by half a cell's diagonal.
+    // (the support) the cylinder's extent, padded by half a cell's diagonal. Evaluated in one
+    // batch: a model with many regions fits a cylinder for each.
     constexpr int Grid = 24;
-    std::vector<Vec3> inside, support;
+    std::vector<double> xyz;
+    xyz.reserve(3 * Grid * Grid * Grid);
     for (int i = 0; i < Grid; ++i)
         for (int j = 0; j < Grid; ++j)
             for (int k = 0; k < Grid; ++k) {
                 const Vec3 p = box.lo + extent * (Vec3(i, j, k) + Vec3(0.5)) / double(Grid);
-                const double f = model.Value(p);
-                if (f > iso) inside.push_back(p);
-                if (f != 0) support.push_back(p);
+                xyz.insert(xyz.end(), {p.x, p.y, p.z});
             }
+    std::vector<double> values(xyz.size() / 3);
+    field.Values(xyz.data(), values.size(), values.data());
+    std::vector<Vec3> inside, support;
+    for (size_t n = 0; n < values.size(); ++n) {
+        const Vec3 p(xyz[3 * n], xyz[3 * n + 1], xyz[3 * n + 2]);
+        if (values[n] > field.Iso()) inside.push_back(p);
+        if (values[n] != 0) support.push_back(p);
+    }
     if (support.empty()) support = {box.lo, box.hi};
     const Vec3 axis = inside.size() >= 2 ? PrincipalAxis(inside, longest) : longest;
     Vec3 centre(0);

@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "blobtex/blobtree/compiled_field.h"
 #include "blobtex/io/examples.h"
 #include "blobtex/io/scene.h"
 #include "testutil/testutil.h"
@@ -69,7 +70,7 @@ TEST(AuxiliarySurface, TightSurfacesEncloseEachPrimitiveSupport) {
 
 TEST(AuxiliarySurface, FittedCylinderFollowsTheBlendAxisAndHoldsTheSupport) {
     const Scene s = LoadExample("fig7c");
-    const AuxiliarySurface g = FitAuxiliaryCylinder(*s.model, s.iso);
+    const AuxiliarySurface g = FitAuxiliaryCylinder(*s.model, CompiledField(*s.model, s.iso));
     ASSERT_EQ(g.kind, AuxiliarySurface::Kind::Cylinder);
     const Vec3 axis = glm::normalize(g.to - g.from);
     EXPECT_GT(std::abs(axis.y), 0.999) << axis;  // line and point lie on the y axis

@@ -188,7 +188,7 @@ TextureMapper::TextureMapper(const Node& root, const std::vector<const Primitive
             r.ownField = std::make_unique<CompiledField>(*r.node, iso);
             r.field = r.ownField.get();
         }
-        if (!r.surface) r.surface = FitAuxiliaryCylinder(*r.node, iso);
+        if (!r.surface) r.surface = FitAuxiliaryCylinder(*r.node, *r.field);
     }
     for (const Primitive* p : primitives) {
         const Attributes& a = p->GetAttributes();

@@ -4,6 +4,7 @@
 #include <array>
 #include <charconv>
 #include <cmath>
+#include <limits>
 
 #include "blobtex/blobtree/eq3_shares.h"
 #include "blobtex/blobtree/primitive.h"
@@ -52,9 +53,17 @@ ControlledBlend::ControlledBlend(std::vector<std::unique_ptr<Node>> children,
     for (size_t i = 0; i < n; ++i) all[i] = i;
     MaximalCliques(adj, {}, all, {}, cliques_);
     std::sort(cliques_.begin(), cliques_.end());
+    for (const auto& c : children_)
+        zeroOutside_.push_back(c->VanishesOutsideSupport()
+                                   ? c->SupportBox()
+                                   : Box::Around(Vec3(0), std::numeric_limits<double>::infinity()));
 }
 
-size_t ControlledBlend::ActiveClique(const std::vector<double>& values) const noexcept {
+double ControlledBlend::ChildValue(size_t i, const Vec3& p) const noexcept {
+    return zeroOutside_[i].Contains(p) ? children_[i]->Value(p) : 0.0;
+}
+
+size_t ControlledBlend::ActiveClique(const double* values) const noexcept {
     size_t best = 0;
     double bestSum = -1e300;
     for (size_t k = 0; k < cliques_.size(); ++k) {
@@ -68,23 +77,25 @@ size_t ControlledBlend::ActiveClique(const std::vector<double>& values) const no
     return best;
 }
 
+// The children's values live on the stack (at most MaxChildren): these run once per field
+// evaluation, and a heap allocation each time cost more than the clique search.
 double ControlledBlend::Value(const Vec3& p) const noexcept {
-    std::vector<double> v(children_.size());
-    for (size_t i = 0; i < v.size(); ++i) v[i] = children_[i]->Value(p);
+    std::array<double, MaxChildren> v;
+    for (size_t i = 0; i < children_.size(); ++i) v[i] = ChildValue(i, p);
     double sum = 0;
-    for (size_t i : cliques_[ActiveClique(v)]) sum += v[i];
+    for (size_t i : cliques_[ActiveClique(v.data())]) sum += v[i];
     return sum;
 }
 
 FieldSample ControlledBlend::Sample(const Vec3& p) const noexcept {
-    std::vector<FieldSample> s(children_.size());
-    std::vector<double> v(children_.size());
-    for (size_t i = 0; i < v.size(); ++i) {
-        s[i] = children_[i]->Sample(p);
+    std::array<FieldSample, MaxChildren> s;
+    std::array<double, MaxChildren> v;
+    for (size_t i = 0; i < children_.size(); ++i) {
+        s[i] = zeroOutside_[i].Contains(p) ? children_[i]->Sample(p) : FieldSample{};
         v[i] = s[i].value;
     }
     FieldSample out;
-    for (size_t i : cliques_[ActiveClique(v)]) {
+    for (size_t i : cliques_[ActiveClique(v.data())]) {
         out.value += s[i].value;
         out.gradient += s[i].gradient;
     }
@@ -93,12 +104,12 @@ FieldSample ControlledBlend::Sample(const Vec3& p) const noexcept {
 
 void ControlledBlend::AccumulateWeights(const Vec3& p, double scale,
                                         std::vector<PrimitiveWeight>& out) const {
-    std::vector<double> v(children_.size());
-    for (size_t i = 0; i < v.size(); ++i) v[i] = children_[i]->Value(p);
-    const std::vector<size_t>& clique = cliques_[ActiveClique(v)];
-    std::vector<double> inClique(clique.size());
+    std::array<double, MaxChildren> v;
+    for (size_t i = 0; i < children_.size(); ++i) v[i] = ChildValue(i, p);
+    const std::vector<size_t>& clique = cliques_[ActiveClique(v.data())];
+    std::array<double, MaxChildren> inClique;
     for (size_t k = 0; k < clique.size(); ++k) inClique[k] = v[clique[k]];
-    GiveEq3Shares(inClique.data(), inClique.size(), scale, [&](size_t k, double share) {
+    GiveEq3Shares(inClique.data(), clique.size(), scale, [&](size_t k, double share) {
         children_[clique[k]]->AccumulateWeights(p, share, out);
     });
 }

@@ -18,13 +18,21 @@ SurfaceBounds FindSurfaceBounds(const CompiledField& field, int resolution) {
     const size_t nx = n[0] + 1, ny = n[1] + 1, nz = n[2] + 1;
     std::vector<uint8_t> inside(nx * ny * nz);
     const auto index = [&](size_t i, size_t j, size_t k) { return (k * ny + j) * nx + i; };
-    for (size_t k = 0; k < nz; ++k)
+    // One slice of the grid at a time, in the compiled field's batches.
+    std::vector<double> xyz(3 * nx * ny), values(nx * ny);
+    for (size_t k = 0; k < nz; ++k) {
         for (size_t j = 0; j < ny; ++j)
             for (size_t i = 0; i < nx; ++i) {
                 const Vec3 p = b.lo + h * Vec3(i, j, k);
-                inside[index(i, j, k)] = field.Value(p) >= field.Iso();
-                if (inside[index(i, j, k)]) out.box.Extend(p);
+                std::copy_n(&p.x, 3, &xyz[3 * (j * nx + i)]);
             }
+        field.Values(xyz.data(), values.size(), values.data());
+        for (size_t j = 0; j < ny; ++j)
+            for (size_t i = 0; i < nx; ++i) {
+                inside[index(i, j, k)] = values[j * nx + i] >= field.Iso();
+                if (inside[index(i, j, k)]) out.box.Extend(b.lo + h * Vec3(i, j, k));
+            }
+    }
     const auto in = [&](size_t i, size_t j, size_t k) { return inside[index(i, j, k)] != 0; };
     for (size_t k = 0; k < nz; ++k)
         for (size_t j = 0; j < ny; ++j)

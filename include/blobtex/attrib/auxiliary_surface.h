@@ -17,6 +17,8 @@
 
 namespace blobtex {
 
+class CompiledField;
+
 struct AuxiliarySurface {
     enum class Kind { Cylinder, Sphere };
     Kind kind = Kind::Sphere;
@@ -45,7 +47,8 @@ struct AuxiliarySurface {
 // Zonenschein (a): a cylinder around the model's support — the region where its field is
 // non-zero — along its principal axis (the main axis of the points inside the surface). Both
 // from samples on a 24³ grid over the support box; the extent is padded by half a cell.
-AuxiliarySurface FitAuxiliaryCylinder(const Node& model, double iso);
+// `field` is the model compiled (its iso is the surface's).
+AuxiliarySurface FitAuxiliaryCylinder(const Node& model, const CompiledField& field);
 
 // Zonenschein (b): the tight auxiliary surface of one primitive (docs/maths.md, baselines; in the
 // primitive's own space): its skeleton's enclosing shape (Skeleton::Enclosure), with the

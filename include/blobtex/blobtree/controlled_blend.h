@@ -40,8 +40,13 @@ class ControlledBlend final : public CompositeNode {
     template <class ChildBound>
     RegionBound Combine(const ChildBound& childBound) const noexcept;
     std::vector<std::pair<size_t, size_t>> edges_;
-    size_t ActiveClique(const std::vector<double>& values) const noexcept;
+    // The clique with the largest sum of values (one per child).
+    size_t ActiveClique(const double* values) const noexcept;
     std::vector<std::vector<size_t>> cliques_;
+    // Outside its box a child's F is exactly 0 (everywhere is inside for a child that can be
+    // negative): most of a long chain's children are skipped with one box test.
+    std::vector<Box> zeroOutside_;
+    double ChildValue(size_t i, const Vec3& p) const noexcept;
 };
 
 }  // namespace blobtex
