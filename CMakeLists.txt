@@ -47,6 +47,7 @@ find_package(TBB REQUIRED)
 find_package(OpenEXR REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)  # blobtex serve
 # Debian's OpenVDB ships its find module (and those of its dependencies) in its own folder.
 list(APPEND CMAKE_MODULE_PATH /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/cmake/OpenVDB)
 find_package(OpenVDB REQUIRED)
@@ -81,7 +82,7 @@ endif()
 
 # One library per module, each linked only to the module below it, so that a call upwards
 # does not link (scripts/check-layers.sh also rejects the include):
-#   core ← math ← field ← skeleton ← blobtree ← attrib ← scene ← render | plot | bench | mesh | query ← io ← cli
+#   core ← math ← field ← skeleton ← blobtree ← attrib ← scene ← render | plot | bench | mesh | query ← io ← serve ← cli
 # blobtex_<module>(NAME BELOW [PRIVATE deps...]) builds src/NAME/*.cpp without the tests.
 function(blobtex_module name below)
   file(GLOB sources CONFIGURE_DEPENDS src/${name}/*.cpp)
@@ -105,19 +106,20 @@ blobtex_module(render blobtex_scene TBB::tbb)
 blobtex_module(plot blobtex_scene)
 blobtex_module(bench blobtex_scene)
 blobtex_module(mesh blobtex_scene TBB::tbb OpenVDB::openvdb)
-blobtex_module(query blobtex_scene TBB::tbb)
-# The example textures, built into io for the built-in scenes.
+blobtex_module(query blobtex_scene TBB::tbb nlohmann_json::nlohmann_json)
 include(cmake/EmbedFiles.cmake)
-file(GLOB BLOBTEX_EMBEDDED CONFIGURE_DEPENDS examples/textures/*.png)
+# The example textures, and the live explorer's page (served by serve).
+file(GLOB BLOBTEX_EMBEDDED CONFIGURE_DEPENDS examples/textures/*.png web/explorer/*)
 blobtex_embed_files(${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_files.cpp ${BLOBTEX_EMBEDDED})
 set(BLOBTEX_MODULE_EXTRA_SOURCES ${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_files.cpp)
 blobtex_module(io "blobtex_render;blobtex_plot;blobtex_bench;blobtex_mesh;blobtex_query" yaml-cpp PkgConfig::STB
                OpenEXR::OpenEXR TinyGLTF::TinyGLTF)
 unset(BLOBTEX_MODULE_EXTRA_SOURCES)
+blobtex_module(serve blobtex_io PkgConfig::HTTPLIB nlohmann_json::nlohmann_json)
 # The whole library.
 add_library(blobtex INTERFACE)
 add_library(blobtex::blobtex ALIAS blobtex)
-target_link_libraries(blobtex INTERFACE blobtex_io)
+target_link_libraries(blobtex INTERFACE blobtex_serve)
 
 # scripts/fuzz.sh builds and runs these.
 if(BLOBTEX_FUZZ)
@@ -146,7 +148,8 @@ if(BLOBTEX_BUILD_TESTS)
   add_executable(blobtex_tests ${BLOBTEX_TEST_SOURCES})
   target_include_directories(blobtex_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tests)
   target_link_libraries(blobtex_tests PRIVATE blobtex GTest::gtest_main nlohmann_json::nlohmann_json
-                                              PkgConfig::STB OpenEXR::OpenEXR TinyGLTF::TinyGLTF)
+                                              PkgConfig::STB OpenEXR::OpenEXR TinyGLTF::TinyGLTF
+                                              PkgConfig::HTTPLIB)
   target_compile_definitions(blobtex_tests PRIVATE
     BLOBTEX_CLI_PATH="$<TARGET_FILE:blobtex_cli>"
     BLOBTEX_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")

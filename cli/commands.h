@@ -24,5 +24,6 @@ void RegisterPlot(CLI::App& app);
 void ReexecWithHugePages(char** argv);
 void RegisterFigure(CLI::App& app);
 void RegisterMesh(CLI::App& app);
+void RegisterServe(CLI::App& app);  // `blobtex serve`, the live explorer
 
 }  // namespace blobtex::cli

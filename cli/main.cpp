@@ -38,6 +38,7 @@ int main(int argc, char** argv) {
     blobtex::cli::RegisterPlot(app);
     blobtex::cli::RegisterFigure(app);
     blobtex::cli::RegisterMesh(app);
+    blobtex::cli::RegisterServe(app);
     // A first word that names no command (`blobtex rendr`): CLI11 would only say that one is
     // required.
     if (argc > 1 && argv[1][0] != '-' && !IsCommand(app, argv[1])) {

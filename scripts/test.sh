@@ -2,7 +2,7 @@
 # Builds blobtex twice (Release with warnings as errors; Debug with AddressSanitizer and
 # UndefinedBehaviorSanitizer) and runs the whole test suite in both, after checking that no
 # library file includes a module above its own (scripts/check-layers.sh); then the Python
-# module's tests (pytest).
+# module's tests (pytest) and the live explorer's browser test (headless Chromium).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs="$(nproc 2>/dev/null || echo 2)"
@@ -21,3 +21,5 @@ done
 # The Python module (built in the Release tree only) against the command line built beside it,
 # with Debian's python3 (PATH may put another python3 first).
 /usr/bin/python3 -m pytest -q -p no:cacheprovider python/tests
+# `blobtex serve` driven in Debian's Chromium by playwright-core (.tools/, scripts/install-deps.sh).
+node tests/browser/explorer_test.mjs build/release/blobtex

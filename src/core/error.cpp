@@ -29,7 +29,7 @@ std::string EscapeControlCharacters(const std::string& text) {
 }
 
 Error::Error(const FileLoc& loc, const std::string& what)
-    : std::runtime_error(EscapeControlCharacters(loc.ToString() + ": " + what)) {}
+    : std::runtime_error(EscapeControlCharacters(loc.ToString() + ": " + what)), where_(loc) {}
 
 Error::Error(const std::string& what) : std::runtime_error(EscapeControlCharacters(what)) {}
 

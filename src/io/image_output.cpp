@@ -21,6 +21,21 @@ unsigned char EncodeSrgb8(float linear) {
     return static_cast<unsigned char>(std::clamp(std::lround(v * 255.0f), 0L, 255L));
 }
 
+std::vector<unsigned char> EncodeImagePng(int width, int height,
+                                          const std::vector<float>& linearRgb) {
+    std::vector<unsigned char> bytes(linearRgb.size());
+    for (size_t i = 0; i < linearRgb.size(); ++i) bytes[i] = EncodeSrgb8(linearRgb[i]);
+    std::vector<unsigned char> png;
+    const auto append = [](void* context, void* data, int size) {
+        auto* out = static_cast<std::vector<unsigned char>*>(context);
+        const auto* b = static_cast<const unsigned char*>(data);
+        out->insert(out->end(), b, b + size);
+    };
+    if (!stbi_write_png_to_func(append, &png, width, height, 3, bytes.data(), 3 * width))
+        throw std::runtime_error("cannot encode a PNG image");
+    return png;
+}
+
 namespace {
 
 void WritePng(const std::string& path, int width, int height, const std::vector<float>& rgb) {

@@ -37,18 +37,7 @@ std::string FileName(const std::string& path) {
 }
 
 std::vector<unsigned char> EncodePng(const TextureAtlas& atlas) {
-    std::vector<unsigned char> texels(atlas.rgb.size());
-    for (size_t i = 0; i < texels.size(); ++i) texels[i] = EncodeSrgb8(atlas.rgb[i]);
-    std::vector<unsigned char> png;
-    const auto append = [](void* context, void* data, int size) {
-        auto* out = static_cast<std::vector<unsigned char>*>(context);
-        const auto* bytes = static_cast<const unsigned char*>(data);
-        out->insert(out->end(), bytes, bytes + size);
-    };
-    if (!stbi_write_png_to_func(append, &png, atlas.size, atlas.size, 3, texels.data(),
-                                3 * atlas.size))
-        throw std::runtime_error("cannot encode the atlas as PNG");
-    return png;
+    return EncodeImagePng(atlas.size, atlas.size, atlas.rgb);
 }
 
 void WriteBytes(const std::string& path, const void* data, size_t size) {

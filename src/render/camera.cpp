@@ -21,4 +21,13 @@ Ray PinholeCamera::Generate(double x, double y) const {
     return {eye_, glm::normalize(forward_ + sx * right_ + sy * up_)};
 }
 
+std::optional<Vec2> PinholeCamera::Project(const Vec3& p) const {
+    const Vec3 d = p - eye_;
+    const double depth = glm::dot(d, forward_);
+    if (!(depth > 0)) return std::nullopt;
+    const double sx = glm::dot(d, right_) / depth, sy = glm::dot(d, up_) / depth;
+    return Vec2((sx / (tanHalfFov_ * aspect_) + 1) * 0.5 * width_,
+                (1 - sy / tanHalfFov_) * 0.5 * height_);
+}
+
 }  // namespace blobtex

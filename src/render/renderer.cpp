@@ -453,7 +453,7 @@ RenderResult Render(const Scene& scene, const RenderSettings& settings) {
     const CompiledField field(*scene.model, scene.iso, settings.evaluator);
     const PolynomialSpans polynomial(field);
     const TracePlan plan(*scene.model, field, polynomial, settings.evaluator);
-    Camera view = scene.camera;
+    Camera view = settings.camera.value_or(scene.camera);
     if (view.autoFrame)
         if (const SurfaceBounds surface = FindSurfaceBounds(field); !surface.box.IsEmpty())
             view = FrameSurface(surface, view, settings.width, settings.height);
@@ -468,6 +468,7 @@ RenderResult Render(const Scene& scene, const RenderSettings& settings) {
     // Progress counts tile rows, not tiles: a slow scene with few tiles still moves the bar.
     const long long rows = static_cast<long long>(tiles) * TileSize;
     std::atomic<long long> rowsDone{0};
+    std::atomic<bool> stop{false};
     std::mutex progressMutex;
     tbb::parallel_for(
         tbb::blocked_range<int>(0, tiles, 1), [&](const tbb::blocked_range<int>& range) {
@@ -478,6 +479,11 @@ RenderResult Render(const Scene& scene, const RenderSettings& settings) {
             for (int tile = range.begin(); tile != range.end(); ++tile) {
                 const int x0 = (tile % tilesX) * TileSize, y0 = (tile / tilesX) * TileSize;
                 for (int y = y0; y < y0 + TileSize; ++y) {
+                    if (stop.load(std::memory_order_relaxed)) return;
+                    if (settings.cancelled && settings.cancelled()) {
+                        stop = true;
+                        return;
+                    }
                     if (y < settings.height)
                         for (int x = x0; x < std::min(x0 + TileSize, settings.width); ++x)
                             RenderPixel(shader, camera, settings, ts, x, y, offsets, fb);
@@ -494,6 +500,8 @@ RenderResult Render(const Scene& scene, const RenderSettings& settings) {
             ts.stats.secondsThreads += Seconds(Clock::now() - tileStart);
         });
 
+    result.camera = view;
+    result.cancelled = stop;
     for (const ThreadState& ts : states) AddThreadStats(ts, result.stats);
     ColourScalarAov(settings.aov, fb, result);
     result.rgb = std::move(fb.rgb);

@@ -31,6 +31,11 @@ class Error : public std::runtime_error {
   public:
     Error(const FileLoc& loc, const std::string& what);
     explicit Error(const std::string& what);
+    // Where the bad input is (empty file and zero line when the message names no place).
+    const FileLoc& Where() const { return where_; }
+
+  private:
+    FileLoc where_;
 };
 
 namespace detail {

@@ -14,6 +14,10 @@ namespace blobtex {
 void WriteImage(const std::string& path, int width, int height,
                 const std::vector<float>& linearRgb);
 
+// The image as PNG bytes (8-bit sRGB, as WriteImage writes it), for sending rather than saving.
+std::vector<unsigned char> EncodeImagePng(int width, int height,
+                                          const std::vector<float>& linearRgb);
+
 // The 8-bit sRGB encoding of a linear value (clamped): 0 → 0, 1 → 255.
 unsigned char EncodeSrgb8(float linear);
 

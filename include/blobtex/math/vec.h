@@ -10,6 +10,7 @@ namespace blobtex {
 
 using Vec3 = glm::dvec3;
 using Mat3 = glm::dmat3;
+using Vec2 = glm::dvec2;
 
 inline constexpr double Pi = 3.14159265358979323846;
 

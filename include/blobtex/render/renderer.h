@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -36,8 +37,13 @@ struct RenderSettings {
     TrajectorySettings trajectory;
     AuxiliaryWeight auxiliaryWeight = AuxiliaryWeight::Linear;  // Zonenschein modes
     double ambient = 0.15;
+    // The view instead of the scene's (a live view's orbit); auto-framed if it says so.
+    std::optional<Camera> camera;
     // Called now and then with the fraction done (from one thread at a time).
     std::function<void(double)> progress;
+    // Polled once per row of pixels (from any thread): once it returns true the remaining
+    // rows are skipped and the result says so (a live view drops a superseded frame).
+    std::function<bool()> cancelled;
 };
 
 struct RenderStats {
@@ -64,6 +70,8 @@ struct RenderResult {
     // to the 99th percentile (white).
     double aovLow = 0, aovHigh = 0;
     RenderStats stats;
+    Camera camera;           // the view rendered: the scene's, or the auto-framed one
+    bool cancelled = false;  // settings.cancelled said so: the image is incomplete
 };
 
 RenderResult Render(const Scene& scene, const RenderSettings& settings);
