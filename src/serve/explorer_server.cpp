@@ -2,6 +2,7 @@
 
 #include <httplib.h>
 
+#include <algorithm>
 #include <atomic>
 #include <charconv>
 #include <chrono>
@@ -170,6 +171,9 @@ struct ExplorerServer::Impl {
     Impl(LiveScene& l, const ServeSettings& options)
         : live(l), settings(options), frames(options.maxWaitingFrames) {
         http.set_payload_max_length(settings.maxBody);
+        // Small answers go out at once: with Nagle's algorithm a header-then-body reply waits for
+        // the browser's delayed acknowledgement (about 40 ms a request).
+        http.set_tcp_nodelay(true);
         http.set_read_timeout(5, 0);
         http.set_write_timeout(5, 0);
         http.set_pre_routing_handler([this](const httplib::Request& req, httplib::Response& res) {
@@ -259,8 +263,11 @@ struct ExplorerServer::Impl {
         if (!snapshot.scene) throw BadRequest{409, "the scene does not parse yet"};
         const Scene& scene = *snapshot.scene;
         RenderSettings rs;
-        rs.width = Integer(req, "width", 1, 4096, scene.image.width);
-        rs.height = Integer(req, "height", 1, 4096, scene.image.height);
+        // `shrink` divides the scene's own image size: a page can ask for its first coarse
+        // frame before it knows that size.
+        const int shrink = Integer(req, "shrink", 1, 64, 1);
+        rs.width = Integer(req, "width", 1, 4096, std::max(1, scene.image.width / shrink));
+        rs.height = Integer(req, "height", 1, 4096, std::max(1, scene.image.height / shrink));
         if (static_cast<long long>(rs.width) * rs.height > settings.maxPixels)
             throw BadRequest{
                 400, "a frame has at most " + std::to_string(settings.maxPixels) + " pixels"};

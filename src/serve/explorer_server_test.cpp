@@ -113,6 +113,14 @@ TEST_F(ServedScene, AFrameIsTheRenderOfTheSameSettings) {
     const RenderResult local = Render(scene, rs);
     const std::vector<unsigned char> png = EncodeImagePng(80, 60, local.rgb);
     EXPECT_EQ(r->body, std::string(png.begin(), png.end()));
+    // `shrink` divides the scene's own image size (480 × 640 here).
+    const auto small = client_->Get("/api/frame?shrink=4&spp=1");
+    ASSERT_EQ(small->status, 200);
+    ASSERT_NE(stbi_info_from_memory(reinterpret_cast<const unsigned char*>(small->body.data()),
+                                    static_cast<int>(small->body.size()), &w, &h, &n),
+              0);
+    EXPECT_EQ(w, scene.image.width / 4);
+    EXPECT_EQ(h, scene.image.height / 4);
 }
 
 TEST_F(ServedScene, AParseErrorKeepsTheLastSceneAndSaysWhere) {

@@ -36,7 +36,7 @@ const url = await new Promise((resolve, reject) => {
 });
 
 const browser = await chromium.launch({ executablePath: '/usr/bin/chromium',
-                                        args: ['--no-sandbox', '--disable-gpu'] });
+                                        args: ['--no-sandbox', '--disable-gpu', '--disable-dev-shm-usage'] });
 const timings = {};
 try {
   const page = await browser.newPage({ viewport: { width: 1500, height: 900 } });
@@ -142,6 +142,18 @@ try {
   await page.waitForFunction(() => window.explorer.probes.length >= 2, null, { timeout: 60000 });
   mkdirSync(path.join(root, 'build/browser'), { recursive: true });
   await page.screenshot({ path: path.join(root, 'build/browser/explorer.png') });
+  // Again in the warm browser (as a user's is): a reload, timed from its navigation start and
+  // from its load event.
+  await page.reload();
+  await page.waitForFunction(() => window.explorer.frames.some((f) => f.kind === 'full'), null,
+                             { timeout: 60000 });
+  Object.assign(timings, await page.evaluate(() => {
+    const load = performance.getEntriesByType('navigation')[0].loadEventEnd;
+    const coarse = window.explorer.frames.find((f) => f.kind === 'coarse');
+    const full = window.explorer.frames.find((f) => f.kind === 'full');
+    return { warm_load_event_ms: load, warm_first_coarse_frame_ms: coarse.at,
+             warm_full_frame_ms: full.at, warm_full_after_coarse_ms: full.at - coarse.at };
+  }));
   assert.deepEqual(errors, [], 'no script errors on the page');
   console.log(JSON.stringify({ ok: true, timings }));
 } finally {

@@ -49,15 +49,16 @@ function viewParams(extra) {
   return p;
 }
 
-async function fetchFrame(width, height, spp) {
-  const response = await fetch('/api/frame?' + viewParams({ width, height, spp }));
+// size: {width, height} in pixels, or {shrink} (the scene's image size divided by it).
+async function fetchFrame(size, spp) {
+  const response = await fetch('/api/frame?' + viewParams({ ...size, spp }));
   if (response.status === 409) return null;  // overtaken by a newer frame
   if (!response.ok) throw new Error((await response.json()).error);
   const camera = JSON.parse(response.headers.get('X-Blobtex-Camera'));
   const stats = JSON.parse(response.headers.get('X-Blobtex-Stats'));
   const version = Number(response.headers.get('X-Blobtex-Version'));
   const image = await createImageBitmap(await response.blob());
-  return { camera, stats, version, image, width, height, spp };
+  return { camera, stats, version, image, width: image.width, height: image.height, spp };
 }
 
 function draw(frame, kind, started) {
@@ -74,16 +75,16 @@ function draw(frame, kind, started) {
 
 // A coarse frame at once, then (unless the mouse is still moving) the full one. Each request
 // supersedes the previous: the server drops or cancels the older render.
-async function requestView({ coarseOnly = false } = {}) {
+// `coarse`: a coarse frame already asked for (the first, sent before the page knew its size).
+async function requestView({ coarseOnly = false, coarse: asked = null, started = performance.now() } = {}) {
   const generation = ++state.generation;
-  const started = performance.now();
   try {
-    const coarse = await fetchFrame(W / COARSE, H / COARSE, 1);
+    const coarse = await (asked ?? fetchFrame({ width: W / COARSE, height: H / COARSE }, 1));
     if (generation !== state.generation) return;
     if (coarse) draw(coarse, 'coarse', started);
     if (coarseOnly) return;
     const spp = Math.max(1, Math.min(64, Number($('spp').value) || 1));
-    const full = await fetchFrame(W, H, spp);
+    const full = await fetchFrame({ width: W, height: H }, spp);
     if (generation !== state.generation || !full) return;
     draw(full, 'full', started);
     if (state.probe) probe(state.probe.x, state.probe.y);  // the paths follow the view
@@ -242,6 +243,9 @@ function showGutter(badLine) {
 }
 
 function showState(s) {
+  // Versions only grow: an answer older than one already shown (a poll sent before an edit,
+  // answered after it) is stale.
+  if (s.text_version < state.textVersion) return;
   state.textVersion = s.text_version;
   $('save').disabled = !s.unsaved || !!s.problem || !s.file_backed;
   $('file').textContent = s.file + (s.unsaved ? ' (unsaved)' : '');
@@ -289,7 +293,7 @@ $('save').addEventListener('click', async () => {
 async function poll() {
   try {
     const s = await (await fetch('/api/state')).json();
-    if (s.text_version !== state.textVersion && !state.pendingEdit) {
+    if (s.text_version > state.textVersion && !state.pendingEdit) {
       editor.value = await (await fetch('/api/scene')).text();
       showState(s);
     }
@@ -316,12 +320,15 @@ function fitView(image) {
 }
 
 async function start() {
+  // The first coarse frame is asked for with the state and the text, not after them.
+  const started = performance.now();
+  const coarse = fetchFrame({ shrink: COARSE }, 1);
   const [s, text] = await Promise.all([fetch('/api/state').then((r) => r.json()),
                                        fetch('/api/scene').then((r) => r.text())]);
   if (s.image) fitView(s.image);
   editor.value = text;
   showState(s);
-  await requestView();
+  await requestView({ coarse, started });
   setTimeout(poll, 300);
 }
 start();
