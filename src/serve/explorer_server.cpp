@@ -187,6 +187,9 @@ struct ExplorerServer::Impl {
                 } catch (const BadRequest& b) {
                     Reply(res, b.status, {{"error", b.message}});
                     return;
+                } catch (const Error& e) {  // the scene asks for more than it may (bad input)
+                    Reply(res, 400, {{"error", e.what()}});
+                    return;
                 } catch (const std::exception& e) {
                     message = e.what();
                 } catch (...) {
@@ -241,7 +244,8 @@ struct ExplorerServer::Impl {
     }
 
     Json StateJson(const SceneSnapshot& s) const {
-        Json out = {{"file", live.Path().empty() ? s.scene->source : live.Path()},
+        const std::string source = s.scene ? s.scene->source : "";
+        Json out = {{"file", live.Path().empty() ? source : live.Path()},
                     {"file_backed", !live.Path().empty()},
                     {"version", s.version},
                     {"text_version", s.textVersion},

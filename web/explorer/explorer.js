@@ -320,9 +320,10 @@ function fitView(image) {
 }
 
 async function start() {
-  // The first coarse frame is asked for with the state and the text, not after them.
+  // The first coarse frame is asked for with the state and the text, not after them, and
+  // smaller than the later ones: it only holds the view until the full frame comes.
   const started = performance.now();
-  const coarse = fetchFrame({ shrink: COARSE }, 1);
+  const coarse = fetchFrame({ shrink: 2 * COARSE }, 1);
   const [s, text] = await Promise.all([fetch('/api/state').then((r) => r.json()),
                                        fetch('/api/scene').then((r) => r.text())]);
   if (s.image) fitView(s.image);
