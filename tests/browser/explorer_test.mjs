@@ -125,8 +125,12 @@ try {
   await editor.fill(edited);
   await page.waitForSelector('#problem', { state: 'hidden', timeout: 10000 });
   await page.waitForFunction(() => !document.getElementById('save').disabled, null, { timeout: 10000 });
+  assert.match(await page.locator('#file').textContent(), /\(unsaved\)$/);
   await page.locator('#save').click();
-  await page.waitForFunction(() => document.getElementById('status').textContent === 'saved', null, { timeout: 10000 });
+  // The file name loses its "(unsaved)" once the server has written the file. (The status bar
+  // is no witness: the frames of the edit overwrite it.)
+  await page.waitForFunction(() => !document.getElementById('file').textContent.endsWith('(unsaved)'),
+                             null, { timeout: 10000 });
   assert.equal(readFileSync(scenePath, 'utf8'), edited);
 
   // Orbit: a drag sends coarse frames, the release a full one.
