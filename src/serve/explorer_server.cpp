@@ -174,6 +174,12 @@ struct ExplorerServer::Impl {
         // Small answers go out at once: with Nagle's algorithm a header-then-body reply waits for
         // the browser's delayed acknowledgement (about 40 ms a request).
         http.set_tcp_nodelay(true);
+        // SO_REUSEADDR for a quick restart, but not httplib's default SO_REUSEPORT: with it a
+        // second explorer on the same port would bind too and take half the requests.
+        http.set_socket_options([](socket_t sock) {
+            int yes = 1;
+            setsockopt(sock, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof yes);
+        });
         http.set_read_timeout(5, 0);
         http.set_write_timeout(5, 0);
         http.set_pre_routing_handler([this](const httplib::Request& req, httplib::Response& res) {

@@ -290,6 +290,14 @@ TEST_F(ServedScene, ANewerFrameCancelsTheOneRendering) {
     EXPECT_LT(waited, 30.0);
 }
 
+// A port in use is an error, not a port shared with the other explorer.
+TEST_F(ServedScene, APortInUseIsRefused) {
+    ServeSettings settings;
+    settings.port = port_;
+    ExplorerServer second(*live_, settings);
+    EXPECT_THROW(second.Bind(), Error);
+}
+
 // The server listens on the loopback interface only: its port on any other address of this
 // machine refuses connections.
 TEST_F(ServedScene, ListensOnLoopbackOnly) {
