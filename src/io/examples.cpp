@@ -245,13 +245,17 @@ Scene LoadExample(const std::string& name) {
     return ParseScene(e->yaml, "<builtin:" + name + ">", ".");
 }
 
-Scene LoadSceneArgument(const std::string& argument) {
-    if (argument.empty()) return LoadExample(DefaultExampleName);
-    if (argument.rfind("example:", 0) == 0) return LoadExample(argument.substr(8));
+std::optional<std::string> ExampleNameOf(const std::string& argument) {
+    if (argument.empty()) return DefaultExampleName;
+    if (argument.rfind("example:", 0) == 0) return argument.substr(8);
     std::error_code ec;
-    if (!std::filesystem::exists(argument, ec) && FindExample(argument))
-        return LoadExample(argument);
-    return LoadScene(argument);
+    if (!std::filesystem::exists(argument, ec) && FindExample(argument)) return argument;
+    return std::nullopt;
+}
+
+Scene LoadSceneArgument(const std::string& argument) {
+    const std::optional<std::string> example = ExampleNameOf(argument);
+    return example ? LoadExample(*example) : LoadScene(argument);
 }
 
 }  // namespace blobtex

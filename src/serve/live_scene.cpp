@@ -22,16 +22,11 @@ std::unique_ptr<LiveScene> LiveScene::FromText(const std::string& text, const st
 }
 
 std::unique_ptr<LiveScene> LiveScene::FromArgument(const std::string& argument) {
-    std::string name = argument.empty() ? std::string(DefaultExampleName) : argument;
-    if (name.rfind("example:", 0) == 0) name = name.substr(8);
-    std::error_code ec;
-    if (argument.rfind("example:", 0) == 0 || argument.empty() ||
-        (!std::filesystem::exists(argument, ec) && FindExample(argument))) {
-        const Example* e = FindExample(name);
-        if (!e) throw Error("unknown example '" + name + "'; `blobtex examples` lists them");
-        return FromText(e->yaml, "<builtin:" + name + ">");
-    }
-    return FromFile(argument);
+    const std::optional<std::string> name = ExampleNameOf(argument);
+    if (!name) return FromFile(argument);
+    const Example* e = FindExample(*name);
+    if (!e) throw Error("unknown example '" + *name + "' (see `blobtex examples`)");
+    return FromText(e->yaml, "<builtin:" + *name + ">");
 }
 
 LiveScene::LiveScene(std::string path, std::string source, std::string baseDir, std::string text)

@@ -2,6 +2,7 @@
 // used when a command is given no scene. The default is Figure 7(c)'s model.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -25,5 +26,7 @@ Scene LoadExample(const std::string& name);
 // What a command line names: a file path; "example:NAME"; or, if no such file exists, a bare
 // example name. An empty argument means the default example.
 Scene LoadSceneArgument(const std::string& argument);
+// The example name such an argument means, or nothing when it names a file.
+std::optional<std::string> ExampleNameOf(const std::string& argument);
 
 }  // namespace blobtex
