@@ -105,6 +105,7 @@ struct PrimitiveContexts::Impl {
         PrimitiveContext c;
         c.primitive = &prim;
         c.sampler = PrimitiveSampler(prim);
+        c.supportRadiusInBlend = prim.GetSkeleton().MaxSupportRadius();
         long s = static_cast<long>(stack.size()) - 1;
         while (s >= 0 && !IsBlend(*stack[s])) --s;
         for (long j = s - 1; s >= 0 && j >= 0; --j) {
@@ -126,7 +127,10 @@ struct PrimitiveContexts::Impl {
             c.rigid &= down != nullptr;
             if (down) primitiveFromBlend = Compose(*down, primitiveFromBlend);
         }
-        if (c.rigid) c.blendFromPrimitive = primitiveFromBlend.Inverse();
+        if (c.rigid) {
+            c.blendFromPrimitive = primitiveFromBlend.Inverse();
+            c.supportRadiusInBlend *= SpectralNorm(c.blendFromPrimitive.linear);
+        }
 
         std::lock_guard<std::mutex> lock(mutex);
         std::shared_ptr<const BlendIndex>& index = blends[c.blend];
@@ -339,14 +343,6 @@ std::vector<PrimitiveContext> BuildPrimitiveContexts(const Node& root, double is
 
 namespace {
 
-// C's support radius in S's space, where the path is integrated: through transforms between S
-// and C, scaled by their largest stretch (a copy of a shell's whorl scaled 13 times has its
-// steps and length guard 13 times longer); through warps, as in C's own space.
-double SupportRadiusInBlend(const PrimitiveContext& ctx) {
-    const double R = ctx.primitive->GetSkeleton().MaxSupportRadius();
-    return ctx.rigid ? R * SpectralNorm(ctx.blendFromPrimitive.linear) : R;
-}
-
 // Eq. 7 as a problem for the path driver (math/ode_driver.h): the direction -V/|V| in S's
 // space, C's and its partners' support boundaries to aim at and split at, and the event
 // dist_C = R_C with the exact early exit.
@@ -357,7 +353,7 @@ class SkeletonSurfaceProblem {
         : ctx_(ctx),
           space_(space),
           path_(path),
-          R_(SupportRadiusInBlend(ctx)),
+          R_(ctx.supportRadiusInBlend),
           k_(k0),
           exitEvery_(exitEvery) {}
 
@@ -481,7 +477,7 @@ TrajectoryResult TraceToSkeletonSurface(const PrimitiveContext& ctx, const Vec3&
     if (!insidePartner && space.StraightFrom(p)) return r;
 
     // The path is integrated in S's space: its length scale is C's support radius seen there.
-    const double R = SupportRadiusInBlend(ctx);
+    const double R = ctx.supportRadiusInBlend;
     OdeSettings ode;
     ode.method = OdeMethodOf(settings.integrator);
     ode.eulerStep = settings.eulerStep;

@@ -16,8 +16,10 @@ double SpectralNorm(const Mat3& m) {
         Vec3 w = a * v;
         const double n = glm::length(w);
         if (n == 0) break;
-        v = w / n;
+        const Vec3 next = w / n;
         lambda = n;
+        if (next == v) break;  // an eigenvector to the last bit (rotations, uniform scales)
+        v = next;
     }
     double frob = 0;
     for (int c = 0; c < 3; ++c) frob += LengthSquared(m[c]);

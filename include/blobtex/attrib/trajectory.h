@@ -42,6 +42,10 @@ struct PrimitiveContext {
     std::vector<const Node*> blendToPrimitive;  // likewise, from S down to C
     bool rigid = true;                          // blendToPrimitive are affine transforms only
     Affine blendFromPrimitive;                  // when rigid: their composed inverse
+    // C's support radius in S's space, where eq. 7 is integrated: through transforms, scaled
+    // by their largest stretch (a whorl copy scaled 13 times has steps 13 times longer);
+    // through warps, as in C's own space. Once per context: a spectral norm is not free.
+    double supportRadiusInBlend = 0;
     // S's other primitives reached through sums (so in S's own space) whose support box
     // overlaps C's: all that can bend C's trajectories when S is a plain sum.
     std::vector<const Primitive*> partners;
