@@ -105,7 +105,16 @@ blobtex_module(scene blobtex_attrib)
 blobtex_module(render blobtex_scene TBB::tbb)
 blobtex_module(plot blobtex_scene)
 blobtex_module(bench blobtex_scene)
-blobtex_module(mesh blobtex_scene TBB::tbb OpenVDB::openvdb)
+blobtex_module(mesh blobtex_scene TBB::tbb ${CMAKE_DL_LIBS})
+# OpenVDB only in a plugin that meshing loads on first use (include/blobtex/mesh/lattice_volume.h
+# says why: its load-time binding cost every command ~75 ms).
+add_library(blobtex_openvdb MODULE src/mesh/openvdb/volume_to_mesh_plugin.cpp)
+target_include_directories(blobtex_openvdb PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(blobtex_openvdb PRIVATE OpenVDB::openvdb blobtex_warnings)
+set_target_properties(blobtex_openvdb PROPERTIES PREFIX lib)
+target_compile_definitions(blobtex_mesh PRIVATE
+                           BLOBTEX_PLUGIN_DIR="$<TARGET_FILE_DIR:blobtex_openvdb>")
+add_dependencies(blobtex_mesh blobtex_openvdb)
 blobtex_module(query blobtex_scene TBB::tbb nlohmann_json::nlohmann_json)
 include(cmake/EmbedFiles.cmake)
 # The example textures, and the live explorer's page (served by serve).

@@ -30,7 +30,8 @@ add_dependencies(blobtex_python blobtex_python_package)
 set(BLOBTEX_PYTHON_INSTALL_DIR
     "lib/python${Python_VERSION_MAJOR}.${Python_VERSION_MINOR}/dist-packages" CACHE STRING
     "Where `cmake --install` puts the blobtex package (relative to the prefix, or absolute)")
-install(TARGETS blobtex_python LIBRARY DESTINATION ${BLOBTEX_PYTHON_INSTALL_DIR}/blobtex
+# The meshing plugin (OpenVDB) beside the module, where the module looks for it first.
+install(TARGETS blobtex_python blobtex_openvdb LIBRARY DESTINATION ${BLOBTEX_PYTHON_INSTALL_DIR}/blobtex
         COMPONENT python)
 install(FILES ${package_files} DESTINATION ${BLOBTEX_PYTHON_INSTALL_DIR}/blobtex
         COMPONENT python)

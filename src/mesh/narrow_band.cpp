@@ -1,7 +1,5 @@
 #include "blobtex/mesh/narrow_band.h"
 
-#include <openvdb/openvdb.h>
-#include <openvdb/tools/VolumeToMesh.h>
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
@@ -12,15 +10,16 @@
 #include <unordered_map>
 
 #include "blobtex/core/error.h"
+#include "blobtex/mesh/lattice_volume.h"
 
 namespace blobtex {
 
 namespace {
 
 // Cells per block side: OpenVDB's leaf nodes are 8³ lattice points.
-constexpr int BlockSide = 8;
-using LeafNode = openvdb::FloatTree::LeafNodeType;
-static_assert(LeafNode::DIM == BlockSide);
+constexpr int BlockSide = LatticeLeaf::Side;
+// Leaves per chunk of the lattice handed to OpenVDB (about 10 MB).
+constexpr size_t LeavesPerChunk = 4096;
 
 using Clock = std::chrono::steady_clock;
 double SecondsSince(Clock::time_point start) {
@@ -112,14 +111,14 @@ class BandBuilder {
     // d.x + 2 d.y + 4 d.z set when b - d straddles. Evaluates them (F − T stored as T − F, so
     // inside is negative, OpenVDB's convention) and gives the others the sign of an evaluated
     // one: a block that does not straddle has one sign over its closed box.
-    uint64_t FillLeaf(const BlockIndex& b, uint8_t neighbours, LeafNode& leaf,
+    uint64_t FillLeaf(const BlockIndex& b, uint8_t neighbours, LatticeLeaf& leaf,
                       std::vector<uint32_t>& active) const {
         const Vec3 lo = cell_ * BlockSide * Vec3(b.x, b.y, b.z);
         field_.ActiveOver(Box{lo, lo + Vec3(cell_ * (BlockSide - 1))}, active);
         const double iso = field_.Iso();
+        leaf.origin = {BlockSide * b.x, BlockSide * b.y, BlockSide * b.z};
         uint64_t evaluated = 0;
         float knownSign = 0;
-        std::array<bool, LeafNode::SIZE> needed{};
         for (int i = 0; i < BlockSide; ++i)
             for (int j = 0; j < BlockSide; ++j)
                 for (int k = 0; k < BlockSide; ++k) {
@@ -128,18 +127,16 @@ class BandBuilder {
                         need = (neighbours >> d & 1) && (!(d & 1) || i == 0) &&
                                (!(d & 2) || j == 0) && (!(d & 4) || k == 0);
                     if (!need) continue;
-                    const openvdb::Index offset = LeafNode::coordToOffset(openvdb::Coord(
-                        BlockSide * b.x + i, BlockSide * b.y + j, BlockSide * b.z + k));
+                    const int n = LatticeLeaf::Index(i, j, k);
                     const Vec3 p = lo + cell_ * Vec3(i, j, k);
-                    const float v = static_cast<float>(iso - field_.Value(p, active));
-                    leaf.setValueOn(offset, v);
-                    needed[offset] = true;
-                    knownSign = v < 0 ? -1.0f : 1.0f;
+                    leaf.values[n] = static_cast<float>(iso - field_.Value(p, active));
+                    leaf.active[n] = true;
+                    knownSign = leaf.values[n] < 0 ? -1.0f : 1.0f;
                     ++evaluated;
                 }
         const float fill = knownSign * static_cast<float>(std::max(iso, 1e-3));
-        for (openvdb::Index offset = 0; offset < LeafNode::SIZE; ++offset)
-            if (!needed[offset]) leaf.setValueOff(offset, fill);
+        for (int n = 0; n < LatticeLeaf::Size; ++n)
+            if (!leaf.active[n]) leaf.values[n] = fill;
         return evaluated;
     }
 
@@ -197,31 +194,26 @@ NarrowBandPolygons PolygonizeNarrowBand(const CompiledField& field, double cell,
                                                        neighbourMasks.end());
     std::sort(blocks.begin(), blocks.end());
 
-    openvdb::initialize();
-    const float background = static_cast<float>(std::max(field.Iso(), 1e-3));
-    openvdb::FloatGrid::Ptr grid = openvdb::FloatGrid::create(background);
-    openvdb::FloatTree& tree = grid->tree();
+    LatticeVolume volume;
+    volume.background = static_cast<float>(std::max(field.Iso(), 1e-3));
     for (const BlockRange& r : classes.inside)
-        tree.fill(openvdb::CoordBBox(
-                      openvdb::Coord(BlockSide * r.lo.x, BlockSide * r.lo.y, BlockSide * r.lo.z),
-                      openvdb::Coord(BlockSide * r.hi.x - 1, BlockSide * r.hi.y - 1,
-                                     BlockSide * r.hi.z - 1)),
-                  -background, /*active=*/false);
-    std::vector<LeafNode*> leaves(blocks.size());
-    for (size_t i = 0; i < blocks.size(); ++i) {
-        const BlockIndex& b = blocks[i].first;
-        leaves[i] =
-            tree.touchLeaf(openvdb::Coord(BlockSide * b.x, BlockSide * b.y, BlockSide * b.z));
-    }
+        volume.inside.push_back(
+            {{BlockSide * r.lo.x, BlockSide * r.lo.y, BlockSide * r.lo.z},
+             {BlockSide * r.hi.x - 1, BlockSide * r.hi.y - 1, BlockSide * r.hi.z - 1}});
+    for (size_t first = 0; first < blocks.size(); first += LeavesPerChunk)
+        volume.leafChunks.emplace_back(std::min(LeavesPerChunk, blocks.size() - first));
+    const auto leafOf = [&](size_t i) -> LatticeLeaf& {
+        return volume.leafChunks[i / LeavesPerChunk][i % LeavesPerChunk];
+    };
     std::atomic<uint64_t> evaluated{0}, done{0};
     std::mutex progressMutex;
     tbb::parallel_for(
         tbb::blocked_range<size_t>(0, blocks.size(), 16),
         [&](const tbb::blocked_range<size_t>& range) {
-            std::vector<uint32_t> active;
+            std::vector<uint32_t> items;
             uint64_t n = 0;
             for (size_t i = range.begin(); i != range.end(); ++i)
-                n += builder.FillLeaf(blocks[i].first, blocks[i].second, *leaves[i], active);
+                n += builder.FillLeaf(blocks[i].first, blocks[i].second, leafOf(i), items);
             evaluated += n;
             const uint64_t finished = done += range.size();
             if (progress && progressMutex.try_lock()) {
@@ -230,24 +222,17 @@ NarrowBandPolygons PolygonizeNarrowBand(const CompiledField& field, double cell,
             }
         });
     s.pointsEvaluated = evaluated;
-    s.voxelsActive = tree.activeVoxelCount();
+    s.voxelsActive = evaluated;  // every evaluated point is stored active
     s.secondsEvaluate = SecondsSince(start);
 
     start = Clock::now();
-    std::vector<openvdb::Vec3s> points;
-    std::vector<openvdb::Vec3I> triangles;
-    std::vector<openvdb::Vec4I> quads;
-    openvdb::tools::volumeToMesh(*grid, points, triangles, quads, /*isovalue=*/0.0,
-                                 /*adaptivity=*/0.0);
-    grid.reset();
-    out.points.reserve(points.size());
-    for (const openvdb::Vec3s& p : points) out.points.push_back(cell * Vec3(p.x(), p.y(), p.z()));
+    const LatticePolygons polygons = VolumeToMesh(volume);
+    out.points.reserve(polygons.points.size());
+    for (const auto& p : polygons.points) out.points.push_back(cell * Vec3(p[0], p[1], p[2]));
     // With negative values inside, volumeToMesh winds its polygons counter-clockwise seen
     // from outside: the order glTF, PLY and OBJ take (Mesher tests check it).
-    out.quads.reserve(quads.size());
-    for (const openvdb::Vec4I& q : quads) out.quads.push_back({q[0], q[1], q[2], q[3]});
-    out.triangles.reserve(triangles.size());
-    for (const openvdb::Vec3I& t : triangles) out.triangles.push_back({t[0], t[1], t[2]});
+    out.quads = polygons.quads;
+    out.triangles = polygons.triangles;
     s.secondsPolygonize = SecondsSince(start);
     return out;
 }
