@@ -1,6 +1,7 @@
 #include "blobtex/skeleton/polyline.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
 
@@ -12,10 +13,11 @@ namespace blobtex {
 namespace {
 // Below this many segments a scan is as fast as the BVH.
 constexpr size_t MinSegmentsForBvh = 8;
+std::atomic<uint64_t> nextId{1};
 }  // namespace
 
 PolylineSkeleton::PolylineSkeleton(std::vector<Vec3> vertices, double radius)
-    : vertices_(std::move(vertices)), radius_(radius) {
+    : vertices_(std::move(vertices)), radius_(radius), id_(nextId.fetch_add(1)) {
     arcLength_.push_back(0);
     for (size_t i = 1; i < vertices_.size(); ++i)
         arcLength_.push_back(arcLength_.back() + glm::length(vertices_[i] - vertices_[i - 1]));
@@ -37,13 +39,32 @@ double PolylineSkeleton::SegmentDistanceSq(const Vec3& p, size_t i, double* t) c
 }
 
 SkeletonQuery PolylineSkeleton::Closest(const Vec3& p) const noexcept {
+    // A thread's consecutive queries of one poly-line are usually close, often the same point
+    // (an eq.-7 path asks for a step's end in its direction, its event, its next aim and its
+    // support crossings). So each thread remembers its last query: the same point gets the
+    // same answer back, and a nearby one is searched with the distance to the last nearest
+    // segment as the bound, so that the BVH opens only the boxes that can beat it. The answer
+    // does not depend on the memo: the bound is never below the true minimum, and among
+    // equally near segments the search keeps the first in its traversal order, as without a
+    // bound.
+    thread_local struct {
+        uint64_t owner = 0;
+        Vec3 point{std::numeric_limits<double>::quiet_NaN()};
+        SkeletonQuery answer;
+    } last;
+    if (last.owner == id_ && last.point == p) return last.answer;
     size_t nearest = 0;
     double bestSq = std::numeric_limits<double>::infinity(), t = 0;
     if (!segments_.Bounds().IsEmpty()) {
+        if (last.owner == id_)
+            bestSq =
+                SegmentDistanceSq(p, static_cast<size_t>(last.answer.segment), &t) * (1 + 1e-9) +
+                1e-300;
         nearest = segments_
                       .Nearest(
                           p, [&](uint32_t i) { return SegmentDistanceSq(p, i, &t); }, bestSq)
                       .first;
+        if (nearest == Bvh::NoItem) nearest = 0;  // only for a query point with a NaN
     } else {
         for (size_t i = 0; i + 1 < vertices_.size(); ++i) {
             const double dSq = SegmentDistanceSq(p, i, &t);
@@ -58,6 +79,7 @@ SkeletonQuery PolylineSkeleton::Closest(const Vec3& p) const noexcept {
     best.param = arcLength_[nearest] + t * (arcLength_[nearest + 1] - arcLength_[nearest]);
     best.distance = std::sqrt(dSq);
     best.supportRadius = radius_;
+    last = {id_, p, best};
     return best;
 }
 

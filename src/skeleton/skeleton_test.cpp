@@ -348,6 +348,46 @@ TEST(PolylineSkeleton, LongOnesFindTheNearestSegmentAsAScanDoes) {
     }
 }
 
+TEST(PolylineSkeleton, AnswersDoNotDependOnTheThreadsLastQuery) {
+    // Each thread remembers its last query (the same point's answer, the nearest segment as the
+    // next search's bound): a point's answer must be the same after any other query, of this
+    // poly-line or of another built where a destroyed one was.
+    const auto scan = [](const std::vector<Vec3>& h, const Vec3& p) {
+        double best = 1e300;
+        for (size_t i = 0; i + 1 < h.size(); ++i) {
+            const Vec3 d = h[i + 1] - h[i];
+            const double t = std::clamp(glm::dot(p - h[i], d) / glm::dot(d, d), 0.0, 1.0);
+            best = std::min(best, glm::length(p - (h[i] + t * d)));
+        }
+        return best;
+    };
+    test::Rng rng(29);
+    Vec3 lastPoint(0.3, 0.2, 0.1);
+    for (int round = 0; round < 20; ++round) {
+        std::vector<Vec3> h = Helix(40 + round);
+        for (Vec3& v : h) v *= 1 + 0.05 * round;  // another shape at, likely, the same address
+        const auto poly = std::make_unique<PolylineSkeleton>(h, 0.4);
+        // The last point the previous poly-line was asked about: this one's own answer.
+        ASSERT_NEAR(poly->Closest(lastPoint).distance, scan(h, lastPoint), 1e-12) << round;
+        for (int trial = 0; trial < 100; ++trial) {
+            const Vec3 p = rng.InBox(poly->SupportBox());
+            const SkeletonQuery first = poly->Closest(p);
+            ASSERT_NEAR(first.distance, scan(h, p), 1e-12) << round << " " << trial;
+            const SkeletonQuery again = poly->Closest(p);                  // the remembered answer
+            poly->Closest(p + rng.Uniform(0.01, 0.3) * rng.UnitVector());  // a nearby one
+            const SkeletonQuery afterNear = poly->Closest(p);
+            poly->Closest(rng.InBox(poly->SupportBox()));  // anywhere
+            const SkeletonQuery afterFar = poly->Closest(p);
+            lastPoint = p;
+            for (const SkeletonQuery& q : {again, afterNear, afterFar}) {
+                ASSERT_EQ(q.segment, first.segment) << round << " " << trial;
+                ASSERT_EQ(q.param, first.param) << round << " " << trial;
+                ASSERT_EQ(q.closest, first.closest) << round << " " << trial;
+            }
+        }
+    }
+}
+
 TEST(PolylineSkeleton, ArcLengthParameter) {
     const PolylineSkeleton poly({{0, 0, 0}, {1, 0, 0}, {1, 2, 0}}, 0.5);
     EXPECT_NEAR(poly.Length(), 3, 1e-15);

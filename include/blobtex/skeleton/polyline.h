@@ -5,6 +5,7 @@
 // keep a BVH over their segments, so a query costs the segments near the point, not all.
 #pragma once
 
+#include <cstdint>
 #include <vector>
 
 #include "blobtex/math/bvh.h"
@@ -42,6 +43,9 @@ class PolylineSkeleton final : public Skeleton {
     std::vector<double> arcLength_;  // at each vertex
     double radius_;
     Bvh segments_;  // over the segments' boxes; empty for short poly-lines
+    // Unique per constructed poly-line (copies share it, and their answers): what a thread's
+    // memo of its last query is keyed by, never an address that a later poly-line may reuse.
+    uint64_t id_;
 };
 
 }  // namespace blobtex
