@@ -44,15 +44,28 @@ constexpr double Binomial(int n, int k) {
     return c;
 }
 
+// C(j, i) / C(D, i) for i ≤ j ≤ D, at compile time: computed in the loop below they were most
+// of a Ricci render's time (two binomials, each a loop of divisions, per coefficient pair).
+template <int D>
+constexpr std::array<std::array<double, D + 1>, D + 1> BernsteinWeights() {
+    std::array<std::array<double, D + 1>, D + 1> w{};
+    for (int j = 0; j <= D; ++j)
+        for (int i = 0; i <= j; ++i) w[j][i] = Binomial(j, i) / Binomial(D, i);
+    return w;
+}
+template <int D>
+constexpr auto BernsteinWeightTable = BernsteinWeights<D>();
+
 // Bernstein coefficients on x ∈ [0, 1] of p(h x): b_j = Σ_{i ≤ j} C(j, i) / C(n, i) · p_i h^i.
 template <int D>
 void ToBernstein(const Poly<D>& p, double h, Poly<D>& b) {
     Poly<D> a;
     double hp = 1;
     for (int i = 0; i <= D; ++i, hp *= h) a[i] = p[i] * hp;
+    const auto& w = BernsteinWeightTable<D>;
     for (int j = 0; j <= D; ++j) {
         b[j] = 0;
-        for (int i = 0; i <= j; ++i) b[j] += Binomial(j, i) / Binomial(D, i) * a[i];
+        for (int i = 0; i <= j; ++i) b[j] += w[j][i] * a[i];
     }
 }
 
@@ -96,10 +109,10 @@ std::optional<double> FirstRootBernstein(const Poly<D>& g, const Poly<D>& b, dou
     return FirstRootBernstein<D>(g, right, mid, hi, tolerance, depth + 1);
 }
 
-// Σ_i p_i^n - T^n, of degree 6n: a power-sum (Ricci) blend of terms that are all positive on
-// the piece, where F ≥ T ⇔ Σ f_i^n ≥ T^n. Its first root on [0, h].
+// Σ_i p_i^n - T^n (isoPower = T^n), of degree 6n: a power-sum (Ricci) blend of terms that are all
+// positive on the piece, where F ≥ T ⇔ Σ f_i^n ≥ T^n. Its first root on [0, h].
 template <int N>
-std::optional<double> FirstPowerSumRoot(const std::vector<Poly<TermDegree>>& terms, double iso,
+std::optional<double> FirstPowerSumRoot(const std::vector<Poly<TermDegree>>& terms, double isoPower,
                                         double h, double tolerance) {
     constexpr int D = TermDegree * N;
     Poly<D> g{};
@@ -114,7 +127,7 @@ std::optional<double> FirstPowerSumRoot(const std::vector<Poly<TermDegree>>& ter
         }
         for (int i = 0; i <= D; ++i) g[i] += power[i];
     }
-    g[0] -= std::pow(iso, N);
+    g[0] -= isoPower;  // T^N
     Poly<D> bern;
     ToBernstein<D>(g, h, bern);
     return FirstRootBernstein<D>(g, bern, 0, h, tolerance, 0);
@@ -163,7 +176,11 @@ size_t PieceChoices(const CompiledField& field, const std::vector<uint32_t>& act
 }  // namespace
 
 PolynomialSpans::PolynomialSpans(const CompiledField& field, int exponent)
-    : field_(field), iso_(field.Iso()), tolerance_(1e-7 * field.Size()), exponent_(exponent) {
+    : field_(field),
+      iso_(field.Iso()),
+      isoPower_(std::pow(field.Iso(), exponent)),
+      tolerance_(1e-7 * field.Size()),
+      exponent_(exponent) {
     BLOBTEX_CHECK(exponent >= 1 && exponent <= MaxExponent);
 }
 
@@ -299,13 +316,13 @@ std::optional<double> PolynomialSpans::FirstRootOfSum(const Ray& ray, double a, 
                 break;
             }
             case 2:
-                u = FirstPowerSumRoot<2>(*terms, iso_, t1 - t0, tolerance_);
+                u = FirstPowerSumRoot<2>(*terms, isoPower_, t1 - t0, tolerance_);
                 break;
             case 3:
-                u = FirstPowerSumRoot<3>(*terms, iso_, t1 - t0, tolerance_);
+                u = FirstPowerSumRoot<3>(*terms, isoPower_, t1 - t0, tolerance_);
                 break;
             default:
-                u = FirstPowerSumRoot<4>(*terms, iso_, t1 - t0, tolerance_);
+                u = FirstPowerSumRoot<4>(*terms, isoPower_, t1 - t0, tolerance_);
                 break;
         }
         if (u) return t0 + *u;

@@ -44,8 +44,8 @@ class PolynomialSpans {
                                          const std::vector<uint32_t>& items,
                                          std::vector<double>& cuts) const;
 
-    const CompiledField& field_;  // its capsule terms are the polynomial items
-    double iso_, tolerance_;
+    const CompiledField& field_;         // its capsule terms are the polynomial items
+    double iso_, isoPower_, tolerance_;  // isoPower_: T^exponent_, for power sums
     int exponent_;
 };
 
