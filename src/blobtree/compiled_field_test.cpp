@@ -290,6 +290,42 @@ TEST(CompiledField, OpensWarpsIntoItemsSeenThroughThem) {
     EXPECT_GT(missed, 5);
 }
 
+TEST(CompiledField, WarpedCapsulesClipShortSpansByTheGrownChord) {
+    // On a short span W⁻¹ stays close to the chord between its ends' images, and the clip is
+    // that chord's interval in the support grown by the chord deviation: each warped term must
+    // still be zero outside it, under a twist, a bend and a taper alike.
+    const Model scene(
+        Blend(Twist(40, Blend(Point({0.6, 0, 0}, 1), Line({0.4, -1, 0}, {0.4, 1, 0.3}, 0.8))),
+              Bend(25, Line({2.5, -1, 0}, {2.5, 1, 0.2}, 0.7)),
+              Taper(-1, 1, 1.0, 0.4, Line({-2.5, -1, 0}, {-2.5, 1, 0}, 0.9))));
+    const CompiledField field(*scene.model, scene.iso);
+    test::Rng rng(31);
+    int warped = 0, missed = 0, cut = 0;
+    for (int r = 0; r < 400; ++r) {
+        const Vec3 origin = 8.0 * rng.UnitVector();
+        const Ray ray{origin, glm::normalize(rng.InBox(field.Bounds()) - origin)};
+        const double lo = rng.Uniform(4, 12), hi = lo + rng.Uniform(0.05, 0.6);
+        for (uint32_t item = 0; item < field.ItemCount(); ++item) {
+            if (field.Kind(item) != CompiledField::ItemKind::WarpedCapsule) continue;
+            ++warped;
+            double t0 = lo, t1 = hi;
+            const bool meets = field.ClipToSupport(item, ray, &t0, &t1);
+            missed += !meets;
+            cut += meets && (t0 > lo || t1 < hi);
+            const std::vector<uint32_t> one = {item};
+            for (int k = 0; k <= 400; ++k) {
+                const double t = lo + (hi - lo) * k / 400;
+                if (meets && t >= t0 && t <= t1) continue;
+                ASSERT_EQ(field.Value(ray.At(t), one), 0)
+                    << "ray " << r << " item " << item << " t " << t << " clip " << t0 << " " << t1;
+            }
+        }
+    }
+    EXPECT_EQ(warped, 4 * 400);               // the twist's two terms, the bend's and the taper's
+    EXPECT_GT(missed, 100) << "cut " << cut;  // spans beside a support are cut away whole
+    EXPECT_GT(cut, 10);                       // and spans into one are shortened
+}
+
 TEST(CompiledField, SubtreesOverLargeBlendsEvaluateOnlyNearbyTerms) {
     // union(blend of 40 points, blend of 40 points): the union stays a node, its blends become
     // compiled groups. Same field and weights as the tree, and a point evaluates the few
