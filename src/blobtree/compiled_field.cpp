@@ -769,10 +769,7 @@ bool CompiledField::ClipToSupport(uint32_t i, const Ray& ray, double* t0,
     return ClipToCapsule(c, ray, t0, t1);
 }
 
-// A short span (the chord deviation under a quarter of the support radius, as the tracer's
-// segments mostly are) is clipped in closed form by the chord of its ends' images in the
-// support grown by the deviation: two inverse maps. A longer one by the clearance
-// g(t) = dist(W⁻¹(B ray(t)), skeleton) - R, which moves at most as fast as W⁻¹ carries the
+// The clearance g(t) = dist(W⁻¹(B ray(t)), skeleton) - R moves at most as fast as W⁻¹ carries the
 // ray's point (the distance is 1-Lipschitz), so stepping by g/speed from either end never
 // passes the support: sphere tracing on the clearance, cut short near the surface of the support
 // or after a few steps (what is left is still a valid interval, only wider).
@@ -784,18 +781,7 @@ bool CompiledField::ClipToWarpedCapsule(const Item& item, const Ray& ray, double
     const CapsuleTerm& c = capsules_[item.index];
     const Vec3 o = w.warpFromWorld.Apply(ray.origin), d = w.warpFromWorld.linear * ray.direction;
     const Vec3 a = o + lo * d, b = o + hi * d;
-    const double deviation = w.warp->ChordDeviation(a, b);
-    if (!std::isfinite(deviation)) return true;  // W⁻¹ jumps (a bend's cut)
-    if (deviation < 0.25 * c.radius) {
-        // W⁻¹ of the segment stays within `deviation` of the chord between its ends' images, at
-        // the same parameter: the chord's interval in the support grown by that much holds the
-        // curve's, in closed form for two inverse maps.
-        const Vec3 fa = w.warp->Inverse(a), fb = w.warp->Inverse(b);
-        const Vec3 along = (fb - fa) / (hi - lo);
-        CapsuleTerm grown = c;
-        grown.radius += deviation;
-        return ClipToCapsule(&grown, Ray{fa - lo * along, along}, t0, t1);
-    }
+    if (!std::isfinite(w.warp->ChordDeviation(a, b))) return true;  // W⁻¹ jumps (a bend's cut)
     const double speed = w.warp->InverseStretchAlong(a, b) * glm::length(d);
     if (!(speed > 0)) return true;
     const auto clearance = [&](double t) {

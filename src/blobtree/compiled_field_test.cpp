@@ -290,10 +290,9 @@ TEST(CompiledField, OpensWarpsIntoItemsSeenThroughThem) {
     EXPECT_GT(missed, 5);
 }
 
-TEST(CompiledField, WarpedCapsulesClipShortSpansByTheGrownChord) {
-    // On a short span W⁻¹ stays close to the chord between its ends' images, and the clip is
-    // that chord's interval in the support grown by the chord deviation: each warped term must
-    // still be zero outside it, under a twist, a bend and a taper alike.
+TEST(CompiledField, WarpedCapsulesClipShortSpansToTheirSupport) {
+    // Short spans, as the tracer's segments mostly are: each warped term must be zero outside
+    // its clip, under a twist, a bend and a taper alike, and the clip must cut.
     const Model scene(
         Blend(Twist(40, Blend(Point({0.6, 0, 0}, 1), Line({0.4, -1, 0}, {0.4, 1, 0.3}, 0.8))),
               Bend(25, Line({2.5, -1, 0}, {2.5, 1, 0.2}, 0.7)),
