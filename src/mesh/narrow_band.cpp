@@ -18,8 +18,9 @@ namespace {
 
 // Cells per block side: OpenVDB's leaf nodes are 8³ lattice points.
 constexpr int BlockSide = LatticeLeaf::Side;
-// Leaves per chunk of the lattice handed to OpenVDB (about 10 MB).
-constexpr size_t LeavesPerChunk = 4096;
+// Leaves per chunk of the lattice handed to OpenVDB (about 1.3 MB): the plugin frees each
+// chunk once copied, so the peak exceeds OpenVDB's own grid by about one chunk.
+constexpr size_t LeavesPerChunk = 512;
 
 using Clock = std::chrono::steady_clock;
 double SecondsSince(Clock::time_point start) {
