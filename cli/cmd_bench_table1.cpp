@@ -1,9 +1,12 @@
 // `blobtex bench table1`: the paper's Table 1, measured. Figure 7's model is rendered untextured
 // (none) and with direct, field, zonenschein-per-primitive and zonenschein-global mapping in one
 // process, at the same settings, on one thread by default, so that the time in mappings
-// (t_texturing, a monotonic clock around every mapping and look-up) and the render's time
-// (t_rendering) are on one clock; with more threads both are summed thread-times. The methods are
-// interleaved over --rounds rounds and each keeps its fastest render: on a shared machine the
+// (t_texturing, a monotonic clock around every textured point's mappings and look-ups) and the
+// render's time (t_rendering) are on one clock; with more threads both are summed thread-times.
+// Each method is rendered twice a round: without the texturing clock for t_textures/t_notextures
+// (the clock's reads are a few per cent of a textured render, which a user's render does not
+// pay) and with it for t_texturing and t_texturing/t_rendering. The methods are interleaved over
+// --rounds rounds and each keeps its fastest render of each kind: on a shared machine the
 // minimum is the least disturbed, and interleaving spreads a slow spell over all methods.
 #include <cstdio>
 #include <nlohmann/json.hpp>
@@ -44,8 +47,10 @@ const char* MetOrMissed(bool met) { return met ? "met" : "missed"; }
 
 constexpr size_t MethodCount = std::size(Methods);
 
-// One row per method with the paper's figures beside it, in the table and the JSON.
-void PrintMethods(const RenderStats (&best)[MethodCount], nlohmann::ordered_json& json) {
+// One row per method with the paper's figures beside it, in the table and the JSON: `best` the
+// untimed renders, `timed` those with the texturing clock.
+void PrintMethods(const RenderStats (&best)[MethodCount], const RenderStats (&timed)[MethodCount],
+                  nlohmann::ordered_json& json) {
     std::printf(
         "| method | seconds | t_texturing | t_texturing/t_rendering | t_textures/t_notextures | "
         "trajectories | mean steps | direction evaluations per trajectory | paper (figure: "
@@ -69,15 +74,17 @@ void PrintMethods(const RenderStats (&best)[MethodCount], nlohmann::ordered_json
         if (m.trajectoryEvaluations)
             std::snprintf(evaluations, sizeof evaluations, "%.2f",
                           perTrajectory(m.trajectoryEvaluations));
+        const RenderStats& t = timed[i];
         std::printf("| %s | %.3f | %.3f | %.2f | %.2f | %llu | %.2f | %s | %s |\n",
-                    MappingModeName(method.mode), st.secondsTotal, st.secondsTexturing,
-                    st.secondsThreads > 0 ? st.secondsTexturing / st.secondsThreads : 0.0,
+                    MappingModeName(method.mode), st.secondsTotal, t.secondsTexturing,
+                    t.secondsThreads > 0 ? t.secondsTexturing / t.secondsThreads : 0.0,
                     st.secondsThreads / none, static_cast<unsigned long long>(m.trajectories),
                     perTrajectory(m.trajectorySteps), evaluations, paper);
         json["methods"].push_back({{"name", MappingModeName(method.mode)},
                                    {"seconds_total", st.secondsTotal},
                                    {"seconds_threads", st.secondsThreads},
-                                   {"seconds_texturing", st.secondsTexturing},
+                                   {"seconds_texturing", t.secondsTexturing},
+                                   {"seconds_threads_timed", t.secondsThreads},
                                    {"trajectories", m.trajectories},
                                    {"trajectory_steps", m.trajectorySteps},
                                    {"trajectory_evaluations", m.trajectoryEvaluations},
@@ -87,10 +94,11 @@ void PrintMethods(const RenderStats (&best)[MethodCount], nlohmann::ordered_json
 }
 
 // The paper's claims as targets, measured in this run.
-void PrintTargets(const RenderStats (&best)[MethodCount], bool euler) {
+void PrintTargets(const RenderStats (&best)[MethodCount], const RenderStats (&timed)[MethodCount],
+                  bool euler) {
     const double none = best[0].secondsThreads;
-    const double field = best[2].secondsTexturing, perPrimitive = best[3].secondsTexturing,
-                 global = best[4].secondsTexturing;
+    const double field = timed[2].secondsTexturing, perPrimitive = timed[3].secondsTexturing,
+                 global = timed[4].secondsTexturing;
     const bool ordered = global > perPrimitive && perPrimitive > field;
     const double fieldRatio = best[2].secondsThreads / none;
     std::printf(
@@ -103,8 +111,9 @@ void PrintTargets(const RenderStats (&best)[MethodCount], bool euler) {
                 MetOrMissed(fieldRatio <= 1.15));
     std::printf(
         "- t_rendering is the render's time in its tiles (summed over threads), t_texturing the "
-        "part of it in mappings and look-ups; both ratios use them. seconds: the whole render's "
-        "wall time, set-up included\n");
+        "part of it in mappings and look-ups (from renders with the texturing clock; "
+        "t_textures/t_notextures from renders without it). seconds: the whole render's wall "
+        "time, set-up included\n");
 }
 
 void Run(const Table1Options& opt) {
@@ -118,21 +127,32 @@ void Run(const Table1Options& opt) {
     base.threads = opt.threads;
     base.trajectory = opt.mapping.trajectory;
     base.auxiliaryWeight = opt.mapping.auxiliaryWeight;
-    RenderStats best[MethodCount];
+    RenderStats best[MethodCount], timed[MethodCount];
     for (int round = 0; round < opt.rounds; ++round) {
         for (size_t i = 0; i < MethodCount; ++i) {
             RenderSettings s = base;
             s.mapping = Methods[i].mode;
-            const RenderResult r = Render(scene, s);
-            if (round == 0 || r.stats.secondsTotal < best[i].secondsTotal) best[i] = r.stats;
+            for (bool clock : {false, true}) {
+                s.timeTexturing = clock;
+                const RenderResult r = Render(scene, s);
+                RenderStats& keep = clock ? timed[i] : best[i];
+                if (round == 0 || r.stats.secondsTotal < keep.secondsTotal) keep = r.stats;
+            }
         }
     }
     const bool euler = base.trajectory.integrator == TrajectoryIntegrator::Euler;
-    char integrator[64];
+    char integrator[96];
     if (euler)
         std::snprintf(integrator, sizeof integrator, "Euler, δ = %g", base.trajectory.eulerStep);
+    else if (base.trajectory.integrator)
+        std::snprintf(integrator, sizeof integrator, "%s",
+                      *base.trajectory.integrator == TrajectoryIntegrator::DormandPrince
+                          ? "Dormand-Prince 5(4)"
+                          : "Bogacki-Shampine 3(2)");
     else
-        std::snprintf(integrator, sizeof integrator, "Dormand-Prince 5(4)");
+        std::snprintf(
+            integrator, sizeof integrator,
+            "Bogacki-Shampine 3(2) for eq. 7, Dormand-Prince 5(4) for Zonenschein's flows");
     std::printf("Table 1, Figure 7's model: %dx%d, %d spp, %d thread(s), %s, fastest of %d\n\n",
                 base.width, base.height, base.spp, base.threads, integrator, opt.rounds);
     nlohmann::ordered_json json;
@@ -141,11 +161,16 @@ void Run(const Table1Options& opt) {
     json["height"] = base.height;
     json["spp"] = base.spp;
     json["threads"] = base.threads;
-    json["integrator"] = euler ? "euler" : "rk45";
+    json["integrator"] = euler                         ? "euler"
+                         : !base.trajectory.integrator ? "default"
+                         : *base.trajectory.integrator == TrajectoryIntegrator::DormandPrince
+                             ? "rk45"
+                             : "rk23";
+    if (base.trajectory.toleranceScale) json["tolerance"] = *base.trajectory.toleranceScale;
     if (euler) json["euler_step"] = base.trajectory.eulerStep;
     json["rounds"] = opt.rounds;
-    PrintMethods(best, json);
-    PrintTargets(best, euler);
+    PrintMethods(best, timed, json);
+    PrintTargets(best, timed, euler);
     // The field row's accuracy, on the surface of the default scene (Figure 7(c)'s).
     const MappingAccuracy a = MeasureMappingAccuracy(LoadExample("fig7c"), base.trajectory);
     std::printf(

@@ -96,6 +96,7 @@ void Run(const RenderOptions& opt) {
     settings.mapping = opt.mapping.ModeFor(scene);
     settings.trajectory = opt.mapping.trajectory;
     settings.auxiliaryWeight = opt.mapping.auxiliaryWeight;
+    settings.timeTexturing = !opt.stats.empty();  // reported in the statistics only
     if (static_cast<long long>(settings.width) * settings.height > (1LL << 26))
         throw Error("--width × --height: at most 2^26 pixels");
     std::unique_ptr<ProgressBar> bar;

@@ -18,17 +18,17 @@ void AddMappingOptions(CLI::App* cmd, MappingFlags& options, bool withMapping) {
         {{"rk45", TrajectoryIntegrator::DormandPrince},
          {"rk23", TrajectoryIntegrator::BogackiShampine},
          {"euler", TrajectoryIntegrator::Euler}},
-        "Trajectory integrator: rk45 (Dormand-Prince 5(4), default), rk23 (Bogacki-Shampine "
-        "3(2)) or euler");
+        "Trajectory integrator: rk23 (Bogacki-Shampine 3(2)), rk45 (Dormand-Prince 5(4)) or "
+        "euler; default: rk23 for eq. 7's paths through plain sums, rk45 elsewhere and for "
+        "Zonenschein's flows");
     cmd->add_option("--step", options.trajectory.eulerStep,
                     "Euler's fixed arc-length step δ (scene units)")
         ->check(FinitePositive())
         ->capture_default_str();
     cmd->add_option("--tolerance", options.trajectory.toleranceScale,
-                    "Dormand-Prince's local error tolerance per step, in units of the "
-                    "primitive's support radius R")
-        ->check(FinitePositive())
-        ->capture_default_str();
+                    "rk23's or rk45's local error tolerance per step, in units of the "
+                    "primitive's support radius R (default: 1e-3 for rk23, 1e-4 for rk45)")
+        ->check(FinitePositive());
     cmd->add_flag("--ignore-hidden-partners", options.trajectory.ignoreHiddenPartners,
                   "Beyond the paper: blobs that never reach the surface do not bend trajectories");
     AddChoice<AuxiliaryWeight>(

@@ -61,6 +61,7 @@ py::tuple RenderScene(const CompiledScene& s, std::optional<int> width, std::opt
     if (threads < 0) throw py::value_error("threads: expected 0 (all cores) or more");
     settings.threads = threads;
     settings.seed = seed;
+    settings.timeTexturing = true;  // the statistics returned beside the image include it
     settings.mapping = SceneMapping(s.scene, mapping);
     settings.aov = Choose("aov", aov, AovNames());
     settings.intersector = Choose("intersector", intersector, IntersectorNames());

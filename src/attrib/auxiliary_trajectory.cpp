@@ -83,9 +83,11 @@ AuxiliaryTrace TraceToAuxiliarySurface(const CompiledField& model, double iso,
     if (!(g.Event(start) < 0)) return r;  // already on or outside G
     AuxiliaryProblem problem(model, iso, g, weight, path);
     OdeSettings ode;
-    ode.method = OdeMethodOf(settings.integrator);
+    // Unset: Dormand–Prince. These flows are long and smooth (no kinks, one event), so their
+    // steps are limited by their error, where fifth order pays.
+    ode.method = OdeMethodOf(settings.integrator.value_or(TrajectoryIntegrator::DormandPrince));
     ode.eulerStep = settings.eulerStep;
-    ode.tolerance = settings.toleranceScale * g.Scale();
+    ode.tolerance = settings.toleranceScale.value_or(DefaultToleranceScale(ode.method)) * g.Scale();
     ode.maxStep = settings.maxStepScale * g.Scale();
     ode.maxSteps = settings.maxSteps;
     ode.maxLength = settings.maxLengthScale * g.Reach();

@@ -320,7 +320,7 @@ Vec3 TextureMapper::BlendColors(const std::vector<PrimitiveWeight>& weights,
             placement = &r.placement;
         }
         if (texture) {
-            if (counters && !start) start = Clock::now();
+            if (counters && counters->timed && !start) start = Clock::now();
             const Vec3 t = SampleTexture(*texture, placement->Apply(mappingOf(i).uv), w.localPoint);
             c = a.modulate ? c * t : t;
         }

@@ -262,23 +262,30 @@ class BlendSpace {
     // C's L = 0 surface, or a partner's support boundary being left or entered — predicted
     // from the rate at which dir moves across it (exact for a straight path), or +infinity.
     // The integrator aims its steps there, so that they end just past a boundary instead of
-    // straddling it. Only in S's own space (no transforms between S and C).
+    // straddling it. Partners in S's own space only (they are known only there); C's own
+    // boundary also through affine maps between S and C, which keep a straight path straight.
     double DistanceToNextBoundary(const Vec3& pS, const Vec3& dir) const {
         double best = std::numeric_limits<double>::infinity();
-        if (!ctx_.blendToPrimitive.empty()) return best;
-        const auto consider = [&](const SkeletonQuery& q, bool primitive) {
+        // dist - R along p + s·d, s the arc length in S: d is dir seen in the space of p.
+        const auto consider = [&](const SkeletonQuery& q, const Vec3& p, const Vec3& d,
+                                  bool primitive) {
             if (!(q.distance > 0)) return;
             const double e = q.distance - q.supportRadius;  // < 0 inside
-            const double rate =
-                glm::dot(dir, (pS - q.closest) / q.distance - q.supportRadiusGradient);
+            const double rate = glm::dot(d, (p - q.closest) / q.distance - q.supportRadiusGradient);
             if (e < 0 && rate > 0.05) best = std::min(best, -e / rate);
             if (!primitive && e > 0 && rate < -0.05) best = std::min(best, e / -rate);
         };
-        consider(Closest(pS), true);
+        if (!ctx_.blendToPrimitive.empty()) {
+            if (!ctx_.rigid) return best;
+            const Vec3 pC = ToPrimitive(pS), dirC = ToPrimitive(pS + dir) - pC;  // affine
+            consider(Closest(pC), pC, dirC, true);
+            return best;
+        }
+        consider(Closest(pS), pS, dir, true);
         if (ctx_.partnersExact)
             for (size_t i = 0; i < ctx_.partners.size(); ++i)
                 if (!Ignored(ctx_.partners[i]))
-                    consider(ctx_.partnerSamplers[i]->Closest(pS), false);
+                    consider(ctx_.partnerSamplers[i]->Closest(pS), pS, dir, false);
         return best;
     }
 
@@ -447,6 +454,10 @@ OdeMethod OdeMethodOf(TrajectoryIntegrator integrator) {
     return OdeMethod::DormandPrince;
 }
 
+double DefaultToleranceScale(OdeMethod method) {
+    return method == OdeMethod::BogackiShampine ? 1e-3 : 1e-4;
+}
+
 Vec3 BlendFromWorld(const PrimitiveContext& ctx, const Vec3& pWorld) {
     Vec3 p = pWorld;
     for (const Node* n : ctx.rootToBlend) p = n->ToChild(p);
@@ -479,15 +490,17 @@ TrajectoryResult TraceToSkeletonSurface(const PrimitiveContext& ctx, const Vec3&
     // The path is integrated in S's space: its length scale is C's support radius seen there.
     const double R = ctx.supportRadiusInBlend;
     OdeSettings ode;
-    ode.method = OdeMethodOf(settings.integrator);
+    ode.method = OdeMethodOf(
+        settings.integrator.value_or(ctx.partnersExact ? TrajectoryIntegrator::BogackiShampine
+                                                       : TrajectoryIntegrator::DormandPrince));
     ode.eulerStep = settings.eulerStep;
-    ode.tolerance = settings.toleranceScale * R;
+    ode.tolerance = settings.toleranceScale.value_or(DefaultToleranceScale(ode.method)) * R;
     ode.maxStep = settings.maxStepScale * R;
     ode.maxSteps = settings.maxSteps;
     ode.maxLength = settings.maxLengthScale * R;
     ode.scale = R;
     // Euler's tiny steps test the early exit once per 0.02 R of path (a test costs about a
-    // step); Dormand–Prince's after every step.
+    // step); Runge–Kutta pairs' after every step.
     const int exitEvery = ode.method == OdeMethod::Euler
                               ? std::clamp(static_cast<int>(0.02 * R / settings.eulerStep), 1, 1000)
                               : 1;

@@ -196,6 +196,36 @@ TEST(Trajectory, IsScaleInvariantThroughAScalingTransformBelowTheBlend) {
     EXPECT_GT(traced, 10);  // the blend bends many of them
 }
 
+TEST(Trajectory, DefaultIntegratorIsBogackiShampineInPlainSumsAndDormandPrinceElsewhere) {
+    // Where C's partners are known (a plain sum in C's space) the unset integrator is
+    // Bogacki–Shampine at 1e-3 R; below a transform, where no kink can be found and split at,
+    // Dormand–Prince at 1e-4 R.
+    const Scene a = Yaml(TwoPoints);
+    const Scene b = Yaml(
+        "model:\n  blend:\n"
+        "    - transform: {scale: 10, child: {point: {name: C, center: [0, 0, 0], radius: 2}}}\n"
+        "    - point: {name: D, center: [14, 0, 0], radius: 16}\n");
+    const auto ctxA = BuildPrimitiveContexts(*a.model), ctxB = BuildPrimitiveContexts(*b.model);
+    const PrimitiveContext &ca = ContextOf(ctxA, "C"), &cb = ContextOf(ctxB, "C");
+    TrajectorySettings rk23, rk45;
+    rk23.integrator = TrajectoryIntegrator::BogackiShampine;
+    rk23.toleranceScale = 1e-3;
+    rk45.integrator = TrajectoryIntegrator::DormandPrince;
+    rk45.toleranceScale = 1e-4;
+    int bent = 0;
+    for (const Vec3& p : SurfacePoints(a, 40, 5)) {
+        const TrajectoryResult r = TraceToSkeletonSurface(ca, p);
+        if (r.status != TrajectoryStatus::Converged) continue;
+        ++bent;
+        EXPECT_EQ(r.endLocal, TraceToSkeletonSurface(ca, p, rk23).endLocal) << p;
+        EXPECT_EQ(r.evaluations, TraceToSkeletonSurface(ca, p, rk23).evaluations) << p;
+        EXPECT_EQ(TraceToSkeletonSurface(cb, 10.0 * p).endLocal,
+                  TraceToSkeletonSurface(cb, 10.0 * p, rk45).endLocal)
+            << p;
+    }
+    EXPECT_GT(bent, 5);
+}
+
 TEST(Trajectory, StraightWhereThePrimitiveActsAlone) {
     const Scene s = Yaml(TwoPoints);
     const auto contexts = BuildPrimitiveContexts(*s.model);

@@ -13,6 +13,7 @@ namespace {
 TEST(MappingAccuracy, ScoresTheReferenceAsExactAndCoarseStepsAsInexact) {
     const Scene scene = LoadExample("fig7c");
     TrajectorySettings reference;
+    reference.integrator = TrajectoryIntegrator::DormandPrince;
     reference.toleranceScale = 1e-9;
     reference.maxSteps = 100000;
     const MappingAccuracy exact = MeasureMappingAccuracy(scene, reference, 60);
@@ -24,7 +25,7 @@ TEST(MappingAccuracy, ScoresTheReferenceAsExactAndCoarseStepsAsInexact) {
     EXPECT_EQ(plain.samples, exact.samples);
     EXPECT_LT(plain.worstEndError, 1e-4);
     EXPECT_LT(plain.meanUvError, 1e-5);
-    EXPECT_GT(plain.meanEvaluations, 6);  // one Dormand–Prince step at least
+    EXPECT_GE(plain.meanEvaluations, 4);  // the start and one Bogacki–Shampine step at least
 
     TrajectorySettings euler;
     euler.integrator = TrajectoryIntegrator::Euler;

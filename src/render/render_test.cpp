@@ -271,6 +271,26 @@ TEST(Renderer, StatisticsCountRays) {
     EXPECT_LT(p.stats.FieldEvaluationsPerRay(), r.stats.FieldEvaluationsPerRay());
 }
 
+TEST(Renderer, TimesTexturingOnlyWhenAsked) {
+    // The texturing clock is read only for renders that report its time; the image and the
+    // counts do not depend on it.
+    const Scene scene = SceneFromYaml(
+        "textures: {t: {procedural: uv}}\n"
+        "model:\n  blend:\n"
+        "    - point: {center: [0, 0, 0], radius: 2, texture: t}\n"
+        "    - point: {center: [1.4, 0, 0], radius: 1.6}\n");
+    RenderSettings s = Small(32, 24, 1);
+    const RenderResult plain = Render(scene, s);
+    s.timeTexturing = true;
+    const RenderResult timed = Render(scene, s);
+    EXPECT_GT(plain.stats.mapping.trajectories, 0u);
+    EXPECT_EQ(plain.stats.mapping.trajectories, timed.stats.mapping.trajectories);
+    EXPECT_EQ(plain.stats.secondsTexturing, 0.0);
+    EXPECT_GT(timed.stats.secondsTexturing, 0.0);
+    EXPECT_LT(timed.stats.secondsTexturing, timed.stats.secondsThreads);
+    EXPECT_EQ(plain.rgb, timed.rgb);
+}
+
 TEST(PinholeCamera, CentreRayLooksAtTheTarget) {
     Camera c;
     c.eye = {1, 2, 3};

@@ -459,8 +459,11 @@ RenderResult Render(const Scene& scene, const RenderSettings& settings) {
             view = FrameSurface(surface, view, settings.width, settings.height);
     const PinholeCamera camera(view, settings.width, settings.height);
     const WhittedShader shader(scene, settings, field);
-    tbb::enumerable_thread_specific<ThreadState> states(
-        [&] { return ThreadState(plan, settings.intersector); });
+    tbb::enumerable_thread_specific<ThreadState> states([&] {
+        ThreadState ts(plan, settings.intersector);
+        ts.mapping.timed = settings.timeTexturing;
+        return ts;
+    });
     result.stats.secondsSetup = Seconds(Clock::now() - start);
 
     const int tilesX = (settings.width + TileSize - 1) / TileSize;

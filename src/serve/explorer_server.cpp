@@ -283,6 +283,7 @@ struct ExplorerServer::Impl {
                 400, "a frame has at most " + std::to_string(settings.maxPixels) + " pixels"};
         rs.spp = Integer(req, "spp", 1, settings.maxSpp, scene.image.spp);
         rs.threads = settings.threads;
+        rs.timeTexturing = true;  // the page shows the texturing share
         rs.mapping =
             Choice(req, "mapping", MappingModeNames(), scene.mapping.value_or(MappingMode::Field));
         rs.aov = Choice(req, "aov", AovNames(), Aov::None);

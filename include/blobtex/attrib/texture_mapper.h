@@ -82,7 +82,11 @@ struct AuxiliaryMapping {
 struct MappingCounters {
     uint64_t closedForm = 0, trajectories = 0, fallbacks = 0, trajectorySteps = 0;
     uint64_t trajectoryEvaluations = 0;  // of the paths' direction fields
-    double seconds = 0;                  // in texture mappings and look-ups (monotonic clock)
+    // In texture mappings and look-ups (a monotonic clock), when `timed`: two clock reads per
+    // textured point cost about a third of a closed-form mapping, so they are not read unless
+    // somebody asks for the time.
+    double seconds = 0;
+    bool timed = false;
 };
 
 // Set-up is linear in the textured primitives: the mapping state of a primitive (its

@@ -11,6 +11,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "blobtex/attrib/mapping.h"
@@ -94,16 +95,29 @@ std::vector<PrimitiveContext> BuildPrimitiveContexts(const Node& root, double is
 
 enum class TrajectoryIntegrator { DormandPrince, BogackiShampine, Euler };
 OdeMethod OdeMethodOf(TrajectoryIntegrator integrator);
+// The tolerance (× the path's length scale) an unset TrajectorySettings::toleranceScale means.
+double DefaultToleranceScale(OdeMethod method);
 
 struct TrajectorySettings {
-    TrajectoryIntegrator integrator = TrajectoryIntegrator::DormandPrince;
+    // Unset: each kind of path takes what suits it. Eq. 7's paths are short (two steps, capped
+    // at maxStepScale, aimed at boundaries and split at kinks), so where C's partners are known
+    // exactly (a plain sum in C's space: the aims and kinks are found) Bogacki–Shampine's three
+    // evaluations a step beat Dormand–Prince's six; elsewhere the error estimate alone guards
+    // the steps, and Dormand–Prince's is the sharper. Zonenschein's flows are long and smooth:
+    // Dormand–Prince.
+    std::optional<TrajectoryIntegrator> integrator;
     // Euler's fixed arc-length step δ in scene units. Paper note: the paper steps δ·V; with V
     // unnormalised that never reaches dist = R (∇f_C vanishes there), so our Euler steps δ
     // along -V/|V|: the same curves, ending on the event.
     double eulerStep = 1e-3;
-    double toleranceScale = 1e-4;  // local error tolerance, × R_C
-    double maxStepScale = 0.25;    // step cap, × R_C (see FirstSupportCrossing for kinks)
-    double maxLengthScale = 3;     // arc length guard, × R_C
+    // The local error tolerance per step, × R_C; unset: 1e-3 for Bogacki–Shampine, 1e-4 for
+    // Dormand–Prince. Bogacki–Shampine's embedded 2nd-order estimate overstates the error of
+    // the 3rd-order solution carried on, about tenfold on eq. 7's paths: at 1e-3 R the default
+    // scene's end points are within 1e-4 R of a 1e-9 R reference (uv within 3e-5, a thirtieth
+    // of a 1024² texel) and a tighter tolerance changes little until 1e-4 R.
+    std::optional<double> toleranceScale;
+    double maxStepScale = 0.25;  // step cap, × R_C (see FirstSupportCrossing for kinks)
+    double maxLengthScale = 3;   // arc length guard, × R_C
     int maxSteps = 400;
     // Beyond the paper (docs/maths.md, "tear"): hidden partners do not bend the trajectory, so a
     // small blob inside C's support that never reaches the surface cannot tear C's texture.

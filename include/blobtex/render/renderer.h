@@ -36,6 +36,9 @@ struct RenderSettings {
     MappingMode mapping = MappingMode::Field;
     TrajectorySettings trajectory;
     AuxiliaryWeight auxiliaryWeight = AuxiliaryWeight::Linear;  // Zonenschein modes
+    // Measure RenderStats::secondsTexturing (a clock read around each textured point's
+    // look-ups: a few per cent of a textured render, so only when the time is wanted).
+    bool timeTexturing = false;
     double ambient = 0.15;
     // The view instead of the scene's (a live view's orbit); auto-framed if it says so.
     std::optional<Camera> camera;
@@ -50,7 +53,7 @@ struct RenderStats {
     double secondsTotal = 0;
     double secondsSetup = 0;      // compiling the field, mapper and tracer set-up: before any ray
     double secondsThreads = 0;    // the tiles' wall time, summed over threads
-    double secondsTexturing = 0;  // within that: mappings and texture look-ups, summed
+    double secondsTexturing = 0;  // within that: mappings and look-ups (if timeTexturing)
     uint64_t cameraRays = 0, shadowRays = 0, reflectionRays = 0;
     uint64_t fieldEvaluations = 0;  // primitive fields evaluated (Primitive::Value/Sample)
     uint64_t boundEvaluations = 0;  // primitive bounds evaluated (interval + Lipschitz)
