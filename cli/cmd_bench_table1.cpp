@@ -107,8 +107,8 @@ void PrintTargets(const RenderStats (&best)[MethodCount], const RenderStats (&ti
     std::printf("- zonenschein-global / field texturing time: %.1fx (target >= 5): %s\n",
                 global / field, MetOrMissed(global >= 5 * field));
     std::printf("- field t_textures/t_notextures: %.2f (target <= 1.15%s; direct: %.2f): %s\n",
-                fieldRatio, euler ? ", set for Dormand-Prince" : "", best[1].secondsThreads / none,
-                MetOrMissed(fieldRatio <= 1.15));
+                fieldRatio, euler ? ", set for the default integrator" : "",
+                best[1].secondsThreads / none, MetOrMissed(fieldRatio <= 1.15));
     std::printf(
         "- t_rendering is the render's time in its tiles (summed over threads), t_texturing the "
         "part of it in mappings and look-ups (from renders with the texturing clock; "
