@@ -41,22 +41,43 @@ double PolylineSkeleton::SegmentDistanceSq(const Vec3& p, size_t i, double* t) c
 SkeletonQuery PolylineSkeleton::Closest(const Vec3& p) const noexcept {
     // A thread's consecutive queries of one poly-line are usually close, often the same point
     // (an eq.-7 path asks for a step's end in its direction, its event, its next aim and its
-    // support crossings). So each thread remembers its last query: the same point gets the
-    // same answer back, and a nearby one is searched with the distance to the last nearest
-    // segment as the bound, so that the BVH opens only the boxes that can beat it. The answer
-    // does not depend on the memo: the bound is never below the true minimum, and among
-    // equally near segments the search keeps the first in its traversal order, as without a
-    // bound.
+    // support crossings). So each thread remembers its last query, and the same point gets the
+    // same answer back. It also keeps the segments that can be nearest anywhere within `reach`
+    // of a centre q: every i with d_i(q) <= d_j(q) + 2 reach, j nearest to q. For |p - q| <= reach
+    // any other segment has d_i(p) >= d_i(q) - reach > d_j(q) + reach >= d_j(p), so scanning the
+    // list is exact, ties included. Elsewhere the BVH is searched, bounded by the distance to the
+    // last nearest segment, and the list rebuilt around p. Of equally near segments the
+    // lowest-numbered wins on every path (as in Bvh::Nearest): the answer never depends on the
+    // memo.
+    constexpr size_t MaxCandidates = 32;
     thread_local struct {
         uint64_t owner = 0;
         Vec3 point{std::numeric_limits<double>::quiet_NaN()};
         SkeletonQuery answer;
+        Vec3 center{std::numeric_limits<double>::quiet_NaN()};
+        uint32_t candidates[MaxCandidates];
+        size_t count = 0;  // 0: no list
     } last;
     if (last.owner == id_ && last.point == p) return last.answer;
+    const double reach = 0.5 * radius_;
+    const bool mine = last.owner == id_;
+    const bool inReach = mine && LengthSquared(p - last.center) <= reach * reach;
     size_t nearest = 0;
     double bestSq = std::numeric_limits<double>::infinity(), t = 0;
-    if (!segments_.Bounds().IsEmpty()) {
-        if (last.owner == id_)
+    if (segments_.Bounds().IsEmpty()) {
+        for (size_t i = 0; i + 1 < vertices_.size(); ++i) {
+            const double dSq = SegmentDistanceSq(p, i, &t);
+            if (dSq < bestSq) bestSq = dSq, nearest = i;
+        }
+        last.count = 0;
+        last.center = Vec3(std::numeric_limits<double>::quiet_NaN());
+    } else if (inReach && last.count > 0) {
+        for (size_t k = 0; k < last.count; ++k) {  // candidates are in increasing order
+            const double dSq = SegmentDistanceSq(p, last.candidates[k], &t);
+            if (dSq < bestSq) bestSq = dSq, nearest = last.candidates[k];
+        }
+    } else {
+        if (mine)
             bestSq =
                 SegmentDistanceSq(p, static_cast<size_t>(last.answer.segment), &t) * (1 + 1e-9) +
                 1e-300;
@@ -65,10 +86,28 @@ SkeletonQuery PolylineSkeleton::Closest(const Vec3& p) const noexcept {
                           p, [&](uint32_t i) { return SegmentDistanceSq(p, i, &t); }, bestSq)
                       .first;
         if (nearest == Bvh::NoItem) nearest = 0;  // only for a query point with a NaN
-    } else {
-        for (size_t i = 0; i + 1 < vertices_.size(); ++i) {
-            const double dSq = SegmentDistanceSq(p, i, &t);
-            if (dSq < bestSq) bestSq = dSq, nearest = i;
+        if (!inReach) {
+            // The list around p: segments whose boxes come within d_j(p) + 2 reach (with a
+            // margin for rounding), kept if they do themselves; none where there are too many
+            // for a scan to pay (then the BVH answers until a query leaves this reach).
+            thread_local std::vector<uint32_t> near;
+            near.clear();
+            const double within = std::sqrt(SegmentDistanceSq(p, nearest, &t)) +
+                                  2 * reach * (1 + 1e-9) + 1e-12 * radius_;
+            Box around;
+            around.Extend(p);
+            if (std::isfinite(within)) segments_.Overlapping(around.Expanded(within), near);
+            std::sort(near.begin(), near.end());
+            last.count = 0;
+            for (uint32_t i : near) {
+                if (SegmentDistanceSq(p, i, &t) > within * within) continue;
+                if (last.count == MaxCandidates) {
+                    last.count = 0;
+                    break;
+                }
+                last.candidates[last.count++] = i;
+            }
+            last.center = p;
         }
     }
     // The nearest segment again: its parameter, exactly as the scan would give it.
@@ -79,7 +118,9 @@ SkeletonQuery PolylineSkeleton::Closest(const Vec3& p) const noexcept {
     best.param = arcLength_[nearest] + t * (arcLength_[nearest + 1] - arcLength_[nearest]);
     best.distance = std::sqrt(dSq);
     best.supportRadius = radius_;
-    last = {id_, p, best};
+    last.owner = id_;
+    last.point = p;
+    last.answer = best;
     return best;
 }
 

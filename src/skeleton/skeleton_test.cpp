@@ -385,6 +385,21 @@ TEST(PolylineSkeleton, AnswersDoNotDependOnTheThreadsLastQuery) {
                 ASSERT_EQ(q.closest, first.closest) << round << " " << trial;
             }
         }
+        // A walk in small steps, as a path asks (answered from the thread's list of nearby
+        // segments), against the same points each asked right after a far one (answered by the
+        // BVH): the same answers, and the brute-force distance.
+        const Vec3 dir = rng.UnitVector();
+        Vec3 p = rng.InBox(poly->SupportBox());
+        std::vector<SkeletonQuery> walked;
+        for (int k = 0; k < 60; ++k) walked.push_back(poly->Closest(p + (0.03 * k) * dir));
+        for (int k = 0; k < 60; ++k) {
+            poly->Closest(p + Vec3(50, 0, 0));
+            const Vec3 x = p + (0.03 * k) * dir;
+            const SkeletonQuery fresh = poly->Closest(x);
+            ASSERT_EQ(walked[k].segment, fresh.segment) << round << " " << k;
+            ASSERT_EQ(walked[k].param, fresh.param) << round << " " << k;
+            ASSERT_NEAR(walked[k].distance, scan(h, x), 1e-12) << round << " " << k;
+        }
     }
 }
 

@@ -38,7 +38,8 @@ class Bvh {
     // which must be no less than `boxDistanceSq(box)` for the item's box (branch and bound:
     // subtrees whose box is farther than the best so far are never opened). Only items nearer
     // than sqrt(limitSq) are considered. Returns {item, its squared distance}, or
-    // {NoItem, limitSq} when there is none.
+    // {NoItem, limitSq} when there is none. Of items equally near, the lowest-numbered: the
+    // answer does not depend on the tree's shape or the order it is searched in.
     static constexpr uint32_t NoItem = UINT32_MAX;
     template <class BoxBound, class DistanceSq>
     std::pair<uint32_t, double> Nearest(const BoxBound& boxDistanceSq, const DistanceSq& distanceSq,
@@ -100,13 +101,18 @@ std::pair<uint32_t, double> Bvh::Nearest(const BoxBound& boxDistanceSq,
     stack[top++] = {0, boxDistanceSq(nodes_[0].box)};
     while (top > 0) {
         const Entry e = stack[--top];
-        if (e.distanceSq >= best.second) continue;
+        // A box as far as the best may hold an equally near item with a lower number.
+        const bool found = best.first != NoItem;
+        if (found ? e.distanceSq > best.second : e.distanceSq >= best.second) continue;
         const BvhNode& node = nodes_[e.node];
         if (node.count > 0) {
             for (uint32_t i = node.first; i < node.first + node.count; ++i) {
-                if (boxDistanceSq(leafBoxes_[i]) >= best.second) continue;
+                const double boxSq = boxDistanceSq(leafBoxes_[i]);
+                if (best.first != NoItem ? boxSq > best.second : boxSq >= best.second) continue;
                 const double d = distanceSq(order_[i]);
-                if (d < best.second) best = {order_[i], d};
+                if (d < best.second ||
+                    (d == best.second && best.first != NoItem && order_[i] < best.first))
+                    best = {order_[i], d};
             }
             continue;
         }
