@@ -99,16 +99,18 @@ std::pair<uint32_t, double> Bvh::Nearest(const BoxBound& boxDistanceSq,
     Entry stack[64];
     int top = 0;
     stack[top++] = {0, boxDistanceSq(nodes_[0].box)};
+    // Whether a box this far cannot hold the answer. Once there is a best, one as far may
+    // still hold an equally near item with a lower number.
+    const auto beyond = [&](double boxSq) {
+        return best.first != NoItem ? boxSq > best.second : boxSq >= best.second;
+    };
     while (top > 0) {
         const Entry e = stack[--top];
-        // A box as far as the best may hold an equally near item with a lower number.
-        const bool found = best.first != NoItem;
-        if (found ? e.distanceSq > best.second : e.distanceSq >= best.second) continue;
+        if (beyond(e.distanceSq)) continue;
         const BvhNode& node = nodes_[e.node];
         if (node.count > 0) {
             for (uint32_t i = node.first; i < node.first + node.count; ++i) {
-                const double boxSq = boxDistanceSq(leafBoxes_[i]);
-                if (best.first != NoItem ? boxSq > best.second : boxSq >= best.second) continue;
+                if (beyond(boxDistanceSq(leafBoxes_[i]))) continue;
                 const double d = distanceSq(order_[i]);
                 if (d < best.second ||
                     (d == best.second && best.first != NoItem && order_[i] < best.first))
