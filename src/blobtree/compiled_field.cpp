@@ -806,6 +806,67 @@ bool CompiledField::ClipToWarpedCapsule(const Item& item, const Ray& ray, double
     return true;
 }
 
+bool CompiledField::HasSpanTerms(const std::vector<uint32_t>& active) const noexcept {
+    return std::all_of(active.begin(), active.end(),
+                       [&](uint32_t i) { return IsInlined(items_[i]) && items_[i].group == 0; });
+}
+
+bool CompiledField::SpanTerms(const Ray& ray, double t0, double t1,
+                              const std::vector<uint32_t>& active, std::vector<SpanTerm>& terms,
+                              double* allowance, RegionBound* bound) const {
+    terms.clear();
+    *allowance = 0;
+    *bound = {};
+    const double infinity = std::numeric_limits<double>::infinity();
+    const double span = t1 - t0;
+    if (!(span > 0)) return false;
+    const Vec3 a = ray.At(t0), b = ray.At(t1);
+    uint32_t lastWarp = 0;  // the terms below one warp share its chord
+    std::optional<WarpedSegment> warped;
+    Ray chord;
+    for (uint32_t i : active) {
+        const Item& item = items_[i];
+        if (!IsInlined(item) || item.group != 0) return false;
+        const CapsuleTerm& c = capsules_[item.index];
+        if (item.kind != ItemKind::WarpedCapsule) {
+            const RegionBound r = BoundItem(item, a, b, nullptr);
+            bound->value += r.value;
+            bound->lipschitz += r.lipschitz;
+            Ray seen = ray;
+            if (item.kind == ItemKind::AffineCapsule) {
+                const Affine& m = affines_[item.affine].localFromWorld;
+                seen = Ray{m.Apply(ray.origin), m.linear * ray.direction};
+            }
+            terms.push_back({&c, seen, -infinity, infinity});
+            continue;
+        }
+        if (item.warp != lastWarp) {
+            const FoldedWarp& w = warps_[item.warp];
+            warped.emplace(*w.warp, w.warpFromWorld.Apply(a), w.warpFromWorld.Apply(b));
+            if (!std::isfinite(warped->deviation)) return false;
+            const Vec3 velocity = (warped->to - warped->from) / span;
+            chord = Ray{warped->from - t0 * velocity, velocity};
+            lastWarp = item.warp;
+        }
+        // The item's bound as BoundAlong gives it; its gradient bound in the warp's child space
+        // holds between each point of the image and the chord's point of the same t (both in
+        // the tube, or both in the image's ball).
+        const double deviation = warped->deviation;
+        RegionBound r = warped->overTube ? CapsuleBound(c, warped->from, warped->to, deviation)
+                                         : BoundSeenOver(item, warped->image);
+        *allowance += 4 * deviation * r.lipschitz;
+        r.lipschitz *= warped->stretchAlong * warps_[item.warp].stretch;
+        bound->value += r.value;
+        bound->lipschitz += r.lipschitz;
+        // Off the chord's stretch inside the support the term adds nothing to the sum (its
+        // true image may still be inside: the allowance covers that).
+        SpanTerm term{&c, chord, t0, t1};
+        if (ClipToCapsule(&c, term.ray, &term.lo, &term.hi)) terms.push_back(term);
+    }
+    ThreadEvaluationCounters().bounds += active.size();
+    return true;
+}
+
 bool CompiledField::ClipToCapsule(const CapsuleTerm* c, const Ray& ray, double* t0,
                                   double* t1) noexcept {
     double lo = std::numeric_limits<double>::infinity(), hi = -lo, s0, s1;

@@ -325,6 +325,59 @@ TEST(CompiledField, WarpedCapsulesClipShortSpansToTheirSupport) {
     EXPECT_GT(cut, 10);                       // and spans into one are shortened
 }
 
+TEST(CompiledField, SpanTermsBoundTheFieldAlongWarpedSpans) {
+    // Σ_terms c·f(term ray(t)) + A·u(1 - u) ≥ F(ray(t)) over the span, equal at its ends (the
+    // chords pass through the images of the ends), and close to F on short spans (A shrinks with
+    // the square of the length); the span's bound is BoundAlong's. Under a twist, a bend and a
+    // taper, beside plain and non-uniformly scaled terms, with a carving (negative) term.
+    const Model scene(
+        Blend(Twist(40, Blend(Point({0.6, 0, 0}, 1), Line({0.4, -1, 0}, {0.4, 1, 0.3}, 0.8),
+                              Point({0.5, 0.2, 0}, 0.5, {.strength = -0.8}))),
+              Bend(25, Line({1.5, -1, 0}, {1.5, 1, 0.2}, 0.9)),
+              Taper(-1, 1, 1.2, 0.4, Line({-1.2, -1, 0}, {-1.2, 1, 0}, 0.9)), Point({0, 1.5, 0}, 1),
+              Transform({.scale = {1, 2, 1}}, Point({0, -1.2, 0.5}, 0.8))));
+    const CompiledField field(*scene.model, scene.iso);
+    const std::vector<uint32_t> all = [&] {
+        std::vector<uint32_t> v(field.ItemCount());
+        for (uint32_t i = 0; i < v.size(); ++i) v[i] = i;
+        return v;
+    }();
+    ASSERT_TRUE(field.HasSpanTerms(all));
+    test::Rng rng(43);
+    std::vector<CompiledField::SpanTerm> terms;
+    int spans = 0, nearlyExact = 0;
+    for (int r = 0; r < 400; ++r) {
+        const Vec3 origin = 8.0 * rng.UnitVector();
+        const Ray ray{origin, glm::normalize(rng.InBox(field.Bounds()) - origin)};
+        const double length = r % 2 ? rng.Uniform(0.3, 1.5) : rng.Uniform(0.005, 0.05);
+        const double t0 = rng.Uniform(5, 10), t1 = t0 + length;
+        double allowance = 0;
+        RegionBound bound;
+        if (!field.SpanTerms(ray, t0, t1, all, terms, &allowance, &bound)) continue;  // a cut
+        ++spans;
+        const RegionBound along = field.BoundAlong(ray.At(t0), ray.At(t1), all);
+        EXPECT_NEAR(bound.value.hi, along.value.hi, 1e-12);
+        EXPECT_NEAR(bound.value.lo, along.value.lo, 1e-12);
+        EXPECT_NEAR(bound.lipschitz, along.lipschitz, 1e-12);
+        double worst = 0;
+        for (int k = 0; k <= 200; ++k) {
+            const double u = k / 200.0, t = t0 + u * length;
+            double sum = allowance * u * (1 - u);
+            for (const CompiledField::SpanTerm& term : terms)
+                if (t >= term.lo && t <= term.hi) sum += term.term->Value(term.ray.At(t));
+            const double f = field.Value(ray.At(t), all);
+            ASSERT_GE(sum, f - 1e-12) << "ray " << r << " u " << u;
+            if (k == 0 || k == 200) {
+                EXPECT_NEAR(sum, f, 1e-12) << "ray " << r << " u " << u;
+            }
+            worst = std::max(worst, sum - f);
+        }
+        nearlyExact += length < 0.05 && worst < 1e-3;
+    }
+    EXPECT_GT(spans, 350);
+    EXPECT_GT(nearlyExact, 150);
+}
+
 TEST(CompiledField, SubtreesOverLargeBlendsEvaluateOnlyNearbyTerms) {
     // union(blend of 40 points, blend of 40 points): the union stays a node, its blends become
     // compiled groups. Same field and weights as the tree, and a point evaluates the few

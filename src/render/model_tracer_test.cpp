@@ -313,33 +313,47 @@ class ThinFeature : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(ThinFeature, SegmentTracingNeverStepsOverIt) {
     const Traced t(GetParam());
-    RayTracer segment(t.field, Intersector::Segment);
-    test::Rng rng(53);
-    int hits = 0;
-    for (int i = 0; i < 400; ++i) {
-        const Vec3 origin = 6.0 * rng.UnitVector();
-        const Vec3 aim(rng.Uniform(-1.8, 1.8), rng.Uniform(-0.12, 0.12), rng.Uniform(-0.12, 0.12));
-        const Ray ray{origin, glm::normalize(aim - origin)};
-        const auto expected = DenseFirstHit(*t.scene.model, t.scene.iso, ray, 12, 1e-4);
-        const auto hit = segment.Intersect(ray, 0, 12);
-        ASSERT_EQ(hit.has_value(), expected.has_value()) << "ray " << i;
-        if (!hit) continue;
-        ++hits;
-        EXPECT_NEAR(hit->t, *expected, 2e-6 * t.field.Size()) << "ray " << i;
-        for (int k = 0; k < 2000; ++k) {
-            const double s = hit->t * k / 2000.0;
-            ASSERT_LT(t.scene.model->Value(ray.At(s)), t.scene.iso) << "ray " << i << " t " << s;
+    // Under a warp the default (polynomial) intersector segment-traces too, with chord steps.
+    for (Intersector mode : {Intersector::Segment, Intersector::Polynomial}) {
+        RayTracer segment(t.field, mode, &t.spans);
+        test::Rng rng(53);
+        int hits = 0;
+        for (int i = 0; i < 400; ++i) {
+            const Vec3 origin = 6.0 * rng.UnitVector();
+            const Vec3 aim(rng.Uniform(-1.8, 1.8), rng.Uniform(-0.12, 0.12),
+                           rng.Uniform(-0.12, 0.12));
+            const Ray ray{origin, glm::normalize(aim - origin)};
+            const auto expected = DenseFirstHit(*t.scene.model, t.scene.iso, ray, 12, 1e-4);
+            const auto hit = segment.Intersect(ray, 0, 12);
+            ASSERT_EQ(hit.has_value(), expected.has_value()) << "ray " << i;
+            if (!hit) continue;
+            ++hits;
+            EXPECT_NEAR(hit->t, *expected, 2e-6 * t.field.Size()) << "ray " << i;
+            for (int k = 0; k < 2000; ++k) {
+                const double s = hit->t * k / 2000.0;
+                ASSERT_LT(t.scene.model->Value(ray.At(s)), t.scene.iso)
+                    << "ray " << i << " t " << s;
+            }
         }
+        EXPECT_GT(hits, 200);
     }
-    EXPECT_GT(hits, 200);
 }
 
 INSTANTIATE_TEST_SUITE_P(
     Scenes, ThinFeature,
-    ::testing::Values("model: {blend: [{line: {from: [-2, 0, 0], to: [2, 0, 0], radius: 0.2}}, "
-                      "{point: {center: [0, 2.5, 0], radius: 1}}]}",
-                      "model: {blend: [{point: {center: [0, 0, 0], radius: 2}}, {point: {center: "
-                      "[0, 0, 0], radius: 0.98, strength: -3}}]}"));
+    ::testing::Values(
+        "model: {blend: [{line: {from: [-2, 0, 0], to: [2, 0, 0], radius: 0.2}}, "
+        "{point: {center: [0, 2.5, 0], radius: 1}}]}",
+        "model: {blend: [{point: {center: [0, 0, 0], radius: 2}}, {point: {center: "
+        "[0, 0, 0], radius: 0.98, strength: -3}}]}",
+        // The same under warps: a tube under a taper, the shell under a twist and a bend.
+        "model: {taper: {from: -1, to: 1, scale_from: 1.3, scale_to: 0.8, child: {blend: [{line: "
+        "{from: [-2, 0, 0], to: [2, 0, 0], radius: 0.2}}, {point: {center: [0, 2.5, 0], radius: "
+        "1}}]}}}",
+        "model: {twist: {rate: 50, child: {blend: [{point: {center: [0, 0, 0], radius: 2}}, "
+        "{point: {center: [0, 0, 0], radius: 0.98, strength: -3}}]}}}",
+        "model: {bend: {rate: 20, child: {blend: [{point: {center: [0, 0, 0], radius: 2}}, "
+        "{point: {center: [0, 0, 0], radius: 0.98, strength: -3}}]}}}"));
 
 // Sphere tracing crawls where a ray grazes a surface (steps of (T - F)/L with the global L): after
 // its step budget the ray is finished by segment tracing, counted, and hits what segment

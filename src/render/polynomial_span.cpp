@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 
 #include "blobtex/blobtree/primitive.h"
 #include "blobtex/core/error.h"
@@ -144,6 +145,10 @@ std::vector<uint32_t>& ChoiceScratch() {
     thread_local std::vector<uint32_t> items;
     return items;
 }
+std::vector<CompiledField::SpanTerm>& SpanTermScratch() {
+    thread_local std::vector<CompiledField::SpanTerm> terms;
+    return terms;
+}
 std::vector<uint32_t>& OrderScratch() {
     thread_local std::vector<uint32_t> items;
     return items;
@@ -243,43 +248,75 @@ std::optional<double> PolynomialSpans::FirstRoot(const Ray& ray, double a, doubl
 
 std::optional<double> PolynomialSpans::FirstRootOfSum(const Ray& ray, double a, double b,
                                                       const std::vector<uint32_t>& active,
-                                                      std::vector<double>& cuts_) const {
-    // A term in its own space sees the ray mapped there (same parameter t, another direction).
-    const auto rayFor = [&](const CompiledField::CapsuleView& v) {
-        if (!v.localFromWorld) return ray;
-        return Ray{v.localFromWorld->Apply(ray.origin), v.localFromWorld->linear * ray.direction};
-    };
-    // Pieces: a line's distance switches form where the projection parameter crosses 0, 1.
+                                                      std::vector<double>& cuts) const {
+    // A term in its own space sees the ray mapped there (same parameter t, another direction);
+    // the ray is inside every active support over [a, b].
+    std::vector<CompiledField::SpanTerm>& terms = SpanTermScratch();
+    terms.clear();
+    const double infinity = std::numeric_limits<double>::infinity();
+    for (uint32_t i : active) {
+        const CompiledField::CapsuleView view = field_.CapsuleOf(i);
+        const Ray r = view.localFromWorld ? Ray{view.localFromWorld->Apply(ray.origin),
+                                                view.localFromWorld->linear * ray.direction}
+                                          : ray;
+        terms.push_back({view.term, r, -infinity, infinity});
+    }
+    return FirstRootOfTerms(terms, a, b, 0, cuts);
+}
+
+std::optional<double> PolynomialSpans::FirstRootOfBound(
+    const std::vector<CompiledField::SpanTerm>& terms, double a, double b, double allowance,
+    std::vector<double>& cuts) const {
+    BLOBTEX_CHECK(exponent_ == 1);
+    return FirstRootOfTerms(terms, a, b, allowance, cuts);
+}
+
+std::optional<double> PolynomialSpans::FirstRootOfTerms(
+    const std::vector<CompiledField::SpanTerm>& terms, double a, double b, double allowance,
+    std::vector<double>& cuts_) const {
+    // Pieces: a line's distance switches form where the projection parameter crosses 0, 1; a
+    // term starts or stops counting where its ray enters or leaves its support.
     cuts_.clear();
     cuts_.push_back(a);
     cuts_.push_back(b);
-    for (uint32_t i : active) {
-        const CompiledField::CapsuleView view = field_.CapsuleOf(i);
-        const CompiledField::CapsuleTerm& t = *view.term;
+    const auto cutAt = [&](double tc) {
+        if (tc > a && tc < b) cuts_.push_back(tc);
+    };
+    for (const CompiledField::SpanTerm& term : terms) {
+        cutAt(term.lo);
+        cutAt(term.hi);
+        const CompiledField::CapsuleTerm& t = *term.term;
         if (t.IsPoint()) continue;
-        const Ray r = rayFor(view);
+        const Ray& r = term.ray;
         const Vec3& axis = t.ab;
         const double ll = glm::dot(axis, axis);
         const double du = glm::dot(r.direction, axis) / ll,
                      u0 = glm::dot(r.origin - t.a, axis) / ll;
         if (du == 0) continue;
-        for (double tc : {(0 - u0) / du, (1 - u0) / du})
-            if (tc > a && tc < b) cuts_.push_back(tc);
+        cutAt((0 - u0) / du);
+        cutAt((1 - u0) / du);
     }
     std::sort(cuts_.begin(), cuts_.end());
     EvaluationCounters& counters = ThreadEvaluationCounters();
     // Power sums keep one polynomial per term (scratch per thread, touched only for them).
-    std::vector<Poly<TermDegree>>* terms = exponent_ > 1 ? &PowerSumScratch() : nullptr;
+    std::vector<Poly<TermDegree>>* powers = exponent_ > 1 ? &PowerSumScratch() : nullptr;
     for (size_t k = 0; k + 1 < cuts_.size(); ++k) {
         const double t0 = cuts_[k], t1 = cuts_[k + 1];
         if (!(t1 > t0)) continue;
         const double tm = 0.5 * (t0 + t1);
         Poly<TermDegree> g = {-iso_, 0, 0, 0, 0, 0, 0};
-        if (terms) terms->clear();
-        for (uint32_t i : active) {
-            const CompiledField::CapsuleView view = field_.CapsuleOf(i);
-            const CompiledField::CapsuleTerm& t = *view.term;
-            const Ray r = rayFor(view);
+        if (allowance > 0) {
+            // A (t - a)(b - t)/(b - a)² in u = t - t0.
+            const double scale = allowance / ((b - a) * (b - a));
+            g[0] += scale * (t0 - a) * (b - t0);
+            g[1] += scale * ((b - t0) - (t0 - a));
+            g[2] -= scale;
+        }
+        if (powers) powers->clear();
+        for (const CompiledField::SpanTerm& term : terms) {
+            if (!(term.lo <= tm && tm <= term.hi)) continue;
+            const CompiledField::CapsuleTerm& t = *term.term;
+            const Ray& r = term.ray;
             const Vec3 o = r.At(t0);  // local parameter u = t - t0 keeps the powers small
             ++counters.fields;
             // r²(u) = |w + u d'|² with w, d' the offset and direction relative to the skeleton.
@@ -301,9 +338,9 @@ std::optional<double> PolynomialSpans::FirstRootOfSum(const Ray& ray, double a, 
             if (exponent_ == 1) {
                 AddComposed(g, q, t.k, 1.0);  // the strength is folded into k
             } else {
-                Poly<TermDegree>& term = terms->emplace_back();
-                term.fill(0);
-                AddComposed(term, q, t.k, 1.0);
+                Poly<TermDegree>& power = powers->emplace_back();
+                power.fill(0);
+                AddComposed(power, q, t.k, 1.0);
             }
         }
         std::optional<double> u;
@@ -316,13 +353,13 @@ std::optional<double> PolynomialSpans::FirstRootOfSum(const Ray& ray, double a, 
                 break;
             }
             case 2:
-                u = FirstPowerSumRoot<2>(*terms, isoPower_, t1 - t0, tolerance_);
+                u = FirstPowerSumRoot<2>(*powers, isoPower_, t1 - t0, tolerance_);
                 break;
             case 3:
-                u = FirstPowerSumRoot<3>(*terms, isoPower_, t1 - t0, tolerance_);
+                u = FirstPowerSumRoot<3>(*powers, isoPower_, t1 - t0, tolerance_);
                 break;
             default:
-                u = FirstPowerSumRoot<4>(*terms, isoPower_, t1 - t0, tolerance_);
+                u = FirstPowerSumRoot<4>(*powers, isoPower_, t1 - t0, tolerance_);
                 break;
         }
         if (u) return t0 + *u;

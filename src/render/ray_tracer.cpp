@@ -129,6 +129,10 @@ bool RayTracer::TraceSpan(const Ray& ray, double a, double b, const std::vector<
         return true;
     }
     const double globalL = field_.GlobalLipschitz();
+    // Spans of capsule terms some of which are seen through a warp (no polynomial along the
+    // ray): chord steps, each the longer of it and the Lipschitz step (both are safe).
+    const bool chords = mode_ == Intersector::Polynomial && polynomial_ &&
+                        polynomial_->Exponent() == 1 && field_.HasSpanTerms(active);
     double candidate = b - a;
     while (t < b) {
         double step;
@@ -142,12 +146,20 @@ bool RayTracer::TraceSpan(const Ray& ray, double a, double b, const std::vector<
             step = globalL > 0 ? (T - f) / globalL : b - t;
         } else {
             const double s = std::min(candidate, b - t);
-            const RegionBound bound = field_.BoundAlong(ray.At(t), ray.At(t + s), active);
+            RegionBound bound;
+            const bool chord =
+                chords && field_.SpanTerms(ray, t, t + s, active, spanTerms_, &allowance_, &bound);
+            if (!chord) bound = field_.BoundAlong(ray.At(t), ray.At(t + s), active);
             if (bound.value.hi < T) {
                 step = s;  // the interval bound proves no root in [t, t + s]
             } else {
                 // F(t + h) ≤ f + λh < T for h < (T - f)/λ, λ bounding |∇F| over [t, t + s].
                 step = bound.lipschitz > 0 ? std::min(s, (T - f) / bound.lipschitz) : s;
+                if (chord && step < s) {
+                    const std::optional<double> root =
+                        polynomial_->FirstRootOfBound(spanTerms_, t, t + s, allowance_, cuts2_);
+                    step = std::max(step, (root ? *root : t + s) - t);
+                }
             }
             candidate = 2 * std::max(step, minStep);
         }

@@ -136,6 +136,29 @@ class CompiledField {
     // false if the ray misses it.
     bool ClipToSupport(uint32_t i, const Ray& ray, double* t0, double* t1) const noexcept;
 
+    // One capsule term as a ray meets it over a span, in the space the term is stored in and
+    // with the ray's own parameter t: the ray itself, its image through the term's affine map,
+    // or, below a warp, the chord joining the images of the span's ends. [lo, hi] is where that
+    // ray is inside the term's support (everywhere, for a term the span is known to be inside).
+    struct SpanTerm {
+        const CapsuleTerm* term = nullptr;
+        Ray ray;
+        double lo = 0, hi = 0;
+    };
+    // Over [t0, t1] of the ray, given the active items are all F is there: their terms, and an
+    // allowance A with
+    //   F(ray(t)) ≤ Σ_terms c·f(term ray(t)) + A·u(1 - u),  u = (t - t0)/(t1 - t0).
+    // A warp's image of the segment stays within 4δ·u(1 - u) of its chord (δ: the warp's
+    // chord deviation), so a term seen on the chord is off by at most L·4δ·u(1 - u), L bounding
+    // its gradient within δ of the chord; A = Σ 4Lδ over the warped terms (0 with no warp: the
+    // sum is then F itself). False when an active item is no capsule term or a poly-line's
+    // segment, or a warp has no chord there (across a bend's cut). `bound` is what BoundAlong
+    // gives over the segment (the same computation: the chords are its warps' images).
+    bool SpanTerms(const Ray& ray, double t0, double t1, const std::vector<uint32_t>& active,
+                   std::vector<SpanTerm>& terms, double* allowance, RegionBound* bound) const;
+    // Whether SpanTerms can answer for these items (all capsule terms, none a poly-line's).
+    bool HasSpanTerms(const std::vector<uint32_t>& active) const noexcept;
+
   private:
     struct Item {
         ItemKind kind = ItemKind::Subtree;

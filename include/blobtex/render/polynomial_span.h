@@ -38,7 +38,20 @@ class PolynomialSpans {
                                     const std::vector<uint32_t>& active,
                                     std::vector<double>& cuts) const;
 
+    // The first t in [a, b] where Σ_terms c·f(term ray(t)) + allowance·u(1 - u) ≥ T, with
+    // u = (t - a)/(b - a) and each term counted only over its [lo, hi]: with the terms and
+    // allowance of CompiledField::SpanTerms, an upper bound of F, so F < T before it — a step
+    // that segment tracing can take where the terms are seen through a warp. Exponent 1 only.
+    std::optional<double> FirstRootOfBound(const std::vector<CompiledField::SpanTerm>& terms,
+                                           double a, double b, double allowance,
+                                           std::vector<double>& cuts) const;
+    int Exponent() const { return exponent_; }
+
   private:
+    // The same for the sum of terms along their rays (or their power sum).
+    std::optional<double> FirstRootOfTerms(const std::vector<CompiledField::SpanTerm>& terms,
+                                           double a, double b, double allowance,
+                                           std::vector<double>& cuts) const;
     // The same for a plain sum of the items (or their power sum).
     std::optional<double> FirstRootOfSum(const Ray& ray, double a, double b,
                                          const std::vector<uint32_t>& items,

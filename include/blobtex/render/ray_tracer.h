@@ -7,12 +7,17 @@
 // *segment tracing* (Galin, Guérin, Paris, Peytavie 2020) steps by (T - F)/λ with λ a local
 // Lipschitz bound of the active items over the step, or skips the step outright when their
 // interval bound stays below T; *sphere tracing* uses the scene's global bound instead (the
-// reference). A sign change is refined by the Illinois method until |F - T| < 1e-7 or the
-// bracket is below 1e-6 of the scene size. Steps never fall below minStep = 1e-6 of the scene
-// size: a sliver of surface thinner than that may be stepped over; nothing thicker is.
-// Every ray's work is bounded: after StepBudget field evaluations in one query the rest of the
-// ray is marched in even steps (MarchStep), counted as a budget fallback.
-// One RayTracer per thread (it owns scratch buffers).
+// reference). With Intersector::Polynomial, a span of capsule terms some of which are seen
+// through a warp (no polynomial along the ray) also steps to the first root of an upper bound
+// of F: each warped term on the chord of the ray's image, plus what the image can deviate from
+// it (CompiledField::SpanTerms, PolynomialSpans::FirstRootOfBound). That bound's slack is
+// quadratic in the segment's length, so near a surface these *chord steps* converge
+// quadratically where Lipschitz steps shrink by a constant factor each. A sign change is refined by
+// the Illinois method until |F - T| < 1e-7 or the bracket is below 1e-6 of the scene size. Steps
+// never fall below minStep = 1e-6 of the scene size: a sliver of surface thinner than that may be
+// stepped over; nothing thicker is. Every ray's work is bounded: after StepBudget field evaluations
+// in one query the rest of the ray is marched in even steps (MarchStep), counted as a budget
+// fallback. One RayTracer per thread (it owns scratch buffers).
 #pragma once
 
 #include <optional>
@@ -87,6 +92,8 @@ class RayTracer {
     std::vector<Bvh::Crossing> crossings_;
     std::vector<double> cuts_, cuts2_;
     std::vector<uint32_t> active_;
+    std::vector<CompiledField::SpanTerm> spanTerms_;
+    double allowance_ = 0;
     Hit hit_;
     int lastSteps_ = 0, lastWindows_ = 0;
     uint64_t sphereFallbacks_ = 0;
