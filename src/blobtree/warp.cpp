@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "blobtex/math/sincos.h"
+
 namespace blobtex {
 
 namespace {
@@ -35,12 +37,12 @@ double AxialStretch(const Vec3& u, double xzGain, double yGain) {
 // --- twist ---------------------------------------------------------------------------------
 
 Vec3 TwistWarp::Inverse(const Vec3& p) const noexcept {
-    const double t = k_ * p.y, c = std::cos(t), s = std::sin(t);
+    const auto [s, c] = SinCos(k_ * p.y);
     return {p.x * c + p.z * s, p.y, -p.x * s + p.z * c};
 }
 
 Mat3 TwistWarp::InverseJacobian(const Vec3& p) const noexcept {
-    const double t = k_ * p.y, c = std::cos(t), s = std::sin(t);
+    const auto [s, c] = SinCos(k_ * p.y);
     return Mat3(Vec3(c, 0, -s), Vec3(k_ * (-p.x * s + p.z * c), 1, k_ * (-p.x * c - p.z * s)),
                 Vec3(s, 0, c));
 }
