@@ -787,8 +787,10 @@ bool CompiledField::ClipToWarpedCapsule(const Item& item, const Ray& ray, double
     const auto clearance = [&](double t) {
         return c.Distance(w.warp->Inverse(o + t * d)) - c.radius;
     };
-    constexpr int MaxSteps = 6;
-    const double nearEnough = 0.2 * c.radius;
+    // Tighter clips paid for their steps on the node benchmark's twist, bend and taper (6 steps
+    // to 0.2 R: 2-3.5 % more instructions than 10 steps to 0.1 R; 16 steps to 0.05 R: the same).
+    constexpr int MaxSteps = 10;
+    const double nearEnough = 0.1 * c.radius;
     double s = lo, e = hi;
     for (int k = 0; k < MaxSteps; ++k) {
         const double g = clearance(s);
@@ -859,8 +861,15 @@ bool CompiledField::SpanTerms(const Ray& ray, double t0, double t1,
         bound->value += r.value;
         bound->lipschitz += r.lipschitz;
         // Off the chord's stretch inside the support the term adds nothing to the sum (its
-        // true image may still be inside: the allowance covers that).
-        SpanTerm term{&c, chord, t0, t1};
+        // true image may still be inside: the allowance covers that). A chord whose ends are
+        // inside is inside all along (the distance is convex along it).
+        SpanTerm term{&c, chord, -infinity, infinity};
+        if (std::max(c.Distance(warped->from), c.Distance(warped->to)) < c.radius) {
+            terms.push_back(term);
+            continue;
+        }
+        term.lo = t0;
+        term.hi = t1;
         if (ClipToCapsule(&c, term.ray, &term.lo, &term.hi)) terms.push_back(term);
     }
     ThreadEvaluationCounters().bounds += active.size();
