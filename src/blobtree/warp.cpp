@@ -4,7 +4,7 @@
 #include <cmath>
 #include <limits>
 
-#include "blobtex/math/sincos.h"
+#include "blobtex/math/trig.h"
 
 namespace blobtex {
 
@@ -138,7 +138,7 @@ Vec3 BendWarp::Inverse(const Vec3& pWorld) const noexcept {
     const Vec3 p = Mirrored(pWorld);
     const double dx = 1 / k_ - p.x;
     const double rho = Norm2(dx, p.y);
-    const double theta = std::atan2(p.y, dx);
+    const double theta = Atan2(p.y, dx);
     return Mirrored(Vec3(1 / k_ - rho, theta / k_, p.z));
 }
 

@@ -5,6 +5,7 @@
 
 #include "blobtex/math/frame.h"
 #include "blobtex/math/polynomial.h"
+#include "blobtex/math/trig.h"
 
 namespace blobtex {
 
@@ -25,7 +26,7 @@ SkeletonQuery CircleSkeleton::Closest(const Vec3& p) const noexcept {
     SkeletonQuery q;
     if (rho > 0) {
         q.closest = center_ + (circleRadius_ / rho) * (x * e1_ + z * e2_);
-        double angle = std::atan2(z, x);
+        double angle = Atan2(z, x);  // every field evaluation asks: the fast one
         if (angle < 0) angle += 2 * Pi;
         q.param = angle;
     } else {
