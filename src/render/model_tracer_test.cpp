@@ -385,27 +385,37 @@ TEST(RayTracer, SphereTracingIsBoundedPerRay) {
 // Past its step budget a query marches the rest of the ray in even steps: still the first hit
 // (refined exactly), counted, and bounded in evaluations.
 TEST(RayTracer, PastItsStepBudgetARayIsMarchedAndCounted) {
+    // Segment tracing, and chord steps (the polynomial intersector under a twist).
+    for (const char* model :
+         {"model: {blend: [{circle: {center: [0, 0, 0], normal: [0, 1, 0], circle_radius: 1.5, "
+          "radius: 1}}, {point: {center: [0, 0.6, 0], radius: 1.4}}]}",
+          "model: {twist: {rate: 40, child: {blend: [{line: {from: [-1.2, -0.5, 0], to: [1.2, "
+          "0.5, 0], radius: 1}}, {point: {center: [0, 0.6, 0], radius: 1.4}}]}}}"}) {
+        const Traced t(model);
+        RayTracer tracer(t.field, Intersector::Polynomial, &t.spans);
+        tracer.SetStepBudget(3);
+        test::Rng rng(11);
+        int hits = 0;
+        for (int i = 0; i < 200; ++i) {
+            const Vec3 origin = 5.0 * rng.UnitVector();
+            const Ray ray{origin, glm::normalize(rng.InBall(Vec3(0, 0, 0), 1.6) - origin)};
+            const auto expected = DenseFirstHit(*t.scene.model, t.scene.iso, ray, 10);
+            const auto hit = tracer.Intersect(ray, 0, 10);
+            ASSERT_EQ(hit.has_value(), expected.has_value()) << model << " ray " << i;
+            const double rayLength = 2 * std::sqrt(3.0) * t.field.Size();
+            EXPECT_LE(tracer.LastSteps(), 3 + rayLength / tracer.MarchStep() + 2 + 100)
+                << "ray " << i;
+            if (!hit) continue;
+            ++hits;
+            EXPECT_NEAR(hit->t, *expected, 1e-5) << model << " ray " << i;
+        }
+        EXPECT_GT(hits, 50);
+        EXPECT_GT(tracer.BudgetFallbacks(), 100u) << model;
+    }
     const Traced t(
         "model: {blend: [{circle: {center: [0, 0, 0], normal: [0, 1, 0], circle_radius: 1.5, "
         "radius: 1}}, {point: {center: [0, 0.6, 0], radius: 1.4}}]}");
-    RayTracer tracer(t.field, Intersector::Segment);
-    tracer.SetStepBudget(3);
-    test::Rng rng(11);
-    int hits = 0;
-    for (int i = 0; i < 200; ++i) {
-        const Vec3 origin = 5.0 * rng.UnitVector();
-        const Ray ray{origin, glm::normalize(rng.InBall(Vec3(0, 0, 0), 1.6) - origin)};
-        const auto expected = DenseFirstHit(*t.scene.model, t.scene.iso, ray, 10);
-        const auto hit = tracer.Intersect(ray, 0, 10);
-        ASSERT_EQ(hit.has_value(), expected.has_value()) << "ray " << i;
-        const double rayLength = 2 * std::sqrt(3.0) * t.field.Size();
-        EXPECT_LE(tracer.LastSteps(), 3 + rayLength / tracer.MarchStep() + 2 + 100) << "ray " << i;
-        if (!hit) continue;
-        ++hits;
-        EXPECT_NEAR(hit->t, *expected, 1e-5) << "ray " << i;
-    }
-    EXPECT_GT(hits, 50);
-    EXPECT_GT(tracer.BudgetFallbacks(), 100u);
+    test::Rng rng(12);
     // A ray leaving a lone ball (radius 2: the surface is at 1) from its centre.
     const Traced ball("model: {point: {center: [0, 0, 0], radius: 2}}");
     RayTracer leaving(ball.field, Intersector::Segment);

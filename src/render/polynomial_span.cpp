@@ -266,14 +266,14 @@ std::optional<double> PolynomialSpans::FirstRootOfSum(const Ray& ray, double a, 
 
 std::optional<double> PolynomialSpans::FirstRootOfBound(
     const std::vector<CompiledField::SpanTerm>& terms, double a, double b, double allowance,
-    std::vector<double>& cuts) const {
+    std::vector<double>& cuts, double* start) const {
     BLOBTEX_CHECK(exponent_ == 1);
-    return FirstRootOfTerms(terms, a, b, allowance, cuts);
+    return FirstRootOfTerms(terms, a, b, allowance, cuts, start);
 }
 
 std::optional<double> PolynomialSpans::FirstRootOfTerms(
     const std::vector<CompiledField::SpanTerm>& terms, double a, double b, double allowance,
-    std::vector<double>& cuts_) const {
+    std::vector<double>& cuts_, double* start) const {
     // Pieces: a line's distance switches form where the projection parameter crosses 0, 1; a
     // term starts or stops counting where its ray enters or leaves its support.
     cuts_.clear();
@@ -343,6 +343,7 @@ std::optional<double> PolynomialSpans::FirstRootOfTerms(
                 AddComposed(power, q, t.k, 1.0);
             }
         }
+        if (start && t0 == a) *start = g[0] + iso_;  // the allowance is 0 at a
         std::optional<double> u;
         switch (exponent_) {
             case 1: {

@@ -108,17 +108,17 @@ bool RayTracer::Occluded(const Ray& ray, double tMin, double tMax) {
 }
 
 bool RayTracer::TraceSpan(const Ray& ray, double a, double b, const std::vector<uint32_t>& active) {
+    // Spans of capsule terms some of which are seen through a warp (no polynomial along the
+    // ray): chord steps.
+    if (mode_ == Intersector::Polynomial && polynomial_ && polynomial_->Exponent() == 1 &&
+        field_.HasSpanTerms(active))
+        return TraceChordSpan(ray, a, b, active);
     const double T = field_.Iso();
     const double minStep = 1e-6 * field_.Size();
     double t = a;
-    // F is continuous and every item is 0 on the boundary of its support box: a span that
-    // continues the last one starts at the value it ended with, and one that starts after a
-    // gap (nothing active before) starts at 0. Only always-active items need a fresh look.
     double f;
-    if (a == lastT_) {
-        f = lastF_;
-    } else if (field_.AlwaysActive().empty() && a != lastEnd_) {
-        f = 0;
+    if (const std::optional<double> known = StartValue(a)) {
+        f = *known;
     } else {
         f = field_.Value(ray.At(t), active);
         ++hit_.steps;
@@ -129,10 +129,6 @@ bool RayTracer::TraceSpan(const Ray& ray, double a, double b, const std::vector<
         return true;
     }
     const double globalL = field_.GlobalLipschitz();
-    // Spans of capsule terms some of which are seen through a warp (no polynomial along the
-    // ray): chord steps, each the longer of it and the Lipschitz step (both are safe).
-    const bool chords = mode_ == Intersector::Polynomial && polynomial_ &&
-                        polynomial_->Exponent() == 1 && field_.HasSpanTerms(active);
     double candidate = b - a;
     while (t < b) {
         double step;
@@ -146,20 +142,12 @@ bool RayTracer::TraceSpan(const Ray& ray, double a, double b, const std::vector<
             step = globalL > 0 ? (T - f) / globalL : b - t;
         } else {
             const double s = std::min(candidate, b - t);
-            RegionBound bound;
-            const bool chord =
-                chords && field_.SpanTerms(ray, t, t + s, active, spanTerms_, &allowance_, &bound);
-            if (!chord) bound = field_.BoundAlong(ray.At(t), ray.At(t + s), active);
+            const RegionBound bound = field_.BoundAlong(ray.At(t), ray.At(t + s), active);
             if (bound.value.hi < T) {
                 step = s;  // the interval bound proves no root in [t, t + s]
             } else {
                 // F(t + h) ≤ f + λh < T for h < (T - f)/λ, λ bounding |∇F| over [t, t + s].
                 step = bound.lipschitz > 0 ? std::min(s, (T - f) / bound.lipschitz) : s;
-                if (chord && step < s) {
-                    const std::optional<double> root =
-                        polynomial_->FirstRootOfBound(spanTerms_, t, t + s, allowance_, cuts2_);
-                    step = std::max(step, (root ? *root : t + s) - t);
-                }
             }
             candidate = 2 * std::max(step, minStep);
         }
@@ -177,6 +165,93 @@ bool RayTracer::TraceSpan(const Ray& ray, double a, double b, const std::vector<
     }
     lastT_ = lastEnd_ = t;
     lastF_ = f;
+    return false;
+}
+
+// F is continuous and every item is 0 on the boundary of its support box: a span that
+// continues the last one starts at the value it ended with (when that is known), and one that
+// starts after a gap (nothing active before) starts at 0. Only always-active items need a fresh
+// look.
+std::optional<double> RayTracer::StartValue(double a) const {
+    if (a == lastT_) return lastF_;
+    if (field_.AlwaysActive().empty() && a != lastEnd_) return 0.0;
+    return std::nullopt;
+}
+
+// Every step ends where an upper bound of F is at most T, so F < T there without looking: F is
+// evaluated only after a step that the least step length (or the step budget's marching) carried
+// past that point. Where a step needs F at its start (for the Lipschitz step), the chord
+// polynomial gives it: its chords pass through the images of the step's ends.
+bool RayTracer::TraceChordSpan(const Ray& ray, double a, double b,
+                               const std::vector<uint32_t>& active) {
+    const double T = field_.Iso();
+    const double minStep = 1e-6 * field_.Size();
+    double t = a;
+    std::optional<double> f = StartValue(a);  // F(t), where known
+    if (f && *f >= T) {  // the span starts inside (a ray starting inside the surface)
+        hit_.t = t;
+        hit_.point = ray.At(t);
+        return true;
+    }
+    const auto valueAt = [&](double u) {
+        ++hit_.steps;
+        return field_.Value(ray.At(u), active);
+    };
+    double candidate = b - a;
+    while (t < b) {
+        double safe;  // F < T on [t, t + safe]
+        if (OverBudget()) {
+            safe = 0;
+            if (!f) f = valueAt(t);
+        } else {
+            const double s = std::min(candidate, b - t);
+            RegionBound bound;
+            const bool chord =
+                field_.SpanTerms(ray, t, t + s, active, spanTerms_, &allowance_, &bound);
+            if (!chord) bound = field_.BoundAlong(ray.At(t), ray.At(t + s), active);
+            if (bound.value.hi < T) {
+                safe = s;  // the interval bound proves no root in [t, t + s]
+            } else {
+                std::optional<double> root;
+                if (chord) {
+                    double start;
+                    ++hit_.steps;
+                    root = polynomial_->FirstRootOfBound(spanTerms_, t, t + s, allowance_, cuts2_,
+                                                         &start);
+                    f = start;
+                } else if (!f) {
+                    f = valueAt(t);
+                }
+                if (*f >= T) {  // only where a span starts: every step ends below T
+                    hit_.t = t;
+                    hit_.point = ray.At(t);
+                    return true;
+                }
+                // The longer of the chord step and the Lipschitz step (both are safe).
+                safe = bound.lipschitz > 0 ? std::min(s, (T - *f) / bound.lipschitz) : s;
+                if (chord) safe = std::max(safe, (root ? *root : t + s) - t);
+            }
+            candidate = 2 * std::max(safe, minStep);
+        }
+        const double step = std::max(safe, OverBudget() ? MarchStep() : minStep);
+        const double tNext = std::min(b, t + step);
+        if (tNext - t <= safe) {
+            t = tNext;
+            f.reset();
+            continue;
+        }
+        const double fNext = valueAt(tNext);
+        if (fNext >= T) {
+            hit_.t = Refine(ray, t, f ? *f : valueAt(t), tNext, fNext, active);
+            hit_.point = ray.At(hit_.t);
+            return true;
+        }
+        t = tNext;
+        f = fNext;
+    }
+    lastEnd_ = t;
+    lastT_ = f ? t : -std::numeric_limits<double>::infinity();
+    lastF_ = f ? *f : 0;
     return false;
 }
 

@@ -42,16 +42,18 @@ class PolynomialSpans {
     // u = (t - a)/(b - a) and each term counted only over its [lo, hi]: with the terms and
     // allowance of CompiledField::SpanTerms, an upper bound of F, so F < T before it — a step
     // that segment tracing can take where the terms are seen through a warp. Exponent 1 only.
+    // `start` gets the sum at a (F there, for the terms of SpanTerms).
     std::optional<double> FirstRootOfBound(const std::vector<CompiledField::SpanTerm>& terms,
                                            double a, double b, double allowance,
-                                           std::vector<double>& cuts) const;
+                                           std::vector<double>& cuts, double* start) const;
     int Exponent() const { return exponent_; }
 
   private:
     // The same for the sum of terms along their rays (or their power sum).
     std::optional<double> FirstRootOfTerms(const std::vector<CompiledField::SpanTerm>& terms,
                                            double a, double b, double allowance,
-                                           std::vector<double>& cuts) const;
+                                           std::vector<double>& cuts,
+                                           double* start = nullptr) const;
     // The same for a plain sum of the items (or their power sum).
     std::optional<double> FirstRootOfSum(const Ray& ray, double a, double b,
                                          const std::vector<uint32_t>& items,

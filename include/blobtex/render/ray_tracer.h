@@ -12,12 +12,14 @@
 // of F: each warped term on the chord of the ray's image, plus what the image can deviate from
 // it (CompiledField::SpanTerms, PolynomialSpans::FirstRootOfBound). That bound's slack is
 // quadratic in the segment's length, so near a surface these *chord steps* converge
-// quadratically where Lipschitz steps shrink by a constant factor each. A sign change is refined by
-// the Illinois method until |F - T| < 1e-7 or the bracket is below 1e-6 of the scene size. Steps
-// never fall below minStep = 1e-6 of the scene size: a sliver of surface thinner than that may be
-// stepped over; nothing thicker is. Every ray's work is bounded: after StepBudget field evaluations
-// in one query the rest of the ray is marched in even steps (MarchStep), counted as a budget
-// fallback. One RayTracer per thread (it owns scratch buffers).
+// quadratically where Lipschitz steps shrink by a constant factor each. Every step there ends
+// where a bound says F ≤ T, and F at a step's start comes with its chord polynomial, so F itself
+// is evaluated only after a step the least step length carried past that point. A sign change is
+// refined by the Illinois method until |F - T| < 1e-7 or the bracket is below 1e-6 of the scene
+// size. Steps never fall below minStep = 1e-6 of the scene size: a sliver of surface thinner than
+// that may be stepped over; nothing thicker is. Every ray's work is bounded: after StepBudget field
+// evaluations in one query the rest of the ray is marched in even steps (MarchStep), counted as a
+// budget fallback. One RayTracer per thread (it owns scratch buffers).
 #pragma once
 
 #include <optional>
@@ -81,6 +83,10 @@ class RayTracer {
   private:
     // Searches one span with a fixed active set; on a hit fills hit_.
     bool TraceSpan(const Ray& ray, double a, double b, const std::vector<uint32_t>& active);
+    // Segment tracing with chord steps (see above) over a span of capsule terms.
+    bool TraceChordSpan(const Ray& ray, double a, double b, const std::vector<uint32_t>& active);
+    // F at the start of a span when it is known without evaluating it.
+    std::optional<double> StartValue(double a) const;
     // Where this query has spent its budget, true (and counted once) from then on.
     bool OverBudget();
     double Refine(const Ray& ray, double ta, double fa, double tb, double fb,
