@@ -145,10 +145,6 @@ std::vector<uint32_t>& ChoiceScratch() {
     thread_local std::vector<uint32_t> items;
     return items;
 }
-std::vector<CompiledField::SpanTerm>& SpanTermScratch() {
-    thread_local std::vector<CompiledField::SpanTerm> terms;
-    return terms;
-}
 std::vector<uint32_t>& OrderScratch() {
     thread_local std::vector<uint32_t> items;
     return items;
@@ -246,34 +242,53 @@ std::optional<double> PolynomialSpans::FirstRoot(const Ray& ray, double a, doubl
     return first;
 }
 
+// The active items as terms along the ray: each one's ray mapped into its own space on the
+// fly (a list of copies cost the plain spans 1-3 % of their instructions), inside its support
+// all along.
+struct PolynomialSpans::ActiveTerms {
+    const CompiledField& field;
+    const Ray& ray;
+    const std::vector<uint32_t>& active;
+    size_t size() const { return active.size(); }
+    TermOnRay operator[](size_t k) const {
+        const CompiledField::CapsuleView view = field.CapsuleOf(active[k]);
+        const Affine* m = view.localFromWorld;
+        return {view.term, m ? Ray{m->Apply(ray.origin), m->linear * ray.direction} : ray};
+    }
+    static constexpr bool Clipped = false;
+    double Lo(size_t) const { return 0; }
+    double Hi(size_t) const { return 0; }
+};
+
+// The span terms of CompiledField::SpanTerms, each counted only over its [lo, hi], with an
+// allowance (only these have one, and a start value asked for).
+struct PolynomialSpans::ListedTerms {
+    const std::vector<CompiledField::SpanTerm>& terms;
+    size_t size() const { return terms.size(); }
+    TermOnRay operator[](size_t k) const { return {terms[k].term, terms[k].ray}; }
+    static constexpr bool Clipped = true;
+    double Lo(size_t k) const { return terms[k].lo; }
+    double Hi(size_t k) const { return terms[k].hi; }
+};
+
 std::optional<double> PolynomialSpans::FirstRootOfSum(const Ray& ray, double a, double b,
                                                       const std::vector<uint32_t>& active,
                                                       std::vector<double>& cuts) const {
-    // A term in its own space sees the ray mapped there (same parameter t, another direction);
-    // the ray is inside every active support over [a, b].
-    std::vector<CompiledField::SpanTerm>& terms = SpanTermScratch();
-    terms.clear();
-    const double infinity = std::numeric_limits<double>::infinity();
-    for (uint32_t i : active) {
-        const CompiledField::CapsuleView view = field_.CapsuleOf(i);
-        const Ray r = view.localFromWorld ? Ray{view.localFromWorld->Apply(ray.origin),
-                                                view.localFromWorld->linear * ray.direction}
-                                          : ray;
-        terms.push_back({view.term, r, -infinity, infinity});
-    }
-    return FirstRootOfTerms(terms, a, b, 0, cuts);
+    return FirstRootOfTerms(ActiveTerms{field_, ray, active}, a, b, 0, cuts, nullptr);
 }
 
 std::optional<double> PolynomialSpans::FirstRootOfBound(
     const std::vector<CompiledField::SpanTerm>& terms, double a, double b, double allowance,
     std::vector<double>& cuts, double* start) const {
     BLOBTEX_CHECK(exponent_ == 1);
-    return FirstRootOfTerms(terms, a, b, allowance, cuts, start);
+    return FirstRootOfTerms(ListedTerms{terms}, a, b, allowance, cuts, start);
 }
 
-std::optional<double> PolynomialSpans::FirstRootOfTerms(
-    const std::vector<CompiledField::SpanTerm>& terms, double a, double b, double allowance,
-    std::vector<double>& cuts_, double* start) const {
+template <class Terms>
+std::optional<double> PolynomialSpans::FirstRootOfTerms(const Terms& terms, double a, double b,
+                                                        double allowance,
+                                                        std::vector<double>& cuts_,
+                                                        double* start) const {
     // Pieces: a line's distance switches form where the projection parameter crosses 0, 1; a
     // term starts or stops counting where its ray enters or leaves its support.
     cuts_.clear();
@@ -282,12 +297,14 @@ std::optional<double> PolynomialSpans::FirstRootOfTerms(
     const auto cutAt = [&](double tc) {
         if (tc > a && tc < b) cuts_.push_back(tc);
     };
-    for (const CompiledField::SpanTerm& term : terms) {
-        cutAt(term.lo);
-        cutAt(term.hi);
-        const CompiledField::CapsuleTerm& t = *term.term;
+    for (size_t k = 0; k < terms.size(); ++k) {
+        if constexpr (Terms::Clipped) {
+            cutAt(terms.Lo(k));
+            cutAt(terms.Hi(k));
+        }
+        const auto [term, r] = terms[k];
+        const CompiledField::CapsuleTerm& t = *term;
         if (t.IsPoint()) continue;
-        const Ray& r = term.ray;
         const Vec3& axis = t.ab;
         const double ll = glm::dot(axis, axis);
         const double du = glm::dot(r.direction, axis) / ll,
@@ -305,7 +322,7 @@ std::optional<double> PolynomialSpans::FirstRootOfTerms(
         if (!(t1 > t0)) continue;
         const double tm = 0.5 * (t0 + t1);
         Poly<TermDegree> g = {-iso_, 0, 0, 0, 0, 0, 0};
-        if (allowance > 0) {
+        if (Terms::Clipped && allowance > 0) {
             // A (t - a)(b - t)/(b - a)² in u = t - t0.
             const double scale = allowance / ((b - a) * (b - a));
             g[0] += scale * (t0 - a) * (b - t0);
@@ -313,10 +330,11 @@ std::optional<double> PolynomialSpans::FirstRootOfTerms(
             g[2] -= scale;
         }
         if (powers) powers->clear();
-        for (const CompiledField::SpanTerm& term : terms) {
-            if (!(term.lo <= tm && tm <= term.hi)) continue;
-            const CompiledField::CapsuleTerm& t = *term.term;
-            const Ray& r = term.ray;
+        for (size_t j = 0; j < terms.size(); ++j) {
+            if constexpr (Terms::Clipped)
+                if (!(terms.Lo(j) <= tm && tm <= terms.Hi(j))) continue;
+            const auto [term, r] = terms[j];
+            const CompiledField::CapsuleTerm& t = *term;
             const Vec3 o = r.At(t0);  // local parameter u = t - t0 keeps the powers small
             ++counters.fields;
             // r²(u) = |w + u d'|² with w, d' the offset and direction relative to the skeleton.
@@ -343,7 +361,7 @@ std::optional<double> PolynomialSpans::FirstRootOfTerms(
                 AddComposed(power, q, t.k, 1.0);
             }
         }
-        if (start && t0 == a) *start = g[0] + iso_;  // the allowance is 0 at a
+        if (Terms::Clipped && start && t0 == a) *start = g[0] + iso_;  // the allowance is 0 at a
         std::optional<double> u;
         switch (exponent_) {
             case 1: {

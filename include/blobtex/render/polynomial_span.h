@@ -49,11 +49,17 @@ class PolynomialSpans {
     int Exponent() const { return exponent_; }
 
   private:
-    // The same for the sum of terms along their rays (or their power sum).
-    std::optional<double> FirstRootOfTerms(const std::vector<CompiledField::SpanTerm>& terms,
-                                           double a, double b, double allowance,
-                                           std::vector<double>& cuts,
-                                           double* start = nullptr) const;
+    // The same for the sum of terms along their rays (or their power sum): `Terms` gives each
+    // one's capsule term, its ray and (if Clipped) the interval it counts over.
+    struct TermOnRay {
+        const CompiledField::CapsuleTerm* term;
+        Ray ray;
+    };
+    struct ActiveTerms;
+    struct ListedTerms;
+    template <class Terms>
+    std::optional<double> FirstRootOfTerms(const Terms& terms, double a, double b, double allowance,
+                                           std::vector<double>& cuts, double* start) const;
     // The same for a plain sum of the items (or their power sum).
     std::optional<double> FirstRootOfSum(const Ray& ray, double a, double b,
                                          const std::vector<uint32_t>& items,
