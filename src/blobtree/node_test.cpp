@@ -405,9 +405,13 @@ TEST(Warp, InverseStaysWithinTheChordDeviation) {
         }
         EXPECT_GT(bounded, 1000) << w->Kind();
     }
-    // Linear along a segment: a taper beyond its range, a twist of rate 0.
+    // Linear along a segment: a taper beyond its range, a twist of rate 0, a level segment under
+    // a twist or a taper (one rotation, one scale all along), one along a bend's axis.
     EXPECT_EQ(taper.ChordDeviation({0.3, 1.2, 0}, {0.5, 3, 1}), 0);
     EXPECT_EQ(TwistWarp(0).ChordDeviation({0.3, -1, 0}, {1, 2, 0.5}), 0);
+    EXPECT_EQ(twist.ChordDeviation({0.3, 0.4, -1}, {1.5, 0.4, 2}), 0);
+    EXPECT_EQ(taper.ChordDeviation({0.3, 0.4, -1}, {1.5, 0.4, 2}), 0);
+    EXPECT_EQ(bend.ChordDeviation({0.3, 0.4, -1}, {0.3, 0.4, 2}), 0);
 }
 
 // How fast W⁻¹ carries a point moving along a segment: |J_{W⁻¹}(p) u| ≤ InverseStretchAlong at

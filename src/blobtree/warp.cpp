@@ -58,9 +58,12 @@ double TwistWarp::InverseStretchAlong(const Vec3& a, const Vec3& b) const noexce
     return AxialStretch((b - a) / length, 1, std::abs(k_) * MaxAxisDistance(a, b));
 }
 
-// f(t) = R(-k y(t)) p(t): |f''| ≤ 2|k| |D_y| |D_xz| + k² D_y² ρ ≤ |D|² (|k| + k² ρ).
+// f(t) = R(-k y(t)) p(t): |f''| ≤ 2|k| |D_y| |D_xz| + k² D_y² ρ. (The looser |D|² (|k| + k² ρ)
+// made a camera ray's chords, nearly level, three times as wide as they are.)
 double TwistWarp::ChordDeviation(const Vec3& a, const Vec3& b) const noexcept {
-    return LengthSquared(b - a) * (std::abs(k_) + k_ * k_ * MaxAxisDistance(a, b)) / 8;
+    const Vec3 d = b - a;
+    const double dy = std::abs(d.y);
+    return dy * (2 * std::abs(k_) * Norm2(d.x, d.z) + k_ * k_ * dy * MaxAxisDistance(a, b)) / 8;
 }
 
 Box TwistWarp::ForwardBox(const Box& local) const {
@@ -110,15 +113,16 @@ double TaperWarp::InverseStretchAlong(const Vec3& a, const Vec3& b) const noexce
 }
 
 // f = (x h(y), y, z h(y)) with h = 1/s: where s is linear (slope σ), h' = -σ/s², h'' = 2σ²/s³
-// and |f''| ≤ 2|D_xz||D_y||h'| + ρ D_y² h'' ≤ |D|² (|σ|/s² + 2σ²ρ/s³); at y = from and y = to, h'
-// jumps by up to |σ|/s², so f' by up to ρ |D_y| |σ|/s².
+// and |f''| ≤ 2|D_xz||D_y||h'| + ρ D_y² h''; at y = from and y = to, h' jumps by up to |σ|/s²,
+// so f' by up to ρ |D_y| |σ|/s².
 double TaperWarp::ChordDeviation(const Vec3& a, const Vec3& b) const noexcept {
     const double yLo = std::min(a.y, b.y), yHi = std::max(a.y, b.y);
     if (yHi <= y0_ || yLo >= y1_) return 0;  // s is constant along the segment: W⁻¹ is linear
     const double sMin = std::min(s0_, s1_), sigma = std::abs(s1_ - s0_) / (y1_ - y0_);
-    const double rho = MaxAxisDistance(a, b), lenSq = LengthSquared(b - a);
+    const double rho = MaxAxisDistance(a, b), dy = std::abs(b.y - a.y);
+    const double slope = sigma / (sMin * sMin);  // the largest |h'|
     double deviation =
-        lenSq * (sigma / (sMin * sMin) + 2 * sigma * sigma * rho / (sMin * sMin * sMin)) / 8;
+        dy * (2 * Norm2(b.x - a.x, b.z - a.z) * slope + 2 * dy * slope * sigma * rho / sMin) / 8;
     for (double kink : {y0_, y1_})
         if (yLo < kink && kink < yHi)
             deviation += rho * std::abs(b.y - a.y) * sigma / (sMin * sMin) / 4;
@@ -186,8 +190,9 @@ double BendWarp::InverseStretchAlong(const Vec3& aWorld, const Vec3& bWorld) con
 }
 
 // f = (1/k - ρ, θ/k, z) in polar coordinates (ρ, θ) about the centre (1/k, 0): the Hessians of
-// ρ and θ have norms 1/ρ and 1/ρ², so |f''| ≤ |D|² (1/ρ + 1/(k ρ²)) with ρ its least value on
-// the segment. θ jumps by 2π across the half-line y = 0, x > 1/k: no chord there.
+// ρ and θ have norms 1/ρ and 1/ρ², so |f''| ≤ |D_xy|² (1/ρ + 1/(k ρ²)) with ρ its least value on
+// the segment (z passes through unchanged). θ jumps by 2π across the half-line y = 0, x > 1/k:
+// no chord there.
 double BendWarp::ChordDeviation(const Vec3& aWorld, const Vec3& bWorld) const noexcept {
     const Vec3 a = Mirrored(aWorld), b = Mirrored(bWorld);
     const double infinity = std::numeric_limits<double>::infinity();
@@ -197,7 +202,8 @@ double BendWarp::ChordDeviation(const Vec3& aWorld, const Vec3& bWorld) const no
     }
     const double rho = LeastCentreDistance(a, b);
     if (!(rho * k_ * MaxStretch > 1)) return infinity;
-    return LengthSquared(bWorld - aWorld) * (1 / rho + 1 / (k_ * rho * rho)) / 8;
+    const double dxy = Norm2(b.x - a.x, b.y - a.y);
+    return dxy * dxy * (1 / rho + 1 / (k_ * rho * rho)) / 8;
 }
 
 Box BendWarp::ForwardBox(const Box& localIn) const {

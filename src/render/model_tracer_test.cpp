@@ -118,7 +118,11 @@ TEST_P(CsgTracing, FindsTheFirstHitOfTheModelsField) {
                 << "seed " << seed << " ray " << i << " mode " << static_cast<int>(mode) << " F "
                 << t.scene.model->Value(hit->point) << " at the expected "
                 << t.scene.model->Value(ray.At(*expected[i])) << " steps " << hit->steps;
-            EXPECT_NEAR(t.scene.model->Value(hit->point), t.scene.iso, 1e-4) << "ray " << i;
+            // |F - T| as that bracket leaves it where the field is steep (thin tapered parts).
+            const double slope = glm::length(t.scene.model->Sample(hit->point).gradient);
+            EXPECT_NEAR(t.scene.model->Value(hit->point), t.scene.iso,
+                        std::max(1e-4, 2 * slope * 1e-6 * t.field.Size()))
+                << "ray " << i;
             // The shading sees the whole model's items at the hit.
             EXPECT_NEAR(t.field.Value(hit->point, hit->active), t.scene.model->Value(hit->point),
                         1e-12);
