@@ -791,17 +791,26 @@ bool CompiledField::ClipToWarpedCapsule(const Item& item, const Ray& ray, double
     // to 0.2 R: 2-3.5 % more instructions than 10 steps to 0.1 R; 16 steps to 0.05 R: the same).
     constexpr int MaxSteps = 10;
     const double nearEnough = 0.1 * c.radius;
+    // Both ends step in one loop: their chains of dependent evaluations overlap, and a ray
+    // that misses stops where the two clear stretches meet.
     double s = lo, e = hi;
-    for (int k = 0; k < MaxSteps; ++k) {
-        const double g = clearance(s);
-        if (g <= nearEnough) break;
-        s += g / speed;
-        if (!(s < hi)) return false;  // clear all along
-    }
-    for (int k = 0; k < MaxSteps; ++k) {
-        const double g = clearance(e);
-        if (g <= nearEnough) break;
-        e = std::max(s, e - g / speed);
+    bool sDone = false, eDone = false;
+    for (int k = 0; k < MaxSteps && !(sDone && eDone); ++k) {
+        if (!sDone) {
+            const double g = clearance(s);
+            if (g <= nearEnough)
+                sDone = true;
+            else
+                s += g / speed;
+        }
+        if (!eDone) {
+            const double g = clearance(e);
+            if (g <= nearEnough)
+                eDone = true;
+            else
+                e -= g / speed;
+        }
+        if (!(s < e)) return false;  // [lo, s) and (e, hi] are clear: clear all along
     }
     *t0 = s;
     *t1 = e;
