@@ -869,19 +869,30 @@ bool CompiledField::SpanTerms(const Ray& ray, double t0, double t1,
         r.lipschitz *= warped->stretchAlong * warps_[item.warp].stretch;
         bound->value += r.value;
         bound->lipschitz += r.lipschitz;
-        // Off the chord's stretch inside the support the term adds nothing to the sum (its
-        // true image may still be inside: the allowance covers that). A chord whose ends are
-        // inside is inside all along (the distance is convex along it).
-        SpanTerm term{&c, chord, -infinity, infinity};
-        if (std::max(c.Distance(warped->from), c.Distance(warped->to)) < c.radius) {
-            terms.push_back(term);
-            continue;
-        }
-        term.lo = t0;
-        term.hi = t1;
-        if (ClipToCapsule(&c, term.ray, &term.lo, &term.hi)) terms.push_back(term);
+        terms.push_back({&c, chord, t0, t1});  // [t0, t1]: to be clipped below
     }
     ThreadEvaluationCounters().bounds += active.size();
+    if (bound->value.hi < iso_) {  // no root: the caller needs no terms
+        terms.clear();
+        return true;
+    }
+    // Off the chord's stretch inside the support a warped term adds nothing to the sum (its
+    // true image may still be inside: the allowance covers that). A chord whose ends are
+    // inside is inside all along (the distance is convex along it).
+    size_t kept = 0;
+    for (SpanTerm term : terms) {
+        if (std::isfinite(term.lo)) {
+            const CapsuleTerm& c = *term.term;
+            if (std::max(c.Distance(term.ray.At(t0)), c.Distance(term.ray.At(t1))) < c.radius) {
+                term.lo = -infinity;
+                term.hi = infinity;
+            } else if (!ClipToCapsule(&c, term.ray, &term.lo, &term.hi)) {
+                continue;
+            }
+        }
+        terms[kept++] = term;
+    }
+    terms.resize(kept);
     return true;
 }
 

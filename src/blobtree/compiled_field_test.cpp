@@ -326,9 +326,10 @@ TEST(CompiledField, WarpedCapsulesClipShortSpansToTheirSupport) {
 }
 
 TEST(CompiledField, SpanTermsBoundTheFieldAlongWarpedSpans) {
-    // Σ_terms c·f(term ray(t)) + A·u(1 - u) ≥ F(ray(t)) over the span, equal at its ends (the
-    // chords pass through the images of the ends), and close to F on short spans (A shrinks with
-    // the square of the length); the span's bound is BoundAlong's. Under a twist, a bend and a
+    // Σ_terms c·f(term ray(t)) + A·u(1 - u) ≥ F(ray(t)) ≥ Σ_terms c·f(term ray(t)) - A·u(1 - u)
+    // over the span, equal at its ends (the chords pass through the images of the ends), and
+    // close to F on short spans (A shrinks with the square of the length); the span's bound is
+    // BoundAlong's, and where it is below T no terms are listed. Under a twist, a bend and a
     // taper, beside plain and non-uniformly scaled terms, with a carving (negative) term.
     const Model scene(
         Blend(Twist(40, Blend(Point({0.6, 0, 0}, 1), Line({0.4, -1, 0}, {0.4, 1, 0.3}, 0.8),
@@ -345,12 +346,16 @@ TEST(CompiledField, SpanTermsBoundTheFieldAlongWarpedSpans) {
     ASSERT_TRUE(field.HasSpanTerms(all));
     test::Rng rng(43);
     std::vector<CompiledField::SpanTerm> terms;
-    int spans = 0, nearlyExact = 0;
+    int spans = 0, solved = 0, nearlyExact = 0;
     for (int r = 0; r < 400; ++r) {
+        // Spans through points where F is near T or above (elsewhere the bound alone answers).
         const Vec3 origin = 8.0 * rng.UnitVector();
-        const Ray ray{origin, glm::normalize(rng.InBox(field.Bounds()) - origin)};
+        Vec3 aim = rng.InBox(field.Bounds());
+        for (int tries = 0; tries < 1000 && field.Value(aim, all) < 0.4; ++tries)
+            aim = rng.InBox(field.Bounds());
+        const Ray ray{origin, glm::normalize(aim - origin)};
         const double length = r % 2 ? rng.Uniform(0.3, 1.5) : rng.Uniform(0.005, 0.05);
-        const double t0 = rng.Uniform(5, 10), t1 = t0 + length;
+        const double t0 = glm::length(aim - origin) - rng.Uniform(0, length), t1 = t0 + length;
         double allowance = 0;
         RegionBound bound;
         if (!field.SpanTerms(ray, t0, t1, all, terms, &allowance, &bound)) continue;  // a cut
@@ -359,6 +364,13 @@ TEST(CompiledField, SpanTermsBoundTheFieldAlongWarpedSpans) {
         EXPECT_NEAR(bound.value.hi, along.value.hi, 1e-12);
         EXPECT_NEAR(bound.value.lo, along.value.lo, 1e-12);
         EXPECT_NEAR(bound.lipschitz, along.lipschitz, 1e-12);
+        if (bound.value.hi < field.Iso()) {  // no terms: the bound alone shows F < T
+            EXPECT_TRUE(terms.empty());
+            for (int k = 0; k <= 20; ++k)
+                ASSERT_LE(field.Value(ray.At(t0 + k / 20.0 * length), all), bound.value.hi + 1e-12);
+            continue;
+        }
+        ++solved;
         double worst = 0;
         for (int k = 0; k <= 200; ++k) {
             const double u = k / 200.0, t = t0 + u * length;
@@ -367,6 +379,8 @@ TEST(CompiledField, SpanTermsBoundTheFieldAlongWarpedSpans) {
                 if (t >= term.lo && t <= term.hi) sum += term.term->Value(term.ray.At(t));
             const double f = field.Value(ray.At(t), all);
             ASSERT_GE(sum, f - 1e-12) << "ray " << r << " u " << u;
+            // The allowance bounds the terms' error both ways: a lower bound too.
+            ASSERT_LE(sum - 2 * allowance * u * (1 - u), f + 1e-12) << "ray " << r << " u " << u;
             if (k == 0 || k == 200) {
                 EXPECT_NEAR(sum, f, 1e-12) << "ray " << r << " u " << u;
             }
@@ -375,6 +389,7 @@ TEST(CompiledField, SpanTermsBoundTheFieldAlongWarpedSpans) {
         nearlyExact += length < 0.05 && worst < 1e-3;
     }
     EXPECT_GT(spans, 350);
+    EXPECT_GT(solved, 250);
     EXPECT_GT(nearlyExact, 150);
 }
 

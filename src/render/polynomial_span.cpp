@@ -274,21 +274,21 @@ struct PolynomialSpans::ListedTerms {
 std::optional<double> PolynomialSpans::FirstRootOfSum(const Ray& ray, double a, double b,
                                                       const std::vector<uint32_t>& active,
                                                       std::vector<double>& cuts) const {
-    return FirstRootOfTerms(ActiveTerms{field_, ray, active}, a, b, 0, cuts, nullptr);
+    return FirstRootOfTerms(ActiveTerms{field_, ray, active}, a, b, 0, cuts, nullptr, nullptr);
 }
 
 std::optional<double> PolynomialSpans::FirstRootOfBound(
     const std::vector<CompiledField::SpanTerm>& terms, double a, double b, double allowance,
-    std::vector<double>& cuts, double* start) const {
+    std::vector<double>& cuts, double* start, double* inside) const {
     BLOBTEX_CHECK(exponent_ == 1);
-    return FirstRootOfTerms(ListedTerms{terms}, a, b, allowance, cuts, start);
+    return FirstRootOfTerms(ListedTerms{terms}, a, b, allowance, cuts, start, inside);
 }
 
 template <class Terms>
 std::optional<double> PolynomialSpans::FirstRootOfTerms(const Terms& terms, double a, double b,
                                                         double allowance,
-                                                        std::vector<double>& cuts_,
-                                                        double* start) const {
+                                                        std::vector<double>& cuts_, double* start,
+                                                        double* inside) const {
     // Pieces: a line's distance switches form where the projection parameter crosses 0, 1; a
     // term starts or stops counting where its ray enters or leaves its support.
     cuts_.clear();
@@ -315,6 +315,8 @@ std::optional<double> PolynomialSpans::FirstRootOfTerms(const Terms& terms, doub
     }
     std::sort(cuts_.begin(), cuts_.end());
     EvaluationCounters& counters = ThreadEvaluationCounters();
+    if (inside) *inside = std::numeric_limits<double>::infinity();
+    std::optional<double> root;  // the upper bound's, once found
     // Power sums keep one polynomial per term (scratch per thread, touched only for them).
     std::vector<Poly<TermDegree>>* powers = exponent_ > 1 ? &PowerSumScratch() : nullptr;
     for (size_t k = 0; k + 1 < cuts_.size(); ++k) {
@@ -322,13 +324,6 @@ std::optional<double> PolynomialSpans::FirstRootOfTerms(const Terms& terms, doub
         if (!(t1 > t0)) continue;
         const double tm = 0.5 * (t0 + t1);
         Poly<TermDegree> g = {-iso_, 0, 0, 0, 0, 0, 0};
-        if (Terms::Clipped && allowance > 0) {
-            // A (t - a)(b - t)/(b - a)² in u = t - t0.
-            const double scale = allowance / ((b - a) * (b - a));
-            g[0] += scale * (t0 - a) * (b - t0);
-            g[1] += scale * ((b - t0) - (t0 - a));
-            g[2] -= scale;
-        }
         if (powers) powers->clear();
         for (size_t j = 0; j < terms.size(); ++j) {
             if constexpr (Terms::Clipped)
@@ -362,15 +357,36 @@ std::optional<double> PolynomialSpans::FirstRootOfTerms(const Terms& terms, doub
             }
         }
         if (Terms::Clipped && start && t0 == a) *start = g[0] + iso_;  // the allowance is 0 at a
+        // ± A (t - a)(b - t)/(b - a)² in u = t - t0: the upper bound, or (sign -1) the lower.
+        const auto addAllowance = [&](Poly<TermDegree>& p, double sign) {
+            const double scale = sign * allowance / ((b - a) * (b - a));
+            p[0] += scale * (t0 - a) * (b - t0);
+            p[1] += scale * ((b - t0) - (t0 - a));
+            p[2] -= scale;
+        };
+        const auto firstRoot = [&](const Poly<TermDegree>& p) {
+            Poly<TermDegree> bern;
+            ToBernstein<TermDegree>(p, t1 - t0, bern);
+            // Bernstein coefficients are on x = u / h; the search runs in u units.
+            return FirstRootBernstein<TermDegree>(p, bern, 0, t1 - t0, tolerance_, 0);
+        };
+        if constexpr (Terms::Clipped) {
+            if (inside && root) {  // the lower bound's first root, past the upper bound's
+                Poly<TermDegree> lower = g;
+                addAllowance(lower, -1);
+                if (const std::optional<double> u = firstRoot(lower)) {
+                    *inside = t0 + *u;
+                    return root;
+                }
+                continue;
+            }
+            if (allowance > 0) addAllowance(g, 1);
+        }
         std::optional<double> u;
         switch (exponent_) {
-            case 1: {
-                Poly<TermDegree> bern;
-                ToBernstein<TermDegree>(g, t1 - t0, bern);
-                // Bernstein coefficients are on x = u / h; the search runs in u units.
-                u = FirstRootBernstein<TermDegree>(g, bern, 0, t1 - t0, tolerance_, 0);
+            case 1:
+                u = firstRoot(g);
                 break;
-            }
             case 2:
                 u = FirstPowerSumRoot<2>(*powers, isoPower_, t1 - t0, tolerance_);
                 break;
@@ -381,9 +397,22 @@ std::optional<double> PolynomialSpans::FirstRootOfTerms(const Terms& terms, doub
                 u = FirstPowerSumRoot<4>(*powers, isoPower_, t1 - t0, tolerance_);
                 break;
         }
-        if (u) return t0 + *u;
+        if (!u) continue;
+        if (!inside) return t0 + *u;
+        root = t0 + *u;
+        if constexpr (Terms::Clipped) {
+            if (!(allowance > 0)) {  // the bound is F itself
+                *inside = *root;
+                return root;
+            }
+            addAllowance(g, -2);  // from the upper bound to the lower, on this piece
+            if (const std::optional<double> v = firstRoot(g)) {
+                *inside = t0 + *v;
+                return root;
+            }
+        }
     }
-    return std::nullopt;
+    return root;
 }
 
 }  // namespace blobtex

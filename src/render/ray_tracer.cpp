@@ -209,6 +209,7 @@ bool RayTracer::TraceChordSpan(const Ray& ray, double a, double b,
             const bool chord =
                 field_.SpanTerms(ray, t, t + s, active, spanTerms_, &allowance_, &bound);
             if (!chord) bound = field_.BoundAlong(ray.At(t), ray.At(t + s), active);
+            double inside = std::numeric_limits<double>::infinity();  // F ≥ T there
             if (bound.value.hi < T) {
                 safe = s;  // the interval bound proves no root in [t, t + s]
             } else {
@@ -217,7 +218,7 @@ bool RayTracer::TraceChordSpan(const Ray& ray, double a, double b,
                     double start;
                     ++hit_.steps;
                     root = polynomial_->FirstRootOfBound(spanTerms_, t, t + s, allowance_, cuts2_,
-                                                         &start);
+                                                         &start, &inside);
                     f = start;
                 } else if (!f) {
                     f = valueAt(t);
@@ -227,11 +228,26 @@ bool RayTracer::TraceChordSpan(const Ray& ray, double a, double b,
                     hit_.point = ray.At(t);
                     return true;
                 }
+                // The first crossing is between the bounds' first roots: found once they are
+                // within the least step.
+                if (root && inside - *root <= minStep) {
+                    const double fInside = valueAt(inside);
+                    if (fInside >= T) {
+                        const double fRoot = valueAt(*root);
+                        hit_.t =
+                            fRoot >= T ? *root : Refine(ray, *root, fRoot, inside, fInside, active);
+                        hit_.point = ray.At(hit_.t);
+                        return true;
+                    }
+                }
                 // The longer of the chord step and the Lipschitz step (both are safe).
                 safe = bound.lipschitz > 0 ? std::min(s, (T - *f) / bound.lipschitz) : s;
                 if (chord) safe = std::max(safe, (root ? *root : t + s) - t);
             }
-            candidate = 2 * std::max(safe, minStep);
+            // The next chord reaches just the point known to be inside, when there is one: its
+            // allowance shrinks with the square of that gap.
+            const double gap = inside - (t + safe);
+            candidate = gap > 0 && std::isfinite(gap) ? gap : 2 * std::max(safe, minStep);
         }
         const double step = std::max(safe, OverBudget() ? MarchStep() : minStep);
         const double tNext = std::min(b, t + step);

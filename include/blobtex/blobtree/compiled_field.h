@@ -153,7 +153,8 @@ class CompiledField {
     // its gradient within δ of the chord; A = Σ 4Lδ over the warped terms (0 with no warp: the
     // sum is then F itself). False when an active item is no capsule term or a poly-line's
     // segment, or a warp has no chord there (across a bend's cut). `bound` is what BoundAlong
-    // gives over the segment (the same computation: the chords are its warps' images).
+    // gives over the segment (the same computation: the chords are its warps' images); where
+    // it is below T, no terms are listed (F < T on the segment: nothing to solve).
     bool SpanTerms(const Ray& ray, double t0, double t1, const std::vector<uint32_t>& active,
                    std::vector<SpanTerm>& terms, double* allowance, RegionBound* bound) const;
     // Whether SpanTerms can answer for these items (all capsule terms, none a poly-line's).

@@ -42,10 +42,14 @@ class PolynomialSpans {
     // u = (t - a)/(b - a) and each term counted only over its [lo, hi]: with the terms and
     // allowance of CompiledField::SpanTerms, an upper bound of F, so F < T before it — a step
     // that segment tracing can take where the terms are seen through a warp. Exponent 1 only.
-    // `start` gets the sum at a (F there, for the terms of SpanTerms).
+    // `start` gets the sum at a (F there, for the terms of SpanTerms). `inside`, past that
+    // root, gets the first root of the lower bound Σ_terms c·f - allowance·u(1 - u) (the
+    // allowance bounds the terms' error both ways), where F ≥ T, or ∞ if it has none on [a, b]:
+    // the first crossing of T lies between the two.
     std::optional<double> FirstRootOfBound(const std::vector<CompiledField::SpanTerm>& terms,
                                            double a, double b, double allowance,
-                                           std::vector<double>& cuts, double* start) const;
+                                           std::vector<double>& cuts, double* start,
+                                           double* inside = nullptr) const;
     int Exponent() const { return exponent_; }
 
   private:
@@ -59,7 +63,8 @@ class PolynomialSpans {
     struct ListedTerms;
     template <class Terms>
     std::optional<double> FirstRootOfTerms(const Terms& terms, double a, double b, double allowance,
-                                           std::vector<double>& cuts, double* start) const;
+                                           std::vector<double>& cuts, double* start,
+                                           double* inside) const;
     // The same for a plain sum of the items (or their power sum).
     std::optional<double> FirstRootOfSum(const Ray& ray, double a, double b,
                                          const std::vector<uint32_t>& items,

@@ -14,8 +14,10 @@
 // quadratic in the segment's length, so near a surface these *chord steps* converge
 // quadratically where Lipschitz steps shrink by a constant factor each. Every step there ends
 // where a bound says F ≤ T, and F at a step's start comes with its chord polynomial, so F itself
-// is evaluated only after a step the least step length carried past that point. A sign change is
-// refined by the Illinois method until |F - T| < 1e-7 or the bracket is below 1e-6 of the scene
+// is evaluated only after a step the least step length carried past that point, or where the
+// lower bound (the same allowance subtracted) shows F ≥ T within that length of the step's end:
+// the crossing is between, and the next chord reaches only to that point until then. A sign change
+// is refined by the Illinois method until |F - T| < 1e-7 or the bracket is below 1e-6 of the scene
 // size. Steps never fall below minStep = 1e-6 of the scene size: a sliver of surface thinner than
 // that may be stepped over; nothing thicker is. Every ray's work is bounded: after StepBudget field
 // evaluations in one query the rest of the ray is marched in even steps (MarchStep), counted as a
