@@ -140,15 +140,15 @@ Box TaperWarp::ForwardBox(const Box& local) const {
 
 Vec3 BendWarp::Inverse(const Vec3& pWorld) const noexcept {
     const Vec3 p = Mirrored(pWorld);
-    const double dx = 1 / k_ - p.x;
+    const double dx = radius_ - p.x;
     const double rho = Norm2(dx, p.y);
     const double theta = Atan2(p.y, dx);
-    return Mirrored(Vec3(1 / k_ - rho, theta / k_, p.z));
+    return Mirrored(Vec3(radius_ - rho, theta * radius_, p.z));
 }
 
 Mat3 BendWarp::InverseJacobian(const Vec3& pWorld) const noexcept {
     const Vec3 p = Mirrored(pWorld);
-    const double dx = 1 / k_ - p.x;
+    const double dx = radius_ - p.x;
     const double rhoSq = std::max(dx * dx + p.y * p.y, 1e-300);
     const double rho = std::sqrt(rhoSq);
     Mat3 j(Vec3(dx / rho, p.y / (k_ * rhoSq), 0), Vec3(-p.y / rho, dx / (k_ * rhoSq), 0),
@@ -164,7 +164,7 @@ Mat3 BendWarp::InverseJacobian(const Vec3& pWorld) const noexcept {
 double BendWarp::InverseStretchBound(const Ball& region) const noexcept {
     // The rows of J are orthogonal with norms 1, 1/(kρ), 1.
     const Vec3 c = Mirrored(region.center);
-    const double rhoMin = Norm2(1 / k_ - c.x, c.y) - region.radius;
+    const double rhoMin = Norm2(radius_ - c.x, c.y) - region.radius;
     if (rhoMin * k_ * MaxStretch <= 1) return MaxStretch;
     return std::max(1.0, 1 / (k_ * rhoMin));
 }
@@ -172,7 +172,7 @@ double BendWarp::InverseStretchBound(const Ball& region) const noexcept {
 // The least distance from the bend's centre (1/k, 0) to the segment, in the xy plane of the
 // unmirrored warp.
 double BendWarp::LeastCentreDistance(const Vec3& a, const Vec3& b) const noexcept {
-    const double cx = 1 / k_ - a.x, cy = -a.y, dx = b.x - a.x, dy = b.y - a.y;
+    const double cx = radius_ - a.x, cy = -a.y, dx = b.x - a.x, dy = b.y - a.y;
     const double dd = dx * dx + dy * dy;
     const double s = dd > 0 ? std::clamp((cx * dx + cy * dy) / dd, 0.0, 1.0) : 0.0;
     return Norm2(cx - s * dx, cy - s * dy);
@@ -198,7 +198,7 @@ double BendWarp::ChordDeviation(const Vec3& aWorld, const Vec3& bWorld) const no
     const double infinity = std::numeric_limits<double>::infinity();
     if ((a.y <= 0) != (b.y <= 0) || a.y == 0 || b.y == 0) {
         const double s = a.y / (a.y - b.y);  // where the segment meets y = 0 (if it does)
-        if (!(std::abs(a.y - b.y) > 0) || a.x + s * (b.x - a.x) >= 1 / k_) return infinity;
+        if (!(std::abs(a.y - b.y) > 0) || a.x + s * (b.x - a.x) >= radius_) return infinity;
     }
     const double rho = LeastCentreDistance(a, b);
     if (!(rho * k_ * MaxStretch > 1)) return infinity;
@@ -211,8 +211,8 @@ Box BendWarp::ForwardBox(const Box& localIn) const {
     Box local;
     local.Extend(Mirrored(localIn.lo));
     local.Extend(Mirrored(localIn.hi));
-    const double rho = std::max(std::abs(1 / k_ - local.lo.x), std::abs(1 / k_ - local.hi.x));
-    Box world{{1 / k_ - rho, -rho, local.lo.z}, {1 / k_ + rho, rho, local.hi.z}};
+    const double rho = std::max(std::abs(radius_ - local.lo.x), std::abs(radius_ - local.hi.x));
+    Box world{{radius_ - rho, -rho, local.lo.z}, {radius_ + rho, rho, local.hi.z}};
     Box out;
     out.Extend(Mirrored(world.lo));
     out.Extend(Mirrored(world.hi));

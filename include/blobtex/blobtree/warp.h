@@ -105,7 +105,7 @@ class TaperWarp final : public Warp {
 class BendWarp final : public Warp {
   public:
     static const NodeType& Description();  // the node that warps its child by this
-    explicit BendWarp(double rate) : k_(std::abs(rate)), mirror_(rate < 0) {}
+    explicit BendWarp(double rate) : k_(std::abs(rate)), radius_(1 / k_), mirror_(rate < 0) {}
     std::string Kind() const override { return "bend"; }
     Vec3 Inverse(const Vec3& p) const noexcept override;
     Mat3 InverseJacobian(const Vec3& p) const noexcept override;
@@ -118,6 +118,7 @@ class BendWarp final : public Warp {
     Vec3 Mirrored(const Vec3& p) const noexcept { return mirror_ ? Vec3(-p.x, p.y, p.z) : p; }
     double LeastCentreDistance(const Vec3& a, const Vec3& b) const noexcept;
     double k_;
+    double radius_;  // 1/k, the bend's radius: kept, as its inverse is a division in every map
     bool mirror_;
 };
 

@@ -28,7 +28,10 @@ inline SinCosPair SinCos(double x) noexcept {
     constexpr double P1 = 1.5707963267341256;      // π/2 to 33 bits
     constexpr double P2 = 6.077100506303966e-11;   // the next 33 bits
     constexpr double P3 = 2.0222662487959506e-21;  // the rest
-    const double q = std::nearbyint(x * TwoOverPi);
+    // The nearest integer by truncation (an instruction; std::nearbyint is a library call).
+    const double v = x * TwoOverPi;
+    const long long n = static_cast<long long>(v + std::copysign(0.5, v));
+    const double q = static_cast<double>(n);
     const double r = ((x - q * P1) - q * P2) - q * P3;
     const double z = r * r;
     // sin r = r Σ (-z)^k/(2k+1)!, cos r = Σ (-z)^k/(2k)!, Horner in z.
@@ -48,7 +51,7 @@ inline SinCosPair SinCos(double x) noexcept {
                                 z * (-1.0 / 3628800 +
                                      z * (1.0 / 479001600 + z * (-1.0 / 87178291200 +
                                                                  z * (1.0 / 20922789888000))))))));
-    switch (static_cast<long long>(q) & 3) {
+    switch (n & 3) {
         case 0:
             return {s, c};
         case 1:
