@@ -505,7 +505,12 @@ TrajectoryResult TraceToSkeletonSurface(const PrimitiveContext& ctx, const Vec3&
                               ? std::clamp(static_cast<int>(0.02 * R / settings.eulerStep), 1, 1000)
                               : 1;
     SkeletonSurfaceProblem problem(ctx, space, path, k0, exitEvery);
-    ode.kinkSlack = problem.Slack();  // support crossings use the event's slack
+    // A step across a support boundary (where the direction field is only C¹) by d is off by
+    // about d² times the jump of its curvature: at 5 slacks (5e-3 R) a few 1e-6 R, a hundredth
+    // of the step tolerance. Tighter, aimed steps that bend into a boundary a little sooner than
+    // the straight line predicted were taken twice (at 1 slack: 0.33 evaluations per path more;
+    // end points against a 1e-9 reference the same, worst and mean within 2 %).
+    ode.kinkSlack = 5 * problem.Slack();
     const OdeResult run = IntegratePath(problem, p, f0, ode);
     r.steps = run.steps;
     r.evaluations += problem.Evaluations();
