@@ -230,12 +230,13 @@ bool RayTracer::TraceChordSpan(const Ray& ray, double a, double b,
                 }
                 // The first crossing is between the bounds' first roots: found once they are
                 // within the least step.
+                // (The two polished roots may swap when they all but coincide.)
                 if (root && inside - *root <= minStep) {
-                    const double fInside = valueAt(inside);
-                    if (fInside >= T) {
-                        const double fRoot = valueAt(*root);
-                        hit_.t =
-                            fRoot >= T ? *root : Refine(ray, *root, fRoot, inside, fInside, active);
+                    const double end = std::max(inside, *root);
+                    const double fEnd = valueAt(end);
+                    if (fEnd >= T) {
+                        const double fRoot = end == *root ? fEnd : valueAt(*root);
+                        hit_.t = fRoot >= T ? *root : Refine(ray, *root, fRoot, end, fEnd, active);
                         hit_.point = ray.At(hit_.t);
                         return true;
                     }
