@@ -125,7 +125,7 @@ double TaperWarp::ChordDeviation(const Vec3& a, const Vec3& b) const noexcept {
         dy * (2 * Norm2(b.x - a.x, b.z - a.z) * slope + 2 * dy * slope * sigma * rho / sMin) / 8;
     for (double kink : {y0_, y1_})
         if (yLo < kink && kink < yHi)
-            deviation += rho * std::abs(b.y - a.y) * sigma / (sMin * sMin) / 4;
+            deviation += rho * dy * slope / 4;
     return deviation;
 }
 
