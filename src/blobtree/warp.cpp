@@ -124,8 +124,7 @@ double TaperWarp::ChordDeviation(const Vec3& a, const Vec3& b) const noexcept {
     double deviation =
         dy * (2 * Norm2(b.x - a.x, b.z - a.z) * slope + 2 * dy * slope * sigma * rho / sMin) / 8;
     for (double kink : {y0_, y1_})
-        if (yLo < kink && kink < yHi)
-            deviation += rho * dy * slope / 4;
+        if (yLo < kink && kink < yHi) deviation += rho * dy * slope / 4;
     return deviation;
 }
 
