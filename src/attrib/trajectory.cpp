@@ -509,7 +509,9 @@ TrajectoryResult TraceToSkeletonSurface(const PrimitiveContext& ctx, const Vec3&
     // about d² times the jump of its curvature: at 5 slacks (5e-3 R) a few 1e-6 R, a hundredth
     // of the step tolerance. Tighter, aimed steps that bend into a boundary a little sooner than
     // the straight line predicted were taken twice (at 1 slack: 0.33 evaluations per path more;
-    // end points against a 1e-9 reference the same, worst and mean within 2 %).
+    // end points against a 1e-9 reference the same, worst and mean within 2 %). Aiming along
+    // the parabola of the last step's bending instead saved 0.06 evaluations per path and cost
+    // 5 % more instructions in the paths (a support-crossing test a step).
     ode.kinkSlack = 5 * problem.Slack();
     const OdeResult run = IntegratePath(problem, p, f0, ode);
     r.steps = run.steps;

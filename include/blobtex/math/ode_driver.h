@@ -7,8 +7,7 @@
 //   q the lower order, clamped) — or Euler with a fixed step.
 // - Aiming: where the problem predicts a boundary closer than the step, the step ends just past
 //   it (so that a step ends beside a boundary instead of straddling it); the step size is not
-//   grown after an aimed step. The prediction follows the line, and after a first step also the
-//   parabola bending as the last step did (a curving path meets a boundary sooner).
+//   grown after an aimed step.
 // - Kinks: where the field is only C¹ (a support boundary), a step that crosses one well before
 //   its end is taken again, ending there: the stages beyond it would spoil the step (and its
 //   dense output) by more than the error estimate shows.
@@ -101,7 +100,6 @@ OdeResult IntegrateEmbedded(Problem& problem, Vec3 p, Vec3 f, const OdeSettings&
         return 0.9 * std::pow(s.tolerance / std::max(err, 1e-300), exponent);
     };
     double h = 0.5 * s.maxStep, length = 0;
-    Vec3 turn(0);  // df/ds over the last accepted step: the path's curvature, for predictions
     // Offers a step to the problem; on true the path is done.
     const auto accept = [&](const Step& step, double len) {
         const Vec3 p0 = p, f0 = f;
@@ -114,7 +112,6 @@ OdeResult IntegrateEmbedded(Problem& problem, Vec3 p, Vec3 f, const OdeSettings&
         p = step.end;
         f = step.endSlope;
         length += len;
-        turn = (f - f0) / len;
         return false;
     };
     while (r.steps < s.maxSteps) {
@@ -122,21 +119,8 @@ OdeResult IntegrateEmbedded(Problem& problem, Vec3 p, Vec3 f, const OdeSettings&
         if (length > s.maxLength) return {OdeEnd::TooLong, r.steps};
         // h is the error-controlled step; a boundary predicted closer shortens this step.
         const double ahead = problem.DistanceAhead(p, f);
-        bool aimed = ahead < h;
-        double len = aimed ? ahead * (1 + 1e-3) + 1e-6 * s.scale : h;  // just past it
-        // Where the path bends as it did over the last step, it meets a boundary sooner than
-        // the straight line does: aimed at there (a step across a kink is taken again).
-        if (turn != Vec3(0) && len > s.kinkSlack) {
-            const auto predicted = [&](double t) {
-                const double u = t * len;
-                return p + u * f + (0.5 * u * u) * turn;
-            };
-            const double kink = problem.FirstKink(p, predicted(1), predicted);
-            if (kink < 1 && (1 - kink) * len > s.kinkSlack) {
-                aimed = true;
-                len = kink * len * (1 + 1e-3) + 1e-6 * s.scale;
-            }
-        }
+        const bool aimed = ahead < h;
+        const double len = aimed ? ahead * (1 + 1e-3) + 1e-6 * s.scale : h;  // just past it
         const Step step = take(direction, p, f, len);
         const double err = glm::length(step.error);
         if (!(err <= s.tolerance) && len > 1e-9 * s.scale) {
