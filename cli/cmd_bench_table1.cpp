@@ -8,6 +8,7 @@
 // pay) and with it for t_texturing and t_texturing/t_rendering. The methods are interleaved over
 // --rounds rounds and each keeps its fastest render of each kind: on a shared machine the
 // minimum is the least disturbed, and interleaving spreads a slow spell over all methods.
+#include <algorithm>
 #include <cstdio>
 #include <nlohmann/json.hpp>
 
@@ -53,9 +54,10 @@ void PrintMethods(const RenderStats (&best)[MethodCount], const RenderStats (&ti
                   nlohmann::ordered_json& json) {
     std::printf(
         "| method | seconds | t_texturing | t_texturing/t_rendering | t_textures/t_notextures | "
-        "trajectories | mean steps | direction evaluations per trajectory | paper (figure: "
+        "trajectories | mean steps | direction evaluations per trajectory | look-ups by path "
+        "(interpolated) | direction evaluations per look-up by path | paper (figure: "
         "t_tex/t_rend, t_tex/t_notex) |\n"
-        "|---|---|---|---|---|---|---|---|---|\n");
+        "|---|---|---|---|---|---|---|---|---|---|---|\n");
     const double none = best[0].secondsThreads;
     json["methods"] = nlohmann::ordered_json::array();
     for (size_t i = 0; i < MethodCount; ++i) {
@@ -70,16 +72,23 @@ void PrintMethods(const RenderStats (&best)[MethodCount], const RenderStats (&ti
             return m.trajectories ? static_cast<double>(n) / static_cast<double>(m.trajectories)
                                   : 0.0;
         };
-        char evaluations[32] = "";  // none for the untextured and direct rows
-        if (m.trajectoryEvaluations)
+        char evaluations[32] = "", perLookUp[32] = "";  // none for the untextured and direct rows
+        if (m.trajectoryEvaluations) {
             std::snprintf(evaluations, sizeof evaluations, "%.2f",
                           perTrajectory(m.trajectoryEvaluations));
+            std::snprintf(perLookUp, sizeof perLookUp, "%.2f",
+                          static_cast<double>(m.trajectoryEvaluations) /
+                              static_cast<double>(std::max<uint64_t>(m.pathMappings, 1)));
+        }
         const RenderStats& t = timed[i];
-        std::printf("| %s | %.3f | %.3f | %.2f | %.2f | %llu | %.2f | %s | %s |\n",
-                    MappingModeName(method.mode), st.secondsTotal, t.secondsTexturing,
-                    t.secondsThreads > 0 ? t.secondsTexturing / t.secondsThreads : 0.0,
-                    st.secondsThreads / none, static_cast<unsigned long long>(m.trajectories),
-                    perTrajectory(m.trajectorySteps), evaluations, paper);
+        std::printf(
+            "| %s | %.3f | %.3f | %.2f | %.2f | %llu | %.2f | %s | %llu (%llu) | %s | %s |\n",
+            MappingModeName(method.mode), st.secondsTotal, t.secondsTexturing,
+            t.secondsThreads > 0 ? t.secondsTexturing / t.secondsThreads : 0.0,
+            st.secondsThreads / none, static_cast<unsigned long long>(m.trajectories),
+            perTrajectory(m.trajectorySteps), evaluations,
+            static_cast<unsigned long long>(m.pathMappings),
+            static_cast<unsigned long long>(m.interpolated), perLookUp, paper);
         json["methods"].push_back({{"name", MappingModeName(method.mode)},
                                    {"seconds_total", st.secondsTotal},
                                    {"seconds_threads", st.secondsThreads},
@@ -88,6 +97,8 @@ void PrintMethods(const RenderStats (&best)[MethodCount], const RenderStats (&ti
                                    {"trajectories", m.trajectories},
                                    {"trajectory_steps", m.trajectorySteps},
                                    {"trajectory_evaluations", m.trajectoryEvaluations},
+                                   {"path_mappings", m.pathMappings},
+                                   {"interpolated", m.interpolated},
                                    {"closed_form", m.closedForm},
                                    {"fallbacks", m.fallbacks}});
     }
@@ -175,11 +186,15 @@ void Run(const Table1Options& opt) {
     const MappingAccuracy a = MeasureMappingAccuracy(LoadExample("fig7c"), base.trajectory);
     std::printf(
         "- field mapping against a 1e-9 R reference integration, %d textured look-ups on the "
-        "default scene's surface: end point worst %.2e R, mean %.2e R (target worst <= 1e-4 "
-        "R): %s; uv worst %.2e, mean %.2e (target mean <= 1e-4): %s\n",
-        a.samples, a.worstEndError, a.meanEndError, MetOrMissed(a.worstEndError <= 1e-4),
-        a.worstUvError, a.meanUvError, MetOrMissed(a.meanUvError <= 1e-4));
+        "default scene's surface (%d of them interpolated by the end-point cache, worst %.2e "
+        "R): end point worst %.2e R, mean %.2e R (target worst <= 1e-4 R): %s; uv worst %.2e, "
+        "mean %.2e (target mean <= 1e-4): %s\n",
+        a.samples, a.interpolated, a.worstInterpolatedEndError, a.worstEndError, a.meanEndError,
+        MetOrMissed(a.worstEndError <= 1e-4), a.worstUvError, a.meanUvError,
+        MetOrMissed(a.meanUvError <= 1e-4));
     json["field_accuracy"] = {{"samples", a.samples},
+                              {"interpolated", a.interpolated},
+                              {"worst_interpolated_end_error_r", a.worstInterpolatedEndError},
                               {"worst_end_error_r", a.worstEndError},
                               {"mean_end_error_r", a.meanEndError},
                               {"worst_uv_error", a.worstUvError},

@@ -29,6 +29,9 @@ void AddMappingOptions(CLI::App* cmd, MappingFlags& options, bool withMapping) {
                     "rk23's or rk45's local error tolerance per step, in units of the "
                     "primitive's support radius R (default: 1e-3 for rk23, 1e-4 for rk45)")
         ->check(FinitePositive());
+    cmd->add_flag("!--no-trajectory-cache", options.trajectory.cache,
+                  "Trace every sample's eq.-7 path instead of interpolating end points where a "
+                  "lattice block's paths show them smooth (the cache is never used with euler)");
     cmd->add_flag("--ignore-hidden-partners", options.trajectory.ignoreHiddenPartners,
                   "Beyond the paper: blobs that never reach the surface do not bend trajectories");
     AddChoice<AuxiliaryWeight>(

@@ -12,16 +12,7 @@
 namespace blobtex {
 namespace {
 
-std::vector<Vec3> SurfacePoints(const Scene& s, int count, uint64_t seed) {
-    test::Rng rng(seed);
-    std::vector<Vec3> out;
-    while (static_cast<int>(out.size()) < count) {
-        const auto proj =
-            ProjectOntoSurface(*s.model, s.iso, rng.InBox(s.model->SupportBox()), 0.1);
-        if (proj.point) out.push_back(*proj.point);
-    }
-    return out;
-}
+using test::SurfacePoints;
 
 TEST(AuxiliaryTrajectory, ConcentricSphereIsReachedRadially) {
     // A lone point and a sphere around its centre: n_F and n_G are both radial, so the path is

@@ -81,11 +81,13 @@ void Count(MappingCounters* counters, const PrimitiveMapping& m) {
     if (!counters) return;
     // An auxiliary flow counts as a trajectory, or as a closed form when the point was already
     // outside the surface (no step), as eq. 7's do.
-    const bool flowed = m.method == MappingMethod::Trajectory ||
-                        (m.method == MappingMethod::Auxiliary && m.steps > 0);
     counters->closedForm += m.method == MappingMethod::ClosedForm ||
                             (m.method == MappingMethod::Auxiliary && m.steps == 0);
-    counters->trajectories += flowed;
+    counters->trajectories += static_cast<uint64_t>(m.paths);
+    counters->interpolated += m.interpolated;
+    counters->pathMappings += m.method == MappingMethod::Trajectory ||
+                              (m.method == MappingMethod::Auxiliary && m.steps > 0) ||
+                              (m.method == MappingMethod::Fallback && m.paths > 0);
     counters->fallbacks += m.method == MappingMethod::Fallback;
     counters->trajectorySteps += static_cast<uint64_t>(m.steps);
     counters->trajectoryEvaluations += static_cast<uint64_t>(m.evaluations);
@@ -199,7 +201,7 @@ TextureMapper::TextureMapper(const Node& root, const std::vector<const Primitive
     // Built in spatial order: consecutive partner queries then meet the same BVH nodes.
     SortSpatially(textured);
     entries_.reserve(textured.size());
-    for (const Primitive* p : textured) entries_.emplace(p, MakeEntry(*p));
+    for (const Primitive* p : textured) AddCache(entries_.emplace(p, MakeEntry(*p)).first->second);
 }
 
 TextureMapper::~TextureMapper() = default;
@@ -229,17 +231,42 @@ TextureMapper::Entry TextureMapper::MakeEntry(const Primitive& p) const {
     return e;
 }
 
+void TextureMapper::AddCache(Entry& e) const {
+    const bool euler = trajectory_.integrator == TrajectoryIntegrator::Euler;
+    if (e.mode == MappingMode::Field && e.context.blend && trajectory_.cache &&
+        trajectory_.sampleDensity && !euler)
+        e.cache = std::make_unique<EndPointCache>(e.context, trajectory_, cacheBudget_);
+}
+
 const TextureMapper::Entry& TextureMapper::Find(const Primitive* p) const {
     if (const Entry* e = Textured(p)) return *e;
     std::lock_guard<std::mutex> lock(lazyMutex_);
     std::unique_ptr<Entry>& e = lazy_[p];
-    if (!e) e = std::make_unique<Entry>(MakeEntry(*p));
+    if (!e) {
+        e = std::make_unique<Entry>(MakeEntry(*p));
+        AddCache(*e);
+    }
     return *e;
 }
 
 size_t TextureMapper::EntryCount() const {
     std::lock_guard<std::mutex> lock(lazyMutex_);
     return entries_.size() + lazy_.size();
+}
+
+EndPointCache::Counts TextureMapper::CacheCounts() const {
+    EndPointCache::Counts sum;
+    const auto add = [&](const Entry& e) {
+        if (!e.cache) return;
+        const EndPointCache::Counts c = e.cache->GetCounts();
+        sum.blocks += c.blocks;
+        sum.accepted += c.accepted;
+        sum.nodePaths += c.nodePaths;
+    };
+    for (const auto& [p, e] : entries_) add(e);
+    std::lock_guard<std::mutex> lock(lazyMutex_);
+    for (const auto& [p, e] : lazy_) add(*e);
+    return sum;
 }
 
 PrimitiveMapping TextureMapper::MapOnAuxiliary(const CompiledField& field,
@@ -255,6 +282,7 @@ PrimitiveMapping TextureMapper::MapOnAuxiliary(const CompiledField& field,
     m.steps = t.steps;
     m.evaluations = t.evaluations;
     m.end = t.end;
+    m.paths = t.steps > 0;
     m.method =
         t.status == TrajectoryStatus::Fallback ? MappingMethod::Fallback : MappingMethod::Auxiliary;
     return m;
@@ -280,10 +308,13 @@ PrimitiveMapping TextureMapper::MapUv(const Entry& e, const PrimitiveWeight& w,
     Vec3 p = w.localPoint;
     if (e.mode == MappingMode::ZonenscheinPerPrimitive) m.method = MappingMethod::Fallback;
     if (e.mode == MappingMode::Field) {
-        const TrajectoryResult t = TraceToSkeletonSurface(e.context, pWorld, trajectory_);
+        const TrajectoryResult t = e.cache ? e.cache->Trace(pWorld)
+                                           : TraceToSkeletonSurface(e.context, pWorld, trajectory_);
         p = t.endLocal;
         m.steps = t.steps;
         m.evaluations = t.evaluations;
+        m.paths = t.paths;
+        m.interpolated = t.interpolated;
         m.method = MethodOf(t.status);
     }
     m.uv = e.parametrization->Map(p);

@@ -454,6 +454,11 @@ OdeMethod OdeMethodOf(TrajectoryIntegrator integrator) {
     return OdeMethod::DormandPrince;
 }
 
+TrajectoryIntegrator DefaultIntegrator(const PrimitiveContext& ctx) {
+    return ctx.partnersExact ? TrajectoryIntegrator::BogackiShampine
+                             : TrajectoryIntegrator::DormandPrince;
+}
+
 double DefaultToleranceScale(OdeMethod method) {
     return method == OdeMethod::BogackiShampine ? 1e-3 : 1e-4;
 }
@@ -470,11 +475,25 @@ Vec3 PrimitiveFromBlend(const PrimitiveContext& ctx, const Vec3& pS) {
     return p;
 }
 
+bool StartsStraight(const PrimitiveContext& ctx, const Vec3& pS,
+                    const TrajectorySettings& settings) {
+    if (!ctx.blend) return true;
+    const BlendSpace space(ctx, settings.ignoreHiddenPartners);
+    double others0;
+    space.Direction(pS, nullptr, &others0);
+    return !(std::abs(others0) > 0) && space.StraightFrom(pS);  // as TraceFromBlend's test
+}
+
 TrajectoryResult TraceToSkeletonSurface(const PrimitiveContext& ctx, const Vec3& pWorld,
                                         const TrajectorySettings& settings,
                                         std::vector<Vec3>* path) {
+    return TraceFromBlend(ctx, BlendFromWorld(ctx, pWorld), settings, path);
+}
+
+TrajectoryResult TraceFromBlend(const PrimitiveContext& ctx, const Vec3& p,
+                                const TrajectorySettings& settings, std::vector<Vec3>* path) {
     TrajectoryResult r;
-    const Vec3 p = BlendFromWorld(ctx, pWorld);
+    r.paths = ctx.blend != nullptr;
     if (path) path->assign(1, p);
     const BlendSpace space(ctx, settings.ignoreHiddenPartners);
     r.endLocal = space.ToPrimitive(p);
@@ -485,14 +504,15 @@ TrajectoryResult TraceToSkeletonSurface(const PrimitiveContext& ctx, const Vec3&
     // §4.2 shortcut: a partner's field is non-zero at p0 itself, so the straight path starts
     // inside its support and the cull cannot succeed. Otherwise try the cull (closed form).
     const bool insidePartner = std::abs(others0) > 0;  // false when unknown (NaN)
-    if (!insidePartner && space.StraightFrom(p)) return r;
+    if (!insidePartner && space.StraightFrom(p)) {
+        r.paths = 0;
+        return r;
+    }
 
     // The path is integrated in S's space: its length scale is C's support radius seen there.
     const double R = ctx.supportRadiusInBlend;
     OdeSettings ode;
-    ode.method = OdeMethodOf(
-        settings.integrator.value_or(ctx.partnersExact ? TrajectoryIntegrator::BogackiShampine
-                                                       : TrajectoryIntegrator::DormandPrince));
+    ode.method = OdeMethodOf(settings.integrator.value_or(DefaultIntegrator(ctx)));
     ode.eulerStep = settings.eulerStep;
     ode.tolerance = settings.toleranceScale.value_or(DefaultToleranceScale(ode.method)) * R;
     ode.maxStep = settings.maxStepScale * R;

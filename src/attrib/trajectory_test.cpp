@@ -23,17 +23,7 @@ const PrimitiveContext& ContextOf(const std::vector<PrimitiveContext>& all,
     throw std::runtime_error("no primitive " + name);
 }
 
-// Surface points of the scene: random points moved onto F = iso.
-std::vector<Vec3> SurfacePoints(const Scene& s, int count, uint64_t seed) {
-    test::Rng rng(seed);
-    std::vector<Vec3> out;
-    const Box box = s.model->SupportBox();
-    while (static_cast<int>(out.size()) < count) {
-        const auto proj = ProjectOntoSurface(*s.model, s.iso, rng.InBox(box), 0.1);
-        if (proj.point) out.push_back(*proj.point);
-    }
-    return out;
-}
+using test::SurfacePoints;
 
 const char* const TwoPoints =
     "model:\n  blend:\n    - point: {name: C, center: [0, 0, 0], radius: 2}\n"

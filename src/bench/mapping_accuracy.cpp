@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "blobtex/attrib/end_point_cache.h"
 #include "blobtex/attrib/mapping.h"
 #include "blobtex/blobtree/primitive.h"
 #include "blobtex/blobtree/surface_projection.h"
@@ -26,6 +27,14 @@ MappingAccuracy MeasureMappingAccuracy(const Scene& scene, const TrajectorySetti
     reference.maxSteps = 100000;
     const std::vector<PrimitiveContext> contexts =
         BuildPrimitiveContexts(*scene.model, settings.ignoreHiddenPartners ? scene.iso : -1);
+    const bool cached = settings.cache && settings.integrator != TrajectoryIntegrator::Euler;
+    // The cache's mapping where renders take it, at any density (they set theirs).
+    TrajectorySettings dense = settings;
+    if (!dense.sampleDensity) dense.sampleDensity = SampleDensity{};
+    std::vector<std::unique_ptr<EndPointCache>> caches;
+    for (const PrimitiveContext& c : contexts)
+        caches.push_back(cached && c.blend ? std::make_unique<EndPointCache>(c, dense, nullptr)
+                                           : nullptr);
     const Box box = scene.model->SupportBox();
     Pcg32 rng(seed);
     MappingAccuracy a;
@@ -35,11 +44,13 @@ MappingAccuracy MeasureMappingAccuracy(const Scene& scene, const TrajectorySetti
         const SurfaceProjection onto = ProjectOntoSurface(*scene.model, scene.iso, start, 0.1);
         if (!onto.point) continue;
         ++found;
-        for (const PrimitiveContext& c : contexts) {
+        for (size_t i = 0; i < contexts.size(); ++i) {
+            const PrimitiveContext& c = contexts[i];
             if (!c.blend || c.primitive->GetAttributes().texture.empty()) continue;
             if (!(c.primitive->Value(PrimitiveFromBlend(c, BlendFromWorld(c, *onto.point))) > 0))
                 continue;
-            const TrajectoryResult r = TraceToSkeletonSurface(c, *onto.point, settings),
+            const TrajectoryResult r = caches[i] ? caches[i]->Trace(*onto.point)
+                                                 : TraceToSkeletonSurface(c, *onto.point, settings),
                                    ref = TraceToSkeletonSurface(c, *onto.point, reference);
             const Vec3 end = OntoLZero(*c.primitive, r.endLocal),
                        endRef = OntoLZero(*c.primitive, ref.endLocal);
@@ -50,7 +61,10 @@ MappingAccuracy MeasureMappingAccuracy(const Scene& scene, const TrajectorySetti
             const double du = std::abs(uv.u - uvRef.u);
             const double uvError = std::hypot(std::min(du, 1 - du), uv.v - uvRef.v);
             ++a.samples;
-            if (r.status != TrajectoryStatus::Straight) {
+            a.interpolated += r.interpolated;
+            if (r.interpolated)
+                a.worstInterpolatedEndError = std::max(a.worstInterpolatedEndError, endError);
+            if (r.status != TrajectoryStatus::Straight && !r.interpolated) {
                 ++a.trajectories;
                 a.meanSteps += r.steps;
                 a.meanEvaluations += r.evaluations;

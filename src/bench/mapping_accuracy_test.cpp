@@ -16,6 +16,7 @@ TEST(MappingAccuracy, ScoresTheReferenceAsExactAndCoarseStepsAsInexact) {
     reference.integrator = TrajectoryIntegrator::DormandPrince;
     reference.toleranceScale = 1e-9;
     reference.maxSteps = 100000;
+    reference.cache = false;
     const MappingAccuracy exact = MeasureMappingAccuracy(scene, reference, 60);
     ASSERT_GT(exact.samples, 40);
     EXPECT_GT(exact.trajectories, 10);

@@ -220,8 +220,10 @@ MeshResult BuildMesh(const Scene& scene, const MeshSettings& settings) {
 
     // 4. Colours: the renderer's eq.-3 blend through each primitive's mapping.
     phaseStart = Clock::now();
+    TrajectorySettings trajectory = settings.trajectory;
+    trajectory.sampleDensity = SampleDensity{Vec3(0), 0, cell};  // vertices a cell apart
     const TextureMapper mapper(*scene.model, scene.primitives, scene.textures, scene.iso,
-                               settings.mapping, settings.trajectory,
+                               settings.mapping, trajectory,
                                AuxiliaryMappingOf(scene, settings.auxiliaryWeight), &field);
     tbb::enumerable_thread_specific<MappingCounters> counters;
     tbb::enumerable_thread_specific<std::vector<PrimitiveWeight>> weightBuffers;
@@ -269,14 +271,7 @@ MeshResult BuildMesh(const Scene& scene, const MeshSettings& settings) {
         stats.atlasTile = layout->tile;
     }
     stats.secondsBaking = SecondsSince(phaseStart);
-    for (const MappingCounters& c : counters) {
-        stats.mapping.closedForm += c.closedForm;
-        stats.mapping.trajectories += c.trajectories;
-        stats.mapping.fallbacks += c.fallbacks;
-        stats.mapping.trajectorySteps += c.trajectorySteps;
-        stats.mapping.trajectoryEvaluations += c.trajectoryEvaluations;
-        stats.mapping.seconds += c.seconds;
-    }
+    for (const MappingCounters& c : counters) stats.mapping += c;
     stats.secondsTotal = SecondsSince(start);
     return result;
 }
@@ -309,6 +304,8 @@ StatFields FieldsOf(const MeshStats& s) {
         {"trajectory_evaluations", s.mapping.trajectoryEvaluations},
         {"trajectory_fallbacks", s.mapping.fallbacks},
         {"closed_form_mappings", s.mapping.closedForm},
+        {"interpolated_mappings", s.mapping.interpolated},
+        {"path_mappings", s.mapping.pathMappings},
     };
     f.insert(f.end(), mapping.begin(), mapping.end());
     return f;

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "blobtex/field/soft_object_kernel.h"
+#include "blobtex/io/examples.h"
 #include "blobtex/io/scene.h"
 #include "blobtex/render/camera.h"
 #include "blobtex/render/polynomial_span.h"
@@ -202,6 +203,31 @@ TEST(Renderer, ImageIsIdenticalWhateverTheThreadCount) {
     const RenderResult g1 = Render(scene, s);
     s.threads = 2;
     EXPECT_EQ(g1.rgb, Render(scene, s).rgb);
+}
+
+TEST(Renderer, EndPointCacheKeepsTheImageAndIsTheSameOnAnyThreadCount) {
+    // Zoomed onto the default scene's neck, where every sample's eq.-7 path bends: samples a
+    // fifteenth of a cache block apart, so the cache interpolates most of them. Its end points
+    // are within 1e-4 R of the traced ones: the image stays within 1/255 (linear) of the
+    // traced render, and is the same whoever filled the blocks.
+    Scene scene = LoadExample("fig7c");
+    scene.camera.fov = 4;
+    scene.camera.target = {0.4, -0.3, 0};
+    RenderSettings s = Small(48, 48, 4);
+    s.threads = 1;
+    const RenderResult one = Render(scene, s);
+    s.threads = 2;
+    const RenderResult two = Render(scene, s);
+    s.trajectory.cache = false;
+    const RenderResult traced = Render(scene, s);
+    EXPECT_EQ(one.rgb, two.rgb);
+    EXPECT_GT(one.stats.mapping.interpolated, one.stats.mapping.pathMappings / 2);
+    EXPECT_LT(one.stats.mapping.trajectories, traced.stats.mapping.trajectories / 2);
+    EXPECT_EQ(traced.stats.mapping.interpolated, 0u);
+    EXPECT_EQ(one.stats.mapping.pathMappings, traced.stats.mapping.pathMappings);
+    ASSERT_EQ(one.rgb.size(), traced.rgb.size());
+    for (size_t i = 0; i < one.rgb.size(); ++i)
+        ASSERT_NEAR(one.rgb[i], traced.rgb[i], 1.0 / 255) << i;
 }
 
 TEST(Renderer, RandomScenesNeverProduceNonFiniteValues) {

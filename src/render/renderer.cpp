@@ -112,6 +112,7 @@ class WhittedShader {
         const Light& l = scene_.lights[k];
         return l.type == LightType::Ambient ? l.occlusion : l.IsSoft();
     }
+    const TextureMapper& Mapper() const { return mapper_; }
 
   private:
     // A debugging image's value at the hit point p with outward normal n.
@@ -388,12 +389,7 @@ void RenderPixel(const WhittedShader& shader, const PinholeCamera& camera,
 void AddThreadStats(const ThreadState& ts, RenderStats& s) {
     s.secondsThreads += ts.stats.secondsThreads;
     s.secondsTexturing += ts.mapping.seconds;
-    s.mapping.closedForm += ts.mapping.closedForm;
-    s.mapping.trajectories += ts.mapping.trajectories;
-    s.mapping.fallbacks += ts.mapping.fallbacks;
-    s.mapping.trajectorySteps += ts.mapping.trajectorySteps;
-    s.mapping.trajectoryEvaluations += ts.mapping.trajectoryEvaluations;
-    s.mapping.seconds += ts.mapping.seconds;
+    s.mapping += ts.mapping;
     s.cameraRays += ts.stats.cameraRays;
     s.shadowRays += ts.stats.shadowRays;
     s.reflectionRays += ts.stats.reflectionRays;
@@ -458,7 +454,14 @@ RenderResult Render(const Scene& scene, const RenderSettings& settings) {
         if (const SurfaceBounds surface = FindSurfaceBounds(field); !surface.box.IsEmpty())
             view = FrameSurface(surface, view, settings.width, settings.height);
     const PinholeCamera camera(view, settings.width, settings.height);
-    const WhittedShader shader(scene, settings, field);
+    // The samples' density on the surface, for the end-point caches.
+    RenderSettings shading = settings;
+    shading.trajectory.sampleDensity =
+        SampleDensity{view.eye,
+                      2 * std::tan(0.5 * view.fov * Pi / 180) / settings.height /
+                          std::sqrt(std::max(settings.spp, 1)),
+                      0};
+    const WhittedShader shader(scene, shading, field);
     tbb::enumerable_thread_specific<ThreadState> states([&] {
         ThreadState ts(plan, settings.intersector);
         ts.mapping.timed = settings.timeTexturing;
@@ -506,6 +509,7 @@ RenderResult Render(const Scene& scene, const RenderSettings& settings) {
     result.camera = view;
     result.cancelled = stop;
     for (const ThreadState& ts : states) AddThreadStats(ts, result.stats);
+    result.stats.cache = shader.Mapper().CacheCounts();
     ColourScalarAov(settings.aov, fb, result);
     result.rgb = std::move(fb.rgb);
     result.stats.secondsTotal = Seconds(Clock::now() - start);
@@ -557,6 +561,11 @@ StatFields FieldsOf(const RenderStats& s) {
         {"trajectory_evaluations", s.mapping.trajectoryEvaluations},
         {"trajectory_fallbacks", s.mapping.fallbacks},
         {"closed_form_mappings", s.mapping.closedForm},
+        {"interpolated_mappings", s.mapping.interpolated},
+        {"path_mappings", s.mapping.pathMappings},
+        {"cache_blocks", s.cache.blocks},
+        {"cache_blocks_accepted", s.cache.accepted},
+        {"cache_paths", s.cache.nodePaths},
     };
 }
 

@@ -9,7 +9,20 @@
 #include <fstream>
 #include <sstream>
 
+#include "blobtex/blobtree/surface_projection.h"
+
 namespace blobtex::test {
+
+std::vector<Vec3> SurfacePoints(const Scene& s, int count, uint64_t seed) {
+    Rng rng(seed);
+    std::vector<Vec3> out;
+    const Box box = s.model->SupportBox();
+    while (static_cast<int>(out.size()) < count) {
+        const auto proj = ProjectOntoSurface(*s.model, s.iso, rng.InBox(box), 0.1);
+        if (proj.point) out.push_back(*proj.point);
+    }
+    return out;
+}
 
 std::string ReadAll(const std::string& path) {
     std::ifstream in(path, std::ios::binary);

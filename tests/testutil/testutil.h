@@ -7,6 +7,7 @@
 #include <string>
 
 #include "blobtex/math/box.h"
+#include "blobtex/scene/scene.h"
 
 namespace blobtex::test {
 
@@ -37,6 +38,10 @@ class Rng {
   private:
     std::mt19937_64 engine_;
 };
+
+// `count` points of the scene's surface: seeded random points of its support box moved onto
+// F = iso.
+std::vector<Vec3> SurfacePoints(const Scene& s, int count, uint64_t seed);
 
 // The central-difference gradient of f at p with step h.
 inline Vec3 CentralDifference(const std::function<double(const Vec3&)>& f, const Vec3& p,

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "blobtex/attrib/auxiliary_trajectory.h"
+#include "blobtex/attrib/end_point_cache.h"
 #include "blobtex/attrib/mapping.h"
 #include "blobtex/attrib/texture.h"
 #include "blobtex/attrib/trajectory.h"
@@ -45,7 +46,9 @@ struct PrimitiveMapping {
     Uv uv;
     MappingMethod method = MappingMethod::ClosedForm;
     int steps = 0;
-    int evaluations = 0;  // of the path's direction field (eq. 7's, or Zonenschein's flow)
+    int evaluations = 0;        // of the path's direction field (eq. 7's, or Zonenschein's flow)
+    int paths = 0;              // integrated for this mapping (an end-point cache's block: several)
+    bool interpolated = false;  // eq. 7's end point from an end-point cache
     // Where the path ends: on C's L = 0 surface in the primitive's own space, or, for the
     // Zonenschein modes, on the auxiliary surface in world space.
     Vec3 end{0};
@@ -82,11 +85,28 @@ struct AuxiliaryMapping {
 struct MappingCounters {
     uint64_t closedForm = 0, trajectories = 0, fallbacks = 0, trajectorySteps = 0;
     uint64_t trajectoryEvaluations = 0;  // of the paths' direction fields
+    uint64_t interpolated = 0;           // eq.-7 mappings whose end point an end-point cache gave
+    // Mappings whose (u, v) came from a path's end, traced or interpolated (not closed form):
+    // with a cache, fewer paths than these are traced.
+    uint64_t pathMappings = 0;
     // In texture mappings and look-ups (a monotonic clock), when `timed`: two clock reads per
     // textured point cost about a third of a closed-form mapping, so they are not read unless
     // somebody asks for the time.
     double seconds = 0;
     bool timed = false;
+
+    // Sums another's counts and time (a thread's into a whole render's).
+    MappingCounters& operator+=(const MappingCounters& o) {
+        closedForm += o.closedForm;
+        trajectories += o.trajectories;
+        fallbacks += o.fallbacks;
+        trajectorySteps += o.trajectorySteps;
+        trajectoryEvaluations += o.trajectoryEvaluations;
+        interpolated += o.interpolated;
+        pathMappings += o.pathMappings;
+        seconds += o.seconds;
+        return *this;
+    }
 };
 
 // Set-up is linear in the textured primitives: the mapping state of a primitive (its
@@ -130,6 +150,8 @@ class TextureMapper {
     Vec3 BumpNormal(const Vec3& pWorld, const Vec3& n, double epsilon) const;
     // How many primitives have mapping state (textured ones, and those asked for since).
     size_t EntryCount() const;
+    // The end-point caches' blocks and paths so far, summed over the primitives.
+    EndPointCache::Counts CacheCounts() const;
 
   private:
     // The model outside its regions (regions_[0], over the whole tree) or one region.
@@ -155,6 +177,8 @@ class TextureMapper {
         // ZonenscheinPerPrimitive: the tight auxiliary surface in world space (absent under
         // warps, where the closed form is used and counted as a fallback).
         std::optional<AuxiliarySurface> auxiliary;
+        // Field mode in a blend: eq. 7's end points (absent when the settings trace every path).
+        std::unique_ptr<EndPointCache> cache;
     };
     // The index in regions_ of the primitive's region (0 outside them: no look-up without).
     uint32_t RegionIndex(const Primitive* p) const {
@@ -174,6 +198,8 @@ class TextureMapper {
     Vec3 BlendColors(const std::vector<PrimitiveWeight>& weights, const MappingOf& mappingOf,
                      MappingCounters* counters) const;
     Entry MakeEntry(const Primitive& p) const;
+    // Gives a field-mode entry in a blend its end-point cache, once it sits where it stays.
+    void AddCache(Entry& e) const;
     // The textured primitive's entry, or null for untextured ones.
     const Entry* Textured(const Primitive* p) const {
         const auto it = entries_.find(p);
@@ -193,6 +219,9 @@ class TextureMapper {
     bool hasBump_ = false;
     TrajectorySettings trajectory_;
     AuxiliaryWeight auxiliaryWeight_;
+    // The end-point caches' blocks, shared by all of them: about 64 MB.
+    std::shared_ptr<EndPointCache::Budget> cacheBudget_ =
+        std::make_shared<EndPointCache::Budget>(int64_t{1} << 16);
     std::vector<RegionState> regions_;                         // [0]: outside every region
     std::unordered_map<const Primitive*, uint32_t> regionOf_;  // the regions' primitives
     std::unordered_map<const Primitive*, Entry> entries_;      // textured primitives

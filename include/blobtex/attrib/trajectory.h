@@ -30,6 +30,8 @@ struct TrajectoryResult {
     Vec3 endLocal{0};     // the end point in C's own space
     int steps = 0;        // accepted integration steps
     int evaluations = 0;  // of the direction field -V/|V|, the first one included
+    int paths = 0;        // paths integrated: 1, or 0 when straight, or a cache's lattice paths
+    bool interpolated = false;  // the end point came from an EndPointCache's interpolation
 };
 
 // Where a primitive sits in the tree, for the trajectory: its blend S and the transforms and
@@ -97,6 +99,17 @@ enum class TrajectoryIntegrator { DormandPrince, BogackiShampine, Euler };
 OdeMethod OdeMethodOf(TrajectoryIntegrator integrator);
 // The tolerance (× the path's length scale) an unset TrajectorySettings::toleranceScale means.
 double DefaultToleranceScale(OdeMethod method);
+// The integrator an unset TrajectorySettings::integrator means for C's paths (see there).
+TrajectoryIntegrator DefaultIntegrator(const PrimitiveContext& ctx);
+
+// How far apart a caller's neighbouring samples lie on the surface near p (scene units):
+// spacing + angle·|p − eye|. A render's: its pixel's angle over √spp from its eye; a mesh's: its
+// lattice's cell.
+struct SampleDensity {
+    Vec3 eye{0};
+    double angle = 0, spacing = 0;
+    double SpacingAt(const Vec3& p) const { return spacing + angle * glm::length(p - eye); }
+};
 
 struct TrajectorySettings {
     // Unset: each kind of path takes what suits it. Eq. 7's paths are short (two steps, capped
@@ -122,6 +135,19 @@ struct TrajectorySettings {
     // Beyond the paper (docs/maths.md, "tear"): hidden partners do not bend the trajectory, so a
     // small blob inside C's support that never reaches the surface cannot tear C's texture.
     bool ignoreHiddenPartners = false;
+    // Beyond the paper: where a lattice block's paths show eq. 7's end point to be smooth, it is
+    // interpolated from them instead of integrated (attrib/end_point_cache.h), where the samples
+    // are dense enough for a block's paths to pay: renders and meshes say how dense theirs are
+    // (none: probes and queries, which trace every path). Euler never caches: it reproduces the
+    // paper's Table 1.
+    bool cache = true;
+    std::optional<SampleDensity> sampleDensity;
+    // The lattice's spacing h, × R_C in S's space: the interpolant's error goes as h³ (about
+    // 1e-6 R at this spacing on the default scene, 1e-5 R at twice it).
+    double cacheSpacingScale = 0.025;
+    // A block's accepted error at its two test points, × R_C; the worst error measured inside
+    // accepted blocks is about 2.5 times the test points'.
+    double cacheToleranceScale = 3e-5;
 };
 
 // Traces p (world space) to C's L = 0 surface. Never loops unbounded, never returns NaN.
@@ -130,6 +156,15 @@ struct TrajectorySettings {
 TrajectoryResult TraceToSkeletonSurface(const PrimitiveContext& ctx, const Vec3& pWorld,
                                         const TrajectorySettings& settings = {},
                                         std::vector<Vec3>* path = nullptr);
+
+// The same from pS in S's space.
+TrajectoryResult TraceFromBlend(const PrimitiveContext& ctx, const Vec3& pS,
+                                const TrajectorySettings& settings = {},
+                                std::vector<Vec3>* path = nullptr);
+// The test TraceFromBlend makes before it integrates (one direction evaluation and the §4.2
+// cull): whether the path from pS (S's space) is straight, so that C's closed form is exact.
+bool StartsStraight(const PrimitiveContext& ctx, const Vec3& pS,
+                    const TrajectorySettings& settings = {});
 
 // A world point in S's space, and a point of S's space in C's.
 Vec3 BlendFromWorld(const PrimitiveContext& ctx, const Vec3& pWorld);

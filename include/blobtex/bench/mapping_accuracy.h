@@ -1,7 +1,9 @@
 // How far eq. 7's mapping, at given trajectory settings, lands from a reference integration at
 // a local tolerance of 1e-9 R: over surface points of a scene, for every textured primitive of
 // a blend with an eq.-3 weight there. The end-point error is measured on C's L = 0 surface
-// (both ends carried there radially, as the uv are), in units of C's support radius R.
+// (both ends carried there radially, as the uv are), in units of C's support radius R. With
+// the settings' end-point cache (attrib/end_point_cache.h) the mapping measured is the cache's,
+// as renders take it.
 #pragma once
 
 #include <cstdint>
@@ -19,6 +21,8 @@ struct MappingAccuracy {
     // direction evaluations, at the settings measured.
     int trajectories = 0;
     double meanSteps = 0, meanEvaluations = 0;
+    int interpolated = 0;  // of the look-ups, those whose end point the cache interpolated
+    double worstInterpolatedEndError = 0;  // × R, over those
 };
 
 // `points` surface points from random starts in the model's support box (a fixed seed).

@@ -60,6 +60,7 @@ struct RenderStats {
     uint64_t sphereFallbacks = 0;   // rays whose sphere tracing ran out of steps (reference)
     uint64_t budgetFallbacks = 0;   // ray queries that ran out of steps and were marched
     MappingCounters mapping;        // textured look-ups by method
+    EndPointCache::Counts cache;    // the mapper's end-point caches: blocks and their paths
     uint64_t Rays() const { return cameraRays + shadowRays + reflectionRays; }
     double FieldEvaluationsPerRay() const {
         return Rays() ? static_cast<double>(fieldEvaluations) / static_cast<double>(Rays()) : 0;

@@ -1,0 +1,81 @@
+// Beyond the paper: eq. 7's end point, interpolated where it is smooth. The end point q(p) of
+// the path from a start p is a smooth function of p wherever the paths are (their kinks at
+// support boundaries make it C¹ at worst), and the samples of a render start a fraction of a
+// texel apart: tracing each of them repeats nearly the same path. The cache covers S's space
+// with a lattice of spacing h and fills, on first use, the block of 3×3×3 nodes (side 2h)
+// around a start: it traces the 27 nodes' paths and two more from the centres of opposite
+// sub-cells, and accepts the block when the triquadratic interpolant of the nodes predicts
+// both of those within the tolerance (the interpolant's error is third order, largest near
+// the sub-cells' centres; a kink or a failed path inside the block shows there too). Starts
+// in accepted blocks are interpolated; in rejected ones they are traced as before.
+//
+// Deterministic for any thread count: a node's end point is a function of the node alone, a
+// block's verdict of its nodes and test points, so whichever thread fills a block fills it
+// alike. Memory is bounded by a budget of blocks shared by a mapper's caches; beyond it starts
+// are traced.
+#pragma once
+
+#include <array>
+#include <atomic>
+#include <cstdint>
+#include <memory>
+#include <mutex>
+#include <unordered_map>
+
+#include "blobtex/attrib/trajectory.h"
+
+namespace blobtex {
+
+class EndPointCache {
+  public:
+    // Blocks a mapper's caches may hold together (each ~0.7 kB with its nodes).
+    using Budget = std::atomic<int64_t>;
+    EndPointCache(const PrimitiveContext& ctx, const TrajectorySettings& settings,
+                  std::shared_ptr<Budget> budget);
+    ~EndPointCache();
+    EndPointCache(const EndPointCache&) = delete;
+    EndPointCache& operator=(const EndPointCache&) = delete;
+
+    // As TraceToSkeletonSurface(ctx, pWorld, settings): straight starts in closed form, others
+    // interpolated in accepted blocks (`interpolated`; `paths` and `evaluations` count what
+    // filling the block took, if this call filled it) or traced.
+    TrajectoryResult Trace(const Vec3& pWorld) const;
+
+    struct Counts {
+        uint64_t blocks = 0, accepted = 0, nodePaths = 0;
+    };
+    Counts GetCounts() const;
+
+  private:
+    struct Block {
+        bool accepted = false;
+        bool straight = true;  // every node's and test point's path is straight
+        // The nodes' end points on C's L = 0 surface less their straight paths' (C's space).
+        std::array<Vec3, 27> end{};
+    };
+    struct Shard {
+        std::mutex mutex;
+        std::unordered_map<uint64_t, std::unique_ptr<Block>> blocks;
+        std::unordered_map<uint64_t, Vec3> nodes;  // NaN: the node's path failed
+    };
+    static constexpr int Shards = 64;
+
+    // The block of key `key` (its lowest node is 2·(i, j, k)), filled on first use; the paths
+    // and evaluations that took are added to r.
+    const Block* Find(uint64_t key, const std::array<int64_t, 3>& index, TrajectoryResult& r) const;
+    // The end point of the path from the lattice point of index n (NaN if it failed).
+    Vec3 NodeEnd(const std::array<int64_t, 3>& n, TrajectoryResult& r) const;
+    // The end point of the path from pS on C's L = 0 surface (NaN if it failed).
+    Vec3 EndFrom(const Vec3& pS, TrajectoryResult& r) const;
+
+    const PrimitiveContext& ctx_;
+    TrajectorySettings settings_, nodeSettings_;
+    const double spacing_, tolerance_;
+    double blockSideWorld_ = 0;
+    const uint64_t id_;  // tells this cache's blocks in the threads' memos from others'
+    std::shared_ptr<Budget> budget_;
+    mutable std::array<Shard, Shards> shards_;
+    mutable std::atomic<uint64_t> blocks_{0}, accepted_{0}, nodePaths_{0};
+};
+
+}  // namespace blobtex

@@ -1,0 +1,223 @@
+#include "blobtex/attrib/end_point_cache.h"
+
+#include <cmath>
+#include <limits>
+
+#include "blobtex/blobtree/primitive.h"
+
+namespace blobtex {
+
+namespace {
+
+// Samples along a block's side for its paths to pay: at 7-10 (a render of the default scene at
+// 240×320, 4 spp) filling blocks costs as much as it saves, at 15-20 (480×640) it saves 35%.
+constexpr double MinSamplesAcross = 10;
+constexpr int64_t IndexLimit = (int64_t{1} << 20) - 4;  // 21 bits a coordinate in a key
+
+uint64_t Pack(const std::array<int64_t, 3>& n) {
+    uint64_t key = 0;
+    for (int a = 0; a < 3; ++a) key |= static_cast<uint64_t>(n[a] + (int64_t{1} << 20)) << (21 * a);
+    return key;
+}
+
+// splitmix64's finaliser: neighbouring keys to unrelated shards.
+uint64_t Mix(uint64_t x) {
+    x ^= x >> 30;
+    x *= 0xbf58476d1ce4e5b9ULL;
+    x ^= x >> 27;
+    x *= 0x94d049bb133111ebULL;
+    return x ^ (x >> 31);
+}
+
+// The quadratic Lagrange weights of the nodes at 0, 1, 2 at s.
+std::array<double, 3> QuadraticWeights(double s) {
+    return {0.5 * (s - 1) * (s - 2), s * (2 - s), 0.5 * s * (s - 1)};
+}
+
+// The triquadratic interpolant of a block's 27 node values at s ∈ [0, 2]³ (in spacings).
+Vec3 Interpolate(const std::array<Vec3, 27>& v, const Vec3& s) {
+    const std::array<double, 3> wx = QuadraticWeights(s.x), wy = QuadraticWeights(s.y),
+                                wz = QuadraticWeights(s.z);
+    Vec3 sum(0);
+    for (int i = 0; i < 3; ++i) {
+        Vec3 plane(0);
+        for (int j = 0; j < 3; ++j) {
+            const Vec3* row = &v[(i * 3 + j) * 3];
+            plane += wy[j] * (wz[0] * row[0] + wz[1] * row[1] + wz[2] * row[2]);
+        }
+        sum += wx[i] * plane;
+    }
+    return sum;
+}
+
+bool IsNan(const Vec3& v) { return std::isnan(v.x); }
+
+std::atomic<uint64_t> nextCacheId{1};
+
+// The nodes' paths at a hundredth of the samples' tolerance: their errors, not the
+// interpolant's, would otherwise decide the blocks' tests (most blocks' interpolants are within
+// 1e-6 R of the nodes), and the end points interpolated are then closer to the exact ones than
+// traced ones are (Bogacki–Shampine's error at 1e-3 R reaches 1e-4 R near the neck of the
+// default scene; at 1e-5 R, 1e-6 R).
+TrajectorySettings NodeSettings(const PrimitiveContext& ctx, TrajectorySettings s) {
+    const OdeMethod method = OdeMethodOf(s.integrator.value_or(DefaultIntegrator(ctx)));
+    s.toleranceScale = 0.01 * s.toleranceScale.value_or(DefaultToleranceScale(method));
+    return s;
+}
+
+// The last blocks a thread used, so that consecutive samples (a pixel's, a tile's) find theirs
+// without a lock.
+struct Memo {
+    uint64_t cache = 0, key = 0;
+    const void* block = nullptr;
+};
+thread_local std::array<Memo, 4> memos;
+thread_local unsigned nextMemo = 0;
+
+}  // namespace
+
+EndPointCache::EndPointCache(const PrimitiveContext& ctx, const TrajectorySettings& settings,
+                             std::shared_ptr<Budget> budget)
+    : ctx_(ctx),
+      settings_(settings),
+      nodeSettings_(NodeSettings(ctx, settings)),
+      spacing_(settings.cacheSpacingScale * ctx.supportRadiusInBlend),
+      tolerance_(settings.cacheToleranceScale * ctx.primitive->GetSkeleton().MaxSupportRadius()),
+      id_(nextCacheId.fetch_add(1)),
+      budget_(std::move(budget)) {
+    // A block's side in world space, through the transforms above S (warps: as in S's space).
+    Affine blendFromWorld;
+    bool affine = true;
+    for (const Node* n : ctx.rootToBlend) {
+        const Affine* down = n->AffineToChild();
+        affine &= down != nullptr;
+        if (down) blendFromWorld = Compose(*down, blendFromWorld);
+    }
+    blockSideWorld_ = 2 * spacing_ * (affine ? SpectralNorm(blendFromWorld.Inverse().linear) : 1.0);
+}
+
+EndPointCache::~EndPointCache() = default;
+
+EndPointCache::Counts EndPointCache::GetCounts() const {
+    return {blocks_.load(), accepted_.load(), nodePaths_.load()};
+}
+
+Vec3 EndPointCache::EndFrom(const Vec3& pS, TrajectoryResult& r) const {
+    constexpr double NaN = std::numeric_limits<double>::quiet_NaN();
+    const Skeleton& skeleton = ctx_.primitive->GetSkeleton();
+    const Vec3 pC = PrimitiveFromBlend(ctx_, pS);
+    const SkeletonQuery q = skeleton.Closest(pC);
+    if (!(q.distance > 0)) return Vec3(NaN);
+    // Beyond C's L = 0 surface the path would run radially out (k = 0 there): the end point's
+    // continuation is the radial projection.
+    const Vec3 radial = OntoSupportBoundary(q, pC);
+    if (q.distance >= q.supportRadius) return Vec3(0);
+    const TrajectoryResult t = TraceFromBlend(ctx_, pS, nodeSettings_);
+    r.paths += t.paths;
+    r.steps += t.steps;
+    r.evaluations += t.evaluations;
+    nodePaths_.fetch_add(static_cast<uint64_t>(t.paths), std::memory_order_relaxed);
+    if (t.status == TrajectoryStatus::Fallback) return Vec3(NaN);
+    const SkeletonQuery e = skeleton.Closest(t.endLocal);
+    return e.distance > 0 ? OntoSupportBoundary(e, t.endLocal) - radial : Vec3(NaN);
+}
+
+Vec3 EndPointCache::NodeEnd(const std::array<int64_t, 3>& n, TrajectoryResult& r) const {
+    const uint64_t key = Pack(n);
+    Shard& shard = shards_[Mix(key) % Shards];
+    {
+        std::lock_guard<std::mutex> lock(shard.mutex);
+        const auto it = shard.nodes.find(key);
+        if (it != shard.nodes.end()) return it->second;
+    }
+    const Vec3 p(static_cast<double>(n[0]) * spacing_, static_cast<double>(n[1]) * spacing_,
+                 static_cast<double>(n[2]) * spacing_);
+    const Vec3 end = EndFrom(p, r);
+    std::lock_guard<std::mutex> lock(shard.mutex);
+    shard.nodes.try_emplace(key, end);
+    return end;
+}
+
+const EndPointCache::Block* EndPointCache::Find(uint64_t key, const std::array<int64_t, 3>& index,
+                                                TrajectoryResult& r) const {
+    Shard& shard = shards_[Mix(~key) % Shards];
+    {
+        std::lock_guard<std::mutex> lock(shard.mutex);
+        const auto it = shard.blocks.find(key);
+        if (it != shard.blocks.end()) return it->second.get();
+    }
+    if (budget_ && budget_->fetch_sub(1, std::memory_order_relaxed) <= 0) return nullptr;
+    auto block = std::make_unique<Block>();
+    block->accepted = true;
+    for (int i = 0; i < 27 && block->accepted; ++i) {
+        const std::array<int64_t, 3> n = {2 * index[0] + i / 9, 2 * index[1] + i / 3 % 3,
+                                          2 * index[2] + i % 3};
+        block->end[i] = NodeEnd(n, r);
+        block->accepted = !IsNan(block->end[i]);
+        block->straight &= block->end[i] == Vec3(0);
+    }
+    // The interpolant's error is largest near the sub-cells' centres: test two opposite ones.
+    const Vec3 origin = 2.0 * spacing_ *
+                        Vec3(static_cast<double>(index[0]), static_cast<double>(index[1]),
+                             static_cast<double>(index[2]));
+    for (const double si : {0.5, 1.5}) {
+        if (!block->accepted) break;
+        const Vec3 s(si);
+        const Vec3 end = EndFrom(origin + s * spacing_, r);
+        block->straight &= end == Vec3(0);
+        block->accepted =
+            !IsNan(end) && glm::length(Interpolate(block->end, s) - end) <= tolerance_;
+    }
+    blocks_.fetch_add(1, std::memory_order_relaxed);
+    accepted_.fetch_add(block->accepted, std::memory_order_relaxed);
+    std::lock_guard<std::mutex> lock(shard.mutex);
+    return shard.blocks.try_emplace(key, std::move(block)).first->second.get();
+}
+
+TrajectoryResult EndPointCache::Trace(const Vec3& pWorld) const {
+    TrajectoryResult r;
+    // Where the samples are too sparse for a block's ~30 paths to pay, every path is traced.
+    const SampleDensity* density = settings_.sampleDensity ? &*settings_.sampleDensity : nullptr;
+    if (!density || blockSideWorld_ < MinSamplesAcross * density->SpacingAt(pWorld))
+        return TraceToSkeletonSurface(ctx_, pWorld, settings_);
+    const Vec3 pS = BlendFromWorld(ctx_, pWorld);
+    r.endLocal = PrimitiveFromBlend(ctx_, pS);
+    if (!ctx_.blend) return r;
+
+    const Vec3 g = pS / spacing_;  // in spacings
+    std::array<int64_t, 3> index{};
+    Vec3 s;
+    bool inRange = true;
+    for (int a = 0; a < 3; ++a) {
+        const double b = std::floor(0.5 * g[a]);
+        inRange &= std::abs(b) < static_cast<double>(IndexLimit);
+        index[a] = inRange ? static_cast<int64_t>(b) : 0;
+        s[a] = g[a] - 2 * b;
+    }
+    const Block* block = nullptr;
+    if (inRange) {
+        const uint64_t key = Pack(index);
+        for (const Memo& m : memos)
+            if (m.cache == id_ && m.key == key) block = static_cast<const Block*>(m.block);
+        if (!block) {
+            block = Find(key, index, r);
+            if (block) memos[nextMemo++ % memos.size()] = {id_, key, block};
+        }
+    }
+    if (block && block->accepted) {
+        if (block->straight) return r;  // every path there straight: C's closed form
+        r.status = TrajectoryStatus::Converged;
+        const Vec3 pC = PrimitiveFromBlend(ctx_, pS);
+        r.endLocal = OntoSupportBoundary(ctx_.primitive->GetSkeleton().Closest(pC), pC) +
+                     Interpolate(block->end, s);
+        r.interpolated = true;
+        return r;
+    }
+    TrajectoryResult t = TraceFromBlend(ctx_, pS, settings_);
+    t.paths += r.paths;
+    t.steps += r.steps;
+    t.evaluations += r.evaluations;
+    return t;
+}
+
+}  // namespace blobtex
