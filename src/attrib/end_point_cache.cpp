@@ -9,9 +9,10 @@ namespace blobtex {
 
 namespace {
 
-// Samples along a block's side for its paths to pay: at 7-10 (a render of the default scene at
-// 240×320, 4 spp) filling blocks costs as much as it saves, at 15-20 (480×640) it saves 35%.
-constexpr double MinSamplesAcross = 10;
+// Samples along a coarse block's side for its paths to pay: at 15-20 (a render of the default
+// scene at 240×320, 4 spp) filling blocks costs what it saves; at 22-31 (360×480) it saves 9%
+// of the render's instructions, at 29-41 (480×640) 13%.
+constexpr double MinSamplesAcross = 20;
 constexpr int64_t IndexLimit = (int64_t{1} << 20) - 4;  // 21 bits a coordinate in a key
 
 uint64_t Pack(const std::array<int64_t, 3>& n) {
@@ -65,11 +66,17 @@ TrajectorySettings NodeSettings(const PrimitiveContext& ctx, TrajectorySettings 
     return s;
 }
 
-// The last blocks a thread used, so that consecutive samples (a pixel's, a tile's) find theirs
-// without a lock.
+// The last blocks a thread ended in, so that consecutive samples (a pixel's, a tile's) find
+// theirs without a lock: where the block sits in S's space and its spacing.
 struct Memo {
-    uint64_t cache = 0, key = 0;
+    uint64_t cache = 0;
+    Vec3 lo{0};
+    double side = 0, spacing = 0;
     const void* block = nullptr;
+    bool Holds(const Vec3& p) const {
+        return p.x >= lo.x && p.y >= lo.y && p.z >= lo.z && p.x < lo.x + side &&
+               p.y < lo.y + side && p.z < lo.z + side;
+    }
 };
 thread_local std::array<Memo, 4> memos;
 thread_local unsigned nextMemo = 0;
@@ -130,40 +137,45 @@ Vec3 EndPointCache::NodeEnd(const std::array<int64_t, 3>& n, TrajectoryResult& r
         const auto it = shard.nodes.find(key);
         if (it != shard.nodes.end()) return it->second;
     }
-    const Vec3 p(static_cast<double>(n[0]) * spacing_, static_cast<double>(n[1]) * spacing_,
-                 static_cast<double>(n[2]) * spacing_);
+    const double h = FinestSpacing();
+    const Vec3 p(static_cast<double>(n[0]) * h, static_cast<double>(n[1]) * h,
+                 static_cast<double>(n[2]) * h);
     const Vec3 end = EndFrom(p, r);
     std::lock_guard<std::mutex> lock(shard.mutex);
     shard.nodes.try_emplace(key, end);
     return end;
 }
 
-const EndPointCache::Block* EndPointCache::Find(uint64_t key, const std::array<int64_t, 3>& index,
+const EndPointCache::Block* EndPointCache::Find(int level, const std::array<int64_t, 3>& index,
                                                 TrajectoryResult& r) const {
-    Shard& shard = shards_[Mix(~key) % Shards];
+    const uint64_t key = Pack(index);
+    Shard& shard = shards_[Mix(~key + static_cast<uint64_t>(level)) % Shards];
     {
         std::lock_guard<std::mutex> lock(shard.mutex);
-        const auto it = shard.blocks.find(key);
-        if (it != shard.blocks.end()) return it->second.get();
+        const auto it = shard.blocks[level].find(key);
+        if (it != shard.blocks[level].end()) return it->second.get();
     }
     if (budget_ && budget_->fetch_sub(1, std::memory_order_relaxed) <= 0) return nullptr;
     auto block = std::make_unique<Block>();
     block->accepted = true;
+    const int64_t stride = int64_t{1} << (Levels - 1 - level);  // in the finest lattice
     for (int i = 0; i < 27 && block->accepted; ++i) {
-        const std::array<int64_t, 3> n = {2 * index[0] + i / 9, 2 * index[1] + i / 3 % 3,
-                                          2 * index[2] + i % 3};
+        const std::array<int64_t, 3> n = {(2 * index[0] + i / 9) * stride,
+                                          (2 * index[1] + i / 3 % 3) * stride,
+                                          (2 * index[2] + i % 3) * stride};
         block->end[i] = NodeEnd(n, r);
         block->accepted = !IsNan(block->end[i]);
         block->straight &= block->end[i] == Vec3(0);
     }
     // The interpolant's error is largest near the sub-cells' centres: test two opposite ones.
-    const Vec3 origin = 2.0 * spacing_ *
+    const double h = Spacing(level);
+    const Vec3 origin = 2.0 * h *
                         Vec3(static_cast<double>(index[0]), static_cast<double>(index[1]),
                              static_cast<double>(index[2]));
     for (const double si : {0.5, 1.5}) {
         if (!block->accepted) break;
         const Vec3 s(si);
-        const Vec3 end = EndFrom(origin + s * spacing_, r);
+        const Vec3 end = EndFrom(origin + s * h, r);
         block->straight &= end == Vec3(0);
         block->accepted =
             !IsNan(end) && glm::length(Interpolate(block->end, s) - end) <= tolerance_;
@@ -171,12 +183,12 @@ const EndPointCache::Block* EndPointCache::Find(uint64_t key, const std::array<i
     blocks_.fetch_add(1, std::memory_order_relaxed);
     accepted_.fetch_add(block->accepted, std::memory_order_relaxed);
     std::lock_guard<std::mutex> lock(shard.mutex);
-    return shard.blocks.try_emplace(key, std::move(block)).first->second.get();
+    return shard.blocks[level].try_emplace(key, std::move(block)).first->second.get();
 }
 
 TrajectoryResult EndPointCache::Trace(const Vec3& pWorld) const {
     TrajectoryResult r;
-    // Where the samples are too sparse for a block's ~30 paths to pay, every path is traced.
+    // Where the samples are too sparse for a block's paths to pay, every path is traced.
     const SampleDensity* density = settings_.sampleDensity ? &*settings_.sampleDensity : nullptr;
     if (!density || blockSideWorld_ < MinSamplesAcross * density->SpacingAt(pWorld))
         return TraceToSkeletonSurface(ctx_, pWorld, settings_);
@@ -184,32 +196,42 @@ TrajectoryResult EndPointCache::Trace(const Vec3& pWorld) const {
     r.endLocal = PrimitiveFromBlend(ctx_, pS);
     if (!ctx_.blend) return r;
 
-    const Vec3 g = pS / spacing_;  // in spacings
-    std::array<int64_t, 3> index{};
-    Vec3 s;
-    bool inRange = true;
-    for (int a = 0; a < 3; ++a) {
-        const double b = std::floor(0.5 * g[a]);
-        inRange &= std::abs(b) < static_cast<double>(IndexLimit);
-        index[a] = inRange ? static_cast<int64_t>(b) : 0;
-        s[a] = g[a] - 2 * b;
-    }
-    const Block* block = nullptr;
-    if (inRange) {
-        const uint64_t key = Pack(index);
-        for (const Memo& m : memos)
-            if (m.cache == id_ && m.key == key) block = static_cast<const Block*>(m.block);
-        if (!block) {
-            block = Find(key, index, r);
-            if (block) memos[nextMemo++ % memos.size()] = {id_, key, block};
+    // The thread's last blocks first; then down the levels from the coarsest block around pS
+    // until one is accepted.
+    const Memo* memo = nullptr;
+    for (const Memo& m : memos)
+        if (m.cache == id_ && m.Holds(pS)) memo = &m;
+    Memo found;
+    if (!memo) {
+        for (int level = 0; level < Levels; ++level) {
+            const double h = Spacing(level);
+            std::array<int64_t, 3> index{};
+            bool inRange = true;
+            for (int a = 0; a < 3; ++a) {
+                const double b = std::floor(0.5 * pS[a] / h);
+                inRange &= std::abs(b) < static_cast<double>(IndexLimit >> (Levels - level));
+                index[a] = inRange ? static_cast<int64_t>(b) : 0;
+            }
+            const Block* block = inRange ? Find(level, index, r) : nullptr;
+            if (!block) break;  // out of the lattice's range, or of the budget
+            if (!block->accepted && level + 1 < Levels) continue;
+            found = {id_,
+                     2 * h *
+                         Vec3(static_cast<double>(index[0]), static_cast<double>(index[1]),
+                              static_cast<double>(index[2])),
+                     2 * h, h, block};
+            memos[nextMemo++ % memos.size()] = found;
+            memo = &found;
+            break;
         }
     }
+    const Block* block = memo ? static_cast<const Block*>(memo->block) : nullptr;
     if (block && block->accepted) {
         if (block->straight) return r;  // every path there straight: C's closed form
         r.status = TrajectoryStatus::Converged;
         const Vec3 pC = PrimitiveFromBlend(ctx_, pS);
         r.endLocal = OntoSupportBoundary(ctx_.primitive->GetSkeleton().Closest(pC), pC) +
-                     Interpolate(block->end, s);
+                     Interpolate(block->end, (pS - memo->lo) / memo->spacing);
         r.interpolated = true;
         return r;
     }

@@ -207,11 +207,11 @@ TEST(Renderer, ImageIsIdenticalWhateverTheThreadCount) {
 
 TEST(Renderer, EndPointCacheKeepsTheImageAndIsTheSameOnAnyThreadCount) {
     // Zoomed onto the default scene's neck, where every sample's eq.-7 path bends: samples a
-    // fifteenth of a cache block apart, so the cache interpolates most of them. Its end points
-    // are within 1e-4 R of the traced ones: the image stays within 1/255 (linear) of the
+    // thirtieth of a coarse cache block apart, so the cache interpolates most of them. Its end
+    // points are within 1e-4 R of the traced ones: the image stays within 1/255 (linear) of the
     // traced render, and is the same whoever filled the blocks.
     Scene scene = LoadExample("fig7c");
-    scene.camera.fov = 4;
+    scene.camera.fov = 3;
     scene.camera.target = {0.4, -0.3, 0};
     RenderSettings s = Small(48, 48, 4);
     s.threads = 1;

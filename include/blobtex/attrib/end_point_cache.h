@@ -53,17 +53,22 @@ class EndPointCache {
         // The nodes' end points on C's L = 0 surface less their straight paths' (C's space).
         std::array<Vec3, 27> end{};
     };
+    // Blocks of side 2h at level 0; a level's rejected blocks are covered by the next level's
+    // of half the side, whose nodes include theirs.
+    static constexpr int Levels = 2;
     struct Shard {
         std::mutex mutex;
-        std::unordered_map<uint64_t, std::unique_ptr<Block>> blocks;
-        std::unordered_map<uint64_t, Vec3> nodes;  // NaN: the node's path failed
+        std::array<std::unordered_map<uint64_t, std::unique_ptr<Block>>, Levels> blocks;
+        std::unordered_map<uint64_t, Vec3> nodes;  // by finest index; NaN: the path failed
     };
     static constexpr int Shards = 64;
 
-    // The block of key `key` (its lowest node is 2·(i, j, k)), filled on first use; the paths
-    // and evaluations that took are added to r.
-    const Block* Find(uint64_t key, const std::array<int64_t, 3>& index, TrajectoryResult& r) const;
-    // The end point of the path from the lattice point of index n (NaN if it failed).
+    double Spacing(int level) const { return spacing_ / static_cast<double>(1 << level); }
+    double FinestSpacing() const { return Spacing(Levels - 1); }
+    // The block of a level whose lowest node is 2·index (in that level's spacings), filled on
+    // first use; the paths and evaluations that took are added to r. Null beyond the budget.
+    const Block* Find(int level, const std::array<int64_t, 3>& index, TrajectoryResult& r) const;
+    // The end point of the path from the finest lattice's point n (NaN if it failed).
     Vec3 NodeEnd(const std::array<int64_t, 3>& n, TrajectoryResult& r) const;
     // The end point of the path from pS on C's L = 0 surface (NaN if it failed).
     Vec3 EndFrom(const Vec3& pS, TrajectoryResult& r) const;

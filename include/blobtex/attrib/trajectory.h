@@ -142,9 +142,10 @@ struct TrajectorySettings {
     // paper's Table 1.
     bool cache = true;
     std::optional<SampleDensity> sampleDensity;
-    // The lattice's spacing h, × R_C in S's space: the interpolant's error goes as h³ (about
-    // 1e-6 R at this spacing on the default scene, 1e-5 R at twice it).
-    double cacheSpacingScale = 0.025;
+    // The coarse lattice's spacing h, × R_C in S's space (blocks that fail their test there are
+    // refined once, to h/2): the interpolant's error goes as h³, about 1e-5 R at this spacing
+    // on the default scene and 1e-6 R at half it.
+    double cacheSpacingScale = 0.05;
     // A block's accepted error at its two test points, × R_C; the worst error measured inside
     // accepted blocks is about 2.5 times the test points'.
     double cacheToleranceScale = 3e-5;
