@@ -56,9 +56,9 @@ bool IsNan(const Vec3& v) { return std::isnan(v.x); }
 std::atomic<uint64_t> nextCacheId{1};
 
 // The nodes' paths at a hundredth of the samples' tolerance: their errors, not the
-// interpolant's, would otherwise decide the blocks' tests (most blocks' interpolants are within
-// 1e-6 R of the nodes), and the end points interpolated are then closer to the exact ones than
-// traced ones are (Bogacki–Shampine's error at 1e-3 R reaches 1e-4 R near the neck of the
+// interpolant's, would otherwise decide the blocks' tests (smooth blocks' interpolants are
+// within 1e-5 R of the nodes), and the end points interpolated are then closer to the exact
+// ones than traced ones are (Bogacki–Shampine's error at 1e-3 R reaches 1e-4 R near the neck of the
 // default scene; at 1e-5 R, 1e-6 R).
 TrajectorySettings NodeSettings(const PrimitiveContext& ctx, TrajectorySettings s) {
     const OdeMethod method = OdeMethodOf(s.integrator.value_or(DefaultIntegrator(ctx)));

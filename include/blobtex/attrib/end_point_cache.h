@@ -6,8 +6,10 @@
 // around a start: it traces the 27 nodes' paths and two more from the centres of opposite
 // sub-cells, and accepts the block when the triquadratic interpolant of the nodes predicts
 // both of those within the tolerance (the interpolant's error is third order, largest near
-// the sub-cells' centres; a kink or a failed path inside the block shows there too). Starts
-// in accepted blocks are interpolated; in rejected ones they are traced as before.
+// the sub-cells' centres; a kink or a failed path inside the block shows there too). What is
+// interpolated is the end point's correction over the straight radial end (docs/maths.md). A
+// rejected block is covered by blocks of half the spacing (whose nodes include its own);
+// starts in blocks rejected there are traced as before.
 //
 // Deterministic for any thread count: a node's end point is a function of the node alone, a
 // block's verdict of its nodes and test points, so whichever thread fills a block fills it
