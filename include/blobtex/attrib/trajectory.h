@@ -146,8 +146,8 @@ struct TrajectorySettings {
     // refined once, to h/2): the interpolant's error goes as h³, about 1e-5 R at this spacing
     // on the default scene and 1e-6 R at half it.
     double cacheSpacingScale = 0.05;
-    // A block's accepted error at its two test points, × R_C; the worst error measured inside
-    // accepted blocks is about 2.5 times the test points'.
+    // A block's accepted error at its two test points, × R_C; they do not see all of it: the
+    // worst error measured inside accepted blocks on the default scene is 4.1e-5 R_C.
     double cacheToleranceScale = 3e-5;
 };
 
