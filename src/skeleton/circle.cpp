@@ -135,7 +135,7 @@ class CircleMapping final : public Parametrization {
         const Vec3 w = p - c_;
         const double x = glm::dot(w, frame_.x), y = glm::dot(w, frame_.y),
                      z = glm::dot(w, frame_.z);
-        return {detail::AngleU(x, z), detail::WrapUnit(std::atan2(y, Norm2(x, z) - a_) / (2 * Pi))};
+        return {detail::AngleU(x, z), detail::WrapUnit(Atan2(y, Norm2(x, z) - a_) / (2 * Pi))};
     }
 
   private:

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "blobtex/math/frame.h"
+#include "blobtex/math/trig.h"
 
 namespace blobtex::detail {
 
@@ -12,7 +13,9 @@ double WrapUnit(double x) noexcept {
     return x >= 1 ? 0 : x;
 }
 
-double AngleU(double x, double z) noexcept { return WrapUnit(std::atan2(z, x) / (2 * Pi)); }
+// The library's atan2 and acos were a third of a closed-form mapping; math/trig.h's Atan2
+// agrees with them to a few units in the last place.
+double AngleU(double x, double z) noexcept { return WrapUnit(Atan2(z, x) / (2 * Pi)); }
 
 Frame AxisFrame(const Vec3& axis, const Vec3& seam) {
     Frame f;
@@ -24,11 +27,11 @@ Frame AxisFrame(const Vec3& axis, const Vec3& seam) {
 
 double CapsuleV(double y, double rho, double l, double d1, double d2) noexcept {
     if (y < 0) {
-        const double phi1 = std::atan2(rho, -y);  // 0 at the pole, π/2 at the rim
+        const double phi1 = Atan2(rho, -y);  // 0 at the pole, π/2 at the rim
         return phi1 * d1 / (Pi / 2);
     }
     if (y > l) {
-        const double phi2 = std::atan2(y - l, rho);  // 0 at the rim, π/2 at the pole
+        const double phi2 = Atan2(y - l, rho);  // 0 at the rim, π/2 at the pole
         return 1 - d2 + phi2 * d2 / (Pi / 2);
     }
     return d1 + (y / l) * (1 - d1 - d2);  // eq. 5 (d1 = d2) and eq. 6
@@ -39,7 +42,7 @@ double CapFraction(double r, double meridian) noexcept { return (Pi / 2 * r) / m
 Uv SphericalUv(const Vec3& d) noexcept {
     const double len = glm::length(d);
     if (!(len > 0)) return {0, 0.5};
-    return {AngleU(d.x, d.z), std::acos(std::clamp(-d.y / len, -1.0, 1.0)) / Pi};
+    return {AngleU(d.x, d.z), Atan2(Norm2(d.x, d.z), -d.y) / Pi};  // acos(-y/|d|)/π
 }
 
 namespace {
