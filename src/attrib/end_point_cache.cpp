@@ -71,11 +71,11 @@ TrajectorySettings NodeSettings(const PrimitiveContext& ctx, TrajectorySettings 
 struct Memo {
     uint64_t cache = 0;
     Vec3 lo{0};
-    double side = 0, spacing = 0;
+    double spacing = 0;  // the block's side is 2 spacings
     const void* block = nullptr;
     bool Holds(const Vec3& p) const {
-        return p.x >= lo.x && p.y >= lo.y && p.z >= lo.z && p.x < lo.x + side &&
-               p.y < lo.y + side && p.z < lo.z + side;
+        const Vec3 hi = lo + 2 * spacing;
+        return p.x >= lo.x && p.y >= lo.y && p.z >= lo.z && p.x < hi.x && p.y < hi.y && p.z < hi.z;
     }
 };
 thread_local std::array<Memo, 4> memos;
@@ -219,7 +219,7 @@ TrajectoryResult EndPointCache::Trace(const Vec3& pWorld) const {
                      2 * h *
                          Vec3(static_cast<double>(index[0]), static_cast<double>(index[1]),
                               static_cast<double>(index[2])),
-                     2 * h, h, block};
+                     h, block};
             memos[nextMemo++ % memos.size()] = found;
             memo = &found;
             break;
@@ -229,7 +229,7 @@ TrajectoryResult EndPointCache::Trace(const Vec3& pWorld) const {
     if (block && block->accepted) {
         if (block->straight) return r;  // every path there straight: C's closed form
         r.status = TrajectoryStatus::Converged;
-        const Vec3 pC = PrimitiveFromBlend(ctx_, pS);
+        const Vec3 pC = r.endLocal;  // the start in C's space
         r.endLocal = OntoSupportBoundary(ctx_.primitive->GetSkeleton().Closest(pC), pC) +
                      Interpolate(block->end, (pS - memo->lo) / memo->spacing);
         r.interpolated = true;

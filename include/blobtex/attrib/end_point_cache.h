@@ -30,7 +30,8 @@ namespace blobtex {
 
 class EndPointCache {
   public:
-    // Blocks a mapper's caches may hold together (each ~0.7 kB with its nodes).
+    // Blocks a mapper's caches may hold together (each ~2.1 kB with its nodes and the maps'
+    // overhead: the default render's 2 045 blocks raised its peak memory from 21.3 to 25.6 MB).
     using Budget = std::atomic<int64_t>;
     EndPointCache(const PrimitiveContext& ctx, const TrajectorySettings& settings,
                   std::shared_ptr<Budget> budget);

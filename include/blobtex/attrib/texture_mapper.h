@@ -219,9 +219,9 @@ class TextureMapper {
     bool hasBump_ = false;
     TrajectorySettings trajectory_;
     AuxiliaryWeight auxiliaryWeight_;
-    // The end-point caches' blocks, shared by all of them: about 64 MB.
+    // The end-point caches' blocks, shared by all of them: about 70 MB.
     std::shared_ptr<EndPointCache::Budget> cacheBudget_ =
-        std::make_shared<EndPointCache::Budget>(int64_t{1} << 16);
+        std::make_shared<EndPointCache::Budget>(int64_t{1} << 15);
     std::vector<RegionState> regions_;                         // [0]: outside every region
     std::unordered_map<const Primitive*, uint32_t> regionOf_;  // the regions' primitives
     std::unordered_map<const Primitive*, Entry> entries_;      // textured primitives
