@@ -182,11 +182,11 @@ void Run(const Table1Options& opt) {
     json["rounds"] = opt.rounds;
     PrintMethods(best, timed, json);
     PrintTargets(best, timed, euler);
-    // The field row's accuracy, on the surface of the default scene (Figure 7(c)'s).
+    // The field row's accuracy, across the blend of the default scene (Figure 7(c)'s).
     const MappingAccuracy a = MeasureMappingAccuracy(LoadExample("fig7c"), base.trajectory);
     std::printf(
-        "- field mapping against a 1e-9 R reference integration, %d textured look-ups on the "
-        "default scene's surface (%d of them interpolated by the end-point cache, worst %.2e "
+        "- field mapping against a 1e-9 R reference integration, %d textured look-ups across the "
+        "default scene's blend (%d of them interpolated by the end-point cache, worst %.2e "
         "R): end point worst %.2e R, mean %.2e R (target worst <= 1e-4 R): %s; uv worst %.2e, "
         "mean %.2e (target mean <= 1e-4): %s\n",
         a.samples, a.interpolated, a.worstInterpolatedEndError, a.worstEndError, a.meanEndError,

@@ -88,7 +88,7 @@ AuxiliaryTrace TraceToAuxiliarySurface(const CompiledField& model, double iso,
     ode.method = OdeMethodOf(settings.integrator.value_or(TrajectoryIntegrator::DormandPrince));
     ode.eulerStep = settings.eulerStep;
     ode.tolerance = settings.toleranceScale.value_or(DefaultToleranceScale(ode.method)) * g.Scale();
-    ode.maxStep = settings.maxStepScale * g.Scale();
+    ode.maxStep = settings.auxiliaryMaxStepScale * g.Scale();
     ode.maxSteps = settings.maxSteps;
     ode.maxLength = settings.maxLengthScale * g.Reach();
     ode.scale = g.Scale();

@@ -168,13 +168,20 @@ const EndPointCache::Block* EndPointCache::Find(int level, const std::array<int6
         block->straight &= block->end[i] == Vec3(0);
     }
     // The interpolant's error is largest near the sub-cells' centres: test two opposite ones.
+    // Where corrections of 0 (straight paths, or starts beyond C's L = 0 surface) meet
+    // non-zero ones, the correction leaves 0 with a jump in its second derivative: the
+    // interpolant's error is then a band across the block that the two centres can miss
+    // (1.06e-4 R at a start between them on the default scene), so all eight are tested.
+    bool someStraight = false, someBent = false;
+    for (const Vec3& end : block->end) (end == Vec3(0) ? someStraight : someBent) = true;
+    const int tests = someStraight && someBent ? 8 : 2;
     const double h = Spacing(level);
     const Vec3 origin = 2.0 * h *
                         Vec3(static_cast<double>(index[0]), static_cast<double>(index[1]),
                              static_cast<double>(index[2]));
-    for (const double si : {0.5, 1.5}) {
-        if (!block->accepted) break;
-        const Vec3 s(si);
+    for (int k = 0; k < tests && block->accepted; ++k) {
+        const Vec3 s = tests == 2 ? Vec3(k == 0 ? 0.5 : 1.5)
+                                  : Vec3(k & 1 ? 1.5 : 0.5, k & 2 ? 1.5 : 0.5, k & 4 ? 1.5 : 0.5);
         const Vec3 end = EndFrom(origin + s * h, r);
         block->straight &= end == Vec3(0);
         block->accepted =

@@ -43,12 +43,15 @@ MappingAccuracy MeasureMappingAccuracy(const Scene& scene, const TrajectorySetti
             box.lo + Vec3(rng.Uniform(), rng.Uniform(), rng.Uniform()) * box.Extent();
         const SurfaceProjection onto = ProjectOntoSurface(*scene.model, scene.iso, start, 0.1);
         if (!onto.point) continue;
+        const auto reaches = [&](const PrimitiveContext& c) {
+            return c.blend &&
+                   c.primitive->Value(PrimitiveFromBlend(c, BlendFromWorld(c, *onto.point))) > 0;
+        };
+        if (std::count_if(contexts.begin(), contexts.end(), reaches) < 2) continue;
         ++found;
         for (size_t i = 0; i < contexts.size(); ++i) {
             const PrimitiveContext& c = contexts[i];
-            if (!c.blend || c.primitive->GetAttributes().texture.empty()) continue;
-            if (!(c.primitive->Value(PrimitiveFromBlend(c, BlendFromWorld(c, *onto.point))) > 0))
-                continue;
+            if (c.primitive->GetAttributes().texture.empty() || !reaches(c)) continue;
             const TrajectoryResult r = caches[i] ? caches[i]->Trace(*onto.point)
                                                  : TraceToSkeletonSurface(c, *onto.point, settings),
                                    ref = TraceToSkeletonSurface(c, *onto.point, reference);

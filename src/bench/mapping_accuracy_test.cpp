@@ -36,5 +36,25 @@ TEST(MappingAccuracy, ScoresTheReferenceAsExactAndCoarseStepsAsInexact) {
     EXPECT_GT(coarse.meanEndError, 10 * plain.meanEndError);
 }
 
+// The accuracy target holds across the default scene's blend, densely sampled, whether the
+// paths are traced or the end-point cache interpolates them: it missed (1.12e-4 R, traced and
+// cached alike) while steps could reach a quarter of R.
+TEST(MappingAccuracy, DefaultMappingIsWithinTheTargetAcrossTheBlend) {
+    const Scene scene = LoadExample("fig7c");
+    for (const bool cache : {false, true}) {
+        SCOPED_TRACE(cache ? "cached" : "traced");
+        TrajectorySettings settings;
+        settings.cache = cache;
+        const MappingAccuracy a = MeasureMappingAccuracy(scene, settings, 1500);
+        ASSERT_GT(a.samples, 2000);
+        EXPECT_LE(a.worstEndError, 1e-4);
+        EXPECT_LT(a.meanEndError, 2e-5);
+        EXPECT_LT(a.meanUvError, 1e-5);
+        if (cache) {
+            EXPECT_GT(a.interpolated, a.samples / 4);
+        }
+    }
+}
+
 }  // namespace
 }  // namespace blobtex

@@ -4,9 +4,10 @@
 // texel apart: tracing each of them repeats nearly the same path. The cache covers S's space
 // with a lattice of spacing h and fills, on first use, the block of 3×3×3 nodes (side 2h)
 // around a start: it traces the 27 nodes' paths and two more from the centres of opposite
-// sub-cells, and accepts the block when the triquadratic interpolant of the nodes predicts
-// both of those within the tolerance (the interpolant's error is third order, largest near
-// the sub-cells' centres; a kink or a failed path inside the block shows there too). What is
+// sub-cells (all eight where straight paths meet bent ones), and accepts the block when the
+// triquadratic interpolant of the nodes predicts those within the tolerance (the
+// interpolant's error is third order, largest near the sub-cells' centres; a kink or a failed
+// path inside the block shows there too). What is
 // interpolated is the end point's correction over the straight radial end (docs/maths.md). A
 // rejected block is covered by blocks of half the spacing (whose nodes include its own);
 // starts in blocks rejected there are traced as before.

@@ -125,12 +125,19 @@ struct TrajectorySettings {
     double eulerStep = 1e-3;
     // The local error tolerance per step, × R_C; unset: 1e-3 for Bogacki–Shampine, 1e-4 for
     // Dormand–Prince. Bogacki–Shampine's embedded 2nd-order estimate overstates the error of
-    // the 3rd-order solution carried on, about tenfold on eq. 7's paths: at 1e-3 R the default
-    // scene's end points are within 1e-4 R of a 1e-9 R reference (uv within 3e-5, a thirtieth
-    // of a 1024² texel) and a tighter tolerance changes little until 1e-4 R.
+    // the 3rd-order solution carried on, about tenfold on eq. 7's paths, so at 1e-3 R most of
+    // their steps are as long as the cap below allows, and the cap sets their accuracy.
     std::optional<double> toleranceScale;
-    double maxStepScale = 0.25;  // step cap, × R_C (see FirstSupportCrossing for kinks)
-    double maxLengthScale = 3;   // arc length guard, × R_C
+    // The step cap, × R_C (see FirstSupportCrossing for kinks); the first step is half of it.
+    // Measured on 4 564 starts in the default scene's blend against a 1e-9 R reference, with
+    // Bogacki–Shampine at 1e-3 R: the worst end point is off by 1.12e-4 R at a cap of 0.25
+    // (the same at tolerances down to 1e-4 R: the cap decided those steps), 8.7e-5 R at 0.15,
+    // 5.1e-5 R at 0.1; the default render then takes 3% and 7% more direction evaluations.
+    double maxStepScale = 0.15;
+    // Zonenschein's flows' step cap, × their auxiliary surface's scale: long, smooth flows
+    // that reach it too (at 0.15, Figure 7(a)'s render took 37% more evaluations).
+    double auxiliaryMaxStepScale = 0.25;
+    double maxLengthScale = 3;  // arc length guard, × R_C
     int maxSteps = 400;
     // Beyond the paper (docs/maths.md, "tear"): hidden partners do not bend the trajectory, so a
     // small blob inside C's support that never reaches the surface cannot tear C's texture.

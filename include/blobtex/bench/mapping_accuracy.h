@@ -1,9 +1,10 @@
 // How far eq. 7's mapping, at given trajectory settings, lands from a reference integration at
-// a local tolerance of 1e-9 R: over surface points of a scene, for every textured primitive of
-// a blend with an eq.-3 weight there. The end-point error is measured on C's L = 0 surface
-// (both ends carried there radially, as the uv are), in units of C's support radius R. With
-// the settings' end-point cache (attrib/end_point_cache.h) the mapping measured is the cache's,
-// as renders take it.
+// a local tolerance of 1e-9 R: over surface points of a scene where two or more primitives of
+// a blend reach (elsewhere every mapping is C's exact closed form), for every textured
+// primitive of a blend with an eq.-3 weight there. The end-point error is measured on C's
+// L = 0 surface (both ends carried there radially, as the uv are), in units of C's support
+// radius R. With the settings' end-point cache (attrib/end_point_cache.h) the mapping measured
+// is the cache's, as renders take it.
 #pragma once
 
 #include <cstdint>
@@ -25,8 +26,11 @@ struct MappingAccuracy {
     double worstInterpolatedEndError = 0;  // × R, over those
 };
 
-// `points` surface points from random starts in the model's support box (a fixed seed).
+// `points` such surface points from random starts in the model's support box (a fixed seed).
+// The worst errors lie on narrow bands of a blend (where paths turn straight, along the neck):
+// 400 points on the whole surface of the default scene missed a 1.12e-4 R band that 3 000 in
+// its blend find.
 MappingAccuracy MeasureMappingAccuracy(const Scene& scene, const TrajectorySettings& settings,
-                                       int points = 400, uint64_t seed = 1);
+                                       int points = 3000, uint64_t seed = 1);
 
 }  // namespace blobtex
