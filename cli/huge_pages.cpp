@@ -14,6 +14,9 @@ namespace blobtex::cli {
 
 void ReexecWithHugePages(char** argv) {
 #if defined(__linux__) && defined(__GLIBC__)
+    // Under Valgrind, /proc/self/exe is Valgrind's tool, which refuses to be run directly.
+    const char* preload = std::getenv("LD_PRELOAD");
+    if (preload && std::string(preload).find("vgpreload") != std::string::npos) return;
     const char* current = std::getenv("GLIBC_TUNABLES");
     std::string tunables = current ? current : "";
     if (tunables.find("glibc.malloc.hugetlb") != std::string::npos) return;  // set, or re-run
