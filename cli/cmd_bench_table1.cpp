@@ -5,9 +5,11 @@
 // render's time (t_rendering) are on one clock; with more threads both are summed thread-times.
 // Each method is rendered twice a round: without the texturing clock for t_textures/t_notextures
 // (the clock's reads are a few per cent of a textured render, which a user's render does not
-// pay) and with it for t_texturing and t_texturing/t_rendering. The methods are interleaved over
-// --rounds rounds and each keeps its fastest render of each kind: on a shared machine the
-// minimum is the least disturbed, and interleaving spreads a slow spell over all methods.
+// pay) and with it for t_texturing and t_texturing/t_rendering. t_textures/t_notextures compares
+// the renders' CPU time in their tiles (core/thread_clock.h), which other processes on a shared
+// machine inflate far less than wall time. The methods are interleaved over --rounds rounds and
+// each keeps its fastest render of each kind (by that CPU time): the least disturbed, and
+// interleaving spreads a slow spell over all methods.
 #include <algorithm>
 #include <cstdio>
 #include <nlohmann/json.hpp>
@@ -58,7 +60,7 @@ void PrintMethods(const RenderStats (&best)[MethodCount], const RenderStats (&ti
         "(interpolated) | direction evaluations per look-up by path | paper (figure: "
         "t_tex/t_rend, t_tex/t_notex) |\n"
         "|---|---|---|---|---|---|---|---|---|---|---|\n");
-    const double none = best[0].secondsThreads;
+    const double none = best[0].secondsThreadsCpu;
     json["methods"] = nlohmann::ordered_json::array();
     for (size_t i = 0; i < MethodCount; ++i) {
         const RenderStats& st = best[i];
@@ -85,13 +87,14 @@ void PrintMethods(const RenderStats (&best)[MethodCount], const RenderStats (&ti
             "| %s | %.3f | %.3f | %.2f | %.2f | %llu | %.2f | %s | %llu (%llu) | %s | %s |\n",
             MappingModeName(method.mode), st.secondsTotal, t.secondsTexturing,
             t.secondsThreads > 0 ? t.secondsTexturing / t.secondsThreads : 0.0,
-            st.secondsThreads / none, static_cast<unsigned long long>(m.trajectories),
+            st.secondsThreadsCpu / none, static_cast<unsigned long long>(m.trajectories),
             perTrajectory(m.trajectorySteps), evaluations,
             static_cast<unsigned long long>(m.pathMappings),
             static_cast<unsigned long long>(m.interpolated), perLookUp, paper);
         json["methods"].push_back({{"name", MappingModeName(method.mode)},
                                    {"seconds_total", st.secondsTotal},
                                    {"seconds_threads", st.secondsThreads},
+                                   {"seconds_threads_cpu", st.secondsThreadsCpu},
                                    {"seconds_texturing", t.secondsTexturing},
                                    {"seconds_threads_timed", t.secondsThreads},
                                    {"trajectories", m.trajectories},
@@ -107,11 +110,11 @@ void PrintMethods(const RenderStats (&best)[MethodCount], const RenderStats (&ti
 // The paper's claims as targets, measured in this run.
 void PrintTargets(const RenderStats (&best)[MethodCount], const RenderStats (&timed)[MethodCount],
                   bool euler) {
-    const double none = best[0].secondsThreads;
+    const double none = best[0].secondsThreadsCpu;
     const double field = timed[2].secondsTexturing, perPrimitive = timed[3].secondsTexturing,
                  global = timed[4].secondsTexturing;
     const bool ordered = global > perPrimitive && perPrimitive > field;
-    const double fieldRatio = best[2].secondsThreads / none;
+    const double fieldRatio = best[2].secondsThreadsCpu / none;
     std::printf(
         "\n- ordering of t_texturing, global > per-primitive > field: %.3f, %.3f, %.3f s: %s\n",
         global, perPrimitive, field, MetOrMissed(ordered));
@@ -119,12 +122,12 @@ void PrintTargets(const RenderStats (&best)[MethodCount], const RenderStats (&ti
                 global / field, MetOrMissed(global >= 5 * field));
     std::printf("- field t_textures/t_notextures: %.2f (target <= 1.15%s; direct: %.2f): %s\n",
                 fieldRatio, euler ? ", set for the default integrator" : "",
-                best[1].secondsThreads / none, MetOrMissed(fieldRatio <= 1.15));
+                best[1].secondsThreadsCpu / none, MetOrMissed(fieldRatio <= 1.15));
     std::printf(
         "- t_rendering is the render's time in its tiles (summed over threads), t_texturing the "
-        "part of it in mappings and look-ups (from renders with the texturing clock; "
-        "t_textures/t_notextures from renders without it). seconds: the whole render's wall "
-        "time, set-up included\n");
+        "part of it in mappings and look-ups (from renders with the texturing clock); "
+        "t_textures/t_notextures compares the CPU time in the tiles of renders without it. "
+        "seconds: the whole render's wall time, set-up included\n");
 }
 
 void Run(const Table1Options& opt) {
@@ -147,7 +150,8 @@ void Run(const Table1Options& opt) {
                 s.timeTexturing = clock;
                 const RenderResult r = Render(scene, s);
                 RenderStats& keep = clock ? timed[i] : best[i];
-                if (round == 0 || r.stats.secondsTotal < keep.secondsTotal) keep = r.stats;
+                if (round == 0 || r.stats.secondsThreadsCpu < keep.secondsThreadsCpu)
+                    keep = r.stats;
             }
         }
     }

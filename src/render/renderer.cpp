@@ -16,6 +16,7 @@
 #include "blobtex/attrib/texture_mapper.h"
 #include "blobtex/blobtree/primitive.h"
 #include "blobtex/core/memory_guard.h"
+#include "blobtex/core/thread_clock.h"
 #include "blobtex/math/rng.h"
 #include "blobtex/render/camera.h"
 #include "blobtex/render/environment_light.h"
@@ -388,6 +389,7 @@ void RenderPixel(const WhittedShader& shader, const PinholeCamera& camera,
 
 void AddThreadStats(const ThreadState& ts, RenderStats& s) {
     s.secondsThreads += ts.stats.secondsThreads;
+    s.secondsThreadsCpu += ts.stats.secondsThreadsCpu;
     s.secondsTexturing += ts.mapping.seconds;
     s.mapping += ts.mapping;
     s.cameraRays += ts.stats.cameraRays;
@@ -481,6 +483,7 @@ RenderResult Render(const Scene& scene, const RenderSettings& settings) {
             ThreadState& ts = states.local();
             const EvaluationCounters before = ThreadEvaluationCounters();
             const auto tileStart = Clock::now();
+            const double cpuStart = ThreadCpuSeconds();  // a task runs on one thread throughout
             std::vector<Vec3> offsets;
             for (int tile = range.begin(); tile != range.end(); ++tile) {
                 const int x0 = (tile % tilesX) * TileSize, y0 = (tile / tilesX) * TileSize;
@@ -504,6 +507,7 @@ RenderResult Render(const Scene& scene, const RenderSettings& settings) {
             ts.stats.fieldEvaluations += after.fields - before.fields;
             ts.stats.boundEvaluations += after.bounds - before.bounds;
             ts.stats.secondsThreads += Seconds(Clock::now() - tileStart);
+            ts.stats.secondsThreadsCpu += ThreadCpuSeconds() - cpuStart;
         });
 
     result.camera = view;
@@ -546,6 +550,7 @@ StatFields FieldsOf(const RenderStats& s) {
         {"seconds_total", s.secondsTotal},
         {"seconds_setup", s.secondsSetup},
         {"seconds_threads", s.secondsThreads},
+        {"seconds_threads_cpu", s.secondsThreadsCpu},
         {"seconds_texturing", s.secondsTexturing},
         {"rays", s.Rays()},
         {"camera_rays", s.cameraRays},

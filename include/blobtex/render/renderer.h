@@ -51,8 +51,10 @@ struct RenderSettings {
 
 struct RenderStats {
     double secondsTotal = 0;
-    double secondsSetup = 0;      // compiling the field, mapper and tracer set-up: before any ray
-    double secondsThreads = 0;    // the tiles' wall time, summed over threads
+    double secondsSetup = 0;    // compiling the field, mapper and tracer set-up: before any ray
+    double secondsThreads = 0;  // the tiles' wall time, summed over threads
+    // The tiles' CPU time on their threads, summed: what benchmarks compare (core/thread_clock.h).
+    double secondsThreadsCpu = 0;
     double secondsTexturing = 0;  // within that: mappings and look-ups (if timeTexturing)
     uint64_t cameraRays = 0, shadowRays = 0, reflectionRays = 0;
     uint64_t fieldEvaluations = 0;  // primitive fields evaluated (Primitive::Value/Sample)
