@@ -21,7 +21,8 @@ uint64_t Pack(const std::array<int64_t, 3>& n) {
     return key;
 }
 
-// splitmix64's finaliser: neighbouring keys to unrelated shards.
+// splitmix64's finaliser, a bijection that keeps 0 at 0: neighbouring lattice indices to
+// unrelated shards (top bits) and table slots (low bits).
 uint64_t Mix(uint64_t x) {
     x ^= x >> 30;
     x *= 0xbf58476d1ce4e5b9ULL;
@@ -130,30 +131,28 @@ Vec3 EndPointCache::EndFrom(const Vec3& pS, TrajectoryResult& r) const {
 }
 
 Vec3 EndPointCache::NodeEnd(const std::array<int64_t, 3>& n, TrajectoryResult& r) const {
-    const uint64_t key = Pack(n);
-    Shard& shard = shards_[Mix(key) % Shards];
+    const uint64_t key = Mix(Pack(n));
+    Shard& shard = shards_[key >> (64 - ShardBits)];
     {
         std::lock_guard<std::mutex> lock(shard.mutex);
-        const auto it = shard.nodes.find(key);
-        if (it != shard.nodes.end()) return it->second;
+        if (const Vec3* end = shard.nodes.Find(key)) return *end;
     }
     const double h = FinestSpacing();
     const Vec3 p(static_cast<double>(n[0]) * h, static_cast<double>(n[1]) * h,
                  static_cast<double>(n[2]) * h);
     const Vec3 end = EndFrom(p, r);
     std::lock_guard<std::mutex> lock(shard.mutex);
-    shard.nodes.try_emplace(key, end);
+    shard.nodes.Insert(key, end);
     return end;
 }
 
 const EndPointCache::Block* EndPointCache::Find(int level, const std::array<int64_t, 3>& index,
                                                 TrajectoryResult& r) const {
-    const uint64_t key = Pack(index);
-    Shard& shard = shards_[Mix(~key + static_cast<uint64_t>(level)) % Shards];
+    const uint64_t key = Mix(~Pack(index) + static_cast<uint64_t>(level));  // never 0
+    Shard& shard = shards_[key >> (64 - ShardBits)];
     {
         std::lock_guard<std::mutex> lock(shard.mutex);
-        const auto it = shard.blocks[level].find(key);
-        if (it != shard.blocks[level].end()) return it->second.get();
+        if (const Block* const* block = shard.blocks[level].Find(key)) return *block;
     }
     if (budget_ && budget_->fetch_sub(1, std::memory_order_relaxed) <= 0) return nullptr;
     auto block = std::make_unique<Block>();
@@ -190,7 +189,9 @@ const EndPointCache::Block* EndPointCache::Find(int level, const std::array<int6
     blocks_.fetch_add(1, std::memory_order_relaxed);
     accepted_.fetch_add(block->accepted, std::memory_order_relaxed);
     std::lock_guard<std::mutex> lock(shard.mutex);
-    return shard.blocks[level].try_emplace(key, std::move(block)).first->second.get();
+    const Block* stored = shard.blocks[level].Insert(key, block.get());
+    if (stored == block.get()) shard.owned.push_back(std::move(block));  // else another thread's
+    return stored;
 }
 
 TrajectoryResult EndPointCache::Trace(const Vec3& pWorld) const {

@@ -23,9 +23,10 @@
 #include <cstdint>
 #include <memory>
 #include <mutex>
-#include <unordered_map>
+#include <vector>
 
 #include "blobtex/attrib/trajectory.h"
+#include "blobtex/core/flat_key_map.h"
 
 namespace blobtex {
 
@@ -60,12 +61,15 @@ class EndPointCache {
     // Blocks of side 2h at level 0; a level's rejected blocks are covered by the next level's
     // of half the side, whose nodes include theirs.
     static constexpr int Levels = 2;
+    // Keyed by a mix of the lattice index (a bijection, never 0); a shard by the key's top
+    // bits, a slot in its tables by the low ones.
     struct Shard {
         std::mutex mutex;
-        std::array<std::unordered_map<uint64_t, std::unique_ptr<Block>>, Levels> blocks;
-        std::unordered_map<uint64_t, Vec3> nodes;  // by finest index; NaN: the path failed
+        std::array<FlatKeyMap<const Block*>, Levels> blocks;
+        std::vector<std::unique_ptr<Block>> owned;  // the blocks' storage
+        FlatKeyMap<Vec3> nodes;                     // by finest index; NaN: the path failed
     };
-    static constexpr int Shards = 64;
+    static constexpr int ShardBits = 6;
 
     double Spacing(int level) const { return spacing_ / static_cast<double>(1 << level); }
     double FinestSpacing() const { return Spacing(Levels - 1); }
@@ -83,7 +87,7 @@ class EndPointCache {
     double blockSideWorld_ = 0;
     const uint64_t id_;  // tells this cache's blocks in the threads' memos from others'
     std::shared_ptr<Budget> budget_;
-    mutable std::array<Shard, Shards> shards_;
+    mutable std::array<Shard, size_t{1} << ShardBits> shards_;
     mutable std::atomic<uint64_t> blocks_{0}, accepted_{0}, nodePaths_{0};
 };
 
