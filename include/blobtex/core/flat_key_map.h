@@ -7,6 +7,7 @@
 // Keys must already be well mixed (the caller's hash); 0 marks an empty slot.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <utility>
 #include <vector>
