@@ -322,8 +322,9 @@ PrimitiveMapping TextureMapper::MapUv(const Entry& e, const PrimitiveWeight& w,
     return m;
 }
 
-// Eq. 3 over the primitives' colours, each textured one looked up at mappingOf(i), its
-// mapping. A zonenschein-global region's primitives all take its texture (when it has one).
+// Eq. 3 over the primitives' colours, each textured one looked up at its mapping,
+// mappingOf(i, its entry or null). A zonenschein-global region's primitives all take its
+// texture (when it has one).
 template <class MappingOf>
 Vec3 TextureMapper::BlendColors(const std::vector<PrimitiveWeight>& weights,
                                 const MappingOf& mappingOf, MappingCounters* counters) const {
@@ -342,7 +343,8 @@ Vec3 TextureMapper::BlendColors(const std::vector<PrimitiveWeight>& weights,
         Vec3 c = a.color;
         const TextureSpec* texture = nullptr;
         const TexturePlacement* placement = nullptr;
-        if (const Entry* e = Textured(w.primitive)) {
+        const Entry* e = Textured(w.primitive);  // one look-up, handed on to the mapping
+        if (e) {
             texture = e->texture;
             placement = e->placement;
         } else if (const RegionState& r = Region(w.primitive);
@@ -352,7 +354,8 @@ Vec3 TextureMapper::BlendColors(const std::vector<PrimitiveWeight>& weights,
         }
         if (texture) {
             if (counters && counters->timed && !start) start = Clock::now();
-            const Vec3 t = SampleTexture(*texture, placement->Apply(mappingOf(i).uv), w.localPoint);
+            const Vec3 t =
+                SampleTexture(*texture, placement->Apply(mappingOf(i, e).uv), w.localPoint);
             c = a.modulate ? c * t : t;
         }
         color += w.weight * c;
@@ -370,7 +373,7 @@ Vec3 TextureMapper::Color(const std::vector<PrimitiveWeight>& weights, const Vec
     };
     thread_local std::vector<Taken> taken;
     taken.clear();
-    const auto mappingOf = [&](size_t i) {
+    const auto mappingOf = [&](size_t i, const Entry* textured) {
         const PrimitiveWeight& w = weights[i];
         const uint32_t region = RegionIndex(w.primitive);
         if (regions_[region].mode == MappingMode::ZonenscheinGlobal) {
@@ -380,7 +383,7 @@ Vec3 TextureMapper::Color(const std::vector<PrimitiveWeight>& weights, const Vec
             Count(counters, taken.back().mapping);
             return taken.back().mapping;
         }
-        const PrimitiveMapping m = MapUv(*Textured(w.primitive), w, pWorld);
+        const PrimitiveMapping m = MapUv(*textured, w, pWorld);
         Count(counters, m);
         return m;
     };
@@ -390,7 +393,7 @@ Vec3 TextureMapper::Color(const std::vector<PrimitiveWeight>& weights, const Vec
 Vec3 TextureMapper::Color(const std::vector<PrimitiveWeight>& weights,
                           const std::vector<PrimitiveMapping>& mappings) const {
     return BlendColors(
-        weights, [&](size_t i) { return mappings.at(i); }, nullptr);
+        weights, [&](size_t i, const Entry*) { return mappings.at(i); }, nullptr);
 }
 
 double TextureMapper::Height(const Vec3& pWorld) const {
