@@ -198,7 +198,7 @@ TrajectoryResult EndPointCache::Trace(const Vec3& pWorld) const {
     TrajectoryResult r;
     // Where the samples are too sparse for a block's paths to pay, every path is traced.
     const SampleDensity* density = settings_.sampleDensity ? &*settings_.sampleDensity : nullptr;
-    if (!density || blockSideWorld_ < MinSamplesAcross * density->SpacingAt(pWorld))
+    if (!density || !density->AtMost(pWorld, blockSideWorld_ / MinSamplesAcross))
         return TraceToSkeletonSurface(ctx_, pWorld, settings_);
     const Vec3 pS = BlendFromWorld(ctx_, pWorld);
     r.endLocal = PrimitiveFromBlend(ctx_, pS);

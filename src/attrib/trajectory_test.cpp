@@ -496,5 +496,18 @@ TEST(PrimitiveContexts, BvhPartnersTraceLikeTheWholeBlend) {
     EXPECT_GT(bent, 5);
 }
 
+// A sample density's square-root-free comparison agrees with its spacing, on both sides of it.
+TEST(SampleDensity, AtMostAgreesWithTheSpacing) {
+    const SampleDensity d{Vec3(0.3, -1, 8), 2e-3, 1e-4};
+    for (int i = 0; i < 200; ++i) {
+        const Vec3 p(std::sin(i * 1.3) * 3, std::cos(i * 0.7) * 2, std::sin(i * 0.31) * 5);
+        const double s = d.SpacingAt(p);
+        EXPECT_TRUE(d.AtMost(p, s * (1 + 1e-12)));
+        EXPECT_FALSE(d.AtMost(p, s * (1 - 1e-12)));
+    }
+    EXPECT_FALSE(d.AtMost(d.eye, 0.5e-4));  // below the spacing itself
+    EXPECT_TRUE(d.AtMost(d.eye, 1e-4));
+}
+
 }  // namespace
 }  // namespace blobtex

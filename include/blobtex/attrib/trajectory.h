@@ -109,6 +109,13 @@ struct SampleDensity {
     Vec3 eye{0};
     double angle = 0, spacing = 0;
     double SpacingAt(const Vec3& p) const { return spacing + angle * glm::length(p - eye); }
+    // SpacingAt(p) ≤ s, without a square root (asked once per look-up by a cache).
+    bool AtMost(const Vec3& p, double s) const {
+        const double rest = s - spacing;
+        if (rest < 0) return false;
+        const Vec3 d = p - eye;
+        return angle * angle * glm::dot(d, d) <= rest * rest;
+    }
 };
 
 struct TrajectorySettings {
