@@ -157,6 +157,7 @@ const EndPointCache::Block* EndPointCache::Find(int level, const std::array<int6
     if (budget_ && budget_->fetch_sub(1, std::memory_order_relaxed) <= 0) return nullptr;
     auto block = std::make_unique<Block>();
     block->accepted = true;
+    bool someStraight = false;  // some node's correction is 0 (block->straight: every node's)
     const int64_t stride = int64_t{1} << (Levels - 1 - level);  // in the finest lattice
     for (int i = 0; i < 27 && block->accepted; ++i) {
         const std::array<int64_t, 3> n = {(2 * index[0] + i / 9) * stride,
@@ -165,15 +166,14 @@ const EndPointCache::Block* EndPointCache::Find(int level, const std::array<int6
         block->end[i] = NodeEnd(n, r);
         block->accepted = !IsNan(block->end[i]);
         block->straight &= block->end[i] == Vec3(0);
+        someStraight |= block->end[i] == Vec3(0);
     }
     // The interpolant's error is largest near the sub-cells' centres: test two opposite ones.
     // Where corrections of 0 (straight paths, or starts beyond C's L = 0 surface) meet
     // non-zero ones, the correction leaves 0 with a jump in its second derivative: the
     // interpolant's error is then a band across the block that the two centres can miss
     // (1.06e-4 R at a start between them on the default scene), so all eight are tested.
-    bool someStraight = false, someBent = false;
-    for (const Vec3& end : block->end) (end == Vec3(0) ? someStraight : someBent) = true;
-    const int tests = someStraight && someBent ? 8 : 2;
+    const int tests = someStraight && !block->straight ? 8 : 2;
     const double h = Spacing(level);
     const Vec3 origin = 2.0 * h *
                         Vec3(static_cast<double>(index[0]), static_cast<double>(index[1]),
