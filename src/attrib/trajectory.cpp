@@ -202,19 +202,19 @@ class BlendSpace {
             s.gradient = ctx_.blendToPrimitive[i]->GradientFromChild(levels[i], s.gradient);
         return s;
     }
-    // C's skeleton query at pC (C's space).
-    SkeletonQuery Closest(const Vec3& pC) const {
-        return ctx_.sampler.primitive() ? ctx_.sampler.Closest(pC)
-                                        : ctx_.primitive->GetSkeleton().Closest(pC);
+    // C's skeleton query at pC (C's space), without the parameter (no path asks for it).
+    SkeletonQuery Nearest(const Vec3& pC) const {
+        return ctx_.sampler.primitive() ? ctx_.sampler.Nearest(pC)
+                                        : ctx_.primitive->GetSkeleton().Nearest(pC);
     }
     // ∇(-dist_C) at pC (C's space): where ∇f_C vanishes, its direction in the limit.
     Vec3 OutsideGradient(const Vec3& pC) const {
-        const SkeletonQuery q = Closest(pC);
+        const SkeletonQuery q = Nearest(pC);
         return q.distance > 0 ? (q.closest - pC) / q.distance : Vec3(0);
     }
     // dist_C - R_C: negative inside C's support, 0 on its L = 0 surface.
     double Event(const Vec3& pS) const {
-        const SkeletonQuery q = Closest(ToPrimitive(pS));
+        const SkeletonQuery q = Nearest(ToPrimitive(pS));
         return q.distance - q.supportRadius;
     }
     // -V/|V| (unit), or zero where V vanishes. `others` receives Σ_{j≠C} c_j f_j when S is an
@@ -250,7 +250,7 @@ class BlendSpace {
     bool StraightFrom(const Vec3& pS) const {
         if (!ctx_.cull || !ctx_.cull->Usable() || !ctx_.rigid) return false;
         const Vec3 pC = ToPrimitive(pS);
-        const SkeletonQuery q = Closest(pC);
+        const SkeletonQuery q = Nearest(pC);
         if (!(q.distance > 0)) return false;
         Vec3 end = OntoSupportBoundary(q, pC);
         // Back to S's space: affine maps keep the path a segment.
@@ -278,14 +278,14 @@ class BlendSpace {
         if (!ctx_.blendToPrimitive.empty()) {
             if (!ctx_.rigid) return best;
             const Vec3 pC = ToPrimitive(pS), dirC = ToPrimitive(pS + dir) - pC;  // affine
-            consider(Closest(pC), pC, dirC, true);
+            consider(Nearest(pC), pC, dirC, true);
             return best;
         }
-        consider(Closest(pS), pS, dir, true);
+        consider(Nearest(pS), pS, dir, true);
         if (ctx_.partnersExact)
             for (size_t i = 0; i < ctx_.partners.size(); ++i)
                 if (!Ignored(ctx_.partners[i]))
-                    consider(ctx_.partnerSamplers[i]->Closest(pS), pS, dir, false);
+                    consider(ctx_.partnerSamplers[i]->Nearest(pS), pS, dir, false);
         return best;
     }
 
@@ -303,7 +303,7 @@ class BlendSpace {
             if (Ignored(ctx_.partners[i])) continue;
             const PrimitiveSampler& sk = *ctx_.partnerSamplers[i];
             const auto outside = [&](const Vec3& p) {
-                const SkeletonQuery q = sk.Closest(p);
+                const SkeletonQuery q = sk.Nearest(p);
                 return q.distance - q.supportRadius;
             };
             const double ea = outside(a), eb = outside(b);

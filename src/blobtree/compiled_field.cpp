@@ -174,6 +174,7 @@ CompiledField::CompiledField(const Node& root, double iso, FieldEvaluator evalua
     affines_.push_back({});  // index 0: the identity
     warps_.push_back({});    // index 0: no warp
     groups_.push_back({});   // index 0: no group
+    rings_.push_back({});    // index 0: no ring
     Flatten(root);
     std::vector<Box> boxes;
     boxes.reserve(items_.size());
@@ -339,6 +340,12 @@ void CompiledField::AddItem(const Node& n, uint32_t affine, uint32_t warp) {
             }
             return;
         }
+        if (folded && warp == 0)
+            if (const std::optional<RingTerm> r =
+                    MakeRingTerm(*item.primitive, map, f.similarity)) {
+                item.ring = static_cast<uint32_t>(rings_.size());
+                rings_.push_back(*r);
+            }
     }
     items_.push_back(item);
 }
@@ -404,6 +411,7 @@ FieldSample CompiledField::SampleSeen(const Item& item, const Vec3& q) const noe
 FieldSample CompiledField::SampleItem(const Item& item, const Vec3& p,
                                       WarpedPoint& last) const noexcept {
     if (item.kind == ItemKind::Capsule) return capsules_[item.index].Sample(p);
+    if (item.ring != 0) return rings_[item.ring].Sample(p);
     FieldSample s = SampleSeen(item, SeenPoint(item, p, last));
     if (item.warp != 0 && s.gradient != Vec3(0)) {  // ∇F = Bᵀ J_{W⁻¹}(B p)ᵀ ∇G
         const FoldedWarp& w = warps_[item.warp];
@@ -427,6 +435,7 @@ double CompiledField::ValueSeen(const Item& item, const Vec3& q) const noexcept 
 
 double CompiledField::ValueItem(const Item& item, const Vec3& p, WarpedPoint& last) const noexcept {
     if (item.kind == ItemKind::Capsule) return capsules_[item.index].Value(p);
+    if (item.ring != 0) return rings_[item.ring].Value(p);  // in world space
     return ValueSeen(item, SeenPoint(item, p, last));
 }
 
@@ -512,7 +521,7 @@ double CompiledField::Value(const Vec3& p, const std::vector<uint32_t>& active) 
     PieceMerge<double> pieces;
     for (size_t k = 0; k < active.size(); ++k) {
         const Item& item = items_[active[k]];
-        inlined += IsInlined(item);
+        inlined += IsInlined(item) || item.ring != 0;
         const double v = ValueItem(item, p, last);
         if (item.group == 0) {
             f += v;
@@ -594,7 +603,7 @@ FieldSample CompiledField::SumOfSamples(const Vec3& p, const std::vector<uint32_
     PieceMerge<FieldSample> pieces;
     for (size_t k = 0; k < active.size(); ++k) {
         const Item& item = items_[active[k]];
-        inlined += IsInlined(item);
+        inlined += IsInlined(item) || item.ring != 0;
         const FieldSample s = SampleItem(item, p, last);
         if (item.group == 0) {
             sum.value += s.value;
@@ -818,8 +827,9 @@ bool CompiledField::ClipToWarpedCapsule(const Item& item, const Ray& ray, double
 }
 
 bool CompiledField::HasSpanTerms(const std::vector<uint32_t>& active) const noexcept {
-    return std::all_of(active.begin(), active.end(),
-                       [&](uint32_t i) { return IsInlined(items_[i]) && items_[i].group == 0; });
+    return std::all_of(active.begin(), active.end(), [&](uint32_t i) {
+        return IsInlined(items_[i]) || rings_[items_[i].ring].chordBounds;
+    });
 }
 
 bool CompiledField::SpanTerms(const Ray& ray, double t0, double t1,
@@ -835,20 +845,34 @@ bool CompiledField::SpanTerms(const Ray& ray, double t0, double t1,
     uint32_t lastWarp = 0;  // the terms below one warp share its chord
     std::optional<WarpedSegment> warped;
     Ray chord;
-    for (uint32_t i : active) {
-        const Item& item = items_[i];
-        if (!IsInlined(item) || item.group != 0) return false;
-        const CapsuleTerm& c = capsules_[item.index];
-        if (item.kind != ItemKind::WarpedCapsule) {
-            const RegionBound r = BoundItem(item, a, b, nullptr);
+    // A poly-line's bound is its segments' largest (MergePieceBound), summed at the end.
+    PieceMerge<RegionBound> pieces;
+    const auto addBound = [&](const Item& item, const RegionBound& r, size_t k) {
+        if (item.group == 0) {
             bound->value += r.value;
             bound->lipschitz += r.lipschitz;
+        } else {
+            pieces.Add(item.group, r, k, [&](auto& e, const RegionBound& x, size_t) {
+                MergePieceBound(item, e.kept, x);
+            });
+        }
+    };
+    for (size_t k = 0; k < active.size(); ++k) {
+        const Item& item = items_[active[k]];
+        if (rings_[item.ring].chordBounds) {  // its chord after the bound, if that asks
+            addBound(item, BoundItem(item, a, b, nullptr), k);
+            continue;
+        }
+        if (!IsInlined(item)) return false;
+        const CapsuleTerm& c = capsules_[item.index];
+        if (item.kind != ItemKind::WarpedCapsule) {
+            addBound(item, BoundItem(item, a, b, nullptr), k);
             Ray seen = ray;
             if (item.kind == ItemKind::AffineCapsule) {
                 const Affine& m = affines_[item.affine].localFromWorld;
                 seen = Ray{m.Apply(ray.origin), m.linear * ray.direction};
             }
-            terms.push_back({&c, seen, -infinity, infinity});
+            terms.push_back({&c, seen, -infinity, infinity, item.group});
             continue;
         }
         if (item.warp != lastWarp) {
@@ -867,21 +891,37 @@ bool CompiledField::SpanTerms(const Ray& ray, double t0, double t1,
                                          : BoundSeenOver(item, warped->image);
         *allowance += 4 * deviation * r.lipschitz;
         r.lipschitz *= warped->stretchAlong * warps_[item.warp].stretch;
-        bound->value += r.value;
-        bound->lipschitz += r.lipschitz;
-        terms.push_back({&c, chord, t0, t1});  // [t0, t1]: to be clipped below
+        addBound(item, r, k);
+        terms.push_back({&c, chord, t0, t1, item.group});  // [t0, t1]: to be clipped below
     }
-    ThreadEvaluationCounters().bounds += active.size();
+    pieces.ForEach([&](const auto& e) {
+        bound->value += e.kept.value;
+        bound->lipschitz += e.kept.lipschitz;
+    });
+    // Rings' bounds count themselves (their primitives').
+    ThreadEvaluationCounters().bounds += static_cast<uint64_t>(std::count_if(
+        active.begin(), active.end(), [&](uint32_t i) { return IsInlined(items_[i]); }));
     if (bound->value.hi < iso_) {  // no root: the caller needs no terms
         terms.clear();
         return true;
+    }
+    for (uint32_t i : active) {
+        const RingTerm& ring = rings_[items_[i].ring];
+        if (!ring.chordBounds) continue;
+        RingTerm::Chord below;
+        if (!ring.ChordAlong(ray, t0, t1, &below)) return false;
+        if (!(below.lo < below.hi)) continue;  // 0 all along
+        *allowance += below.allowance;
+        SpanTerm term{nullptr, ray, below.lo, below.hi, 0, ring.k, {}, t0};
+        std::copy(below.q, below.q + 3, term.q);
+        terms.push_back(term);
     }
     // Off the chord's stretch inside the support a warped term adds nothing to the sum (its
     // true image may still be inside: the allowance covers that). A chord whose ends are
     // inside is inside all along (the distance is convex along it).
     size_t kept = 0;
     for (SpanTerm term : terms) {
-        if (std::isfinite(term.lo)) {
+        if (term.term && std::isfinite(term.lo)) {  // a warped capsule's chord
             const CapsuleTerm& c = *term.term;
             if (std::max(c.Distance(term.ray.At(t0)), c.Distance(term.ray.At(t1))) < c.radius) {
                 term.lo = -infinity;

@@ -21,14 +21,14 @@ EvaluationCounters& ThreadEvaluationCounters() noexcept {
 
 double Primitive::Value(const Vec3& p) const noexcept {
     ++ThreadEvaluationCounters().fields;
-    const SkeletonQuery q = skeleton_->Closest(p);
+    const SkeletonQuery q = skeleton_->Nearest(p);
     const double s = LengthSquared(p - q.closest) / (q.supportRadius * q.supportRadius);
     return s >= 1 ? 0.0 : strength_ * kernel_->Profile(s);  // the same arithmetic as Sample()
 }
 
 FieldSample Primitive::Sample(const Vec3& p) const noexcept {
     ++ThreadEvaluationCounters().fields;
-    const SkeletonQuery q = skeleton_->Closest(p);
+    const SkeletonQuery q = skeleton_->Nearest(p);
     const double R = q.supportRadius;
     const Vec3 offset = p - q.closest;
     const double rSq = LengthSquared(offset);

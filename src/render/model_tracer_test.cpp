@@ -359,6 +359,79 @@ INSTANTIATE_TEST_SUITE_P(
         "model: {bend: {rate: 20, child: {blend: [{point: {center: [0, 0, 0], radius: 2}}, "
         "{point: {center: [0, 0, 0], radius: 0.98, strength: -3}}]}}}"));
 
+// Rings (circles with a polynomial profile) are traced by chord steps: each step bounds the
+// circle's term by the cubic of a quadratic below its s = r²/R² (render/ring_term.h) beside the
+// capsule terms' polynomials, a poly-line's segments as the largest of theirs. Rays from every
+// side, half aimed at points near the surface: the dense-sampled first hit, and F < T all along
+// the ray before it. A ring with a poly-line helix winding through its support; a thin ring;
+// a spindle ring, whose support holds its axis (steps across the axis fall back to Lipschitz
+// steps); a carving ring (no chord bounds); a ring beside a twisted poly-line (warped segments).
+class RingTracing : public ::testing::TestWithParam<std::string> {};
+
+std::string Helix(int points, double radius) {
+    std::string s = "{polyline: {radius: " + std::to_string(radius) + ", points: [";
+    for (int i = 0; i < points; ++i) {
+        const double a = 2 * Pi * i / (points - 1), b = 5 * a;
+        const double rho = 1.5 + 0.45 * std::cos(b);
+        s += (i ? ", [" : "[") + std::to_string(rho * std::cos(a)) + ", " +
+             std::to_string(0.45 * std::sin(b)) + ", " + std::to_string(rho * std::sin(a)) + "]";
+    }
+    return s + "]}}";
+}
+
+TEST_P(RingTracing, FindsTheDenseFirstHit) {
+    const Traced t(GetParam());
+    const Box box = t.scene.model->SupportBox();
+    test::Rng rng(71);
+    std::vector<Ray> rays;
+    std::vector<std::optional<double>> expected;
+    for (int i = 0; i < 240; ++i) {
+        const Vec3 origin = box.Center() + 6.0 * rng.UnitVector();
+        Vec3 aim = rng.InBox(box);
+        for (int tries = 0; i % 2 == 0 && tries < 100000; ++tries) {
+            if (std::abs(t.scene.model->Value(aim) - t.scene.iso) < 0.05) break;
+            aim = rng.InBox(box);
+        }
+        rays.push_back({origin, glm::normalize(aim - origin)});
+        expected.push_back(DenseFirstHit(*t.scene.model, t.scene.iso, rays.back(), 14, 5e-4));
+    }
+    for (Intersector mode : {Intersector::Polynomial, Intersector::Segment}) {
+        RayTracer tracer(t.field, mode, &t.spans);
+        int hits = 0;
+        for (size_t i = 0; i < rays.size(); ++i) {
+            const auto hit = tracer.Intersect(rays[i], 0, 14);
+            ASSERT_EQ(hit.has_value(), expected[i].has_value())
+                << "ray " << i << " mode " << static_cast<int>(mode);
+            if (!hit) continue;
+            ++hits;
+            EXPECT_NEAR(hit->t, *expected[i], 2e-6 * t.field.Size())
+                << "ray " << i << " mode " << static_cast<int>(mode);
+            for (int k = 0; k < 1000; ++k) {
+                const double s = hit->t * k / 1000.0;
+                ASSERT_LT(t.scene.model->Value(rays[i].At(s)), t.scene.iso)
+                    << "ray " << i << " t " << s;
+            }
+        }
+        EXPECT_GE(hits, 100) << static_cast<int>(mode);
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Scenes, RingTracing,
+    ::testing::Values(
+        "model: {blend: [{circle: {center: [0, 0, 0], normal: [0, 1, 0.4], circle_radius: 1.5, "
+        "radius: 0.8}}, " +
+            Helix(61, 0.35) + "]}",
+        "model: {blend: [{circle: {center: [0, 0, 0], normal: [0.3, 1, 0], circle_radius: 1.6, "
+        "radius: 0.2}}, {point: {center: [0, 0.6, 0], radius: 1.2}}]}",
+        "model: {blend: [{circle: {center: [0, 0, 0], normal: [0, 0, 1], circle_radius: 0.4, "
+        "radius: 1.1}}, {line: {from: [0, 0, -1.5], to: [0, 0, 1.5], radius: 0.5}}]}",
+        "model: {blend: [{point: {center: [0, 0, 0], radius: 2.2}}, {circle: {center: [0, 0, 0], "
+        "normal: [0, 1, 0], circle_radius: 1.2, radius: 0.7, strength: -1.5}}]}",
+        "model: {blend: [{circle: {center: [0, 0, 0], normal: [0, 1, 0], circle_radius: 1.5, "
+        "radius: 0.8}}, {twist: {rate: 40, child: " +
+            Helix(41, 0.35) + "}}]}"));
+
 // Sphere tracing crawls where a ray grazes a surface (steps of (T - F)/L with the global L): after
 // its step budget the ray is finished by segment tracing, counted, and hits what segment
 // tracing hits.

@@ -149,6 +149,15 @@ std::vector<uint32_t>& OrderScratch() {
     thread_local std::vector<uint32_t> items;
     return items;
 }
+// The same for span terms.
+std::vector<CompiledField::SpanTerm>& ChosenTermScratch() {
+    thread_local std::vector<CompiledField::SpanTerm> terms;
+    return terms;
+}
+std::vector<CompiledField::SpanTerm>& OrderedTermScratch() {
+    thread_local std::vector<CompiledField::SpanTerm> terms;
+    return terms;
+}
 
 // The number of ways to pick one segment of each poly-line in `active` (1 with none), or 0
 // when there are more than `limit` (or more poly-lines than the count can follow).
@@ -172,6 +181,40 @@ size_t PieceChoices(const CompiledField& field, const std::vector<uint32_t>& act
         if (choices > limit) return 0;
     }
     return choices;
+}
+
+// Calls visit(chosen) once for each choice of one segment of each poly-line: `order` holds
+// the terms (group(x) their poly-line, 0 for none), and is sorted here by poly-line; every
+// choice holds the terms of no poly-line first. At most 4 poly-lines (PieceChoices).
+template <class T, class Group, class Visit>
+void ForEachPieceChoice(std::vector<T>& order, std::vector<T>& chosen, const Group& group,
+                        const Visit& visit) {
+    std::stable_sort(order.begin(), order.end(),
+                     [&](const T& x, const T& y) { return group(x) < group(y); });
+    size_t firstPiece = 0;
+    while (firstPiece < order.size() && group(order[firstPiece]) == 0) ++firstPiece;
+    std::array<std::pair<size_t, size_t>, 4> runs{};  // [begin, end) in `order` per poly-line
+    size_t runCount = 0;
+    for (size_t k = firstPiece; k < order.size(); ++k) {
+        if (k == firstPiece || group(order[k]) != group(order[k - 1])) {
+            BLOBTEX_CHECK(runCount < runs.size());
+            runs[runCount++] = {k, k};
+        }
+        ++runs[runCount - 1].second;
+    }
+    // Choice c picks digit c_r of poly-line r.
+    size_t choices = 1;
+    for (size_t r = 0; r < runCount; ++r) choices *= runs[r].second - runs[r].first;
+    for (size_t c = 0; c < choices; ++c) {
+        chosen.assign(order.begin(), order.begin() + static_cast<long>(firstPiece));
+        size_t digits = c;
+        for (size_t r = 0; r < runCount; ++r) {
+            const size_t n = runs[r].second - runs[r].first;
+            chosen.push_back(order[runs[r].first + digits % n]);
+            digits /= n;
+        }
+        visit(chosen);
+    }
 }
 
 }  // namespace
@@ -199,6 +242,11 @@ bool PolynomialSpans::Applies(const std::vector<uint32_t>& active) const noexcep
     return !pieces || PieceChoices(field_, active, MaxPieceChoices) > 0;
 }
 
+bool PolynomialSpans::BoundsApply(const std::vector<uint32_t>& active) const noexcept {
+    return exponent_ == 1 && field_.HasSpanTerms(active) &&
+           PieceChoices(field_, active, MaxPieceChoices) > 0;
+}
+
 // F = S + Σ_poly-lines max_i P_i reaches T first where some choice of one segment per poly-line
 // does (the largest of functions reaches T where one of them does): the least of the choices'
 // first roots, each a plain sum, searched only before the best so far.
@@ -208,37 +256,16 @@ std::optional<double> PolynomialSpans::FirstRoot(const Ray& ray, double a, doubl
     bool pieces = false;
     for (uint32_t i : active) pieces = pieces || field_.PieceGroup(i) != 0;
     if (!pieces) return FirstRootOfSum(ray, a, b, active, cuts);
-    std::vector<uint32_t>& chosen = ChoiceScratch();
-    // Grouped by poly-line: choice c picks digit c_k of poly-line k.
     std::vector<uint32_t>& order = OrderScratch();
     order.assign(active.begin(), active.end());
-    std::stable_sort(order.begin(), order.end(), [&](uint32_t x, uint32_t y) {
-        return field_.PieceGroup(x) < field_.PieceGroup(y);
-    });
-    size_t firstPiece = 0;
-    while (field_.PieceGroup(order[firstPiece]) == 0) ++firstPiece;
-    std::array<std::pair<size_t, size_t>, 4> runs{};  // [begin, end) in `order` per poly-line
-    size_t runCount = 0;
-    for (size_t k = firstPiece; k < order.size(); ++k) {
-        if (k == firstPiece || field_.PieceGroup(order[k]) != field_.PieceGroup(order[k - 1]))
-            runs[runCount++] = {k, k};
-        ++runs[runCount - 1].second;
-    }
-    size_t choices = 1;
-    for (size_t r = 0; r < runCount; ++r) choices *= runs[r].second - runs[r].first;
     std::optional<double> first;
-    for (size_t c = 0; c < choices; ++c) {
-        chosen.assign(order.begin(), order.begin() + static_cast<long>(firstPiece));
-        size_t digits = c;
-        for (size_t r = 0; r < runCount; ++r) {
-            const size_t n = runs[r].second - runs[r].first;
-            chosen.push_back(order[runs[r].first + digits % n]);
-            digits /= n;
-        }
-        if (const std::optional<double> t =
-                FirstRootOfSum(ray, a, first ? *first : b, chosen, cuts))
-            first = t;
-    }
+    ForEachPieceChoice(
+        order, ChoiceScratch(), [&](uint32_t i) { return field_.PieceGroup(i); },
+        [&](const std::vector<uint32_t>& chosen) {
+            if (const std::optional<double> t =
+                    FirstRootOfSum(ray, a, first ? *first : b, chosen, cuts))
+                first = t;
+        });
     return first;
 }
 
@@ -265,7 +292,7 @@ struct PolynomialSpans::ActiveTerms {
 struct PolynomialSpans::ListedTerms {
     const std::vector<CompiledField::SpanTerm>& terms;
     size_t size() const { return terms.size(); }
-    TermOnRay operator[](size_t k) const { return {terms[k].term, terms[k].ray}; }
+    TermOnRay operator[](size_t k) const { return {terms[k].term, terms[k].ray, &terms[k]}; }
     static constexpr bool Clipped = true;
     double Lo(size_t k) const { return terms[k].lo; }
     double Hi(size_t k) const { return terms[k].hi; }
@@ -274,35 +301,61 @@ struct PolynomialSpans::ListedTerms {
 std::optional<double> PolynomialSpans::FirstRootOfSum(const Ray& ray, double a, double b,
                                                       const std::vector<uint32_t>& active,
                                                       std::vector<double>& cuts) const {
-    return FirstRootOfTerms(ActiveTerms{field_, ray, active}, a, b, 0, cuts, nullptr, nullptr);
+    return FirstRootOfTerms(ActiveTerms{field_, ray, active}, a, b, b, 0, cuts, nullptr, nullptr);
 }
 
+// With poly-line segments, F ≤ S + max_i P_i + A·u(1 - u) reaches T first where some choice of
+// one segment per poly-line does, and F ≥ S + P_i - A·u(1 - u) for every choice: both first
+// roots are the least over the choices, and the start value the largest. A choice is searched
+// only before the least lower-bound root so far (past it neither of its roots can count).
 std::optional<double> PolynomialSpans::FirstRootOfBound(
     const std::vector<CompiledField::SpanTerm>& terms, double a, double b, double allowance,
     std::vector<double>& cuts, double* start, double* inside) const {
     BLOBTEX_CHECK(exponent_ == 1);
-    return FirstRootOfTerms(ListedTerms{terms}, a, b, allowance, cuts, start, inside);
+    const bool pieces = std::any_of(terms.begin(), terms.end(),
+                                    [](const CompiledField::SpanTerm& t) { return t.group != 0; });
+    if (!pieces)
+        return FirstRootOfTerms(ListedTerms{terms}, a, b, b, allowance, cuts, start, inside);
+    std::vector<CompiledField::SpanTerm>& order = OrderedTermScratch();
+    order.assign(terms.begin(), terms.end());
+    const double infinity = std::numeric_limits<double>::infinity();
+    std::optional<double> first;
+    double least = infinity, largestStart = -infinity;
+    ForEachPieceChoice(
+        order, ChosenTermScratch(), [](const CompiledField::SpanTerm& x) { return x.group; },
+        [&](const std::vector<CompiledField::SpanTerm>& chosen) {
+            double s = 0, in = infinity;
+            const std::optional<double> t = FirstRootOfTerms(
+                ListedTerms{chosen}, a, b, std::min(b, least), allowance, cuts, &s, &in);
+            largestStart = std::max(largestStart, s);
+            if (t && (!first || *t < *first)) first = t;
+            least = std::min(least, in);
+        });
+    if (start) *start = largestStart;
+    if (inside) *inside = least;
+    return first;
 }
 
 template <class Terms>
 std::optional<double> PolynomialSpans::FirstRootOfTerms(const Terms& terms, double a, double b,
-                                                        double allowance,
+                                                        double end, double allowance,
                                                         std::vector<double>& cuts_, double* start,
                                                         double* inside) const {
     // Pieces: a line's distance switches form where the projection parameter crosses 0, 1; a
     // term starts or stops counting where its ray enters or leaves its support.
     cuts_.clear();
     cuts_.push_back(a);
-    cuts_.push_back(b);
+    cuts_.push_back(end);
     const auto cutAt = [&](double tc) {
-        if (tc > a && tc < b) cuts_.push_back(tc);
+        if (tc > a && tc < end) cuts_.push_back(tc);
     };
     for (size_t k = 0; k < terms.size(); ++k) {
         if constexpr (Terms::Clipped) {
             cutAt(terms.Lo(k));
             cutAt(terms.Hi(k));
         }
-        const auto [term, r] = terms[k];
+        const auto [term, r, listed] = terms[k];
+        if (!term) continue;  // a ring's quadratic has one form
         const CompiledField::CapsuleTerm& t = *term;
         if (t.IsPoint()) continue;
         const Vec3& axis = t.ab;
@@ -328,10 +381,18 @@ std::optional<double> PolynomialSpans::FirstRootOfTerms(const Terms& terms, doub
         for (size_t j = 0; j < terms.size(); ++j) {
             if constexpr (Terms::Clipped)
                 if (!(terms.Lo(j) <= tm && tm <= terms.Hi(j))) continue;
-            const auto [term, r] = terms[j];
+            const auto [term, r, listed] = terms[j];
+            ++counters.fields;
+            if (!term) {  // a ring: its quadratic about qFrom, moved to t0
+                const double* q = listed->q;
+                const double shift = t0 - listed->qFrom;
+                const double moved[3] = {q[0] + shift * (q[1] + shift * q[2]),
+                                         q[1] + 2 * shift * q[2], q[2]};
+                AddComposed(g, moved, listed->k, 1.0);
+                continue;
+            }
             const CompiledField::CapsuleTerm& t = *term;
             const Vec3 o = r.At(t0);  // local parameter u = t - t0 keeps the powers small
-            ++counters.fields;
             // r²(u) = |w + u d'|² with w, d' the offset and direction relative to the skeleton.
             Vec3 w = o - t.a, dd = r.direction;
             if (!t.IsPoint()) {

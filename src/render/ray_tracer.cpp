@@ -108,10 +108,9 @@ bool RayTracer::Occluded(const Ray& ray, double tMin, double tMax) {
 }
 
 bool RayTracer::TraceSpan(const Ray& ray, double a, double b, const std::vector<uint32_t>& active) {
-    // Spans of capsule terms some of which are seen through a warp (no polynomial along the
-    // ray): chord steps.
-    if (mode_ == Intersector::Polynomial && polynomial_ && polynomial_->Exponent() == 1 &&
-        field_.HasSpanTerms(active))
+    // Spans of capsule and ring terms some of which are seen through a warp or are rings (no
+    // polynomial along the ray): chord steps.
+    if (mode_ == Intersector::Polynomial && polynomial_ && polynomial_->BoundsApply(active))
         return TraceChordSpan(ray, a, b, active);
     const double T = field_.Iso();
     const double minStep = 1e-6 * field_.Size();

@@ -20,15 +20,25 @@ CircleSkeleton::CircleSkeleton(const Vec3& center, const Vec3& normal, double ci
 }
 
 SkeletonQuery CircleSkeleton::Closest(const Vec3& p) const noexcept {
+    SkeletonQuery q = Nearest(p);
+    const Vec3 w = p - center_;
+    const double x = glm::dot(w, e1_), z = glm::dot(w, e2_);
+    if (x != 0 || z != 0) {
+        double angle = Atan2(z, x);  // the texture mappings ask at every trajectory step
+        if (angle < 0) angle += 2 * Pi;
+        q.param = angle;
+    }
+    return q;
+}
+
+// The angle was half of the circle's field evaluations (the ring scene: 6% of its render).
+SkeletonQuery CircleSkeleton::Nearest(const Vec3& p) const noexcept {
     const Vec3 w = p - center_;
     const double x = glm::dot(w, e1_), z = glm::dot(w, e2_);
     const double rho = Norm2(x, z);
     SkeletonQuery q;
     if (rho > 0) {
         q.closest = center_ + (circleRadius_ / rho) * (x * e1_ + z * e2_);
-        double angle = Atan2(z, x);  // every field evaluation asks: the fast one
-        if (angle < 0) angle += 2 * Pi;
-        q.param = angle;
     } else {
         q.closest = center_ + circleRadius_ * e1_;
     }

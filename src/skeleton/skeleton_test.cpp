@@ -96,6 +96,21 @@ TEST_P(AnySkeleton, ClosestPointIsTheNearestSkeletonPoint) {
     }
 }
 
+// The field's query is the same point without the parameter.
+TEST_P(AnySkeleton, NearestIsClosestWithoutItsParameter) {
+    const auto skel = GetParam().make();
+    test::Rng rng(11);
+    const Box box = skel->SupportBox().Expanded(1.0);
+    for (int trial = 0; trial < 500; ++trial) {
+        const Vec3 p = rng.InBox(box);
+        const SkeletonQuery q = skel->Closest(p), n = skel->Nearest(p);
+        EXPECT_NEAR(glm::length(n.closest - q.closest), 0, 1e-12) << "trial " << trial;
+        EXPECT_NEAR(n.distance, q.distance, 1e-12) << "trial " << trial;
+        EXPECT_EQ(n.supportRadius, q.supportRadius) << "trial " << trial;
+        EXPECT_NEAR(glm::length(n.supportRadiusGradient - q.supportRadiusGradient), 0, 1e-12);
+    }
+}
+
 TEST_P(AnySkeleton, SupportBoxContainsSupport) {
     const auto skel = GetParam().make();
     const Box box = skel->SupportBox();

@@ -10,6 +10,9 @@
 //   one contiguous array, and evaluated inline: no virtual call, no allocation; a poly-line
 //   becomes one per segment, grouped: its field is the largest of theirs (the kernel of the
 //   least distance), one term of the sum;
+// - a circle with such a profile, under the same transforms, keeps its primitive's item but is
+//   evaluated inline through its *ring term* in world space, which also bounds it by
+//   polynomials along rays (ring_term.h);
 // - any other primitive is a *primitive item* evaluated through its own skeleton, with the
 //   folded affine map applied to the query point (and the chain rule to the gradient);
 // - a node the flat form cannot express (CSG, Ricci, controlled blends) is a *subtree item*:
@@ -38,6 +41,7 @@
 
 #include "blobtex/blobtree/capsule_term.h"
 #include "blobtex/blobtree/node.h"
+#include "blobtex/blobtree/ring_term.h"
 #include "blobtex/blobtree/transform.h"
 #include "blobtex/math/bvh.h"
 
@@ -136,28 +140,46 @@ class CompiledField {
     // false if the ray misses it.
     bool ClipToSupport(uint32_t i, const Ray& ray, double* t0, double* t1) const noexcept;
 
-    // One capsule term as a ray meets it over a span, in the space the term is stored in and
-    // with the ray's own parameter t: the ray itself, its image through the term's affine map,
-    // or, below a warp, the chord joining the images of the span's ends. [lo, hi] is where that
-    // ray is inside the term's support (everywhere, for a term the span is known to be inside).
+    // One term as a ray meets it over a span, with the ray's own parameter t. A capsule term
+    // in the space it is stored in: the ray itself, its image through the term's affine map,
+    // or, below a warp, the chord joining the images of the span's ends. A ring term (`term`
+    // null): its s = r²/R² bounded below by the quadratic ring.q in t - qFrom
+    // (RingTerm::ChordAlong), with the ring's cubic `k`. [lo, hi] is where the term counts
+    // (inside its support; everywhere, for a term the span is known to be inside). `group`:
+    // the poly-line a capsule term is a segment of (0: none), whose field is the largest of
+    // its segments'.
     struct SpanTerm {
         const CapsuleTerm* term = nullptr;
         Ray ray;
         double lo = 0, hi = 0;
+        uint32_t group = 0;
+        const double* k = nullptr;  // a ring term's cubic
+        double q[3] = {0, 0, 0};
+        double qFrom = 0;
+        // The term's bound at t (its value, for a capsule term on the ray itself), counted
+        // or not.
+        double Value(double t) const noexcept {
+            if (term) return term->Value(ray.At(t));
+            const double u = t - qFrom, s = q[0] + u * (q[1] + u * q[2]);
+            return s >= 1 ? 0.0 : k[0] + s * (k[1] + s * (k[2] + s * k[3]));
+        }
     };
     // Over [t0, t1] of the ray, given the active items are all F is there: their terms, and an
     // allowance A with
-    //   F(ray(t)) ≤ Σ_terms c·f(term ray(t)) + A·u(1 - u),  u = (t - t0)/(t1 - t0).
-    // A warp's image of the segment stays within 4δ·u(1 - u) of its chord (δ: the warp's
-    // chord deviation), so a term seen on the chord is off by at most L·4δ·u(1 - u), L bounding
-    // its gradient within δ of the chord; A = Σ 4Lδ over the warped terms (0 with no warp: the
-    // sum is then F itself). False when an active item is no capsule term or a poly-line's
-    // segment, or a warp has no chord there (across a bend's cut). `bound` is what BoundAlong
-    // gives over the segment (the same computation: the chords are its warps' images); where
-    // it is below T, no terms are listed (F < T on the segment: nothing to solve).
+    //   F(ray(t)) ≤ Σ_terms c·f(term ray(t)) + A·u(1 - u),  u = (t - t0)/(t1 - t0),
+    // and F(ray(t)) ≥ the same sum less A·u(1 - u), a poly-line's segments taken as the largest
+    // of them. A warp's image of the segment stays within 4δ·u(1 - u) of its chord (δ: the
+    // warp's chord deviation), so a term seen on the chord is off by at most L·4δ·u(1 - u), L
+    // bounding its gradient within δ of the chord; A = Σ 4Lδ over the warped terms, plus each
+    // ring's allowance (0 with neither: the sum is then F itself). A ring's term is an upper
+    // bound of its field on its own. False when an active item has no term, or a warp has no
+    // chord there (across a bend's cut), or the span grazes a ring's axis. `bound` is what
+    // BoundAlong gives over the segment (the same computation: the chords are its warps'
+    // images); where it is below T, no terms are listed (F < T on the segment: nothing to
+    // solve).
     bool SpanTerms(const Ray& ray, double t0, double t1, const std::vector<uint32_t>& active,
                    std::vector<SpanTerm>& terms, double* allowance, RegionBound* bound) const;
-    // Whether SpanTerms can answer for these items (all capsule terms, none a poly-line's).
+    // Whether SpanTerms can answer for these items (capsule and ring terms).
     bool HasSpanTerms(const std::vector<uint32_t>& active) const noexcept;
 
   private:
@@ -168,6 +190,8 @@ class CompiledField {
         uint32_t group = 0;  // into groups_: the poly-line the item is a segment of (0: none)
         // Into affines_: from world (or the warp's child space) to the node's own (0: identity).
         uint32_t affine = 0;
+        // Into rings_: a circle primitive's ring term, evaluated inline (0: none).
+        uint32_t ring = 0;
         const Node* node = nullptr;
         const Primitive* primitive = nullptr;  // the node, when it is a primitive
     };
@@ -252,6 +276,7 @@ class CompiledField {
     std::vector<std::unique_ptr<Node>> subtrees_;  // the compiled copies items point to
     std::vector<FoldedAffine> affines_;
     std::vector<FoldedWarp> warps_;
+    std::vector<RingTerm> rings_;
     // A poly-line's segments are items of their own (own boxes, exact clips, capsule terms);
     // its field, a term of the sum, is the largest of theirs (the least for a negative
     // strength: the kernel of the least distance).

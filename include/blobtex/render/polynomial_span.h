@@ -38,10 +38,14 @@ class PolynomialSpans {
                                     const std::vector<uint32_t>& active,
                                     std::vector<double>& cuts) const;
 
+    // Whether FirstRootOfBound can answer over these items: CompiledField::HasSpanTerms, and
+    // no more than MaxPieceChoices choices of poly-line segments.
+    bool BoundsApply(const std::vector<uint32_t>& active) const noexcept;
     // The first t in [a, b] where Σ_terms c·f(term ray(t)) + allowance·u(1 - u) ≥ T, with
-    // u = (t - a)/(b - a) and each term counted only over its [lo, hi]: with the terms and
-    // allowance of CompiledField::SpanTerms, an upper bound of F, so F < T before it — a step
-    // that segment tracing can take where the terms are seen through a warp. Exponent 1 only.
+    // u = (t - a)/(b - a), each term counted only over its [lo, hi] and a poly-line's
+    // segments as the largest of theirs: with the terms and allowance of
+    // CompiledField::SpanTerms, an upper bound of F, so F < T before it — a step that segment
+    // tracing can take where terms are seen through a warp or are rings. Exponent 1 only.
     // `start` gets the sum at a (F there, for the terms of SpanTerms). `inside`, past that
     // root, gets the first root of the lower bound Σ_terms c·f - allowance·u(1 - u) (the
     // allowance bounds the terms' error both ways), where F ≥ T, or ∞ if it has none on [a, b]:
@@ -56,15 +60,17 @@ class PolynomialSpans {
     // The same for the sum of terms along their rays (or their power sum): `Terms` gives each
     // one's capsule term, its ray and (if Clipped) the interval it counts over.
     struct TermOnRay {
-        const CompiledField::CapsuleTerm* term;
+        const CompiledField::CapsuleTerm* term;  // null: `listed` is a ring's quadratic
         Ray ray;
+        const CompiledField::SpanTerm* listed = nullptr;
     };
     struct ActiveTerms;
     struct ListedTerms;
+    // Searched over [a, end] (end ≤ b; the allowance's u is over [a, b]).
     template <class Terms>
-    std::optional<double> FirstRootOfTerms(const Terms& terms, double a, double b, double allowance,
-                                           std::vector<double>& cuts, double* start,
-                                           double* inside) const;
+    std::optional<double> FirstRootOfTerms(const Terms& terms, double a, double b, double end,
+                                           double allowance, std::vector<double>& cuts,
+                                           double* start, double* inside) const;
     // The same for a plain sum of the items (or their power sum).
     std::optional<double> FirstRootOfSum(const Ray& ray, double a, double b,
                                          const std::vector<uint32_t>& items,

@@ -17,6 +17,7 @@ class CircleSkeleton final : public Skeleton {
     static const SkeletonType& Description();
     const SkeletonType& Type() const override { return Description(); }
     SkeletonQuery Closest(const Vec3& p) const noexcept override;
+    SkeletonQuery Nearest(const Vec3& p) const noexcept override;
     double MinSupportRadius() const noexcept override { return radius_; }
     double MaxSupportRadius() const noexcept override { return radius_; }
     Box SupportBox() const override;
@@ -26,6 +27,9 @@ class CircleSkeleton final : public Skeleton {
         const ParametrizationInputs& inputs) const override;
     EnclosingShape Enclosure() const override;
     std::vector<Vec3> Outline() const override;
+    std::optional<RingForm> Ring() const override {
+        return RingForm{center_, normal_, e1_, circleRadius_, radius_};
+    }
 
     const Vec3& Center() const { return center_; }
     const Vec3& Normal() const { return normal_; }

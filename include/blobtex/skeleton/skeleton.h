@@ -35,6 +35,14 @@ struct CapsuleForm {
     bool IsPoint() const { return from == to; }
 };
 
+// A circle of radius `circleRadius` about `center` in the plane of unit `normal`, with one
+// support radius: the skeleton whose field the ray tracer bounds by polynomials along rays.
+struct RingForm {
+    Vec3 center{0}, normal{0, 1, 0};
+    Vec3 seam{1, 0, 0};  // unit, in the plane: the closest point of an axis point is along it
+    double circleRadius = 0, radius = 0;
+};
+
 // A simple shape around the whole support, for Zonenschein's per-primitive auxiliary
 // surface: a sphere, or a cylinder (caps included) along an axis.
 struct EnclosingShape {
@@ -60,6 +68,9 @@ class Skeleton {
     // The closest skeleton point and the support radius there. ∇(r²) = 2 (p - q) for every
     // skeleton here (distance to a closed set, away from its medial axis).
     virtual SkeletonQuery Closest(const Vec3& p) const noexcept = 0;
+    // Closest without `param` and `segment` (left 0): what a field value or gradient needs. A
+    // skeleton whose parameter costs more than its point (the circle's angle) overrides it.
+    virtual SkeletonQuery Nearest(const Vec3& p) const noexcept { return Closest(p); }
     virtual double MinSupportRadius() const noexcept = 0;
     virtual double MaxSupportRadius() const noexcept = 0;
     // An upper bound of |∇R| (0 unless the radius varies).
@@ -86,6 +97,8 @@ class Skeleton {
     // The capsules whose least distance is this skeleton's, when it is a union of several (a
     // poly-line's segments); empty otherwise. Its field is then the largest of theirs.
     virtual std::vector<CapsuleForm> CapsulePieces() const { return {}; }
+    // The ring this skeleton is, if it is one (circles).
+    virtual std::optional<RingForm> Ring() const { return std::nullopt; }
 
     double Distance(const Vec3& p) const noexcept { return Closest(p).distance; }
     bool InSupport(const Vec3& p) const noexcept {
