@@ -12,6 +12,7 @@
 #include "blobtex/blobtree/primitive.h"
 #include "blobtex/blobtree/sum_terms.h"
 #include "blobtex/blobtree/warp.h"
+#include "blobtex/skeleton/circle.h"
 #include "blobtex/skeleton/segment_geometry.h"
 
 namespace blobtex {
@@ -111,10 +112,11 @@ double SimilarityScale(const Mat3& a) {
     return std::sqrt(s2);
 }
 
-// Value and Lipschitz bounds of a capsule term along [a, b], from the exact range of distances
-// (the distance to a convex skeleton is convex along a segment: its maximum is at an end).
-RegionBound CapsuleBoundOverDistances(const CompiledField::CapsuleTerm& c, double dLo,
-                                      double dHi) noexcept {
+// Value and Lipschitz bounds of a capsule or ring term over a range of distances to its
+// skeleton (for a capsule along [a, b], exact: the distance to a convex skeleton is convex along
+// a segment, so its maximum is at an end).
+template <class Term>
+RegionBound CapsuleBoundOverDistances(const Term& c, double dLo, double dHi) noexcept {
     if (dLo >= c.radius) return {Interval(0), 0};
     const auto value = [&](double r) {
         const double s = r * r * c.invRSq;
@@ -165,6 +167,12 @@ RegionBound CapsuleBound(const CompiledField::CapsuleTerm& c, const Vec3& a, con
     }
     return CapsuleBoundOverDistances(c, std::max(0.0, dLo),
                                      std::max(qa.distance, qb.distance) + deviation);
+}
+
+// The same for a ring along [a, b], from the range of distances to its circle.
+RegionBound RingBound(const RingTerm& ring, const Vec3& a, const Vec3& b) noexcept {
+    const Interval d = RingDistanceRange(ring.Form(), a, b);
+    return CapsuleBoundOverDistances(ring, std::max(0.0, d.lo), d.hi);
 }
 
 }  // namespace
@@ -458,6 +466,11 @@ RegionBound CompiledField::BoundSeenAlong(const Item& item, const Vec3& a, const
 }
 
 RegionBound CompiledField::BoundSeenOver(const Item& item, const Ball& region) const noexcept {
+    if (item.ring != 0) {  // in world space; the distance is 1-Lipschitz too
+        const RingTerm& r = rings_[item.ring];
+        const double d = r.Nearest(region.center).distance;
+        return CapsuleBoundOverDistances(r, std::max(0.0, d - region.radius), d + region.radius);
+    }
     if (IsCapsuleWhereSeen(item)) {
         // The distance is 1-Lipschitz: over the ball it is within ρ of the centre's.
         const CapsuleTerm& c = capsules_[item.index];
@@ -494,6 +507,7 @@ RegionBound CompiledField::BoundItemOver(const Item& item, const Ball& region) c
 RegionBound CompiledField::BoundItem(const Item& item, const Vec3& a, const Vec3& b,
                                      const WarpedSegment* warped) const noexcept {
     if (item.kind == ItemKind::Capsule) return CapsuleBound(capsules_[item.index], a, b);
+    if (item.ring != 0) return RingBound(rings_[item.ring], a, b);  // in world space
     if (item.warp == 0) return BoundSeenAlong(item, a, b, 0);
     RegionBound r =
         warped->Bound([&](const Vec3& la, const Vec3& lb,
@@ -521,7 +535,7 @@ double CompiledField::Value(const Vec3& p, const std::vector<uint32_t>& active) 
     PieceMerge<double> pieces;
     for (size_t k = 0; k < active.size(); ++k) {
         const Item& item = items_[active[k]];
-        inlined += IsInlined(item) || item.ring != 0;
+        inlined += EvaluatedHere(item);
         const double v = ValueItem(item, p, last);
         if (item.group == 0) {
             f += v;
@@ -560,7 +574,7 @@ RegionBound CompiledField::SumOfBounds(const std::vector<uint32_t>& active,
     PieceMerge<RegionBound> pieces;
     for (size_t k = 0; k < active.size(); ++k) {
         const Item& item = items_[active[k]];
-        inlined += IsInlined(item);
+        inlined += EvaluatedHere(item);
         const RegionBound bound = boundOf(item);
         if (item.group == 0) {
             sum.value += bound.value;
@@ -603,7 +617,7 @@ FieldSample CompiledField::SumOfSamples(const Vec3& p, const std::vector<uint32_
     PieceMerge<FieldSample> pieces;
     for (size_t k = 0; k < active.size(); ++k) {
         const Item& item = items_[active[k]];
-        inlined += IsInlined(item) || item.ring != 0;
+        inlined += EvaluatedHere(item);
         const FieldSample s = SampleItem(item, p, last);
         if (item.group == 0) {
             sum.value += s.value;
@@ -898,9 +912,8 @@ bool CompiledField::SpanTerms(const Ray& ray, double t0, double t1,
         bound->value += e.kept.value;
         bound->lipschitz += e.kept.lipschitz;
     });
-    // Rings' bounds count themselves (their primitives').
     ThreadEvaluationCounters().bounds += static_cast<uint64_t>(std::count_if(
-        active.begin(), active.end(), [&](uint32_t i) { return IsInlined(items_[i]); }));
+        active.begin(), active.end(), [&](uint32_t i) { return EvaluatedHere(items_[i]); }));
     if (bound->value.hi < iso_) {  // no root: the caller needs no terms
         terms.clear();
         return true;

@@ -90,6 +90,9 @@ std::optional<RingTerm> MakeRingTerm(const Primitive& primitive, const Affine& w
     t.circleRadius = ring->circleRadius / sigma;
     t.radius = ring->radius / sigma;
     t.invRSq = 1 / (t.radius * t.radius);
+    const Kernel& kernel = primitive.GetKernel();
+    t.peak = kernel.PeakSlopeDistance(t.radius);
+    t.lipschitz = std::abs(primitive.Strength()) * kernel.Lipschitz(t.radius);
     return t;
 }
 

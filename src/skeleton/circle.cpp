@@ -59,28 +59,35 @@ Box CircleSkeleton::SupportBox() const {
 // over the plane. Along [a, b], h is linear and ρ convex (the distance to a line): ρ ranges
 // over [least distance from the axis line to the segment, the larger end's], h between its
 // ends'. The distance is bounded by its least and largest values over that (ρ, h) box.
-Interval CircleSkeleton::DistanceRange(const Vec3& a, const Vec3& b) const noexcept {
-    const auto height = [&](const Vec3& p) { return glm::dot(p - center_, normal_); };
+Interval RingDistanceRange(const RingForm& ring, const Vec3& a, const Vec3& b) noexcept {
+    const Vec3& center = ring.center;
+    const Vec3& normal = ring.normal;
+    const double circleRadius = ring.circleRadius;
+    const auto height = [&](const Vec3& p) { return glm::dot(p - center, normal); };
     const auto axisDistance = [&](const Vec3& p) {
-        const Vec3 w = p - center_;
-        return glm::length(w - glm::dot(w, normal_) * normal_);
+        const Vec3 w = p - center;
+        return glm::length(w - glm::dot(w, normal) * normal);
     };
     const double ha = height(a), hb = height(b);
     // The least ρ: the segment's distance to the axis line, in the plane's coordinates.
-    const Vec3 d = b - a, wa = a - center_;
-    const Vec3 dp = d - glm::dot(d, normal_) * normal_, wp = wa - glm::dot(wa, normal_) * normal_;
+    const Vec3 d = b - a, wa = a - center;
+    const Vec3 dp = d - glm::dot(d, normal) * normal, wp = wa - glm::dot(wa, normal) * normal;
     const double dd = glm::dot(dp, dp);
     const double s = dd > 0 ? std::clamp(-glm::dot(wp, dp) / dd, 0.0, 1.0) : 0.0;
     const double rhoLo = glm::length(wp + s * dp),
                  rhoHi = std::max(axisDistance(a), axisDistance(b));
-    const double rhoOffLo = circleRadius_ < rhoLo   ? rhoLo - circleRadius_
-                            : circleRadius_ > rhoHi ? circleRadius_ - rhoHi
-                                                    : 0.0;
+    const double rhoOffLo = circleRadius < rhoLo   ? rhoLo - circleRadius
+                            : circleRadius > rhoHi ? circleRadius - rhoHi
+                                                   : 0.0;
     const double rhoOffHi =
-        std::max(std::abs(rhoLo - circleRadius_), std::abs(rhoHi - circleRadius_));
+        std::max(std::abs(rhoLo - circleRadius), std::abs(rhoHi - circleRadius));
     const double hLo = (ha <= 0) != (hb <= 0) ? 0.0 : std::min(std::abs(ha), std::abs(hb));
     const double hHi = std::max(std::abs(ha), std::abs(hb));
     return {Norm2(rhoOffLo, hLo) * (1 - 1e-15), Norm2(rhoOffHi, hHi) * (1 + 1e-15)};
+}
+
+Interval CircleSkeleton::DistanceRange(const Vec3& a, const Vec3& b) const noexcept {
+    return RingDistanceRange(*Ring(), a, b);
 }
 
 bool CircleSkeleton::Inside(const Vec3& p) const noexcept {

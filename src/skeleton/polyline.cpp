@@ -45,8 +45,10 @@ SkeletonQuery PolylineSkeleton::Closest(const Vec3& p) const noexcept {
     // same answer back. It also keeps the segments that can be nearest anywhere within `reach`
     // of a centre q: every i with d_i(q) <= d_j(q) + 2 reach, j nearest to q. For |p - q| <= reach
     // any other segment has d_i(p) >= d_i(q) - reach > d_j(q) + reach >= d_j(p), so scanning the
-    // list is exact, ties included. Elsewhere the BVH is searched, bounded by the distance to the
-    // last nearest segment, and the list rebuilt around p. Of equally near segments the
+    // list is exact, ties included; and of the list only those with d_i(q) <= d_j(q) + 2|p - q|
+    // need a look (the others are farther from p than j by the same argument), which for the
+    // short steps of a path is a few. Elsewhere the BVH is searched, bounded by the distance to
+    // the last nearest segment, and the list rebuilt around p. Of equally near segments the
     // lowest-numbered wins on every path (as in Bvh::Nearest): the answer never depends on the
     // memo.
     constexpr size_t MaxCandidates = 32;
@@ -56,7 +58,9 @@ SkeletonQuery PolylineSkeleton::Closest(const Vec3& p) const noexcept {
         SkeletonQuery answer;
         Vec3 center{std::numeric_limits<double>::quiet_NaN()};
         uint32_t candidates[MaxCandidates];
-        size_t count = 0;  // 0: no list
+        double candidateDistance[MaxCandidates];  // d_i(q), rounded up
+        double nearestDistance = 0;               // d_j(q)
+        size_t count = 0;                         // 0: no list
     } last;
     if (last.owner == id_ && last.point == p) return last.answer;
     const double reach = 0.5 * radius_;
@@ -72,7 +76,11 @@ SkeletonQuery PolylineSkeleton::Closest(const Vec3& p) const noexcept {
         last.count = 0;
         last.center = Vec3(std::numeric_limits<double>::quiet_NaN());
     } else if (inReach && last.count > 0) {
+        const double within =
+            (last.nearestDistance + 2 * std::sqrt(LengthSquared(p - last.center))) * (1 + 1e-9) +
+            1e-12 * radius_;
         for (size_t k = 0; k < last.count; ++k) {  // candidates are in increasing order
+            if (last.candidateDistance[k] > within) continue;
             const double dSq = SegmentDistanceSq(p, last.candidates[k], &t);
             if (dSq < bestSq) bestSq = dSq, nearest = last.candidates[k];
         }
@@ -92,22 +100,25 @@ SkeletonQuery PolylineSkeleton::Closest(const Vec3& p) const noexcept {
             // for a scan to pay (then the BVH answers until a query leaves this reach).
             thread_local std::vector<uint32_t> near;
             near.clear();
-            const double within = std::sqrt(SegmentDistanceSq(p, nearest, &t)) +
-                                  2 * reach * (1 + 1e-9) + 1e-12 * radius_;
+            const double nearestDistance = std::sqrt(SegmentDistanceSq(p, nearest, &t));
+            const double within = nearestDistance + 2 * reach * (1 + 1e-9) + 1e-12 * radius_;
             Box around;
             around.Extend(p);
             if (std::isfinite(within)) segments_.Overlapping(around.Expanded(within), near);
             std::sort(near.begin(), near.end());
             last.count = 0;
             for (uint32_t i : near) {
-                if (SegmentDistanceSq(p, i, &t) > within * within) continue;
+                const double dSq = SegmentDistanceSq(p, i, &t);
+                if (dSq > within * within) continue;
                 if (last.count == MaxCandidates) {
                     last.count = 0;
                     break;
                 }
+                last.candidateDistance[last.count] = std::sqrt(dSq) * (1 + 1e-12);
                 last.candidates[last.count++] = i;
             }
             last.center = p;
+            last.nearestDistance = nearestDistance;
         }
     }
     // The nearest segment again: its parameter, exactly as the scan would give it.

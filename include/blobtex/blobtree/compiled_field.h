@@ -219,6 +219,9 @@ class CompiledField {
         return item.kind == ItemKind::Capsule || item.kind == ItemKind::AffineCapsule ||
                item.kind == ItemKind::WarpedCapsule;
     }
+    // Evaluated and bounded here (inline), so counted here too: the others are their nodes',
+    // which count themselves.
+    static bool EvaluatedHere(const Item& item) { return IsInlined(item) || item.ring != 0; }
     // A capsule term in the space the item is seen in (world, or its warp's child space): no
     // map of its own to apply.
     static bool IsCapsuleWhereSeen(const Item& item) {

@@ -33,10 +33,13 @@ struct RingTerm {
     Vec3 center{0}, normal{0, 1, 0}, seam{1, 0, 0};
     double circleRadius = 0, radius = 0, invRSq = 0;
     double k[4] = {0, 0, 0, 0};  // c·h(s) = Σ k_i s^i for s < 1, the strength folded in
+    double peak = 0;             // the distance where |df/dr| peaks
+    double lipschitz = 0;        // |c| max |df/dr|
     // Whether ChordAlong's bounds hold: a positive strength and a profile falling on (-∞, 1]
     // to 0 at 1.
     bool chordBounds = false;
 
+    RingForm Form() const { return {center, normal, seam, circleRadius, radius}; }
     // The squared distance to the circle over R², and c·h of it.
     double Scaled(const Vec3& p) const noexcept {
         const Vec3 w = p - center;

@@ -8,6 +8,9 @@
 
 namespace blobtex {
 
+// An interval containing the distances from the points of [a, b] to the ring's circle.
+Interval RingDistanceRange(const RingForm& ring, const Vec3& a, const Vec3& b) noexcept;
+
 class CircleSkeleton final : public Skeleton {
   public:
     // Precondition: normal and seam are non-zero and not parallel (the parser checks).
