@@ -879,14 +879,8 @@ bool CompiledField::SpanTerms(const Ray& ray, double t0, double t1,
         }
         if (!IsInlined(item)) return false;
         const CapsuleTerm& c = capsules_[item.index];
-        if (item.kind != ItemKind::WarpedCapsule) {
+        if (item.kind != ItemKind::WarpedCapsule) {  // its term after the bound, too
             addBound(item, BoundItem(item, a, b, nullptr), k);
-            Ray seen = ray;
-            if (item.kind == ItemKind::AffineCapsule) {
-                const Affine& m = affines_[item.affine].localFromWorld;
-                seen = Ray{m.Apply(ray.origin), m.linear * ray.direction};
-            }
-            terms.push_back({&c, seen, -infinity, infinity, item.group});
             continue;
         }
         if (item.warp != lastWarp) {
@@ -917,6 +911,18 @@ bool CompiledField::SpanTerms(const Ray& ray, double t0, double t1,
     if (bound->value.hi < iso_) {  // no root: the caller needs no terms
         terms.clear();
         return true;
+    }
+    // The terms seen along the ray itself (or its affine image): most spans need none, their
+    // bound alone being below T.
+    for (uint32_t i : active) {
+        const Item& item = items_[i];
+        if (item.kind != ItemKind::Capsule && item.kind != ItemKind::AffineCapsule) continue;
+        Ray seen = ray;
+        if (item.kind == ItemKind::AffineCapsule) {
+            const Affine& m = affines_[item.affine].localFromWorld;
+            seen = Ray{m.Apply(ray.origin), m.linear * ray.direction};
+        }
+        terms.push_back({&capsules_[item.index], seen, -infinity, infinity, item.group});
     }
     for (uint32_t i : active) {
         const RingTerm& ring = rings_[items_[i].ring];
