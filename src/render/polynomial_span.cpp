@@ -149,14 +149,19 @@ std::vector<uint32_t>& OrderScratch() {
     thread_local std::vector<uint32_t> items;
     return items;
 }
-// The same for span terms.
-std::vector<CompiledField::SpanTerm>& ChosenTermScratch() {
-    thread_local std::vector<CompiledField::SpanTerm> terms;
-    return terms;
+// A piece's poly-line segments with their polynomials, their order by poly-line and one
+// choice of them.
+std::vector<std::pair<uint32_t, std::array<double, 7>>>& SegmentPolyScratch() {
+    thread_local std::vector<std::pair<uint32_t, std::array<double, 7>>> polys;
+    return polys;
 }
-std::vector<CompiledField::SpanTerm>& OrderedTermScratch() {
-    thread_local std::vector<CompiledField::SpanTerm> terms;
-    return terms;
+std::vector<uint32_t>& SegmentOrderScratch() {
+    thread_local std::vector<uint32_t> order;
+    return order;
+}
+std::vector<uint32_t>& SegmentChoiceScratch() {
+    thread_local std::vector<uint32_t> chosen;
+    return chosen;
 }
 
 // The number of ways to pick one segment of each poly-line in `active` (1 with none), or 0
@@ -184,13 +189,11 @@ size_t PieceChoices(const CompiledField& field, const std::vector<uint32_t>& act
 }
 
 // Calls visit(chosen) once for each choice of one segment of each poly-line: `order` holds
-// the terms (group(x) their poly-line, 0 for none), and is sorted here by poly-line; every
-// choice holds the terms of no poly-line first. At most 4 poly-lines (PieceChoices).
+// the terms sorted by their poly-line group(x) (0 for none); every choice holds the terms of
+// no poly-line first. At most 4 poly-lines (PieceChoices).
 template <class T, class Group, class Visit>
-void ForEachPieceChoice(std::vector<T>& order, std::vector<T>& chosen, const Group& group,
+void ForEachPieceChoice(const std::vector<T>& order, std::vector<T>& chosen, const Group& group,
                         const Visit& visit) {
-    std::stable_sort(order.begin(), order.end(),
-                     [&](const T& x, const T& y) { return group(x) < group(y); });
     size_t firstPiece = 0;
     while (firstPiece < order.size() && group(order[firstPiece]) == 0) ++firstPiece;
     std::array<std::pair<size_t, size_t>, 4> runs{};  // [begin, end) in `order` per poly-line
@@ -258,6 +261,9 @@ std::optional<double> PolynomialSpans::FirstRoot(const Ray& ray, double a, doubl
     if (!pieces) return FirstRootOfSum(ray, a, b, active, cuts);
     std::vector<uint32_t>& order = OrderScratch();
     order.assign(active.begin(), active.end());
+    std::stable_sort(order.begin(), order.end(), [&](uint32_t x, uint32_t y) {
+        return field_.PieceGroup(x) < field_.PieceGroup(y);
+    });
     std::optional<double> first;
     ForEachPieceChoice(
         order, ChoiceScratch(), [&](uint32_t i) { return field_.PieceGroup(i); },
@@ -301,53 +307,28 @@ struct PolynomialSpans::ListedTerms {
 std::optional<double> PolynomialSpans::FirstRootOfSum(const Ray& ray, double a, double b,
                                                       const std::vector<uint32_t>& active,
                                                       std::vector<double>& cuts) const {
-    return FirstRootOfTerms(ActiveTerms{field_, ray, active}, a, b, b, 0, cuts, nullptr, nullptr);
+    return FirstRootOfTerms(ActiveTerms{field_, ray, active}, a, b, 0, cuts, nullptr, nullptr);
 }
 
-// With poly-line segments, F ≤ S + max_i P_i + A·u(1 - u) reaches T first where some choice of
-// one segment per poly-line does, and F ≥ S + P_i - A·u(1 - u) for every choice: both first
-// roots are the least over the choices, and the start value the largest. A choice is searched
-// only before the least lower-bound root so far (past it neither of its roots can count).
 std::optional<double> PolynomialSpans::FirstRootOfBound(
     const std::vector<CompiledField::SpanTerm>& terms, double a, double b, double allowance,
     std::vector<double>& cuts, double* start, double* inside) const {
     BLOBTEX_CHECK(exponent_ == 1);
-    const bool pieces = std::any_of(terms.begin(), terms.end(),
-                                    [](const CompiledField::SpanTerm& t) { return t.group != 0; });
-    if (!pieces)
-        return FirstRootOfTerms(ListedTerms{terms}, a, b, b, allowance, cuts, start, inside);
-    std::vector<CompiledField::SpanTerm>& order = OrderedTermScratch();
-    order.assign(terms.begin(), terms.end());
-    const double infinity = std::numeric_limits<double>::infinity();
-    std::optional<double> first;
-    double least = infinity, largestStart = -infinity;
-    ForEachPieceChoice(
-        order, ChosenTermScratch(), [](const CompiledField::SpanTerm& x) { return x.group; },
-        [&](const std::vector<CompiledField::SpanTerm>& chosen) {
-            double s = 0, in = infinity;
-            const std::optional<double> t = FirstRootOfTerms(
-                ListedTerms{chosen}, a, b, std::min(b, least), allowance, cuts, &s, &in);
-            largestStart = std::max(largestStart, s);
-            if (t && (!first || *t < *first)) first = t;
-            least = std::min(least, in);
-        });
-    if (start) *start = largestStart;
-    if (inside) *inside = least;
-    return first;
+    return FirstRootOfTerms(ListedTerms{terms}, a, b, allowance, cuts, start, inside);
 }
 
 template <class Terms>
 std::optional<double> PolynomialSpans::FirstRootOfTerms(const Terms& terms, double a, double b,
-                                                        double end, double allowance,
+                                                        double allowance,
                                                         std::vector<double>& cuts_, double* start,
                                                         double* inside) const {
     // Pieces: a line's distance switches form where the projection parameter crosses 0, 1; a
     // term starts or stops counting where its ray enters or leaves its support.
     cuts_.clear();
     cuts_.push_back(a);
-    cuts_.push_back(end);
+    cuts_.push_back(b);
     const auto cutAt = [&](double tc) {
-        if (tc > a && tc < end) cuts_.push_back(tc);
+        if (tc > a && tc < b) cuts_.push_back(tc);
     };
     for (size_t k = 0; k < terms.size(); ++k) {
         if constexpr (Terms::Clipped) {
@@ -372,23 +353,34 @@ std::optional<double> PolynomialSpans::FirstRootOfTerms(const Terms& terms, doub
     std::optional<double> root;  // the upper bound's, once found
     // Power sums keep one polynomial per term (scratch per thread, touched only for them).
     std::vector<Poly<TermDegree>>* powers = exponent_ > 1 ? &PowerSumScratch() : nullptr;
+    // A poly-line's segments counted on a piece, each with its polynomial there.
+    std::vector<std::pair<uint32_t, Poly<TermDegree>>>& segments = SegmentPolyScratch();
     for (size_t k = 0; k + 1 < cuts_.size(); ++k) {
         const double t0 = cuts_[k], t1 = cuts_[k + 1];
         if (!(t1 > t0)) continue;
         const double tm = 0.5 * (t0 + t1);
         Poly<TermDegree> g = {-iso_, 0, 0, 0, 0, 0, 0};
         if (powers) powers->clear();
+        segments.clear();
         for (size_t j = 0; j < terms.size(); ++j) {
             if constexpr (Terms::Clipped)
                 if (!(terms.Lo(j) <= tm && tm <= terms.Hi(j))) continue;
             const auto [term, r, listed] = terms[j];
             ++counters.fields;
+            // The term's polynomial goes into the sum, or beside it for a poly-line's segment.
+            Poly<TermDegree>* into = &g;
+            if constexpr (Terms::Clipped) {
+                if (listed->group != 0) {
+                    segments.emplace_back(listed->group, Poly<TermDegree>{});
+                    into = &segments.back().second;
+                }
+            }
             if (!term) {  // a ring: its quadratic about qFrom, moved to t0
                 const double* q = listed->q;
                 const double shift = t0 - listed->qFrom;
                 const double moved[3] = {q[0] + shift * (q[1] + shift * q[2]),
                                          q[1] + 2 * shift * q[2], q[2]};
-                AddComposed(g, moved, listed->k, 1.0);
+                AddComposed(*into, moved, listed->k, 1.0);
                 continue;
             }
             const CompiledField::CapsuleTerm& t = *term;
@@ -410,65 +402,93 @@ std::optional<double> PolynomialSpans::FirstRootOfTerms(const Terms& terms, doub
             const double q[3] = {glm::dot(w, w) * t.invRSq, 2 * glm::dot(w, dd) * t.invRSq,
                                  glm::dot(dd, dd) * t.invRSq};
             if (exponent_ == 1) {
-                AddComposed(g, q, t.k, 1.0);  // the strength is folded into k
+                AddComposed(*into, q, t.k, 1.0);  // the strength is folded into k
             } else {
                 Poly<TermDegree>& power = powers->emplace_back();
                 power.fill(0);
                 AddComposed(power, q, t.k, 1.0);
             }
         }
-        if (Terms::Clipped && start && t0 == a) *start = g[0] + iso_;  // the allowance is 0 at a
-        // ± A (t - a)(b - t)/(b - a)² in u = t - t0: the upper bound, or (sign -1) the lower.
-        const auto addAllowance = [&](Poly<TermDegree>& p, double sign) {
-            const double scale = sign * allowance / ((b - a) * (b - a));
-            p[0] += scale * (t0 - a) * (b - t0);
-            p[1] += scale * ((b - t0) - (t0 - a));
-            p[2] -= scale;
-        };
         const auto firstRoot = [&](const Poly<TermDegree>& p) {
             Poly<TermDegree> bern;
             ToBernstein<TermDegree>(p, t1 - t0, bern);
             // Bernstein coefficients are on x = u / h; the search runs in u units.
             return FirstRootBernstein<TermDegree>(p, bern, 0, t1 - t0, tolerance_, 0);
         };
-        if constexpr (Terms::Clipped) {
-            if (inside && root) {  // the lower bound's first root, past the upper bound's
-                Poly<TermDegree> lower = g;
-                addAllowance(lower, -1);
-                if (const std::optional<double> u = firstRoot(lower)) {
-                    *inside = t0 + *u;
-                    return root;
+        if constexpr (!Terms::Clipped) {
+            std::optional<double> u;
+            switch (exponent_) {
+                case 1:
+                    u = firstRoot(g);
+                    break;
+                case 2:
+                    u = FirstPowerSumRoot<2>(*powers, isoPower_, t1 - t0, tolerance_);
+                    break;
+                case 3:
+                    u = FirstPowerSumRoot<3>(*powers, isoPower_, t1 - t0, tolerance_);
+                    break;
+                default:
+                    u = FirstPowerSumRoot<4>(*powers, isoPower_, t1 - t0, tolerance_);
+                    break;
+            }
+            if (u) return t0 + *u;
+        } else {
+            // ± A (t - a)(b - t)/(b - a)² in u = t - t0: the upper bound, or (sign -1) the lower.
+            const auto withAllowance = [&](Poly<TermDegree> p, double sign) {
+                const double scale = sign * allowance / ((b - a) * (b - a));
+                p[0] += scale * (t0 - a) * (b - t0);
+                p[1] += scale * ((b - t0) - (t0 - a));
+                p[2] -= scale;
+                return p;
+            };
+            // The sum with one segment of each poly-line counted here: F ≤ S + max_i P_i + A·u(1 -
+            // u) reaches T first where the sum with some choice does, and F ≥ S + P_i - A·u(1 - u)
+            // for every choice, so both first roots are the least over the choices, and F at a
+            // the largest (a poly-line's field is the largest of its segments').
+            std::optional<double> upper, lower;
+            double first = -std::numeric_limits<double>::infinity();
+            const auto choice = [&](const Poly<TermDegree>& sum) {
+                first = std::max(first, sum[0] + iso_);  // the allowance is 0 at a
+                std::optional<double> up;
+                if (!root) {
+                    up = firstRoot(allowance > 0 ? withAllowance(sum, 1) : sum);
+                    if (!up) return;  // so the lower bound has none either
+                    if (!upper || *up < *upper) upper = up;
                 }
+                if (!inside) return;
+                const std::optional<double> down = allowance > 0 ? firstRoot(withAllowance(sum, -1))
+                                                   : up          ? up
+                                                                 : firstRoot(sum);
+                if (down && (!lower || *down < *lower)) lower = down;
+            };
+            if (segments.empty()) {
+                choice(g);
+            } else {
+                std::vector<uint32_t>& order = SegmentOrderScratch();
+                order.resize(segments.size());
+                for (uint32_t i = 0; i < order.size(); ++i) order[i] = i;
+                std::sort(order.begin(), order.end(), [&](uint32_t x, uint32_t y) {
+                    return segments[x].first != segments[y].first
+                               ? segments[x].first < segments[y].first
+                               : x < y;
+                });
+                ForEachPieceChoice(
+                    order, SegmentChoiceScratch(), [&](uint32_t i) { return segments[i].first; },
+                    [&](const std::vector<uint32_t>& pick) {
+                        Poly<TermDegree> sum = g;
+                        for (uint32_t i : pick)
+                            for (int c = 0; c <= TermDegree; ++c) sum[c] += segments[i].second[c];
+                        choice(sum);
+                    });
+            }
+            if (start && t0 == a) *start = first;
+            if (upper) root = t0 + *upper;
+            if (!inside) {
+                if (root) return root;
                 continue;
             }
-            if (allowance > 0) addAllowance(g, 1);
-        }
-        std::optional<double> u;
-        switch (exponent_) {
-            case 1:
-                u = firstRoot(g);
-                break;
-            case 2:
-                u = FirstPowerSumRoot<2>(*powers, isoPower_, t1 - t0, tolerance_);
-                break;
-            case 3:
-                u = FirstPowerSumRoot<3>(*powers, isoPower_, t1 - t0, tolerance_);
-                break;
-            default:
-                u = FirstPowerSumRoot<4>(*powers, isoPower_, t1 - t0, tolerance_);
-                break;
-        }
-        if (!u) continue;
-        if (!inside) return t0 + *u;
-        root = t0 + *u;
-        if constexpr (Terms::Clipped) {
-            if (!(allowance > 0)) {  // the bound is F itself
-                *inside = *root;
-                return root;
-            }
-            addAllowance(g, -2);  // from the upper bound to the lower, on this piece
-            if (const std::optional<double> v = firstRoot(g)) {
-                *inside = t0 + *v;
+            if (root && lower) {
+                *inside = t0 + *lower;
                 return root;
             }
         }

@@ -66,11 +66,10 @@ class PolynomialSpans {
     };
     struct ActiveTerms;
     struct ListedTerms;
-    // Searched over [a, end] (end ≤ b; the allowance's u is over [a, b]).
     template <class Terms>
-    std::optional<double> FirstRootOfTerms(const Terms& terms, double a, double b, double end,
-                                           double allowance, std::vector<double>& cuts,
-                                           double* start, double* inside) const;
+    std::optional<double> FirstRootOfTerms(const Terms& terms, double a, double b, double allowance,
+                                           std::vector<double>& cuts, double* start,
+                                           double* inside) const;
     // The same for a plain sum of the items (or their power sum).
     std::optional<double> FirstRootOfSum(const Ray& ray, double a, double b,
                                          const std::vector<uint32_t>& items,
