@@ -134,35 +134,18 @@ std::optional<double> FirstPowerSumRoot(const std::vector<Poly<TermDegree>>& ter
     return FirstRootBernstein<D>(g, bern, 0, h, tolerance, 0);
 }
 
-std::vector<Poly<TermDegree>>& PowerSumScratch() {
-    thread_local std::vector<Poly<TermDegree>> terms;
-    return terms;
+// Scratch lists per thread, touched only where they are needed; one per use (Slot), so that
+// none is in use twice at once.
+enum class Slot { PowerSums, Choice, Order, SegmentPolys, SegmentOrder, SegmentChoice };
+template <Slot S, class T>
+std::vector<T>& ThreadScratch() {
+    thread_local std::vector<T> list;
+    return list;
 }
-
-// The items of one choice of a segment per poly-line, and the active items grouped by
-// poly-line (scratch per thread, touched only for poly-lines).
-std::vector<uint32_t>& ChoiceScratch() {
-    thread_local std::vector<uint32_t> items;
-    return items;
-}
-std::vector<uint32_t>& OrderScratch() {
-    thread_local std::vector<uint32_t> items;
-    return items;
-}
-// A piece's poly-line segments with their polynomials, their order by poly-line and one
-// choice of them.
-std::vector<std::pair<uint32_t, std::array<double, 7>>>& SegmentPolyScratch() {
-    thread_local std::vector<std::pair<uint32_t, std::array<double, 7>>> polys;
-    return polys;
-}
-std::vector<uint32_t>& SegmentOrderScratch() {
-    thread_local std::vector<uint32_t> order;
-    return order;
-}
-std::vector<uint32_t>& SegmentChoiceScratch() {
-    thread_local std::vector<uint32_t> chosen;
-    return chosen;
-}
+// Power sums keep one polynomial per term; a span over poly-lines orders its items by poly-line
+// and picks a choice of them; a piece of chord bounds keeps its segments' polynomials, their
+// order by poly-line and a choice of them.
+using SegmentPoly = std::pair<uint32_t, Poly<TermDegree>>;
 
 // The number of ways to pick one segment of each poly-line in `active` (1 with none), or 0
 // when there are more than `limit` (or more poly-lines than the count can follow).
@@ -259,14 +242,15 @@ std::optional<double> PolynomialSpans::FirstRoot(const Ray& ray, double a, doubl
     bool pieces = false;
     for (uint32_t i : active) pieces = pieces || field_.PieceGroup(i) != 0;
     if (!pieces) return FirstRootOfSum(ray, a, b, active, cuts);
-    std::vector<uint32_t>& order = OrderScratch();
+    std::vector<uint32_t>& order = ThreadScratch<Slot::Order, uint32_t>();
     order.assign(active.begin(), active.end());
     std::stable_sort(order.begin(), order.end(), [&](uint32_t x, uint32_t y) {
         return field_.PieceGroup(x) < field_.PieceGroup(y);
     });
     std::optional<double> first;
     ForEachPieceChoice(
-        order, ChoiceScratch(), [&](uint32_t i) { return field_.PieceGroup(i); },
+        order, ThreadScratch<Slot::Choice, uint32_t>(),
+        [&](uint32_t i) { return field_.PieceGroup(i); },
         [&](const std::vector<uint32_t>& chosen) {
             if (const std::optional<double> t =
                     FirstRootOfSum(ray, a, first ? *first : b, chosen, cuts))
@@ -352,9 +336,10 @@ std::optional<double> PolynomialSpans::FirstRootOfTerms(const Terms& terms, doub
     if (inside) *inside = std::numeric_limits<double>::infinity();
     std::optional<double> root;  // the upper bound's, once found
     // Power sums keep one polynomial per term (scratch per thread, touched only for them).
-    std::vector<Poly<TermDegree>>* powers = exponent_ > 1 ? &PowerSumScratch() : nullptr;
+    std::vector<Poly<TermDegree>>* powers =
+        exponent_ > 1 ? &ThreadScratch<Slot::PowerSums, Poly<TermDegree>>() : nullptr;
     // A poly-line's segments counted on a piece, each with its polynomial there.
-    std::vector<std::pair<uint32_t, Poly<TermDegree>>>& segments = SegmentPolyScratch();
+    std::vector<SegmentPoly>& segments = ThreadScratch<Slot::SegmentPolys, SegmentPoly>();
     for (size_t k = 0; k + 1 < cuts_.size(); ++k) {
         const double t0 = cuts_[k], t1 = cuts_[k + 1];
         if (!(t1 > t0)) continue;
@@ -464,7 +449,7 @@ std::optional<double> PolynomialSpans::FirstRootOfTerms(const Terms& terms, doub
             if (segments.empty()) {
                 choice(g);
             } else {
-                std::vector<uint32_t>& order = SegmentOrderScratch();
+                std::vector<uint32_t>& order = ThreadScratch<Slot::SegmentOrder, uint32_t>();
                 order.resize(segments.size());
                 for (uint32_t i = 0; i < order.size(); ++i) order[i] = i;
                 std::sort(order.begin(), order.end(), [&](uint32_t x, uint32_t y) {
@@ -473,7 +458,8 @@ std::optional<double> PolynomialSpans::FirstRootOfTerms(const Terms& terms, doub
                                : x < y;
                 });
                 ForEachPieceChoice(
-                    order, SegmentChoiceScratch(), [&](uint32_t i) { return segments[i].first; },
+                    order, ThreadScratch<Slot::SegmentChoice, uint32_t>(),
+                    [&](uint32_t i) { return segments[i].first; },
                     [&](const std::vector<uint32_t>& pick) {
                         Poly<TermDegree> sum = g;
                         for (uint32_t i : pick)
