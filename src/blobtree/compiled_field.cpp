@@ -782,6 +782,7 @@ bool CompiledField::ClipToSupport(uint32_t i, const Ray& ray, double* t0,
                                   double* t1) const noexcept {
     if (items_[i].kind == ItemKind::WarpedCapsule)
         return ClipToWarpedCapsule(items_[i], ray, t0, t1);
+    if (items_[i].ring != 0) return rings_[items_[i].ring].ClipToHull(ray, t0, t1);
     const CapsuleView view = CapsuleOf(i);
     const CapsuleTerm* c = view.term;
     if (!c) return true;

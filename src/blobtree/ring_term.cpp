@@ -75,6 +75,37 @@ bool RingTerm::ChordAlong(const Ray& ray, double t0, double t1, Chord* out) cons
     return true;
 }
 
+bool RingTerm::ClipToHull(const Ray& ray, double* t0, double* t1) const noexcept {
+    const Vec3 w = ray.origin - center;
+    const double h = glm::dot(w, normal), hd = glm::dot(ray.direction, normal);
+    double lo = *t0, hi = *t1;
+    // The slab: |h + t hd| < R.
+    if (hd != 0) {
+        double s0 = (-radius - h) / hd, s1 = (radius - h) / hd;
+        if (s0 > s1) std::swap(s0, s1);
+        lo = std::max(lo, s0);
+        hi = std::min(hi, s1);
+    } else if (!(std::abs(h) < radius)) {
+        return false;
+    }
+    // The cylinder: |m + t e|² < (a + R)², m and e the in-plane parts.
+    const Vec3 m = w - h * normal, e = ray.direction - hd * normal;
+    const double A = glm::dot(e, e), B = glm::dot(m, e),
+                 C = glm::dot(m, m) - (circleRadius + radius) * (circleRadius + radius);
+    if (A > 0) {
+        const double disc = B * B - A * C;
+        if (!(disc > 0)) return false;
+        const double root = std::sqrt(disc);
+        lo = std::max(lo, (-B - root) / A);
+        hi = std::min(hi, (-B + root) / A);
+    } else if (!(C < 0)) {
+        return false;
+    }
+    *t0 = lo;
+    *t1 = hi;
+    return lo < hi;
+}
+
 std::optional<RingTerm> MakeRingTerm(const Primitive& primitive, const Affine& worldFromLocal,
                                      double sigma) {
     const std::optional<RingForm> ring = primitive.GetSkeleton().Ring();

@@ -116,5 +116,31 @@ TEST(RingTerm, ChordsBoundTheFieldAlongSteps) {
     }
 }
 
+// The hull clip holds the whole support: outside its interval the field is 0 all along the
+// ray; and it cuts, some rays through the support box missing it.
+TEST(RingTerm, HullClipHoldsTheSupport) {
+    const auto node = Circle({0.1, 0.2, -0.1}, {0.2, 1, 0.4}, 1.5, 0.6);
+    const Primitive& circle = AsPrimitive(*node);
+    const RingTerm ring = *MakeRingTerm(circle, Affine{}, 1);
+    test::Rng rng(29);
+    const Box box = circle.SupportBox();
+    int missed = 0, cut = 0;
+    for (int r = 0; r < 1000; ++r) {
+        const Vec3 origin = box.Center() + 6.0 * rng.UnitVector();
+        const Ray ray{origin, glm::normalize(rng.InBox(box) - origin)};
+        double t0 = 0, t1 = 12;
+        const bool meets = ring.ClipToHull(ray, &t0, &t1);
+        missed += !meets;
+        cut += meets && t1 - t0 < 11;
+        for (int k = 0; k <= 2400; ++k) {
+            const double t = 12.0 * k / 2400;
+            if (meets && t >= t0 && t <= t1) continue;
+            ASSERT_EQ(circle.Value(ray.At(t)), 0) << "ray " << r << " t " << t;
+        }
+    }
+    EXPECT_GT(missed, 50);
+    EXPECT_GT(cut, 500);
+}
+
 }  // namespace
 }  // namespace blobtex

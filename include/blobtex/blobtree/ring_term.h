@@ -86,6 +86,10 @@ struct RingTerm {
         double allowance = 0;
     };
     bool ChordAlong(const Ray& ray, double t0, double t1, Chord* out) const noexcept;
+
+    // [t0, t1] narrowed to where the ray is inside both the slab |h| < R and the cylinder
+    // ρ < a + R, which hold the torus; false if that is empty.
+    bool ClipToHull(const Ray& ray, double* t0, double* t1) const noexcept;
 };
 
 // The primitive's ring term under worldFromLocal, a similarity of uniform scale σ > 0 (so that
