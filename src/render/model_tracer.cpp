@@ -134,6 +134,7 @@ uint64_t ModelTracer::SumOverTracers(uint64_t (RayTracer::*count)() const) const
 }
 
 bool ModelTracer::Occluded(const Ray& ray, double tMin, double tMax) {
+    if (plan_.fields_.empty()) return tracers_[0].Occluded(ray, tMin, tMax);
     return Intersect(ray, tMin, tMax).has_value();
 }
 

@@ -363,7 +363,8 @@ INSTANTIATE_TEST_SUITE_P(
 // circle's term by the cubic of a quadratic below its s = r²/R² (render/ring_term.h) beside the
 // capsule terms' polynomials, a poly-line's segments as the largest of theirs. Rays from every
 // side, half aimed at points near the surface: the dense-sampled first hit, and F < T all along
-// the ray before it. A ring with a poly-line helix winding through its support; a thin ring;
+// the ray before it (and shadow rays occluded just where a hit is). A ring with a poly-line
+// helix winding through its support; a thin ring;
 // a spindle ring, whose support holds its axis (steps across the axis fall back to Lipschitz
 // steps); a carving ring (no chord bounds); a ring beside a twisted poly-line (warped segments).
 class RingTracing : public ::testing::TestWithParam<std::string> {};
@@ -402,8 +403,11 @@ TEST_P(RingTracing, FindsTheDenseFirstHit) {
             const auto hit = tracer.Intersect(rays[i], 0, 14);
             ASSERT_EQ(hit.has_value(), expected[i].has_value())
                 << "ray " << i << " mode " << static_cast<int>(mode);
+            // Shadow rays stop at any point inside, but only where there is one.
+            EXPECT_EQ(tracer.Occluded(rays[i], 0, 14), hit.has_value()) << "ray " << i;
             if (!hit) continue;
             ++hits;
+            EXPECT_FALSE(tracer.Occluded(rays[i], 0, 0.999 * hit->t)) << "ray " << i;
             EXPECT_NEAR(hit->t, *expected[i], 2e-6 * t.field.Size())
                 << "ray " << i << " mode " << static_cast<int>(mode);
             for (int k = 0; k < 1000; ++k) {

@@ -104,7 +104,10 @@ std::optional<Hit> RayTracer::Intersect(const Ray& ray, double tMin, double tMax
 }
 
 bool RayTracer::Occluded(const Ray& ray, double tMin, double tMax) {
-    return Intersect(ray, tMin, tMax).has_value();
+    anyHit_ = true;
+    const bool hit = Intersect(ray, tMin, tMax).has_value();
+    anyHit_ = false;
+    return hit;
 }
 
 bool RayTracer::TraceSpan(const Ray& ray, double a, double b, const std::vector<uint32_t>& active) {
@@ -225,6 +228,12 @@ bool RayTracer::TraceChordSpan(const Ray& ray, double a, double b,
                 if (*f >= T) {  // only where a span starts: every step ends below T
                     hit_.t = t;
                     hit_.point = ray.At(t);
+                    return true;
+                }
+                // F ≥ T where the lower bound reaches T: a shadow ray needs no more.
+                if (anyHit_ && inside <= t + s) {
+                    hit_.t = inside;
+                    hit_.point = ray.At(inside);
                     return true;
                 }
                 // The first crossing is between the bounds' first roots: found once they are

@@ -106,6 +106,7 @@ class RayTracer {
     int lastSteps_ = 0, lastWindows_ = 0;
     uint64_t sphereFallbacks_ = 0;
     bool sphereSpent_ = false;  // this ray's sphere steps are used up
+    bool anyHit_ = false;       // Occluded: any point with F ≥ T will do, not the first
     int stepBudget_ = StepBudget;
     uint64_t budgetFallbacks_ = 0;
     bool marching_ = false;  // this query's step budget is used up
