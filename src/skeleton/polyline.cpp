@@ -68,6 +68,8 @@ SkeletonQuery PolylineSkeleton::Closest(const Vec3& p) const noexcept {
     const bool inReach = mine && LengthSquared(p - last.center) <= reach * reach;
     size_t nearest = 0;
     double bestSq = std::numeric_limits<double>::infinity(), t = 0;
+    bool known = false;  // bestSq and bestT are the nearest's (the scan of the list found them)
+    double bestT = 0;
     if (segments_.Bounds().IsEmpty()) {
         for (size_t i = 0; i + 1 < vertices_.size(); ++i) {
             const double dSq = SegmentDistanceSq(p, i, &t);
@@ -82,8 +84,9 @@ SkeletonQuery PolylineSkeleton::Closest(const Vec3& p) const noexcept {
         for (size_t k = 0; k < last.count; ++k) {  // candidates are in increasing order
             if (last.candidateDistance[k] > within) continue;
             const double dSq = SegmentDistanceSq(p, last.candidates[k], &t);
-            if (dSq < bestSq) bestSq = dSq, nearest = last.candidates[k];
+            if (dSq < bestSq) bestSq = dSq, nearest = last.candidates[k], bestT = t;
         }
+        known = std::isfinite(bestSq);
     } else {
         if (mine)
             bestSq =
@@ -121,8 +124,13 @@ SkeletonQuery PolylineSkeleton::Closest(const Vec3& p) const noexcept {
             last.nearestDistance = nearestDistance;
         }
     }
-    // The nearest segment again: its parameter, exactly as the scan would give it.
-    const double dSq = SegmentDistanceSq(p, nearest, &t);
+    // The nearest segment again (unless the scan just measured it): its parameter, exactly as
+    // the scan would give it.
+    double dSq = bestSq;
+    if (known)
+        t = bestT;
+    else
+        dSq = SegmentDistanceSq(p, nearest, &t);
     SkeletonQuery best;
     best.closest = vertices_[nearest] + t * (vertices_[nearest + 1] - vertices_[nearest]);
     best.segment = static_cast<int>(nearest);
