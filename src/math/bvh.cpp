@@ -20,7 +20,22 @@ Bvh::Bvh(const std::vector<Box>& boxes) {
     entries.reserve(boxes.size());
     for (uint32_t i = 0; i < boxes.size(); ++i)
         if (!boxes[i].IsEmpty()) entries.push_back({boxes[i], boxes[i].Center(), i});
-    if (!entries.empty()) {
+    // Boxes far larger than the typical one (a ring's around its whole torus, beside the many
+    // small ones of what winds through it) are split off at the root: in the median split they
+    // would inflate every node on their way down to a leaf, and each query would descend all
+    // of those.
+    const size_t large = SplitOffLarge(entries);
+    if (large > 0 && large < entries.size()) {
+        const size_t small = entries.size() - large;
+        nodes_.resize(1 + NodeCount(small) + NodeCount(large));
+        const uint32_t right = 1 + static_cast<uint32_t>(NodeCount(small));
+        Build(entries, 0, small, 1);
+        Build(entries, small, entries.size(), right);
+        nodes_[0].box = nodes_[1].box;
+        nodes_[0].box.Extend(nodes_[right].box);
+        nodes_[0].first = right;
+        nodes_[0].count = 0;
+    } else if (!entries.empty()) {
         nodes_.resize(NodeCount(entries.size()));
         Build(entries, 0, entries.size(), 0);
     }
@@ -31,6 +46,23 @@ Bvh::Bvh(const std::vector<Box>& boxes) {
         order_.push_back(e.index);
         leafBoxes_.push_back(e.box);
     }
+}
+
+// Moves the entries whose box diagonal exceeds LargeBox times the median's to the end (in
+// their order); how many.
+size_t Bvh::SplitOffLarge(std::vector<BuildEntry>& entries) {
+    constexpr double LargeBox = 3;
+    if (entries.size() <= 2 * LeafSize) return 0;
+    std::vector<double> sizes;
+    sizes.reserve(entries.size());
+    for (const BuildEntry& e : entries) sizes.push_back(e.box.HalfDiagonal());
+    std::nth_element(sizes.begin(), sizes.begin() + static_cast<long>(sizes.size() / 2),
+                     sizes.end());
+    const double limit = LargeBox * sizes[sizes.size() / 2];
+    const auto firstLarge =
+        std::stable_partition(entries.begin(), entries.end(),
+                              [&](const BuildEntry& e) { return e.box.HalfDiagonal() <= limit; });
+    return static_cast<size_t>(entries.end() - firstLarge);
 }
 
 // The number of nodes the build makes for n entries: the median split fixes the tree's shape,

@@ -80,6 +80,7 @@ class Bvh {
         uint32_t index;
     };
     static size_t NodeCount(size_t n);
+    static size_t SplitOffLarge(std::vector<BuildEntry>& entries);
     void Build(std::vector<BuildEntry>& entries, size_t begin, size_t end, uint32_t index);
 
     std::vector<BvhNode> nodes_;
