@@ -7,10 +7,11 @@
 // *segment tracing* (Galin, Guérin, Paris, Peytavie 2020) steps by (T - F)/λ with λ a local
 // Lipschitz bound of the active items over the step, or skips the step outright when their
 // interval bound stays below T; *sphere tracing* uses the scene's global bound instead (the
-// reference). With Intersector::Polynomial, a span of capsule terms some of which are seen
-// through a warp (no polynomial along the ray) also steps to the first root of an upper bound
-// of F: each warped term on the chord of the ray's image, plus what the image can deviate from
-// it (CompiledField::SpanTerms, PolynomialSpans::FirstRootOfBound). That bound's slack is
+// reference). With Intersector::Polynomial, a span of capsule and ring terms some of which are
+// seen through a warp or are rings (no polynomial along the ray) also steps to the first root of
+// an upper bound of F: each warped term on the chord of the ray's image, plus what the image can
+// deviate from it, each ring on a quadratic below its r²/R² (CompiledField::SpanTerms,
+// PolynomialSpans::FirstRootOfBound). That bound's slack is
 // quadratic in the segment's length, so near a surface these *chord steps* converge
 // quadratically where Lipschitz steps shrink by a constant factor each. Every step there ends
 // where a bound says F ≤ T, and F at a step's start comes with its chord polynomial, so F itself
@@ -85,7 +86,7 @@ class RayTracer {
   private:
     // Searches one span with a fixed active set; on a hit fills hit_.
     bool TraceSpan(const Ray& ray, double a, double b, const std::vector<uint32_t>& active);
-    // Segment tracing with chord steps (see above) over a span of capsule terms.
+    // Segment tracing with chord steps (see above) over a span of capsule and ring terms.
     bool TraceChordSpan(const Ray& ray, double a, double b, const std::vector<uint32_t>& active);
     // F at the start of a span when it is known without evaluating it.
     std::optional<double> StartValue(double a) const;
