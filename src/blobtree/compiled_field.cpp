@@ -849,9 +849,9 @@ bool CompiledField::HasSpanTerms(const std::vector<uint32_t>& active) const noex
 
 bool CompiledField::SpanTerms(const Ray& ray, double t0, double t1,
                               const std::vector<uint32_t>& active, std::vector<SpanTerm>& terms,
-                              double* allowance, RegionBound* bound) const {
+                              SpanAllowance* allowance, RegionBound* bound) const {
     terms.clear();
-    *allowance = 0;
+    *allowance = {};
     *bound = {};
     const double infinity = std::numeric_limits<double>::infinity();
     const double span = t1 - t0;
@@ -898,7 +898,8 @@ bool CompiledField::SpanTerms(const Ray& ray, double t0, double t1,
         const double deviation = warped->deviation;
         RegionBound r = warped->overTube ? CapsuleBound(c, warped->from, warped->to, deviation)
                                          : BoundSeenOver(item, warped->image);
-        *allowance += 4 * deviation * r.lipschitz;
+        allowance->above += 4 * deviation * r.lipschitz;
+        allowance->below += 4 * deviation * r.lipschitz;
         r.lipschitz *= warped->stretchAlong * warps_[item.warp].stretch;
         addBound(item, r, k);
         terms.push_back({&c, chord, t0, t1, item.group});  // [t0, t1]: to be clipped below
@@ -931,7 +932,7 @@ bool CompiledField::SpanTerms(const Ray& ray, double t0, double t1,
         RingTerm::Chord below;
         if (!ring.ChordAlong(ray, t0, t1, &below)) return false;
         if (!(below.lo < below.hi)) continue;  // 0 all along
-        *allowance += below.allowance;
+        allowance->below += below.allowance;
         SpanTerm term{nullptr, ray, below.lo, below.hi, 0, ring.k, {}, t0};
         std::copy(below.q, below.q + 3, term.q);
         terms.push_back(term);

@@ -356,7 +356,7 @@ TEST(CompiledField, SpanTermsBoundTheFieldAlongWarpedSpans) {
         const Ray ray{origin, glm::normalize(aim - origin)};
         const double length = r % 2 ? rng.Uniform(0.3, 1.5) : rng.Uniform(0.005, 0.05);
         const double t0 = glm::length(aim - origin) - rng.Uniform(0, length), t1 = t0 + length;
-        double allowance = 0;
+        CompiledField::SpanAllowance allowance;
         RegionBound bound;
         if (!field.SpanTerms(ray, t0, t1, all, terms, &allowance, &bound)) continue;  // a cut
         ++spans;
@@ -374,13 +374,15 @@ TEST(CompiledField, SpanTermsBoundTheFieldAlongWarpedSpans) {
         double worst = 0;
         for (int k = 0; k <= 200; ++k) {
             const double u = k / 200.0, t = t0 + u * length;
-            double sum = allowance * u * (1 - u);
+            // A warp's allowance bounds the terms' error both ways.
+            EXPECT_EQ(allowance.above, allowance.below);
+            double sum = allowance.above * u * (1 - u);
             for (const CompiledField::SpanTerm& term : terms)
-                if (t >= term.lo && t <= term.hi) sum += term.term->Value(term.ray.At(t));
+                if (t >= term.lo && t <= term.hi) sum += term.Value(t);
             const double f = field.Value(ray.At(t), all);
             ASSERT_GE(sum, f - 1e-12) << "ray " << r << " u " << u;
-            // The allowance bounds the terms' error both ways: a lower bound too.
-            ASSERT_LE(sum - 2 * allowance * u * (1 - u), f + 1e-12) << "ray " << r << " u " << u;
+            ASSERT_LE(sum - (allowance.above + allowance.below) * u * (1 - u), f + 1e-12)
+                << "ray " << r << " u " << u;
             if (k == 0 || k == 200) {
                 EXPECT_NEAR(sum, f, 1e-12) << "ray " << r << " u " << u;
             }

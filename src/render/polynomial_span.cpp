@@ -291,21 +291,21 @@ struct PolynomialSpans::ListedTerms {
 std::optional<double> PolynomialSpans::FirstRootOfSum(const Ray& ray, double a, double b,
                                                       const std::vector<uint32_t>& active,
                                                       std::vector<double>& cuts) const {
-    return FirstRootOfTerms(ActiveTerms{field_, ray, active}, a, b, 0, cuts, nullptr, nullptr);
+    return FirstRootOfTerms(ActiveTerms{field_, ray, active}, a, b, {}, cuts, nullptr, nullptr);
 }
 
 std::optional<double> PolynomialSpans::FirstRootOfBound(
-    const std::vector<CompiledField::SpanTerm>& terms, double a, double b, double allowance,
-    std::vector<double>& cuts, double* start, double* inside) const {
+    const std::vector<CompiledField::SpanTerm>& terms, double a, double b,
+    const CompiledField::SpanAllowance& allowance, std::vector<double>& cuts, double* start,
+    double* inside) const {
     BLOBTEX_CHECK(exponent_ == 1);
     return FirstRootOfTerms(ListedTerms{terms}, a, b, allowance, cuts, start, inside);
 }
 
 template <class Terms>
-std::optional<double> PolynomialSpans::FirstRootOfTerms(const Terms& terms, double a, double b,
-                                                        double allowance,
-                                                        std::vector<double>& cuts_, double* start,
-                                                        double* inside) const {
+std::optional<double> PolynomialSpans::FirstRootOfTerms(
+    const Terms& terms, double a, double b, const CompiledField::SpanAllowance& allowance,
+    std::vector<double>& cuts_, double* start, double* inside) const {
     // Pieces: a line's distance switches form where the projection parameter crosses 0, 1; a
     // term starts or stops counting where its ray enters or leaves its support.
     cuts_.clear();
@@ -418,9 +418,9 @@ std::optional<double> PolynomialSpans::FirstRootOfTerms(const Terms& terms, doub
             }
             if (u) return t0 + *u;
         } else {
-            // ± A (t - a)(b - t)/(b - a)² in u = t - t0: the upper bound, or (sign -1) the lower.
-            const auto withAllowance = [&](Poly<TermDegree> p, double sign) {
-                const double scale = sign * allowance / ((b - a) * (b - a));
+            // + A (t - a)(b - t)/(b - a)² in u = t - t0: the upper bound, or (A < 0) the lower.
+            const auto withAllowance = [&](Poly<TermDegree> p, double amount) {
+                const double scale = amount / ((b - a) * (b - a));
                 p[0] += scale * (t0 - a) * (b - t0);
                 p[1] += scale * ((b - t0) - (t0 - a));
                 p[2] -= scale;
@@ -436,14 +436,15 @@ std::optional<double> PolynomialSpans::FirstRootOfTerms(const Terms& terms, doub
                 first = std::max(first, sum[0] + iso_);  // the allowance is 0 at a
                 std::optional<double> up;
                 if (!root) {
-                    up = firstRoot(allowance > 0 ? withAllowance(sum, 1) : sum);
+                    up = firstRoot(allowance.above > 0 ? withAllowance(sum, allowance.above) : sum);
                     if (!up) return;  // so the lower bound has none either
                     if (!upper || *up < *upper) upper = up;
                 }
                 if (!inside) return;
-                const std::optional<double> down = allowance > 0 ? firstRoot(withAllowance(sum, -1))
-                                                   : up          ? up
-                                                                 : firstRoot(sum);
+                const std::optional<double> down =
+                    allowance.below > 0          ? firstRoot(withAllowance(sum, -allowance.below))
+                    : allowance.above > 0 || !up ? firstRoot(sum)
+                                                 : up;
                 if (down && (!lower || *down < *lower)) lower = down;
             };
             if (segments.empty()) {

@@ -164,21 +164,25 @@ class CompiledField {
             return s >= 1 ? 0.0 : k[0] + s * (k[1] + s * (k[2] + s * k[3]));
         }
     };
-    // Over [t0, t1] of the ray, given the active items are all F is there: their terms, and an
-    // allowance A with
-    //   F(ray(t)) ≤ Σ_terms c·f(term ray(t)) + A·u(1 - u),  u = (t - t0)/(t1 - t0),
-    // and F(ray(t)) ≥ the same sum less A·u(1 - u), a poly-line's segments taken as the largest
-    // of them. A warp's image of the segment stays within 4δ·u(1 - u) of its chord (δ: the
-    // warp's chord deviation), so a term seen on the chord is off by at most L·4δ·u(1 - u), L
-    // bounding its gradient within δ of the chord; A = Σ 4Lδ over the warped terms, plus each
-    // ring's allowance (0 with neither: the sum is then F itself). A ring's term is an upper
-    // bound of its field on its own. False when an active item has no term, or a warp has no
-    // chord there (across a bend's cut), or the span grazes a ring's axis. `bound` is what
-    // BoundAlong gives over the segment (the same computation: the chords are its warps'
+    // How far a span's terms may be from F, in multiples of u(1 - u), u = (t - t0)/(t1 - t0):
+    //   Σ_terms - below·u(1 - u) ≤ F(ray(t)) ≤ Σ_terms + above·u(1 - u).
+    struct SpanAllowance {
+        double above = 0, below = 0;
+    };
+    // Over [t0, t1] of the ray, given the active items are all F is there: their terms, and
+    // the allowance of their sum Σ_terms c·f(term ray(t)), a poly-line's segments taken as the
+    // largest of them. A warp's image of the segment stays within 4δ·u(1 - u) of its chord (δ:
+    // the warp's chord deviation), so a term seen on the chord is off by at most L·4δ·u(1 - u)
+    // either way, L bounding its gradient within δ of the chord: Σ 4Lδ over the warped terms
+    // is in both. A ring's term is above its field on its own; its allowance is only below.
+    // (Both 0 with neither: the sum is then F itself.) False when an active item has no term, or a
+    // warp has no chord there (across a bend's cut), or the span grazes a ring's axis. `bound` is
+    // what BoundAlong gives over the segment (the same computation: the chords are its warps'
     // images); where it is below T, no terms are listed (F < T on the segment: nothing to
     // solve).
     bool SpanTerms(const Ray& ray, double t0, double t1, const std::vector<uint32_t>& active,
-                   std::vector<SpanTerm>& terms, double* allowance, RegionBound* bound) const;
+                   std::vector<SpanTerm>& terms, SpanAllowance* allowance,
+                   RegionBound* bound) const;
     // Whether SpanTerms can answer for these items (capsule and ring terms).
     bool HasSpanTerms(const std::vector<uint32_t>& active) const noexcept;
 

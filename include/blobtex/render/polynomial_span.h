@@ -41,17 +41,17 @@ class PolynomialSpans {
     // Whether FirstRootOfBound can answer over these items: CompiledField::HasSpanTerms, and
     // no more than MaxPieceChoices choices of poly-line segments.
     bool BoundsApply(const std::vector<uint32_t>& active) const noexcept;
-    // The first t in [a, b] where Σ_terms c·f(term ray(t)) + allowance·u(1 - u) ≥ T, with
+    // The first t in [a, b] where Σ_terms c·f(term ray(t)) + above·u(1 - u) ≥ T, with
     // u = (t - a)/(b - a), each term counted only over its [lo, hi] and a poly-line's
     // segments as the largest of theirs: with the terms and allowance of
     // CompiledField::SpanTerms, an upper bound of F, so F < T before it — a step that segment
     // tracing can take where terms are seen through a warp or are rings. Exponent 1 only.
     // `start` gets the sum at a (F there, for the terms of SpanTerms). `inside`, past that
-    // root, gets the first root of the lower bound Σ_terms c·f - allowance·u(1 - u) (the
-    // allowance bounds the terms' error both ways), where F ≥ T, or ∞ if it has none on [a, b]:
-    // the first crossing of T lies between the two.
+    // root, gets the first root of the lower bound Σ_terms c·f - below·u(1 - u), where F ≥ T,
+    // or ∞ if it has none on [a, b]: the first crossing of T lies between the two.
     std::optional<double> FirstRootOfBound(const std::vector<CompiledField::SpanTerm>& terms,
-                                           double a, double b, double allowance,
+                                           double a, double b,
+                                           const CompiledField::SpanAllowance& allowance,
                                            std::vector<double>& cuts, double* start,
                                            double* inside = nullptr) const;
     int Exponent() const { return exponent_; }
@@ -67,7 +67,8 @@ class PolynomialSpans {
     struct ActiveTerms;
     struct ListedTerms;
     template <class Terms>
-    std::optional<double> FirstRootOfTerms(const Terms& terms, double a, double b, double allowance,
+    std::optional<double> FirstRootOfTerms(const Terms& terms, double a, double b,
+                                           const CompiledField::SpanAllowance& allowance,
                                            std::vector<double>& cuts, double* start,
                                            double* inside) const;
     // The same for a plain sum of the items (or their power sum).

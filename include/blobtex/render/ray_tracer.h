@@ -102,7 +102,7 @@ class RayTracer {
     std::vector<double> cuts_, cuts2_;
     std::vector<uint32_t> active_;
     std::vector<CompiledField::SpanTerm> spanTerms_;
-    double allowance_ = 0;
+    CompiledField::SpanAllowance allowance_;
     Hit hit_;
     int lastSteps_ = 0, lastWindows_ = 0;
     uint64_t sphereFallbacks_ = 0;
