@@ -33,18 +33,7 @@ SkeletonQuery CircleSkeleton::Closest(const Vec3& p) const noexcept {
 
 // The angle was half of the circle's field evaluations (the ring scene: 6% of its render).
 SkeletonQuery CircleSkeleton::Nearest(const Vec3& p) const noexcept {
-    const Vec3 w = p - center_;
-    const double x = glm::dot(w, e1_), z = glm::dot(w, e2_);
-    const double rho = Norm2(x, z);
-    SkeletonQuery q;
-    if (rho > 0) {
-        q.closest = center_ + (circleRadius_ / rho) * (x * e1_ + z * e2_);
-    } else {
-        q.closest = center_ + circleRadius_ * e1_;
-    }
-    q.distance = glm::length(p - q.closest);
-    q.supportRadius = radius_;
-    return q;
+    return RingNearest(*Ring(), p);
 }
 
 Box CircleSkeleton::SupportBox() const {

@@ -23,7 +23,7 @@
 #include "blobtex/blobtree/node.h"
 #include "blobtex/math/affine.h"
 #include "blobtex/math/ray.h"
-#include "blobtex/skeleton/skeleton.h"
+#include "blobtex/skeleton/circle.h"
 
 namespace blobtex {
 
@@ -52,18 +52,7 @@ struct RingTerm {
         const double s = Scaled(p);
         return s >= 1 ? 0.0 : k[0] + s * (k[1] + s * (k[2] + s * k[3]));
     }
-    // The closest circle point (the seam's for a point on the axis), as
-    // CircleSkeleton::Nearest gives it.
-    SkeletonQuery Nearest(const Vec3& p) const noexcept {
-        const Vec3 w = p - center;
-        const Vec3 m = w - glm::dot(w, normal) * normal;
-        const double rho = std::sqrt(glm::dot(m, m));
-        SkeletonQuery q;
-        q.closest = center + (rho > 0 ? (circleRadius / rho) * m : circleRadius * seam);
-        q.distance = glm::length(p - q.closest);
-        q.supportRadius = radius;
-        return q;
-    }
+    SkeletonQuery Nearest(const Vec3& p) const noexcept { return RingNearest(Form(), p); }
     // c·f (Value's arithmetic) and its gradient 2 c h'(s) (p - closest)/R².
     FieldSample Sample(const Vec3& p) const noexcept {
         const double s = Scaled(p);
@@ -76,10 +65,9 @@ struct RingTerm {
 
     // S over [t0, t1] of the ray as q[0] + q[1] u + q[2] u², u = t - t0; [lo, hi] where S ≤ 1
     // (empty: lo > hi, the term is 0 over the step); `allowance` A with
-    //   c·h(S(t)) - A·v(1 - v) ≤ f(ray(t)) ≤ c·h(S(t)) over [lo, hi] ∩ [t0, t1], v = (t - t0)/(t1 -
-    //   t0),
-    // and f = 0 elsewhere on the step. False where the step comes within a rounding error of the
-    // axis (ρ is not smooth there).
+    //   c·h(S(t)) - A·v(1 - v) ≤ f(ray(t)) ≤ c·h(S(t)),  v = (t - t0)/(t1 - t0),
+    // over [lo, hi] ∩ [t0, t1], and f = 0 elsewhere on the step. False where the step comes within
+    // a rounding error of the axis (ρ is not smooth there).
     struct Chord {
         double q[3] = {0, 0, 0};
         double lo = 0, hi = 0;

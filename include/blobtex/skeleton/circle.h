@@ -4,12 +4,27 @@
 // circle point is closest, the seam point is taken.
 #pragma once
 
+#include <cmath>
+
 #include "blobtex/skeleton/skeleton.h"
 
 namespace blobtex {
 
 // An interval containing the distances from the points of [a, b] to the ring's circle.
 Interval RingDistanceRange(const RingForm& ring, const Vec3& a, const Vec3& b) noexcept;
+// The circle point closest to p (the seam's for a point on the axis), its distance and the
+// support radius: Skeleton::Nearest for a ring.
+inline SkeletonQuery RingNearest(const RingForm& ring, const Vec3& p) noexcept {
+    const Vec3 w = p - ring.center;
+    const Vec3 m = w - glm::dot(w, ring.normal) * ring.normal;
+    const double rho = std::sqrt(glm::dot(m, m));
+    SkeletonQuery q;
+    q.closest =
+        ring.center + (rho > 0 ? (ring.circleRadius / rho) * m : ring.circleRadius * ring.seam);
+    q.distance = glm::length(p - q.closest);
+    q.supportRadius = ring.radius;
+    return q;
+}
 
 class CircleSkeleton final : public Skeleton {
   public:
