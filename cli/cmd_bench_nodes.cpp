@@ -2,8 +2,9 @@
 // same primitives in a plain blend, and three scenes like an artist's (snowman, ring, cup)
 // beside the default scene; each is written to a file and rendered by a separate
 // `blobtex render FILE` process (parsing and set-up included) at the scenes' 640×480, 4 spp,
-// the fastest of --rounds runs kept. Reported: process time, the render's field evaluations per
-// ray, and their ratios against the counterpart, measured in the same run.
+// each scene and its counterpart rendered in turn for --rounds rounds, the fastest of each kept.
+// Reported: process time, the render's field evaluations per ray, and their ratios against the
+// counterpart, measured in the same run.
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -21,7 +22,7 @@ namespace {
 
 struct NodesOptions {
     int threads = 2;
-    int rounds = 3;
+    int rounds = 5;
     int width = 0, height = 0, spp = 0;  // 0: the scenes' own
     std::string json, dir;
 };
@@ -30,8 +31,8 @@ struct Measured {
     double seconds = 0, evaluationsPerRay = 0;
 };
 
-// `blobtex render` on a scene file (or the default scene for an empty path), fastest of rounds.
-Measured MeasureRender(const NodesOptions& opt, const std::string& scene, const std::string& tag) {
+// One `blobtex render` of a scene file (or of the default scene for an empty path).
+Measured RenderOnce(const NodesOptions& opt, const std::string& scene, const std::string& tag) {
     const std::string stats = opt.dir + "/" + tag + ".stats.json",
                       log = opt.dir + "/" + tag + ".log";
     std::vector<std::string> argv = {SelfPath(), "render"};
@@ -43,16 +44,28 @@ Measured MeasureRender(const NodesOptions& opt, const std::string& scene, const 
     if (opt.width) argv.insert(argv.end(), {"--width", std::to_string(opt.width)});
     if (opt.height) argv.insert(argv.end(), {"--height", std::to_string(opt.height)});
     if (opt.spp) argv.insert(argv.end(), {"--spp", std::to_string(opt.spp)});
-    Measured best;
+    const ProcessRun run = RunProcess(argv, log);
+    if (run.exitCode != 0) throw std::runtime_error("blobtex render failed (see " + log + ")");
+    std::ifstream in(stats);
+    const nlohmann::json s = nlohmann::json::parse(in);
+    return {run.seconds, s.value("field_evaluations_per_ray", 0.0)};
+}
+
+struct Scene {
+    std::string path, tag;
+};
+
+// A scene and its counterpart, rendered in turn for --rounds rounds, each keeping its fastest:
+// the machine is shared, and a burst of load that slows one round slows both of its renders,
+// not all the rounds of one of them.
+std::pair<Measured, Measured> MeasurePair(const NodesOptions& opt, const Scene& a, const Scene& b) {
+    Measured bestA, bestB;
     for (int round = 0; round < opt.rounds; ++round) {
-        const ProcessRun run = RunProcess(argv, log);
-        if (run.exitCode != 0) throw std::runtime_error("blobtex render failed (see " + log + ")");
-        std::ifstream in(stats);
-        const nlohmann::json s = nlohmann::json::parse(in);
-        if (round == 0 || run.seconds < best.seconds)
-            best = {run.seconds, s.value("field_evaluations_per_ray", 0.0)};
+        const Measured ma = RenderOnce(opt, a.path, a.tag), mb = RenderOnce(opt, b.path, b.tag);
+        if (round == 0 || ma.seconds < bestA.seconds) bestA = ma;
+        if (round == 0 || mb.seconds < bestB.seconds) bestB = mb;
     }
-    return best;
+    return {bestA, bestB};
 }
 
 std::string WriteScene(const NodesOptions& opt, const std::string& tag, const std::string& text) {
@@ -78,9 +91,9 @@ void Run(NodesOptions opt) {
         "ratio | within 3× |\n|---|---|---|---|---|---|---|---|\n");
     for (const NodeBenchCase& c : NodeBenchCases()) {
         const std::string tag = Tag(c.name);
-        const Measured node = MeasureRender(opt, WriteScene(opt, tag, c.node), tag);
-        const Measured plain =
-            MeasureRender(opt, WriteScene(opt, tag + "-blend", c.plain), tag + "-blend");
+        const auto [node, plain] =
+            MeasurePair(opt, {WriteScene(opt, tag, c.node), tag},
+                        {WriteScene(opt, tag + "-blend", c.plain), tag + "-blend"});
         const double timeRatio = node.seconds / plain.seconds;
         const double evalRatio = node.evaluationsPerRay / std::max(plain.evaluationsPerRay, 1e-9);
         const bool ok = timeRatio <= 3 && evalRatio <= 3;
@@ -94,19 +107,18 @@ void Run(NodesOptions opt) {
                                  {"evaluations_per_ray", node.evaluationsPerRay},
                                  {"plain_evaluations_per_ray", plain.evaluationsPerRay}});
     }
-    const Measured base = MeasureRender(opt, "", "default");
     std::printf(
-        "\n| scene | what | s | × default scene (%.2f s) | evaluations/ray | target | met |\n"
-        "|---|---|---|---|---|---|---|\n",
-        base.seconds);
+        "\n| scene | what | s | default scene s | × default scene | evaluations/ray | target | "
+        "met |\n|---|---|---|---|---|---|---|---|\n");
     for (const ArtistBenchScene& a : ArtistBenchScenes()) {
-        const Measured m = MeasureRender(opt, WriteScene(opt, a.name, a.scene), a.name);
+        const auto [m, base] =
+            MeasurePair(opt, {WriteScene(opt, a.name, a.scene), a.name}, {"", "default"});
         const double ratio = m.seconds / base.seconds;
         const bool ok = ratio <= a.targetRatio && m.evaluationsPerRay <= 40;
         over += !ok;
-        std::printf("| %s | %s | %.2f | %.2f | %.1f | ≤ %.0f×, ≤ 40 | %s |\n", a.name.c_str(),
-                    a.description.c_str(), m.seconds, ratio, m.evaluationsPerRay, a.targetRatio,
-                    ok ? "yes" : "**no**");
+        std::printf("| %s | %s | %.2f | %.2f | %.2f | %.1f | ≤ %.0f×, ≤ 40 | %s |\n",
+                    a.name.c_str(), a.description.c_str(), m.seconds, base.seconds, ratio,
+                    m.evaluationsPerRay, a.targetRatio, ok ? "yes" : "**no**");
         json["artist"].push_back({{"scene", a.name},
                                   {"seconds", m.seconds},
                                   {"default_seconds", base.seconds},
@@ -129,7 +141,9 @@ void RegisterBenchNodes(CLI::App& bench) {
     cmd->add_option("--threads", opt->threads, "Render threads")
         ->check(CLI::Range(1, 1024))
         ->capture_default_str();
-    cmd->add_option("--rounds", opt->rounds, "Runs per scene (the fastest is kept)")
+    cmd->add_option(
+           "--rounds", opt->rounds,
+           "Rounds of each scene and its counterpart, in turn (the fastest of each is kept)")
         ->check(CLI::Range(1, 100))
         ->capture_default_str();
     cmd->add_option("--width", opt->width, "Image width (default: the scenes' 640)")
