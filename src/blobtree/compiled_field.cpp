@@ -362,6 +362,11 @@ Box CompiledField::ItemBox(const Item& item) const {
     const Box seen = SeenBox(item);
     if (item.warp == 0 || seen.IsEmpty()) return seen;
     const FoldedWarp& w = warps_[item.warp];
+    if (item.kind == ItemKind::WarpedCapsule) {
+        const CapsuleTerm& c = capsules_[item.index];
+        return TransformBox(w.warp->ForwardBoxOfCapsule(c.a, c.a + c.ab, c.radius),
+                            w.worldFromWarp);
+    }
     return TransformBox(w.warp->ForwardBox(seen), w.worldFromWarp);
 }
 
@@ -776,6 +781,46 @@ bool RayBall(const Ray& ray, const Vec3& c, double R, double* t0, double* t1) {
     *t1 = (-b + h) / a;
     return true;
 }
+
+// The ray's interval inside the cylinder of the given radius about c's segment, cut by the
+// planes `radius` beyond its ends (a ball for a point): a superset of that capsule's, for a
+// third of the work.
+bool ClipToCappedCylinder(const CapsuleTerm& c, double radius, const Ray& ray, double* t0,
+                          double* t1) {
+    if (c.IsPoint()) {
+        double s0, s1;
+        if (!RayBall(ray, c.a, radius, &s0, &s1)) return false;
+        *t0 = std::max(*t0, s0);
+        *t1 = std::min(*t1, s1);
+        return *t0 < *t1;
+    }
+    // Along the axis: w·ab/|ab| in [-radius, |ab| + radius], w = x - a.
+    const Vec3 w0 = ray.origin - c.a;
+    const double l = std::sqrt(LengthSquared(c.ab));
+    const double du = glm::dot(ray.direction, c.ab) / l, wu = glm::dot(w0, c.ab) / l;
+    if (du != 0) {
+        double e0 = (-radius - wu) / du, e1 = (l + radius - wu) / du;
+        if (e0 > e1) std::swap(e0, e1);
+        *t0 = std::max(*t0, e0);
+        *t1 = std::min(*t1, e1);
+    } else if (wu <= -radius || wu >= l + radius) {
+        return false;
+    }
+    // Across it: |w - (w·u)u|² < radius², a quadratic in t.
+    const Vec3 u = c.ab / l;
+    const Vec3 dp = ray.direction - du * u, wp = w0 - wu * u;
+    const double A = glm::dot(dp, dp), B = glm::dot(wp, dp), C = glm::dot(wp, wp) - radius * radius;
+    if (A > 1e-300) {
+        const double disc = B * B - A * C;
+        if (disc <= 0) return false;
+        const double h = std::sqrt(disc);
+        *t0 = std::max(*t0, (-B - h) / A);
+        *t1 = std::min(*t1, (-B + h) / A);
+    } else if (C >= 0) {
+        return false;  // parallel to the axis, outside the cylinder
+    }
+    return *t0 < *t1;
+}
 }  // namespace
 
 bool CompiledField::ClipToSupport(uint32_t i, const Ray& ray, double* t0,
@@ -793,19 +838,38 @@ bool CompiledField::ClipToSupport(uint32_t i, const Ray& ray, double* t0,
     return ClipToCapsule(c, ray, t0, t1);
 }
 
-// The clearance g(t) = dist(W⁻¹(B ray(t)), skeleton) - R moves at most as fast as W⁻¹ carries the
-// ray's point (the distance is 1-Lipschitz), so stepping by g/speed from either end never
-// passes the support: sphere tracing on the clearance, cut short near the surface of the support
-// or after a few steps (what is left is still a valid interval, only wider).
+// W⁻¹ carries the ray's stretch [lo, hi] to a curve that stays within δ, the warp's chord
+// deviation there, of the chord between the images of its ends, point for point (at the same
+// parameter t): where the chord is farther than R + δ from the skeleton, the curve is farther
+// than R. So the chord clipped to the capsule of radius R + δ (to a capped cylinder around it,
+// cheaper) holds the support: most rays that reach a warped item's box miss its support, and
+// this sees it at once (at 0.6 of the instructions of sphere tracing). What is left, sphere
+// tracing narrows: the clearance g(t) = dist(W⁻¹(B ray(t)), skeleton) - R moves at most as fast
+// as W⁻¹ carries the ray's point (the distance is 1-Lipschitz), so stepping by g/speed from
+// either end never passes the support; cut short near the surface of the support or after a
+// few steps (what is left is still a valid interval, only wider).
 bool CompiledField::ClipToWarpedCapsule(const Item& item, const Ray& ray, double* t0,
                                         double* t1) const noexcept {
-    const double lo = *t0, hi = *t1;
+    double lo = *t0, hi = *t1;
     if (!(lo < hi) || !std::isfinite(lo) || !std::isfinite(hi)) return lo < hi;
     const FoldedWarp& w = warps_[item.warp];
     const CapsuleTerm& c = capsules_[item.index];
     const Vec3 o = w.warpFromWorld.Apply(ray.origin), d = w.warpFromWorld.linear * ray.direction;
+    const double nearEnough = 0.1 * c.radius;
+    {
+        const Vec3 a = o + lo * d, b = o + hi * d;
+        const double deviation = w.warp->ChordDeviation(a, b);
+        if (!std::isfinite(deviation)) return true;  // W⁻¹ jumps (a bend's cut)
+        const Vec3 from = w.warp->Inverse(a);
+        const Vec3 velocity = (w.warp->Inverse(b) - from) / (hi - lo);
+        if (!ClipToCappedCylinder(c, c.radius + deviation, Ray{from - lo * velocity, velocity}, &lo,
+                                  &hi))
+            return false;
+        *t0 = lo;
+        *t1 = hi;
+        if (deviation <= nearEnough) return true;
+    }
     const Vec3 a = o + lo * d, b = o + hi * d;
-    if (!std::isfinite(w.warp->ChordDeviation(a, b))) return true;  // W⁻¹ jumps (a bend's cut)
     const double speed = w.warp->InverseStretchAlong(a, b) * glm::length(d);
     if (!(speed > 0)) return true;
     const auto clearance = [&](double t) {
@@ -814,7 +878,6 @@ bool CompiledField::ClipToWarpedCapsule(const Item& item, const Ray& ray, double
     // Tighter clips paid for their steps on the node benchmark's twist, bend and taper (6 steps
     // to 0.2 R: 2-3.5 % more instructions than 10 steps to 0.1 R; 16 steps to 0.05 R: the same).
     constexpr int MaxSteps = 10;
-    const double nearEnough = 0.1 * c.radius;
     // Both ends step in one loop: their chains of dependent evaluations overlap, and a ray
     // that misses stops where the two clear stretches meet.
     double s = lo, e = hi;

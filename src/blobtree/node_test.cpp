@@ -441,6 +441,45 @@ TEST(Warp, InverseStretchAlongBoundsTheJacobianAlongTheSegment) {
     EXPECT_LT(twist.InverseStretchAlong({-2, 0.1, 0}, {2, 0.1, 0}), 1.0 + 1e-12);
 }
 
+// The box of a warped capsule holds every point whose inverse image is in the capsule (dense
+// sampling around it), and for a twist and a taper it is no wider than the box of the capsule's
+// own box warped (the bend takes that one).
+TEST(Warp, ForwardBoxOfCapsuleHoldsItsImage) {
+    const TwistWarp twist(50 * Pi / 180);
+    const TaperWarp taper(-0.5, 1, 1.4, 0.5);
+    const BendWarp bend(40 * Pi / 180), bendBack(-30 * Pi / 180);
+    const Warp* warps[] = {&twist, &taper, &bend, &bendBack};
+    test::Rng rng(73);
+    for (const Warp* w : warps) {
+        for (int trial = 0; trial < 40; ++trial) {
+            const Vec3 a = rng.InBox(Box{Vec3(-1.5), Vec3(1.5)});
+            const Vec3 b = a + rng.Uniform(0, 1.5) * rng.UnitVector();
+            const double radius = rng.Uniform(0.2, 1);
+            const Box box = w->ForwardBoxOfCapsule(a, b, radius);
+            Box local;
+            local.Extend(a);
+            local.Extend(b);
+            const Box loose = w->ForwardBox(local.Expanded(radius));
+            for (int k = 0; k < 3; ++k) {
+                ASSERT_GE(box.lo[k], loose.lo[k] - 1e-12) << w->Kind() << " trial " << trial;
+                ASSERT_LE(box.hi[k], loose.hi[k] + 1e-12) << w->Kind() << " trial " << trial;
+            }
+            const Box around = box.Expanded(0.5);
+            int inside = 0;
+            for (int k = 0; k < 4000; ++k) {
+                const Vec3 p = rng.InBox(around);
+                const Vec3 q = w->Inverse(p);
+                const double s = std::clamp(
+                    glm::dot(q - a, b - a) / std::max(LengthSquared(b - a), 1e-300), 0.0, 1.0);
+                if (glm::length(q - (a + s * (b - a))) >= radius) continue;
+                ++inside;
+                ASSERT_TRUE(box.Contains(p)) << w->Kind() << " trial " << trial << " p " << p;
+            }
+            EXPECT_GT(inside, 0) << w->Kind() << " trial " << trial;
+        }
+    }
+}
+
 TEST(ControlledBlend, CompleteGraphSumsAndNoEdgesIsAUnion) {
     const auto sum = Controlled({{0, 1}}, Point({-0.5, 0, 0}, 2), Point({0.5, 0, 0}, 2));
     const auto uni = Controlled({}, Point({-0.5, 0, 0}, 2), Point({0.5, 0, 0}, 2));

@@ -34,6 +34,13 @@ double AxialStretch(const Vec3& u, double xzGain, double yGain) {
 }
 }  // namespace
 
+Box Warp::ForwardBoxOfCapsule(const Vec3& a, const Vec3& b, double radius) const {
+    Box local;
+    local.Extend(a);
+    local.Extend(b);
+    return ForwardBox(local.Expanded(radius));
+}
+
 // --- twist ---------------------------------------------------------------------------------
 
 Vec3 TwistWarp::Inverse(const Vec3& p) const noexcept {
@@ -70,6 +77,13 @@ Box TwistWarp::ForwardBox(const Box& local) const {
     if (local.IsEmpty()) return local;
     const double r = MaxRadial(local);
     return {{-r, local.lo.y, -r}, {r, local.hi.y, r}};
+}
+
+// A twist keeps each point's distance from the axis and its height: the capsule's image is
+// within its largest distance from the axis (at an end of the segment, plus the radius).
+Box TwistWarp::ForwardBoxOfCapsule(const Vec3& a, const Vec3& b, double radius) const {
+    const double r = MaxAxisDistance(a, b) + radius;
+    return {{-r, std::min(a.y, b.y) - radius, -r}, {r, std::max(a.y, b.y) + radius, r}};
 }
 
 // --- taper ---------------------------------------------------------------------------------
@@ -132,6 +146,14 @@ Box TaperWarp::ForwardBox(const Box& local) const {
     if (local.IsEmpty()) return local;
     const double r = MaxRadial(local) * std::max(s0_, s1_);
     return {{-r, local.lo.y, -r}, {r, local.hi.y, r}};
+}
+
+// A taper scales each point's distance from the axis by s(y), largest at an end of the height
+// range (s is monotone in y).
+Box TaperWarp::ForwardBoxOfCapsule(const Vec3& a, const Vec3& b, double radius) const {
+    const double yLo = std::min(a.y, b.y) - radius, yHi = std::max(a.y, b.y) + radius;
+    const double r = (MaxAxisDistance(a, b) + radius) * std::max(Scale(yLo), Scale(yHi));
+    return {{-r, yLo, -r}, {r, yHi, r}};
 }
 
 // --- bend ----------------------------------------------------------------------------------

@@ -34,6 +34,9 @@ class Warp {
     virtual double ChordDeviation(const Vec3& a, const Vec3& b) const noexcept = 0;
     // A box containing W(local).
     virtual Box ForwardBox(const Box& local) const = 0;
+    // A box containing W of the capsule of the segment [a, b] (local), as tight as the warp
+    // can make it from the segment itself (its box's, unless the warp knows better).
+    virtual Box ForwardBoxOfCapsule(const Vec3& a, const Vec3& b, double radius) const;
 };
 
 // How W⁻¹ carries the segment [a, b] (in the warp's outer space), for bounds of G∘W⁻¹ along it
@@ -72,6 +75,7 @@ class TwistWarp final : public Warp {
     double InverseStretchAlong(const Vec3& a, const Vec3& b) const noexcept override;
     double ChordDeviation(const Vec3& a, const Vec3& b) const noexcept override;
     Box ForwardBox(const Box& local) const override;
+    Box ForwardBoxOfCapsule(const Vec3& a, const Vec3& b, double radius) const override;
 
   private:
     double k_;
@@ -91,6 +95,7 @@ class TaperWarp final : public Warp {
     double InverseStretchAlong(const Vec3& a, const Vec3& b) const noexcept override;
     double ChordDeviation(const Vec3& a, const Vec3& b) const noexcept override;
     Box ForwardBox(const Box& local) const override;
+    Box ForwardBoxOfCapsule(const Vec3& a, const Vec3& b, double radius) const override;
 
   private:
     double Scale(double y) const noexcept;
