@@ -1020,45 +1020,65 @@ bool CompiledField::SpanTerms(const Ray& ray, double t0, double t1,
     return true;
 }
 
+// The capsule lies inside the infinite cylinder of radius R about its axis, and that cylinder's
+// surface between the end planes is the capsule's; beyond an end plane the capsule is the ball
+// at that end (its points there are within R of that end). So the ray's entry into the cylinder
+// is the capsule's when it falls between the planes, else the capsule's entry is the ball's on
+// that side (a ray that misses that ball misses the capsule: its stretch inside the cylinder
+// never reaches the plane); the same for the exit. One quadratic, and a ball's only for a ray
+// that enters or leaves through a cap (the hull of both balls' and the cylinder's intervals
+// cost twice as much).
 bool CompiledField::ClipToCapsule(const CapsuleTerm* c, const Ray& ray, double* t0,
                                   double* t1) noexcept {
-    double lo = std::numeric_limits<double>::infinity(), hi = -lo, s0, s1;
-    // A capsule is convex: its interval is the hull of those of its parts.
-    if (RayBall(ray, c->a, c->radius, &s0, &s1)) lo = std::min(lo, s0), hi = std::max(hi, s1);
-    if (!c->IsPoint()) {
-        const Vec3 b = c->a + c->ab;
-        if (RayBall(ray, b, c->radius, &s0, &s1)) lo = std::min(lo, s0), hi = std::max(hi, s1);
-        // The finite cylinder: |w - (w·u)u| < R with w = x - a, and 0 < w·u < l.
-        const double l = glm::length(c->ab);
-        const Vec3 u = c->ab / l;
+    const double R = c->radius;
+    double lo, hi;
+    if (c->IsPoint()) {
+        if (!RayBall(ray, c->a, R, &lo, &hi)) return false;
+    } else {
+        // The axial parameter s(t) = s0 + t·sd, 0 at a and 1 at b, and the offset from the axis.
         const Vec3 w0 = ray.origin - c->a;
-        const double du = glm::dot(ray.direction, u), wu = glm::dot(w0, u);
-        const Vec3 dp = ray.direction - du * u, wp = w0 - wu * u;
-        const double A = glm::dot(dp, dp), B = glm::dot(wp, dp),
-                     C = glm::dot(wp, wp) - c->radius * c->radius;
-        double c0 = -std::numeric_limits<double>::infinity(), c1 = -c0;
-        bool ok = true;
-        if (A > 1e-300) {
+        const double sd = glm::dot(ray.direction, c->ab) * c->invAbLengthSq,
+                     s0 = glm::dot(w0, c->ab) * c->invAbLengthSq;
+        const Vec3 dp = ray.direction - sd * c->ab, wp = w0 - s0 * c->ab;
+        const double A = glm::dot(dp, dp), B = glm::dot(wp, dp), C = glm::dot(wp, wp) - R * R;
+        const double infinity = std::numeric_limits<double>::infinity();
+        double c0 = -infinity, c1 = infinity;  // the ray inside the infinite cylinder
+        if (A > 1e-24 * LengthSquared(ray.direction)) {
             const double disc = B * B - A * C;
-            if (disc <= 0) {
-                ok = false;
-            } else {
-                const double h = std::sqrt(disc);
-                c0 = (-B - h) / A;
-                c1 = (-B + h) / A;
-            }
+            if (disc <= 0) return false;
+            const double h = std::sqrt(disc);
+            c0 = (-B - h) / A;
+            c1 = (-B + h) / A;
         } else if (C >= 0) {
-            ok = false;  // parallel to the axis, outside the cylinder
+            return false;  // along the axis, outside the cylinder
         }
-        if (ok && du != 0) {
-            double e0 = -wu / du, e1 = (l - wu) / du;
-            if (e0 > e1) std::swap(e0, e1);
-            c0 = std::max(c0, e0);
-            c1 = std::min(c1, e1);
-        } else if (ok && (wu <= 0 || wu >= l)) {
-            ok = false;
+        // Which part each end of that stretch is in: -1 beyond a, 1 beyond b, 0 between.
+        const auto part = [&](double t) {
+            const double s = std::isfinite(t) ? s0 + t * sd : (t * sd > 0 ? infinity : -infinity);
+            return !(s >= 0) ? -1 : (s > 1 ? 1 : 0);  // s = NaN (sd = 0, t = ∞): s0 decides
+        };
+        const int entry = sd == 0 ? (s0 < 0 ? -1 : (s0 > 1 ? 1 : 0)) : part(c0);
+        const int exit = sd == 0 ? entry : part(c1);
+        double b0[2], b1[2];  // the balls' intervals, at a and at b, when asked for
+        bool asked[2] = {false, false}, met[2] = {false, false};
+        const auto ball = [&](int side) {
+            const int k = side > 0;
+            if (!asked[k]) {
+                asked[k] = true;
+                met[k] = RayBall(ray, k ? c->a + c->ab : c->a, R, &b0[k], &b1[k]);
+            }
+            return met[k];
+        };
+        lo = c0;
+        hi = c1;
+        if (entry != 0) {
+            if (!ball(entry)) return false;
+            lo = b0[entry > 0];
         }
-        if (ok && c0 < c1) lo = std::min(lo, c0), hi = std::max(hi, c1);
+        if (exit != 0) {
+            if (!ball(exit)) return false;
+            hi = b1[exit > 0];
+        }
     }
     *t0 = std::max(*t0, lo);
     *t1 = std::min(*t1, hi);

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <optional>
 
 #include "testutil/testutil.h"
 #include "testutil/trees.h"
@@ -288,6 +289,88 @@ TEST(CompiledField, OpensWarpsIntoItemsSeenThroughThem) {
         }
     }
     EXPECT_GT(missed, 5);
+}
+
+// The interval of t where |ray(t) - segment| < R, from its least distance (the squared
+// distance is convex in t: ternary search) and bisection on either side of it.
+std::optional<std::pair<double, double>> CapsuleIntervalByBisection(const Ray& ray, const Vec3& a,
+                                                                    const Vec3& b, double R,
+                                                                    double lo, double hi) {
+    const auto excess = [&](double t) {
+        const Vec3 p = ray.At(t), ab = b - a;
+        const double len2 = LengthSquared(ab);
+        const double s = len2 > 0 ? std::clamp(glm::dot(p - a, ab) / len2, 0.0, 1.0) : 0.0;
+        return glm::length(p - (a + s * ab)) - R;
+    };
+    double l = lo, h = hi;
+    for (int k = 0; k < 200; ++k) {
+        const double m1 = l + (h - l) / 3, m2 = h - (h - l) / 3;
+        (excess(m1) < excess(m2) ? h : l) = excess(m1) < excess(m2) ? m2 : m1;
+    }
+    const double nearest = 0.5 * (l + h);
+    if (!(excess(nearest) < 0)) return std::nullopt;
+    const auto edge = [&](double inside, double outside) {
+        if (excess(outside) < 0) return outside;  // still inside at the search's end
+        for (int k = 0; k < 200; ++k) {
+            const double m = 0.5 * (inside + outside);
+            (excess(m) < 0 ? inside : outside) = m;
+        }
+        return 0.5 * (inside + outside);
+    };
+    return std::make_pair(edge(nearest, lo), edge(nearest, hi));
+}
+
+// Each point's and line's clip is the exact interval where the ray is within R of its skeleton
+// (bisection on the distance), for random rays, rays along a line's axis (through both caps)
+// and across its end planes, and lines shorter than their radius.
+TEST(CompiledField, CapsuleClipsAreTheirSupportIntervals) {
+    struct Capsule {
+        Vec3 a, b;
+        double R;
+    };
+    const Capsule capsules[] = {{{0.2, -0.1, 0.3}, {0.2, -0.1, 0.3}, 1.1},
+                                {{-1, -1, 0}, {1, 1.5, 0.3}, 0.8},
+                                {{0.5, 0.2, -0.4}, {0.9, 0.4, -0.3}, 1.2},
+                                {{-2, 0, 0}, {2, 0, 0}, 0.4}};
+    test::Rng rng(97);
+    int hits = 0;
+    for (const Capsule& cap : capsules) {
+        const Model scene(cap.a == cap.b ? Point(cap.a, cap.R) : Line(cap.a, cap.b, cap.R));
+        const CompiledField field(*scene.model, scene.iso);
+        ASSERT_EQ(field.ItemCount(), 1u);
+        ASSERT_EQ(field.Kind(0), CompiledField::ItemKind::Capsule);
+        for (int r = 0; r < 600; ++r) {
+            Ray ray;
+            const Vec3 axis = cap.a == cap.b ? Vec3(0, 0, 1) : glm::normalize(cap.b - cap.a);
+            if (r % 6 == 0) {  // along the axis, inside or outside the cylinder
+                const Vec3 offset = rng.Uniform(0, 1.3 * cap.R) *
+                                    glm::normalize(glm::cross(axis, rng.UnitVector()));
+                ray = {cap.a - 4.0 * axis + offset, (r % 12 == 0 ? 1.0 : -1.0) * axis};
+                if (r % 12 != 0) ray.origin = cap.b + 4.0 * axis + offset;
+            } else if (r % 6 == 1) {  // through an end plane, near the rim
+                const Vec3 target =
+                    (r % 4 < 2 ? cap.a : cap.b) + rng.Uniform(0.8, 1.05) * cap.R * rng.UnitVector();
+                const Vec3 origin = target + 5.0 * rng.UnitVector();
+                ray = {origin, glm::normalize(target - origin)};
+            } else {
+                const Vec3 origin = 6.0 * rng.UnitVector();
+                ray = {origin,
+                       rng.Uniform(0.5, 2) *
+                           glm::normalize(rng.InBox(field.Bounds().Expanded(0.5)) - origin)};
+            }
+            const double lo = 0, hi = 20;
+            double t0 = lo, t1 = hi;
+            const bool meets = field.ClipToSupport(0, ray, &t0, &t1);
+            const auto exact = CapsuleIntervalByBisection(ray, cap.a, cap.b, cap.R, lo, hi);
+            ASSERT_EQ(meets, exact.has_value() && exact->second - exact->first > 1e-9)
+                << "capsule R " << cap.R << " ray " << r;
+            if (!meets) continue;
+            ++hits;
+            EXPECT_NEAR(t0, exact->first, 1e-7) << "capsule R " << cap.R << " ray " << r;
+            EXPECT_NEAR(t1, exact->second, 1e-7) << "capsule R " << cap.R << " ray " << r;
+        }
+    }
+    EXPECT_GT(hits, 1000);
 }
 
 TEST(CompiledField, WarpedCapsulesClipShortSpansToTheirSupport) {
