@@ -455,17 +455,18 @@ double CompiledField::ValueItem(const Item& item, const Vec3& p, WarpedPoint& la
 RegionBound CompiledField::BoundSeenAlong(const Item& item, const Vec3& a, const Vec3& b,
                                           double deviation) const noexcept {
     if (IsCapsuleWhereSeen(item)) return CapsuleBound(capsules_[item.index], a, b, deviation);
-    if (deviation > 0) {  // the tube's ball (only under warps)
-        const Ball tube = Ball::Bounding(a, b);
-        return BoundSeenOver(item, Ball{tube.center, tube.radius + deviation});
-    }
-    if (item.affine == 0) return item.node->BoundAlong(a, b);
-    // Affine maps keep a segment a segment; |∇F| = |Aᵀ ∇G| ≤ ‖A‖₂ |∇G|.
+    // Within `near` of [la, lb] in the node's own space (near > 0 only under warps).
+    const auto bound = [&](const Vec3& la, const Vec3& lb, double near) {
+        if (item.kind == ItemKind::AffineCapsule)
+            return CapsuleBound(capsules_[item.index], la, lb, near);
+        return near > 0 ? item.node->BoundNear(la, lb, near) : item.node->BoundAlong(la, lb);
+    };
+    if (item.affine == 0) return bound(a, b, deviation);
+    // Affine maps keep a segment a segment and widen a tube by at most ‖A‖₂; |∇F| = |Aᵀ ∇G| ≤
+    // ‖A‖₂ |∇G|.
     const FoldedAffine& f = affines_[item.affine];
-    const Vec3 la = f.localFromWorld.Apply(a), lb = f.localFromWorld.Apply(b);
-    RegionBound r = item.kind == ItemKind::AffineCapsule
-                        ? CapsuleBound(capsules_[item.index], la, lb)
-                        : item.node->BoundAlong(la, lb);
+    RegionBound r =
+        bound(f.localFromWorld.Apply(a), f.localFromWorld.Apply(b), deviation * f.stretch);
     r.lipschitz *= f.stretch;
     return r;
 }

@@ -141,6 +141,10 @@ RegionBound ControlledBlend::BoundAlong(const Vec3& a, const Vec3& b) const noex
     return Combine([&](const Node& c) { return c.BoundAlong(a, b); });
 }
 
+RegionBound ControlledBlend::BoundNear(const Vec3& a, const Vec3& b, double radius) const noexcept {
+    return Combine([&](const Node& c) { return c.BoundNear(a, b, radius); });
+}
+
 namespace {
 
 // An edge end: the name of a primitive that is a direct child, or a child's index.

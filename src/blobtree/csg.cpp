@@ -101,6 +101,13 @@ RegionBound CsgNode::BoundAlong(const Vec3& a, const Vec3& b) const noexcept {
     return r;
 }
 
+RegionBound CsgNode::BoundNear(const Vec3& a, const Vec3& b, double radius) const noexcept {
+    RegionBound r = children_[0]->BoundNear(a, b, radius);
+    for (size_t i = 1; i < children_.size(); ++i)
+        r = Combine(r, children_[i]->BoundNear(a, b, radius));
+    return r;
+}
+
 Box CsgNode::SupportBox() const {
     switch (op_) {
         case CsgOp::Union:

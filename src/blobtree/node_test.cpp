@@ -227,6 +227,62 @@ TEST_P(AnyNode, SegmentBoundsHoldAlongTheSegment) {
     }
 }
 
+// Over the points within ρ of a segment (the tube a warp's image of a segment lies in): the
+// value within the range, |∇F| and |ΔF|/|Δp| within the bound, at random points of the tube.
+TEST_P(AnyNode, TubeBoundsHoldNearTheSegment) {
+    const uint64_t seed = 607;
+    test::Rng rng(seed);
+    for (int trial = 0; trial < 300; ++trial) {
+        const Vec3 a = rng.InBox(box.Expanded(0.5));
+        const Vec3 b = a + rng.Uniform(0.01, 2.0) * rng.UnitVector();
+        const double radius = rng.Uniform(0, 0.6);
+        const RegionBound bound = model().BoundNear(a, b, radius);
+        const auto inTube = [&] {
+            return a + rng.Uniform(0, 1) * (b - a) + rng.InBall(Vec3(0), radius);
+        };
+        for (int i = 0; i < 60; ++i) {
+            const Vec3 x = inTube(), y = inTube();
+            const FieldSample s = model().Sample(x);
+            ASSERT_TRUE(bound.value.lo - 1e-12 <= s.value && s.value <= bound.value.hi + 1e-12)
+                << "seed " << seed << " trial " << trial << " value " << s.value << " bound "
+                << bound.value;
+            ASSERT_LE(glm::length(s.gradient), bound.lipschitz * (1 + 1e-9) + 1e-12)
+                << "seed " << seed << " trial " << trial;
+            ASSERT_LE(std::abs(s.value - model().Value(y)),
+                      bound.lipschitz * glm::length(x - y) * (1 + 1e-9) + 1e-12)
+                << "seed " << seed << " trial " << trial;
+        }
+    }
+}
+
+// The same under warps that stretch tubes far more than 1 (a fast twist far from its axis, a
+// tight bend): the tube's image is the tube about the chord widened by the stretch.
+TEST(WarpNode, TubeBoundsHoldWhereTheWarpStretches) {
+    const std::unique_ptr<Node> warps[] = {
+        Twist(120, Line({2.2, -1.5, 0}, {1.8, 1.5, 0.4}, 0.9)),
+        Bend(70, Line({0.2, -1, 0}, {0, 1.5, 0}, 0.8)),
+        Taper(-1, 1, 2.5, 0.3, Line({0.9, -1, 0}, {0.6, 1, 0.2}, 0.7))};
+    test::Rng rng(608);
+    for (const auto& warp : warps) {
+        const Box box = warp->SupportBox();
+        for (int trial = 0; trial < 400; ++trial) {
+            const Vec3 a = rng.InBox(box);
+            const Vec3 b = a + rng.Uniform(0.01, 0.5) * rng.UnitVector();
+            const double radius = rng.Uniform(0.05, 0.4);
+            const RegionBound bound = warp->BoundNear(a, b, radius);
+            for (int i = 0; i < 60; ++i) {
+                const Vec3 x = a + rng.Uniform(0, 1) * (b - a) + rng.InBall(Vec3(0), radius);
+                const FieldSample s = warp->Sample(x);
+                ASSERT_TRUE(bound.value.lo - 1e-12 <= s.value && s.value <= bound.value.hi + 1e-12)
+                    << warp->Kind() << " trial " << trial << " value " << s.value << " bound "
+                    << bound.value;
+                ASSERT_LE(glm::length(s.gradient), bound.lipschitz * (1 + 1e-9) + 1e-12)
+                    << warp->Kind() << " trial " << trial;
+            }
+        }
+    }
+}
+
 TEST_P(AnyNode, FieldVanishesOutsideSupportBox) {
     const uint64_t seed = 404;
     test::Rng rng(seed);

@@ -68,6 +68,13 @@ RegionBound Primitive::BoundAlong(const Vec3& a, const Vec3& b) const noexcept {
     return {ValueOverDistances(d), LipschitzOverDistances(d)};
 }
 
+RegionBound Primitive::BoundNear(const Vec3& a, const Vec3& b, double radius) const noexcept {
+    ++ThreadEvaluationCounters().bounds;
+    const Interval d = skeleton_->DistanceRange(a, b);
+    const Interval near{std::max(0.0, d.lo - radius), d.hi + radius};
+    return {ValueOverDistances(near), LipschitzOverDistances(near)};
+}
+
 double Primitive::LipschitzOverDistances(Interval d) const noexcept {
     const double rMin = skeleton_->MinSupportRadius(), rMax = skeleton_->MaxSupportRadius();
     if (d.lo >= rMax) return 0;

@@ -73,6 +73,10 @@ RegionBound RicciBlend::BoundAlong(const Vec3& a, const Vec3& b) const noexcept 
     return Combine([&](const Node& c) { return c.BoundAlong(a, b); });
 }
 
+RegionBound RicciBlend::BoundNear(const Vec3& a, const Vec3& b, double radius) const noexcept {
+    return Combine([&](const Node& c) { return c.BoundNear(a, b, radius); });
+}
+
 const NodeType& RicciBlend::Description() {
     static const NodeType type{
         .name = "ricci",

@@ -59,6 +59,16 @@ RegionBound SumBlend::BoundAlong(const Vec3& a, const Vec3& b) const noexcept {
     return sum;
 }
 
+RegionBound SumBlend::BoundNear(const Vec3& a, const Vec3& b, double radius) const noexcept {
+    RegionBound sum{Interval(0), 0};
+    for (const auto& c : children_) {
+        const RegionBound cb = c->BoundNear(a, b, radius);
+        sum.value += cb.value;
+        sum.lipschitz += cb.lipschitz;
+    }
+    return sum;
+}
+
 const NodeType& SumBlend::Description() {
     static const NodeType type{
         .name = "blend",

@@ -38,6 +38,14 @@ RegionBound TransformNode::BoundAlong(const Vec3& a, const Vec3& b) const noexce
     return r;
 }
 
+// The tube maps into the one of radius ρ‖A‖₂ about the segment's image.
+RegionBound TransformNode::BoundNear(const Vec3& a, const Vec3& b, double radius) const noexcept {
+    RegionBound r = child_->BoundNear(localFromWorld_.Apply(a), localFromWorld_.Apply(b),
+                                      radius * localStretch_);
+    r.lipschitz *= localStretch_;
+    return r;
+}
+
 Box TransformNode::SupportBox() const {
     return TransformBox(child_->SupportBox(), worldFromLocal_);
 }

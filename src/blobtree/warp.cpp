@@ -278,18 +278,33 @@ WarpedSegment::WarpedSegment(const Warp& warp, const Vec3& a, const Vec3& b) noe
 }
 
 // The child's segment bound where W⁻¹ is linear along the segment (δ = 0: a taper beyond its
-// range, a twist of rate 0), else its bound over the tube's ball. (Widening the chord's segment
-// bound by L·δ instead saved more steps but cost a second child bound each: slower on the node
-// benchmark's twist and bend.)
+// range, a twist of rate 0), else its bound over the tube of radius δ about the chord.
 RegionBound WarpNode::BoundAlong(const Vec3& a, const Vec3& b) const noexcept {
     return WarpedSegment(*warp_, a, b)
         .Bound(
             [&](const Vec3& la, const Vec3& lb, double deviation) {
-                if (deviation == 0) return child_->BoundAlong(la, lb);
-                const Ball tube = Ball::Bounding(la, lb);
-                return child_->Bound(Ball{tube.center, tube.radius + deviation});
+                return deviation == 0 ? child_->BoundAlong(la, lb)
+                                      : child_->BoundNear(la, lb, deviation);
             },
             [&](const Ball& image) { return child_->Bound(image); });
+}
+
+// A point of the tube is within ρ of the segment, and W⁻¹ (stretching by at most s over the
+// tube's ball, which holds both) puts it within s·ρ of that segment point's image, itself within
+// δ of the chord: the tube of radius δ + s·ρ about the chord holds the tube's image. Where that
+// is wider than the image of the tube's ball (or no chord stands for the segment), the ball.
+RegionBound WarpNode::BoundNear(const Vec3& a, const Vec3& b, double radius) const noexcept {
+    const Ball segment = Ball::Bounding(a, b);
+    const Ball ball{segment.center, segment.radius + radius};
+    const double stretch = warp_->InverseStretchBound(ball);
+    const double deviation = warp_->ChordDeviation(a, b);
+    const Vec3 from = warp_->Inverse(a), to = warp_->Inverse(b);
+    const double near = deviation + stretch * radius;  // ∞ for δ = ∞
+    RegionBound r = 0.5 * glm::length(to - from) + near <= ball.radius * stretch
+                        ? child_->BoundNear(from, to, near)
+                        : child_->Bound(Ball{warp_->Inverse(ball.center), ball.radius * stretch});
+    r.lipschitz *= stretch;
+    return r;
 }
 
 // The warp nodes' keys: the warp's own, then the child.

@@ -29,6 +29,7 @@ class ControlledBlend final : public CompositeNode {
                            std::vector<PrimitiveWeight>& out) const override;
     RegionBound Bound(const Ball& region) const noexcept override;
     RegionBound BoundAlong(const Vec3& a, const Vec3& b) const noexcept override;
+    RegionBound BoundNear(const Vec3& a, const Vec3& b, double radius) const noexcept override;
     const std::vector<std::vector<size_t>>& Cliques() const { return cliques_; }
     std::span<const std::vector<size_t>> SummedGroups() const noexcept override { return cliques_; }
     std::unique_ptr<Node> WithChildren(std::vector<std::unique_ptr<Node>> children) const override {

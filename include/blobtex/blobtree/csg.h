@@ -21,6 +21,7 @@ class CsgNode final : public CompositeNode {
                            std::vector<PrimitiveWeight>& out) const override;
     RegionBound Bound(const Ball& region) const noexcept override;
     RegionBound BoundAlong(const Vec3& a, const Vec3& b) const noexcept override;
+    RegionBound BoundNear(const Vec3& a, const Vec3& b, double radius) const noexcept override;
     Box SupportBox() const override;
     // min(F_1, …) and min(F_1, 1 - F_2) can be negative outside the support box.
     bool VanishesOutsideSupport() const override {

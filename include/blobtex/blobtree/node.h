@@ -93,6 +93,15 @@ class Node {
     virtual RegionBound BoundAlong(const Vec3& a, const Vec3& b) const noexcept {
         return Bound(Ball::Bounding(a, b));
     }
+    // Both bounds over the points within `radius` of the segment [a, b] (where a warp's image
+    // of a segment lies: within its chord deviation of the chord): F's range there and a bound
+    // of |∇F|. Primitives answer from their exact distance range along the segment, widened by
+    // the radius (the distance is 1-Lipschitz), much tighter than the bound over the tube's
+    // ball when the segment is long.
+    virtual RegionBound BoundNear(const Vec3& a, const Vec3& b, double radius) const noexcept {
+        const Ball segment = Ball::Bounding(a, b);
+        return Bound(Ball{segment.center, segment.radius + radius});
+    }
     // F ≤ 0 outside this box.
     virtual Box SupportBox() const = 0;
     // Whether F is exactly 0 (not just ≤ 0) outside SupportBox(), so a sum may skip this

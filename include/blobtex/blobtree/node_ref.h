@@ -33,6 +33,9 @@ class NodeRef final : public Node {
     RegionBound BoundAlong(const Vec3& a, const Vec3& b) const noexcept override {
         return target_.BoundAlong(a, b);
     }
+    RegionBound BoundNear(const Vec3& a, const Vec3& b, double radius) const noexcept override {
+        return target_.BoundNear(a, b, radius);
+    }
     Box SupportBox() const override { return target_.SupportBox(); }
     bool VanishesOutsideSupport() const override { return target_.VanishesOutsideSupport(); }
     void ForEachChild(const std::function<void(const Node&)>& visit) const override {

@@ -33,6 +33,7 @@ class Primitive final : public Node {
                            std::vector<PrimitiveWeight>& out) const override;
     RegionBound Bound(const Ball& region) const noexcept override;
     RegionBound BoundAlong(const Vec3& a, const Vec3& b) const noexcept override;
+    RegionBound BoundNear(const Vec3& a, const Vec3& b, double radius) const noexcept override;
     Box SupportBox() const override { return skeleton_->SupportBox(); }
     bool VanishesOutsideSupport() const override { return true; }
     void ForEachChild(const std::function<void(const Node&)>&) const override {}

@@ -18,6 +18,7 @@ class RicciBlend final : public CompositeNode {
                            std::vector<PrimitiveWeight>& out) const override;
     RegionBound Bound(const Ball& region) const noexcept override;
     RegionBound BoundAlong(const Vec3& a, const Vec3& b) const noexcept override;
+    RegionBound BoundNear(const Vec3& a, const Vec3& b, double radius) const noexcept override;
     double Exponent() const { return n_; }
     std::optional<double> PowerSumExponent() const noexcept override { return n_; }
     std::unique_ptr<Node> WithChildren(std::vector<std::unique_ptr<Node>> children) const override {

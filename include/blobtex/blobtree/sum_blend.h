@@ -28,6 +28,7 @@ class SumBlend final : public CompositeNode {
                            std::vector<PrimitiveWeight>& out) const override;
     RegionBound Bound(const Ball& region) const noexcept override;
     RegionBound BoundAlong(const Vec3& a, const Vec3& b) const noexcept override;
+    RegionBound BoundNear(const Vec3& a, const Vec3& b, double radius) const noexcept override;
 };
 
 }  // namespace blobtex

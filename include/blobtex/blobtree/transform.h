@@ -30,6 +30,7 @@ class TransformNode final : public Node {
     RegionBound Bound(const Ball& region) const noexcept override;
     // Affine maps keep a segment a segment: the child answers for the mapped one.
     RegionBound BoundAlong(const Vec3& a, const Vec3& b) const noexcept override;
+    RegionBound BoundNear(const Vec3& a, const Vec3& b, double radius) const noexcept override;
     Box SupportBox() const override;
     bool VanishesOutsideSupport() const override { return child_->VanishesOutsideSupport(); }
     void ForEachChild(const std::function<void(const Node&)>& visit) const override {
