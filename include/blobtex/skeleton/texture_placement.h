@@ -24,6 +24,8 @@ struct TexturePlacement {
     Uv Apply(Uv uv) const noexcept {
         if (mirrorU) uv.u = 1 - uv.u;
         const double su = scaleU * uv.u, sv = scaleV * uv.v;
+        // Most textures are not turned: no sine and cosine per look-up for them.
+        if (rotateDegrees == 0) return {su + offsetU, sv + offsetV};
         const double a = rotateDegrees * Pi / 180, c = std::cos(a), s = std::sin(a);
         return {c * su - s * sv + offsetU, s * su + c * sv + offsetV};
     }
