@@ -157,8 +157,8 @@ bool RayTracer::TraceSpan(const Ray& ray, double a, double b, const std::vector<
         const double tNext = std::min(b, t + step);
         const double fNext = field_.Value(ray.At(tNext), active);
         ++hit_.steps;
-        if (fNext >= T) {
-            hit_.t = Refine(ray, t, f, tNext, fNext, active);
+        if (fNext >= T) {  // a shadow ray needs no more than a point inside
+            hit_.t = anyHit_ ? tNext : Refine(ray, t, f, tNext, fNext, active);
             hit_.point = ray.At(hit_.t);
             return true;
         }
