@@ -147,6 +147,8 @@ bool RayTracer::TraceSpan(const Ray& ray, double a, double b, const std::vector<
             const RegionBound bound = field_.BoundAlong(ray.At(t), ray.At(t + s), active);
             if (bound.value.hi < T) {
                 step = s;  // the interval bound proves no root in [t, t + s]
+            } else if (anyHit_ && ProbeInside(ray, t + s, active)) {
+                return true;  // a shadow ray needs only a point inside
             } else {
                 // F(t + h) ≤ f + λh < T for h < (T - f)/λ, λ bounding |∇F| over [t, t + s].
                 step = bound.lipschitz > 0 ? std::min(s, (T - f) / bound.lipschitz) : s;
@@ -168,6 +170,16 @@ bool RayTracer::TraceSpan(const Ray& ray, double a, double b, const std::vector<
     lastT_ = lastEnd_ = t;
     lastF_ = f;
     return false;
+}
+
+// A shadow ray's step that its bound does not prove clear may end inside: F at its end, once,
+// tells (and saves the Lipschitz steps that would creep up to the surface from outside).
+bool RayTracer::ProbeInside(const Ray& ray, double t, const std::vector<uint32_t>& active) {
+    ++hit_.steps;
+    if (field_.Value(ray.At(t), active) < field_.Iso()) return false;
+    hit_.t = t;
+    hit_.point = ray.At(t);
+    return true;
 }
 
 // F is continuous and every item is 0 on the boundary of its support box: a span that

@@ -88,6 +88,8 @@ class RayTracer {
     bool TraceSpan(const Ray& ray, double a, double b, const std::vector<uint32_t>& active);
     // Segment tracing with chord steps (see above) over a span of capsule and ring terms.
     bool TraceChordSpan(const Ray& ray, double a, double b, const std::vector<uint32_t>& active);
+    // Whether F ≥ T at ray(t) (counted); if so, fills hit_ there.
+    bool ProbeInside(const Ray& ray, double t, const std::vector<uint32_t>& active);
     // F at the start of a span when it is known without evaluating it.
     std::optional<double> StartValue(double a) const;
     // Where this query has spent its budget, true (and counted once) from then on.
