@@ -15,13 +15,8 @@ for variant in release sanitize; do
   fi
   cmake -S . -B "build/$variant" -G Ninja "${flags[@]}"
   cmake --build "build/$variant" -j "$jobs"
-  # Under the sanitizers a failed test runs once more: LeakSanitizer's exit-time tracer now and
-  # then crashes ("Tracer caught signal 11") while TBB's worker threads wind down, after the
-  # test itself passed. The suite is deterministic, so a failure of ours fails twice.
-  repeat=()
-  if [ "$variant" = sanitize ]; then repeat=(--repeat until-pass:2); fi
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-    ctest --test-dir "build/$variant" --output-on-failure -j "$jobs" "${repeat[@]}"
+    ctest --test-dir "build/$variant" --output-on-failure -j "$jobs"
 done
 # The Python module (built in the Release tree only) against the command line built beside it,
 # with Debian's python3 (PATH may put another python3 first).
