@@ -10,6 +10,7 @@
 
 #include "blobtex/blobtree/compiled_sum.h"
 #include "blobtex/field/soft_object_kernel.h"
+#include "blobtex/skeleton/segment_geometry.h"
 #include "testutil/testutil.h"
 #include "testutil/trees.h"
 
@@ -434,16 +435,25 @@ TEST(WarpNode, BendOfALineIsAnArcOfATorus) {
     }
 }
 
+// The warps the Warp tests sample: a twist, a taper with both kinks inside the sampled box, and
+// a bend each way.
+struct SampledWarps {
+    const TwistWarp twist{50 * Pi / 180};
+    const TaperWarp taper{-0.5, 1, 1.4, 0.5};
+    const BendWarp bend{40 * Pi / 180}, bendBack{-30 * Pi / 180};
+    const Warp* all[4] = {&twist, &taper, &bend, &bendBack};  // point into this object
+    SampledWarps() = default;
+    SampledWarps(const SampledWarps&) = delete;
+    SampledWarps& operator=(const SampledWarps&) = delete;
+};
+
 // A warp's inverse along a segment stays within ChordDeviation δ of the chord between its ends'
 // images, at equal parameters — within 4δ·u(1 - u) at parameter u: dense sampling over random
 // segments, including tapers across their kinks and bends near their centre line.
 TEST(Warp, InverseStaysWithinTheChordDeviation) {
-    const TwistWarp twist(50 * Pi / 180);
-    const TaperWarp taper(-0.5, 1, 1.4, 0.5);
-    const BendWarp bend(40 * Pi / 180), bendBack(-30 * Pi / 180);
-    const Warp* warps[] = {&twist, &taper, &bend, &bendBack};
+    const SampledWarps sampled;
     test::Rng rng(71);
-    for (const Warp* w : warps) {
+    for (const Warp* w : sampled.all) {
         int bounded = 0;
         for (int trial = 0; trial < 2000; ++trial) {
             const Vec3 a = rng.InBox(Box{Vec3(-2), Vec3(2)});
@@ -463,22 +473,19 @@ TEST(Warp, InverseStaysWithinTheChordDeviation) {
     }
     // Linear along a segment: a taper beyond its range, a twist of rate 0, a level segment under
     // a twist or a taper (one rotation, one scale all along), one along a bend's axis.
-    EXPECT_EQ(taper.ChordDeviation({0.3, 1.2, 0}, {0.5, 3, 1}), 0);
+    EXPECT_EQ(sampled.taper.ChordDeviation({0.3, 1.2, 0}, {0.5, 3, 1}), 0);
     EXPECT_EQ(TwistWarp(0).ChordDeviation({0.3, -1, 0}, {1, 2, 0.5}), 0);
-    EXPECT_EQ(twist.ChordDeviation({0.3, 0.4, -1}, {1.5, 0.4, 2}), 0);
-    EXPECT_EQ(taper.ChordDeviation({0.3, 0.4, -1}, {1.5, 0.4, 2}), 0);
-    EXPECT_EQ(bend.ChordDeviation({0.3, 0.4, -1}, {0.3, 0.4, 2}), 0);
+    EXPECT_EQ(sampled.twist.ChordDeviation({0.3, 0.4, -1}, {1.5, 0.4, 2}), 0);
+    EXPECT_EQ(sampled.taper.ChordDeviation({0.3, 0.4, -1}, {1.5, 0.4, 2}), 0);
+    EXPECT_EQ(sampled.bend.ChordDeviation({0.3, 0.4, -1}, {0.3, 0.4, 2}), 0);
 }
 
 // How fast W⁻¹ carries a point moving along a segment: |J_{W⁻¹}(p) u| ≤ InverseStretchAlong at
 // every sampled p, and that is no more than the stretch over the segment's ball.
 TEST(Warp, InverseStretchAlongBoundsTheJacobianAlongTheSegment) {
-    const TwistWarp twist(50 * Pi / 180);
-    const TaperWarp taper(-0.5, 1, 1.4, 0.5);
-    const BendWarp bend(40 * Pi / 180), bendBack(-30 * Pi / 180);
-    const Warp* warps[] = {&twist, &taper, &bend, &bendBack};
+    const SampledWarps sampled;
     test::Rng rng(72);
-    for (const Warp* w : warps) {
+    for (const Warp* w : sampled.all) {
         for (int trial = 0; trial < 2000; ++trial) {
             const Vec3 a = rng.InBox(Box{Vec3(-2), Vec3(2)});
             const Vec3 b = a + rng.Uniform(0.01, 2.0) * rng.UnitVector();
@@ -494,22 +501,19 @@ TEST(Warp, InverseStretchAlongBoundsTheJacobianAlongTheSegment) {
         }
     }
     // Across a twist's axis the bound stays near 1, far below the ball's stretch at that range.
-    EXPECT_LT(twist.InverseStretchAlong({-2, 0.1, 0}, {2, 0.1, 0}), 1.0 + 1e-12);
+    EXPECT_LT(sampled.twist.InverseStretchAlong({-2, 0.1, 0}, {2, 0.1, 0}), 1.0 + 1e-12);
 }
 
 // The box of a warped capsule holds every point whose inverse image is in the capsule (dense
 // sampling around it), and for a twist and a taper it is no wider than the box of the capsule's
 // own box warped (the bend takes that one).
 TEST(Warp, ForwardBoxOfCapsuleHoldsItsImage) {
-    const TwistWarp twist(50 * Pi / 180);
-    const TaperWarp taper(-0.5, 1, 1.4, 0.5);
-    const BendWarp bend(40 * Pi / 180), bendBack(-30 * Pi / 180);
-    const Warp* warps[] = {&twist, &taper, &bend, &bendBack};
+    const SampledWarps sampled;
     test::Rng rng(73);
-    for (const Warp* w : warps) {
+    for (const Warp* w : sampled.all) {
         for (int trial = 0; trial < 40; ++trial) {
             const Vec3 a = rng.InBox(Box{Vec3(-1.5), Vec3(1.5)});
-            const Vec3 b = a + rng.Uniform(0, 1.5) * rng.UnitVector();
+            const Vec3 b = a + rng.Uniform(0.05, 1.5) * rng.UnitVector();  // a segment, not a point
             const double radius = rng.Uniform(0.2, 1);
             const Box box = w->ForwardBoxOfCapsule(a, b, radius);
             Box local;
@@ -525,8 +529,7 @@ TEST(Warp, ForwardBoxOfCapsuleHoldsItsImage) {
             for (int k = 0; k < 4000; ++k) {
                 const Vec3 p = rng.InBox(around);
                 const Vec3 q = w->Inverse(p);
-                const double s = std::clamp(
-                    glm::dot(q - a, b - a) / std::max(LengthSquared(b - a), 1e-300), 0.0, 1.0);
+                const double s = detail::ClosestSegmentParameter(q, a, b);
                 if (glm::length(q - (a + s * (b - a))) >= radius) continue;
                 ++inside;
                 ASSERT_TRUE(box.Contains(p)) << w->Kind() << " trial " << trial << " p " << p;
