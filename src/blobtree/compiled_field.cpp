@@ -844,10 +844,10 @@ bool CompiledField::ClipToSupport(uint32_t i, const Ray& ray, double* t0,
 // parameter t): where the chord is farther than R + δ from the skeleton, the curve is farther
 // than R. So the chord clipped to the capsule of radius R + δ (to a capped cylinder around it,
 // cheaper) holds the support: most rays that reach a warped item's box miss its support, and
-// this sees it at once (at 0.6 of the instructions of sphere tracing). What is left, sphere
-// tracing narrows: the clearance g(t) = dist(W⁻¹(B ray(t)), skeleton) - R moves at most as fast
-// as W⁻¹ carries the ray's point (the distance is 1-Lipschitz), so stepping by g/speed from
-// either end never passes the support; cut short near the surface of the support or after a
+// this sees it at once (the twist's clips at 0.7 of the instructions sphere tracing took). What is
+// left, sphere tracing narrows: the clearance g(t) = dist(W⁻¹(B ray(t)), skeleton) - R moves at
+// most as fast as W⁻¹ carries the ray's point (the distance is 1-Lipschitz), so stepping by g/speed
+// from either end never passes the support; cut short near the surface of the support or after a
 // few steps (what is left is still a valid interval, only wider).
 bool CompiledField::ClipToWarpedCapsule(const Item& item, const Ray& ray, double* t0,
                                         double* t1) const noexcept {
