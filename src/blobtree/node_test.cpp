@@ -539,6 +539,48 @@ TEST(Warp, ForwardBoxOfCapsuleHoldsItsImage) {
     }
 }
 
+// A bend's box of a box is the box of its image, an annular sector: it holds the images of
+// dense samples of the box (the forward map written out here: θ = k y, ρ = 1/k - x,
+// world = (1/k - ρ cos θ, ρ sin θ, z)) and exceeds them by no more than the sampling's spacing.
+TEST(BendWarp, ForwardBoxIsTheBoxOfTheSector) {
+    test::Rng rng(79);
+    for (const double rate : {0.3, 0.7, -0.5}) {
+        const BendWarp bend(rate);
+        const double k = std::abs(rate), sign = rate < 0 ? -1 : 1;
+        for (int trial = 0; trial < 30; ++trial) {
+            // Boxes where every point is reached (ρ > 0, |θ| < π), some across θ = 0 or ±π/2.
+            const Vec3 lo(sign * rng.Uniform(-2, 0.5 / k), rng.Uniform(-2.5, 2) / k,
+                          rng.Uniform(-1, 1));
+            const Vec3 size(rng.Uniform(0.05, 0.4 / k), rng.Uniform(0.1, 0.5) / k,
+                            rng.Uniform(0.1, 1));
+            Box local;
+            local.Extend(lo);
+            local.Extend(lo + Vec3(sign * size.x, size.y, size.z));
+            if (!(std::abs(local.lo.y) * k < Pi && std::abs(local.hi.y) * k < Pi)) continue;
+            const Box box = bend.ForwardBox(local);
+            Box image;
+            constexpr int N = 60;
+            for (int i = 0; i <= N; ++i)
+                for (int j = 0; j <= N; ++j)
+                    for (int m = 0; m <= 1; ++m) {
+                        const Vec3 q = local.lo + Vec3(i, j, m) / Vec3(N, N, 1) * local.Extent();
+                        const double rho = 1 / k - sign * q.x, theta = k * q.y;
+                        const Vec3 p(sign * (1 / k - rho * std::cos(theta)), rho * std::sin(theta),
+                                     q.z);
+                        image.Extend(p);
+                        ASSERT_TRUE(box.Expanded(1e-9).Contains(p)) << "trial " << trial;
+                    }
+            // The samples' spacing along the outer arc bounds how far inside the true box the
+            // sampled one can be.
+            const double spacing = (1 / k + 2) * k * local.Extent().y / N + local.Extent().x / N;
+            for (int c = 0; c < 3; ++c) {
+                EXPECT_LE(image.lo[c] - box.lo[c], spacing) << "trial " << trial << " axis " << c;
+                EXPECT_LE(box.hi[c] - image.hi[c], spacing) << "trial " << trial << " axis " << c;
+            }
+        }
+    }
+}
+
 TEST(ControlledBlend, CompleteGraphSumsAndNoEdgesIsAUnion) {
     const auto sum = Controlled({{0, 1}}, Point({-0.5, 0, 0}, 2), Point({0.5, 0, 0}, 2));
     const auto uni = Controlled({}, Point({-0.5, 0, 0}, 2), Point({0.5, 0, 0}, 2));

@@ -227,13 +227,36 @@ double BendWarp::ChordDeviation(const Vec3& aWorld, const Vec3& bWorld) const no
     return dxy * dxy * (1 / rho + 1 / (k_ * rho * rho)) / 8;
 }
 
+// The box's image is an annular sector, ρ ∈ [1/k - x_hi, 1/k - x_lo] and θ ∈ [k y_lo, k y_hi]
+// (times its z range): its box holds the sector's four corners and the outer arc's points where
+// θ passes a multiple of π/2. Only ρ ≥ 0 and θ ∈ [-π, π] are ever reached (W⁻¹ gives no
+// others), so the sector is clipped to them: a box wider than that maps to at most the disc.
+// (The box of the whole disc, as before, is 3× wider than the node benchmark's bent lines.)
 Box BendWarp::ForwardBox(const Box& localIn) const {
     if (localIn.IsEmpty()) return localIn;
     Box local;
     local.Extend(Mirrored(localIn.lo));
     local.Extend(Mirrored(localIn.hi));
-    const double rho = std::max(std::abs(radius_ - local.lo.x), std::abs(radius_ - local.hi.x));
-    Box world{{radius_ - rho, -rho, local.lo.z}, {radius_ + rho, rho, local.hi.z}};
+    const double rhoHi = std::max(radius_ - local.lo.x, 0.0);
+    const double rhoLo = std::clamp(radius_ - local.hi.x, 0.0, rhoHi);
+    const double thetaLo = std::clamp(k_ * local.lo.y, -Pi, Pi);
+    const double thetaHi = std::clamp(k_ * local.hi.y, thetaLo, Pi);
+    Box world;
+    const auto add = [&](double rho, double cosTheta, double sinTheta) {
+        world.Extend(Vec3(radius_ - rho * cosTheta, rho * sinTheta, local.lo.z));
+    };
+    for (const double theta : {thetaLo, thetaHi})
+        for (const double rho : {rhoLo, rhoHi}) add(rho, std::cos(theta), std::sin(theta));
+    constexpr double Quadrant = Pi / 2;
+    constexpr double Cos[4] = {1, 0, -1, 0}, Sin[4] = {0, 1, 0, -1};
+    for (int m = static_cast<int>(std::ceil(thetaLo / Quadrant));
+         m <= static_cast<int>(std::floor(thetaHi / Quadrant)); ++m)
+        add(rhoHi, Cos[(m % 4 + 4) % 4], Sin[(m % 4 + 4) % 4]);
+    // The corners' sines and cosines are rounded: widen by more than their error.
+    const double slack = 1e-12 * (radius_ + rhoHi);
+    world.lo -= Vec3(slack, slack, 0);
+    world.hi += Vec3(slack, slack, 0);
+    world.hi.z = local.hi.z;
     Box out;
     out.Extend(Mirrored(world.lo));
     out.Extend(Mirrored(world.hi));
