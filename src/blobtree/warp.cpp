@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 #include "blobtex/math/trig.h"
 
@@ -127,18 +128,20 @@ double TaperWarp::InverseStretchAlong(const Vec3& a, const Vec3& b) const noexce
 }
 
 // f = (x h(y), y, z h(y)) with h = 1/s: where s is linear (slope σ), h' = -σ/s², h'' = 2σ²/s³
-// and |f''| ≤ 2|D_xz||D_y||h'| + ρ D_y² h''; at y = from and y = to, h' jumps by up to |σ|/s²,
-// so f' by up to ρ |D_y| |σ|/s².
+// and |f''| ≤ 2|D_xz||D_y||h'| + ρ D_y² h'', both largest where s is least along the segment
+// (at an end: s is monotone); at y = from and y = to, h' jumps by up to σ/s², so f' by up to
+// ρ |D_y| σ/s² there. (With s's least value over the whole taper instead of the segment's, the
+// node benchmark's camera rays got chords 2-3 times as wide.)
 double TaperWarp::ChordDeviation(const Vec3& a, const Vec3& b) const noexcept {
     const double yLo = std::min(a.y, b.y), yHi = std::max(a.y, b.y);
     if (yHi <= y0_ || yLo >= y1_) return 0;  // s is constant along the segment: W⁻¹ is linear
-    const double sMin = std::min(s0_, s1_), sigma = std::abs(s1_ - s0_) / (y1_ - y0_);
+    const double sMin = std::min(Scale(yLo), Scale(yHi)), sigma = std::abs(s1_ - s0_) / (y1_ - y0_);
     const double rho = MaxAxisDistance(a, b), dy = std::abs(b.y - a.y);
     const double slope = sigma / (sMin * sMin);  // the largest |h'|
     double deviation =
         dy * (2 * Norm2(b.x - a.x, b.z - a.z) * slope + 2 * dy * slope * sigma * rho / sMin) / 8;
-    for (double kink : {y0_, y1_})
-        if (yLo < kink && kink < yHi) deviation += rho * dy * slope / 4;
+    for (const auto& [kink, s] : {std::pair{y0_, s0_}, std::pair{y1_, s1_}})
+        if (yLo < kink && kink < yHi) deviation += rho * dy * sigma / (s * s) / 4;
     return deviation;
 }
 
@@ -211,9 +214,9 @@ double BendWarp::InverseStretchAlong(const Vec3& aWorld, const Vec3& bWorld) con
 }
 
 // f = (1/k - ρ, θ/k, z) in polar coordinates (ρ, θ) about the centre (1/k, 0): the Hessians of
-// ρ and θ have norms 1/ρ and 1/ρ², so |f''| ≤ |D_xy|² (1/ρ + 1/(k ρ²)) with ρ its least value on
-// the segment (z passes through unchanged). θ jumps by 2π across the half-line y = 0, x > 1/k:
-// no chord there.
+// ρ and θ have norms 1/ρ and 1/ρ², so f'' = (-ρ'', θ''/k, 0) has |f''| ≤ |D_xy|² √(1/ρ² +
+// 1/(kρ²)²) with ρ its least value on the segment (z passes through unchanged). θ jumps by 2π
+// across the half-line y = 0, x > 1/k: no chord there.
 double BendWarp::ChordDeviation(const Vec3& aWorld, const Vec3& bWorld) const noexcept {
     const Vec3 a = Mirrored(aWorld), b = Mirrored(bWorld);
     const double infinity = std::numeric_limits<double>::infinity();
@@ -224,7 +227,7 @@ double BendWarp::ChordDeviation(const Vec3& aWorld, const Vec3& bWorld) const no
     const double rho = LeastCentreDistance(a, b);
     if (!(rho * k_ * MaxStretch > 1)) return infinity;
     const double dxy = Norm2(b.x - a.x, b.y - a.y);
-    return dxy * dxy * (1 / rho + 1 / (k_ * rho * rho)) / 8;
+    return dxy * dxy * Norm2(1 / rho, 1 / (k_ * rho * rho)) / 8;
 }
 
 // The box's image is an annular sector, ρ ∈ [1/k - x_hi, 1/k - x_lo] and θ ∈ [k y_lo, k y_hi]
