@@ -200,6 +200,7 @@ bool RayTracer::TraceChordSpan(const Ray& ray, double a, double b,
                                const std::vector<uint32_t>& active) {
     const double T = field_.Iso();
     const double minStep = 1e-6 * field_.Size();
+    const double closeEnough = std::max(minStep, 1e-3 * field_.TypicalItemSize());
     double t = a;
     std::optional<double> f = StartValue(a);  // F(t), where known
     if (f && *f >= T) {  // the span starts inside (a ray starting inside the surface)
@@ -250,13 +251,13 @@ bool RayTracer::TraceChordSpan(const Ray& ray, double a, double b,
                 }
                 // The first crossing is between the bounds' first roots (F < T before the upper
                 // bound's, F ≥ T at the lower bound's): once they are within a thousandth of a
-                // typical item's size, the root of F itself between them is found (Illinois, to
-                // the least step), not the next chord's (2-3 chords a hit before, each as dear
-                // as ~8 values of F). A crossing found there is the first unless F crosses T
-                // three times within that gap (a ray grazing a sliver thinner than it), and is
-                // never farther than the gap from it.
-                // (The two polished roots may swap when they all but coincide.)
-                if (root && inside - *root <= 1e-3 * field_.TypicalItemSize()) {
+                // typical item's size (or the least step), the root of F itself between them is
+                // found (Illinois, to the least step), not the next chord's (2-3 chords a hit
+                // before, each as dear as ~8 values of F). A crossing found there is the first
+                // unless F crosses T three times within that gap (a ray grazing a sliver thinner
+                // than it), and is never farther than the gap from it. (The two polished roots may
+                // swap when they all but coincide.)
+                if (root && inside - *root <= closeEnough) {
                     const double end = std::max(inside, *root);
                     const double fEnd = valueAt(end);
                     if (fEnd >= T) {
