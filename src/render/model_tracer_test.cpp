@@ -474,7 +474,10 @@ TEST(RayTracer, PastItsStepBudgetARayIsMarchedAndCounted) {
           "0.5, 0], radius: 1}}, {point: {center: [0, 0.6, 0], radius: 1.4}}]}}}"}) {
         const Traced t(model);
         RayTracer tracer(t.field, Intersector::Polynomial, &t.spans);
-        tracer.SetStepBudget(2);
+        // One step: most rays need more (a hit under the twist takes a chord and F's values
+        // between the bounds' roots).
+        constexpr int Budget = 1;
+        tracer.SetStepBudget(Budget);
         test::Rng rng(11);
         int hits = 0;
         for (int i = 0; i < 200; ++i) {
@@ -484,7 +487,7 @@ TEST(RayTracer, PastItsStepBudgetARayIsMarchedAndCounted) {
             const auto hit = tracer.Intersect(ray, 0, 10);
             ASSERT_EQ(hit.has_value(), expected.has_value()) << model << " ray " << i;
             const double rayLength = 2 * std::sqrt(3.0) * t.field.Size();
-            EXPECT_LE(tracer.LastSteps(), 2 + rayLength / tracer.MarchStep() + 2 + 100)
+            EXPECT_LE(tracer.LastSteps(), Budget + rayLength / tracer.MarchStep() + 2 + 100)
                 << "ray " << i;
             if (!hit) continue;
             ++hits;

@@ -272,12 +272,11 @@ bool RayTracer::TraceChordSpan(const Ray& ray, double a, double b,
                 if (chord) safe = std::max(safe, (root ? *root : t + s) - t);
             }
             // The next chord reaches just the point known to be inside, when there is one: its
-            // allowance shrinks with the square of that gap. Else it is 8 times this step: a
-            // shadow ray leaving the surface takes a short first step, and doubling from there
-            // crept out in 3-4 more chords (8 and 16 times: 2.6 % fewer instructions on the node
-            // benchmark's twist; the rest of the span at once: 13 % more, as its chord is wide).
+            // allowance shrinks with the square of that gap. Else it is twice this step (8 times
+            // saved the node benchmark's twist 2-3 % of its instructions, and cost its circle
+            // 42 %: a ring's longer chords fail their bound).
             const double gap = inside - (t + safe);
-            candidate = gap > 0 && std::isfinite(gap) ? gap : 8 * std::max(safe, minStep);
+            candidate = gap > 0 && std::isfinite(gap) ? gap : 2 * std::max(safe, minStep);
         }
         const double step = std::max(safe, OverBudget() ? MarchStep() : minStep);
         const double tNext = std::min(b, t + step);
