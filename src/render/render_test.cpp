@@ -205,6 +205,27 @@ TEST(Renderer, ImageIsIdenticalWhateverTheThreadCount) {
     EXPECT_EQ(g1.rgb, Render(scene, s).rgb);
 }
 
+// RenderSettings::stepBudget reaches every ray query: with one step each, rays are marched
+// (counted), and the surface they find is the same (marching refines each sign change).
+TEST(Renderer, TheStepBudgetBoundsEveryRayAndIsCounted) {
+    const Scene scene = SceneFromYaml(
+        "model: {twist: {rate: 40, child: {blend: [{line: {from: [-1.2, -0.5, 0], to: [1.2, 0.5, "
+        "0], radius: 1}}, {point: {center: [0, 0.6, 0], radius: 1.4}}]}}}");
+    RenderSettings s = Small(48, 36, 1);
+    const RenderResult full = Render(scene, s);
+    EXPECT_EQ(full.stats.budgetFallbacks, 0u);
+    s.stepBudget = 1;
+    const RenderResult marched = Render(scene, s);
+    EXPECT_GT(marched.stats.budgetFallbacks, 100u);  // most of the rays that reach the model
+    ASSERT_EQ(marched.rgb.size(), full.rgb.size());
+    size_t differ = 0;
+    for (size_t i = 0; i < full.rgb.size(); ++i) {
+        ASSERT_TRUE(std::isfinite(marched.rgb[i]));
+        differ += std::abs(marched.rgb[i] - full.rgb[i]) > 2.0f / 255;
+    }
+    EXPECT_LE(differ, full.rgb.size() / 100);
+}
+
 TEST(Renderer, EndPointCacheKeepsTheImageAndIsTheSameOnAnyThreadCount) {
     // Zoomed onto the default scene's neck, where every sample's eq.-7 path bends: samples a
     // thirtieth of a coarse cache block apart, so the cache interpolates most of them. Its end

@@ -466,6 +466,7 @@ RenderResult Render(const Scene& scene, const RenderSettings& settings) {
     const WhittedShader shader(scene, shading, field);
     tbb::enumerable_thread_specific<ThreadState> states([&] {
         ThreadState ts(plan, settings.intersector);
+        ts.tracer.SetStepBudget(settings.stepBudget);
         ts.mapping.timed = settings.timeTexturing;
         return ts;
     });

@@ -62,6 +62,13 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     settings.width = settings.height = 8;
     settings.spp = 1;
     settings.threads = 1;
+    // A ray's work is bounded by the step budget and the march after it (~40 000 evaluations
+    // of the items in reach): a degenerate model (a cone 5 units wide at one end, 0.14 long,
+    // in a repeated controlled blend) took 47 s for this 8×8 under the sanitizers, running
+    // out of steps on most rays. This harness looks for wrong numbers, not slow ones: a
+    // smaller budget keeps such inputs within the time bound, and marching still refines a
+    // sign change exactly.
+    settings.stepBudget = 1024;
     settings.mapping = scene.mapping.value_or(MappingMode::Field);
     const RenderResult r = Render(scene, settings);
     for (float x : r.rgb) Expect(std::isfinite(x));

@@ -78,6 +78,10 @@ class ModelTracer {
     uint64_t SphereFallbacks() const { return SumOverTracers(&RayTracer::SphereFallbacks); }
     // Over every part's tracer (RayTracer::BudgetFallbacks).
     uint64_t BudgetFallbacks() const { return SumOverTracers(&RayTracer::BudgetFallbacks); }
+    // Every part's tracer's (RayTracer::SetStepBudget).
+    void SetStepBudget(int budget) {
+        for (RayTracer& t : tracers_) t.SetStepBudget(budget);
+    }
 
   private:
     using Part = TracePlan::Part;

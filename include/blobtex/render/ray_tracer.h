@@ -78,7 +78,7 @@ class RayTracer {
     static constexpr int StepBudget = 1 << 15;
     // Rays (queries) that used up StepBudget and were finished by marching.
     uint64_t BudgetFallbacks() const { return budgetFallbacks_; }
-    // For tests: a smaller budget.
+    // A smaller budget (tests, the fuzz harness).
     void SetStepBudget(int budget) { stepBudget_ = budget; }
     // The marching step: 1/4096 of the scene's size (a ray crosses the bounds in ≤ 7 100).
     double MarchStep() const;

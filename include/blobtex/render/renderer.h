@@ -29,6 +29,9 @@ struct RenderSettings {
     int threads = 0;  // 0: all cores
     uint64_t seed = 0;
     Intersector intersector = Intersector::Polynomial;
+    // Field evaluations a ray query may take before the rest of it is marched (a budget
+    // fallback, counted): a smaller budget bounds a pathological scene's rays more tightly.
+    int stepBudget = RayTracer::StepBudget;
     // Compiled (default) or Tree: the reference the compiled field is tested against.
     FieldEvaluator evaluator = FieldEvaluator::Compiled;
     Filter filter = Filter::Box;
