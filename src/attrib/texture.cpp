@@ -17,17 +17,22 @@ Vec3 Texel(const Image& img, int x, int y) {
 
 Vec3 SampleImage(const Image& img, double u, double down) noexcept {
     // Texel centres at (i + 0.5)/w; u wraps, the row clamps.
-    const double x = (u - std::floor(u)) * img.width - 0.5;
-    const double y = std::clamp(down, 0.0, 1.0) * img.height - 0.5;
+    const int w = img.width, h = img.height;
+    const double x = (u - std::floor(u)) * w - 0.5;
+    const double y = std::clamp(down, 0.0, 1.0) * h - 0.5;
     const double fx = std::floor(x), fy = std::floor(y);
-    const double ax = x - fx, ay = y - fy;
-    const int x0 = static_cast<int>(fx), y0 = static_cast<int>(fy);
-    auto wrapX = [&](int i) { return ((i % img.width) + img.width) % img.width; };
-    auto clampY = [&](int j) { return std::clamp(j, 0, img.height - 1); };
-    const Vec3 top =
-        (1 - ax) * Texel(img, wrapX(x0), clampY(y0)) + ax * Texel(img, wrapX(x0 + 1), clampY(y0));
-    const Vec3 bottom = (1 - ax) * Texel(img, wrapX(x0), clampY(y0 + 1)) +
-                        ax * Texel(img, wrapX(x0 + 1), clampY(y0 + 1));
+    // For finite coordinates x lies in [-0.5, w - 0.5] and y in [-0.5, h - 0.5], so a column
+    // wraps by one compare (the remainders this replaces were four integer divisions); NaNs
+    // and infinities take the first texel.
+    const bool inX = fx >= -1 && fx < w, inY = fy >= -1 && fy < h;
+    const double ax = inX ? x - fx : 0, ay = inY ? y - fy : 0;
+    int x0 = inX ? static_cast<int>(fx) : 0;
+    if (x0 < 0) x0 += w;
+    const int x1 = x0 + 1 == w ? 0 : x0 + 1;
+    const int yi = inY ? static_cast<int>(fy) : 0;
+    const int y0 = std::max(yi, 0), y1 = std::min(yi + 1, h - 1);
+    const Vec3 top = (1 - ax) * Texel(img, x0, y0) + ax * Texel(img, x1, y0);
+    const Vec3 bottom = (1 - ax) * Texel(img, x0, y1) + ax * Texel(img, x1, y1);
     return (1 - ay) * top + ay * bottom;
 }
 

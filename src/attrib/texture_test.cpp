@@ -1,13 +1,69 @@
-// The procedural textures against their definitions: stripes' closed form and slope bound,
-// noise's seamlessness in u, range and continuity.
+// The textures against their definitions: images' bilinear look-up (wrapping in u, clamping
+// rows), stripes' closed form and slope bound, noise's seamlessness in u, range and continuity.
 #include "blobtex/attrib/texture.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace blobtex {
 namespace {
+
+// A 5×3 image whose texel (i, j) is (i, j, i·j), so that every look-up is checkable by hand.
+Image Ramp() {
+    Image img;
+    img.width = 5;
+    img.height = 3;
+    for (int j = 0; j < img.height; ++j)
+        for (int i = 0; i < img.width; ++i)
+            for (int c : {i, j, i * j}) img.rgb.push_back(static_cast<float>(c));
+    return img;
+}
+
+// The bilinear look-up by its definition: texel centres at (i + 1/2)/w, columns taken modulo
+// w, rows clamped.
+Vec3 BilinearByDefinition(const Image& img, double u, double down) {
+    const double x = u * img.width - 0.5, y = down * img.height - 0.5;
+    const double fx = std::floor(x), fy = std::floor(y);
+    const auto texel = [&](double i, double j) {
+        const int col = static_cast<int>(std::fmod(std::fmod(i, img.width) + img.width, img.width));
+        const int row = static_cast<int>(std::clamp(j, 0.0, img.height - 1.0));
+        const size_t k = 3 * (static_cast<size_t>(row) * img.width + col);
+        return Vec3(img.rgb[k], img.rgb[k + 1], img.rgb[k + 2]);
+    };
+    const double ax = x - fx, ay = std::clamp(y, -0.5, img.height - 0.5) - fy;
+    return (1 - ay) * ((1 - ax) * texel(fx, fy) + ax * texel(fx + 1, fy)) +
+           ay * ((1 - ax) * texel(fx, fy + 1) + ax * texel(fx + 1, fy + 1));
+}
+
+TEST(ImageTexture, IsBilinearBetweenTexelCentresWrappingInUAndClampingRows) {
+    const Image img = Ramp();
+    // At a texel's centre, the texel.
+    const Vec3 centre = SampleImage(img, 3.5 / 5, 1.5 / 3);
+    EXPECT_NEAR(glm::length(centre - Vec3(3, 1, 3)), 0, 1e-12);
+    // Across the seam: a quarter texel left of u = 0 is 3/4 of the last column and 1/4 of the
+    // first; u and u + 2 look up the same.
+    const Vec3 seam = SampleImage(img, -0.05, 0.5);
+    EXPECT_NEAR(glm::length(seam - Vec3(0.75 * 4, 1, 0.75 * 4)), 0, 1e-12);
+    EXPECT_NEAR(glm::length(SampleImage(img, 1.95, 0.5) - seam), 0, 1e-12);
+    // Rows clamp: above the first centre and below the last, the edge rows.
+    EXPECT_NEAR(glm::length(SampleImage(img, 0.5, 0.0) - Vec3(2, 0, 0)), 0, 1e-12);
+    EXPECT_NEAR(glm::length(SampleImage(img, 0.5, 1.0) - Vec3(2, 2, 4)), 0, 1e-12);
+    // Everywhere on a fine grid, u from -2 to 2 and down beyond [0, 1] (clamped), as defined.
+    for (int a = -400; a <= 400; ++a)
+        for (int b = -10; b <= 70; ++b) {
+            const double u = a / 200.0 + 1e-7, down = b / 60.0;
+            const Vec3 got = SampleImage(img, u, down);
+            const Vec3 want = BilinearByDefinition(img, u, std::clamp(down, 0.0, 1.0));
+            ASSERT_NEAR(glm::length(got - want), 0, 1e-9) << "u " << u << " down " << down;
+        }
+    // Non-finite coordinates give a finite colour (never a read outside the image).
+    for (double bad : {std::nan(""), HUGE_VAL, -HUGE_VAL}) {
+        EXPECT_TRUE(IsFinite(SampleImage(img, bad, 0.5)));
+        EXPECT_TRUE(IsFinite(SampleImage(img, 0.5, bad)));
+    }
+}
 
 TextureSpec Stripes(double count, double softness, int axis) {
     TextureSpec t;
