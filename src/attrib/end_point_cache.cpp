@@ -21,16 +21,6 @@ uint64_t Pack(const std::array<int64_t, 3>& n) {
     return key;
 }
 
-// splitmix64's finaliser, a bijection that keeps 0 at 0: neighbouring lattice indices to
-// unrelated shards (top bits) and table slots (low bits).
-uint64_t Mix(uint64_t x) {
-    x ^= x >> 30;
-    x *= 0xbf58476d1ce4e5b9ULL;
-    x ^= x >> 27;
-    x *= 0x94d049bb133111ebULL;
-    return x ^ (x >> 31);
-}
-
 // The quadratic Lagrange weights of the nodes at 0, 1, 2 at s.
 std::array<double, 3> QuadraticWeights(double s) {
     return {0.5 * (s - 1) * (s - 2), s * (2 - s), 0.5 * s * (s - 1)};
@@ -131,7 +121,7 @@ Vec3 EndPointCache::EndFrom(const Vec3& pS, TrajectoryResult& r) const {
 }
 
 Vec3 EndPointCache::NodeEnd(const std::array<int64_t, 3>& n, TrajectoryResult& r) const {
-    const uint64_t key = Mix(Pack(n));
+    const uint64_t key = MixKey(Pack(n));
     Shard& shard = shards_[key >> (64 - ShardBits)];
     {
         std::lock_guard<std::mutex> lock(shard.mutex);
@@ -148,7 +138,7 @@ Vec3 EndPointCache::NodeEnd(const std::array<int64_t, 3>& n, TrajectoryResult& r
 
 const EndPointCache::Block* EndPointCache::Find(int level, const std::array<int64_t, 3>& index,
                                                 TrajectoryResult& r) const {
-    const uint64_t key = Mix(~Pack(index) + static_cast<uint64_t>(level));  // never 0
+    const uint64_t key = MixKey(~Pack(index) + static_cast<uint64_t>(level));  // never 0
     Shard& shard = shards_[key >> (64 - ShardBits)];
     {
         std::lock_guard<std::mutex> lock(shard.mutex);

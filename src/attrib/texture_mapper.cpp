@@ -201,7 +201,11 @@ TextureMapper::TextureMapper(const Node& root, const std::vector<const Primitive
     // Built in spatial order: consecutive partner queries then meet the same BVH nodes.
     SortSpatially(textured);
     entries_.reserve(textured.size());
-    for (const Primitive* p : textured) AddCache(entries_.emplace(p, MakeEntry(*p)).first->second);
+    for (const Primitive* p : textured) {
+        Entry& e = entries_.emplace(p, MakeEntry(*p)).first->second;
+        AddCache(e);
+        texturedEntries_.Insert(PrimitiveKey(p), &e);  // entries_' elements stay where they are
+    }
 }
 
 TextureMapper::~TextureMapper() = default;

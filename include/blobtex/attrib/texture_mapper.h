@@ -4,6 +4,7 @@
 // colours, never the (u, v) themselves (docs/maths.md).
 #pragma once
 
+#include <cstdint>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -18,6 +19,7 @@
 #include "blobtex/attrib/mapping.h"
 #include "blobtex/attrib/texture.h"
 #include "blobtex/attrib/trajectory.h"
+#include "blobtex/core/flat_key_map.h"
 #include "blobtex/core/named_choices.h"
 
 namespace blobtex {
@@ -202,8 +204,11 @@ class TextureMapper {
     void AddCache(Entry& e) const;
     // The textured primitive's entry, or null for untextured ones.
     const Entry* Textured(const Primitive* p) const {
-        const auto it = entries_.find(p);
-        return it == entries_.end() ? nullptr : &it->second;
+        const Entry* const* e = texturedEntries_.Find(PrimitiveKey(p));
+        return e ? *e : nullptr;
+    }
+    static uint64_t PrimitiveKey(const Primitive* p) {
+        return MixKey(reinterpret_cast<uintptr_t>(p));  // never 0: p is not null
     }
     // Any primitive's entry, built on first use for the untextured ones.
     const Entry& Find(const Primitive* p) const;
@@ -225,6 +230,9 @@ class TextureMapper {
     std::vector<RegionState> regions_;                         // [0]: outside every region
     std::unordered_map<const Primitive*, uint32_t> regionOf_;  // the regions' primitives
     std::unordered_map<const Primitive*, Entry> entries_;      // textured primitives
+    // entries_ looked up by every textured point: std::unordered_map's prime bucket count is
+    // a 64-bit division per look-up.
+    FlatKeyMap<const Entry*> texturedEntries_;
     mutable std::mutex lazyMutex_;
     mutable std::unordered_map<const Primitive*, std::unique_ptr<Entry>> lazy_;  // the others
 };

@@ -4,7 +4,7 @@
 // count costs a 64-bit division per look-up and its nodes a pointer chase each, which
 // sampling the default render's CPU time found at 3% of an untextured render's (the
 // instruction counts hide it: a division and a missed load are one instruction each).
-// Keys must already be well mixed (the caller's hash); 0 marks an empty slot.
+// Keys must already be well mixed (the caller's hash, e.g. MixKey below); 0 marks an empty slot.
 #pragma once
 
 #include <cstddef>
@@ -13,6 +13,16 @@
 #include <vector>
 
 namespace blobtex {
+
+// splitmix64's finaliser, a bijection that keeps 0 at 0: nearby keys (lattice indices,
+// pointers) to unrelated slots, low bits and high bits alike.
+inline uint64_t MixKey(uint64_t x) {
+    x ^= x >> 30;
+    x *= 0xbf58476d1ce4e5b9ULL;
+    x ^= x >> 27;
+    x *= 0x94d049bb133111ebULL;
+    return x ^ (x >> 31);
+}
 
 template <class Value>
 class FlatKeyMap {
