@@ -40,6 +40,12 @@ std::vector<NodeCase> Cases() {
          [] {
              return Cone({0, -1, 0}, {0.3, 1.5, 0}, 1.6, 0.6);
          }},
+        // A cone whose radius changes 17 times faster than along its length (a fuzzer's
+        // spike): bounds over regions near either end use the radii there.
+        {"steep_cone",
+         [] {
+             return Cone({0, -0.05, 0}, {0.1, 0.05, 0}, 2.5, 0.08);
+         }},
         {"circle",
          [] {
              return Circle({0, 0, 0}, {0.2, 1, 0.1}, 1.2, 0.9);
@@ -353,6 +359,40 @@ TEST(Primitive, LoneSurfaceAtHalfTheSupportRadius) {
     EXPECT_NEAR(m.model->Value({1, 1.5, 0}), 0.5, 1e-15);
     EXPECT_NEAR(m.model->Value({0, 4, 0}), 0.5, 1e-15);
     EXPECT_NEAR(m.primitives[0]->SurfaceDistance(0.5, 2), 1.0, 1e-12);
+}
+
+// Far from a steep cone's thin end its field is as steep as a ball of the radii there: the
+// bounds over a region use the support radii of the parameters t it projects to, not the
+// thinnest end's everywhere (which made segment tracing take ~10^5 steps a ray).
+TEST(ConePrimitive, BoundsFarFromTheThinEndUseTheRadiiThere) {
+    const double rFat = 5.0, rThin = 0.007, length = 0.14;
+    const auto cone = Cone({0, 0, 0}, {length, 0, 0}, rFat, rThin);
+    const Primitive& p = *cone->AsPrimitive();
+    const Kernel& k = p.GetKernel();
+    const double slopeR = (rFat - rThin) / length;
+    // Behind the fat end (t clamped to 0, R = 5 for every point of the segment).
+    const RegionBound behind = p.BoundAlong({-3, -1, 0.5}, {-3, 1, -0.5});
+    EXPECT_LE(behind.lipschitz, k.Lipschitz(rFat) + k.UnitRadiusSensitivity() / rFat * slopeR);
+    EXPECT_LT(behind.lipschitz, 0.01 * k.Lipschitz(rThin));
+    // The radii along a segment are R(t) between its ends' parameters, widened by a margin.
+    const Interval mid = p.GetSkeleton().SupportRadiusRange({0.035, 1, 0}, {0.07, -1, 0}, 0);
+    EXPECT_NEAR(mid.lo, rFat + (rThin - rFat) * 0.5, 1e-12);
+    EXPECT_NEAR(mid.hi, rFat + (rThin - rFat) * 0.25, 1e-12);
+    const Interval wide = p.GetSkeleton().SupportRadiusRange({0.035, 1, 0}, {0.07, -1, 0}, 1);
+    EXPECT_NEAR(wide.lo, rThin, 1e-12);
+    EXPECT_NEAR(wide.hi, rFat, 1e-12);
+    // And the bound still holds there: sampled gradients within it.
+    test::Rng rng(11);
+    for (int i = 0; i < 2000; ++i) {
+        const Vec3 a = rng.InBox(Box{{-6, -6, -6}, {6, 6, 6}});
+        const Vec3 b = a + rng.Uniform(0.001, 1.0) * rng.UnitVector();
+        const RegionBound bound = p.BoundAlong(a, b);
+        for (int j = 0; j <= 10; ++j) {
+            const FieldSample f = p.Sample(a + (j / 10.0) * (b - a));
+            ASSERT_LE(glm::length(f.gradient), bound.lipschitz * (1 + 1e-9) + 1e-12) << i;
+            ASSERT_TRUE(bound.value.lo - 1e-12 <= f.value && f.value <= bound.value.hi + 1e-12);
+        }
+    }
 }
 
 TEST(ConePrimitive, FieldUsesTheLocalRadius) {

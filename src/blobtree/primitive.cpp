@@ -49,41 +49,45 @@ Interval Primitive::DistanceBound(const Ball& region) const noexcept {
     return {std::max(0.0, d - region.radius), d + region.radius};
 }
 
-Interval Primitive::ValueOverDistances(Interval d) const noexcept {
-    // f grows with R at fixed r, so the extreme radii give the extreme values.
-    const Interval f{kernel_->ValueBound(d, skeleton_->MinSupportRadius()).lo,
-                     kernel_->ValueBound(d, skeleton_->MaxSupportRadius()).hi};
-    return strength_ * f;
-}
-
 RegionBound Primitive::Bound(const Ball& region) const noexcept {
     ++ThreadEvaluationCounters().bounds;
     const Interval d = DistanceBound(region);
-    return {ValueOverDistances(d), LipschitzOverDistances(d)};
+    const Interval radii =
+        skeleton_->SupportRadiusRange(region.center, region.center, region.radius);
+    return {ValueOverDistances(d, radii), LipschitzOverDistances(d, radii)};
 }
 
 RegionBound Primitive::BoundAlong(const Vec3& a, const Vec3& b) const noexcept {
     ++ThreadEvaluationCounters().bounds;
     const Interval d = skeleton_->DistanceRange(a, b);
-    return {ValueOverDistances(d), LipschitzOverDistances(d)};
+    const Interval radii = skeleton_->SupportRadiusRange(a, b, 0);
+    return {ValueOverDistances(d, radii), LipschitzOverDistances(d, radii)};
 }
 
 RegionBound Primitive::BoundNear(const Vec3& a, const Vec3& b, double radius) const noexcept {
     ++ThreadEvaluationCounters().bounds;
     const Interval d = skeleton_->DistanceRange(a, b);
     const Interval near{std::max(0.0, d.lo - radius), d.hi + radius};
-    return {ValueOverDistances(near), LipschitzOverDistances(near)};
+    const Interval radii = skeleton_->SupportRadiusRange(a, b, radius);
+    return {ValueOverDistances(near, radii), LipschitzOverDistances(near, radii)};
 }
 
-double Primitive::LipschitzOverDistances(Interval d) const noexcept {
-    const double rMin = skeleton_->MinSupportRadius(), rMax = skeleton_->MaxSupportRadius();
-    if (d.lo >= rMax) return 0;
-    // |∂f/∂r| over the distances, for the worst radius; plus |∂f/∂R| |∇R| for the cone.
-    double slope = std::max(kernel_->SlopeBound(d, rMin), kernel_->SlopeBound(d, rMax));
-    if (rMin != rMax) {
-        slope = kernel_->Lipschitz(rMin);  // the peak may sit at any radius in between
-        slope += kernel_->UnitRadiusSensitivity() / rMin * skeleton_->SupportRadiusSlope();
-    }
+Interval Primitive::ValueOverDistances(Interval d, Interval radii) const noexcept {
+    // f grows with R at fixed r, so the extreme radii give the extreme values.
+    const Interval f{kernel_->ValueBound(d, radii.lo).lo, kernel_->ValueBound(d, radii.hi).hi};
+    return strength_ * f;
+}
+
+double Primitive::LipschitzOverDistances(Interval d, Interval radii) const noexcept {
+    if (d.lo >= radii.hi) return 0;
+    if (radii.lo == radii.hi) return std::abs(strength_) * kernel_->SlopeBound(d, radii.lo);
+    // f = h(r²/R²): ∂f/∂r = G(r/R)/R with G(x) = 2x h'(x²), so over r in d and R in radii
+    // |∂f/∂r| ≤ max G over [d.lo/R_hi, d.hi/R_lo], / R_lo — the slope bound at R_lo over the
+    // distances [d.lo R_lo/R_hi, d.hi]. With R varying (the cone), |∂f/∂R| |∇R| ≤
+    // max|2s h'(s)| / R_lo · |∇R|.
+    const double slope =
+        kernel_->SlopeBound({d.lo * (radii.lo / radii.hi), d.hi}, radii.lo) +
+        kernel_->UnitRadiusSensitivity() / radii.lo * skeleton_->SupportRadiusSlope();
     return std::abs(strength_) * slope;
 }
 

@@ -75,6 +75,14 @@ class Skeleton {
     virtual double MaxSupportRadius() const noexcept = 0;
     // An upper bound of |∇R| (0 unless the radius varies).
     virtual double SupportRadiusSlope() const noexcept { return 0; }
+    // The support radii R(p) of the points within `margin` of the segment [a, b] (a = b: of a
+    // ball): the whole range unless the radius varies. A cone's field is as steep as its
+    // thinnest end only near that end; bounds over regions far from it use the radii there.
+    virtual Interval SupportRadiusRange(const Vec3& a, const Vec3& b,
+                                        double margin) const noexcept {
+        (void)a, (void)b, (void)margin;
+        return {MinSupportRadius(), MaxSupportRadius()};
+    }
     // A box containing the open support {p : r(p) < R(p)}.
     virtual Box SupportBox() const = 0;
     // Exact: does the closed segment [a, b] meet the open support {r < R}? (§4.2 cull.)
