@@ -375,10 +375,10 @@ TEST(ConePrimitive, BoundsFarFromTheThinEndUseTheRadiiThere) {
     EXPECT_LE(behind.lipschitz, k.Lipschitz(rFat) + k.UnitRadiusSensitivity() / rFat * slopeR);
     EXPECT_LT(behind.lipschitz, 0.01 * k.Lipschitz(rThin));
     // The radii along a segment are R(t) between its ends' parameters, widened by a margin.
-    const Interval mid = p.GetSkeleton().SupportRadiusRange({0.035, 1, 0}, {0.07, -1, 0}, 0);
+    const Interval mid = p.GetSkeleton().SupportRadiiNear({0.035, 1, 0}, {0.07, -1, 0}, 0).range;
     EXPECT_NEAR(mid.lo, rFat + (rThin - rFat) * 0.5, 1e-12);
     EXPECT_NEAR(mid.hi, rFat + (rThin - rFat) * 0.25, 1e-12);
-    const Interval wide = p.GetSkeleton().SupportRadiusRange({0.035, 1, 0}, {0.07, -1, 0}, 1);
+    const Interval wide = p.GetSkeleton().SupportRadiiNear({0.035, 1, 0}, {0.07, -1, 0}, 1).range;
     EXPECT_NEAR(wide.lo, rThin, 1e-12);
     EXPECT_NEAR(wide.hi, rFat, 1e-12);
     // And the bound still holds there: sampled gradients within it.
@@ -391,6 +391,17 @@ TEST(ConePrimitive, BoundsFarFromTheThinEndUseTheRadiiThere) {
             const FieldSample f = p.Sample(a + (j / 10.0) * (b - a));
             ASSERT_LE(glm::length(f.gradient), bound.lipschitz * (1 + 1e-9) + 1e-12) << i;
             ASSERT_TRUE(bound.value.lo - 1e-12 <= f.value && f.value <= bound.value.hi + 1e-12);
+        }
+    }
+    // A segment across the axis inside the slab: R is the same all along it, but ∇R is not 0
+    // there, so the bound of |∇f| keeps the radius term.
+    for (double x : {0.02, 0.07, 0.12}) {
+        const Vec3 a(x, -3, 0.4), b(x, 3, 0.4);
+        const RegionBound bound = p.BoundAlong(a, b);
+        for (int j = 0; j <= 600; ++j) {
+            const FieldSample f = p.Sample(a + (j / 600.0) * (b - a));
+            ASSERT_LE(glm::length(f.gradient), bound.lipschitz * (1 + 1e-9) + 1e-12)
+                << "x " << x << " j " << j;
         }
     }
 }

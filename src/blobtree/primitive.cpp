@@ -52,24 +52,24 @@ Interval Primitive::DistanceBound(const Ball& region) const noexcept {
 RegionBound Primitive::Bound(const Ball& region) const noexcept {
     ++ThreadEvaluationCounters().bounds;
     const Interval d = DistanceBound(region);
-    const Interval radii =
-        skeleton_->SupportRadiusRange(region.center, region.center, region.radius);
-    return {ValueOverDistances(d, radii), LipschitzOverDistances(d, radii)};
+    const Skeleton::SupportRadii radii =
+        skeleton_->SupportRadiiNear(region.center, region.center, region.radius);
+    return {ValueOverDistances(d, radii.range), LipschitzOverDistances(d, radii)};
 }
 
 RegionBound Primitive::BoundAlong(const Vec3& a, const Vec3& b) const noexcept {
     ++ThreadEvaluationCounters().bounds;
     const Interval d = skeleton_->DistanceRange(a, b);
-    const Interval radii = skeleton_->SupportRadiusRange(a, b, 0);
-    return {ValueOverDistances(d, radii), LipschitzOverDistances(d, radii)};
+    const Skeleton::SupportRadii radii = skeleton_->SupportRadiiNear(a, b, 0);
+    return {ValueOverDistances(d, radii.range), LipschitzOverDistances(d, radii)};
 }
 
 RegionBound Primitive::BoundNear(const Vec3& a, const Vec3& b, double radius) const noexcept {
     ++ThreadEvaluationCounters().bounds;
     const Interval d = skeleton_->DistanceRange(a, b);
     const Interval near{std::max(0.0, d.lo - radius), d.hi + radius};
-    const Interval radii = skeleton_->SupportRadiusRange(a, b, radius);
-    return {ValueOverDistances(near, radii), LipschitzOverDistances(near, radii)};
+    const Skeleton::SupportRadii radii = skeleton_->SupportRadiiNear(a, b, radius);
+    return {ValueOverDistances(near, radii.range), LipschitzOverDistances(near, radii)};
 }
 
 Interval Primitive::ValueOverDistances(Interval d, Interval radii) const noexcept {
@@ -78,16 +78,17 @@ Interval Primitive::ValueOverDistances(Interval d, Interval radii) const noexcep
     return strength_ * f;
 }
 
-double Primitive::LipschitzOverDistances(Interval d, Interval radii) const noexcept {
-    if (d.lo >= radii.hi) return 0;
-    if (radii.lo == radii.hi) return std::abs(strength_) * kernel_->SlopeBound(d, radii.lo);
-    // f = h(r²/R²): ∂f/∂r = G(r/R)/R with G(x) = 2x h'(x²), so over r in d and R in radii
+double Primitive::LipschitzOverDistances(Interval d,
+                                         const Skeleton::SupportRadii& radii) const noexcept {
+    const double rLo = radii.range.lo, rHi = radii.range.hi;
+    if (d.lo >= rHi) return 0;
+    if (rLo == rHi && radii.slope == 0) return std::abs(strength_) * kernel_->SlopeBound(d, rLo);
+    // f = h(r²/R²): ∂f/∂r = G(r/R)/R with G(x) = 2x h'(x²), so over r in d and R in the range
     // |∂f/∂r| ≤ max G over [d.lo/R_hi, d.hi/R_lo], / R_lo — the slope bound at R_lo over the
-    // distances [d.lo R_lo/R_hi, d.hi]. With R varying (the cone), |∂f/∂R| |∇R| ≤
-    // max|2s h'(s)| / R_lo · |∇R|.
-    const double slope =
-        kernel_->SlopeBound({d.lo * (radii.lo / radii.hi), d.hi}, radii.lo) +
-        kernel_->UnitRadiusSensitivity() / radii.lo * skeleton_->SupportRadiusSlope();
+    // distances [d.lo R_lo/R_hi, d.hi]; and where R varies (a cone's slab; a segment across
+    // its axis sees one R with ∇R ≠ 0), |∂f/∂R| |∇R| ≤ max|2s h'(s)| / R_lo · |∇R|.
+    const double slope = kernel_->SlopeBound({d.lo * (rLo / rHi), d.hi}, rLo) +
+                         kernel_->UnitRadiusSensitivity() / rLo * radii.slope;
     return std::abs(strength_) * slope;
 }
 

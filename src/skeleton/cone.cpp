@@ -36,18 +36,21 @@ double ConeSkeleton::SupportRadiusSlope() const noexcept {
     return std::abs(radiusTo_ - radiusFrom_) / length_;
 }
 
-Interval ConeSkeleton::SupportRadiusRange(const Vec3& a, const Vec3& b,
-                                          double margin) const noexcept {
+Skeleton::SupportRadii ConeSkeleton::SupportRadiiNear(const Vec3& a, const Vec3& b,
+                                                      double margin) const noexcept {
     // t(p) is affine in p, so over the segment it spans [t(a), t(b)], widened by margin/l for
-    // the points near it, then clamped as Closest clamps it; R(t) is affine in t.
-    const double ta = glm::dot(a - from_, axis_) / length_,
-                 tb = glm::dot(b - from_, axis_) / length_;
-    const double lo = std::clamp(std::min(ta, tb) - margin / length_, 0.0, 1.0);
-    const double hi = std::clamp(std::max(ta, tb) + margin / length_, 0.0, 1.0);
-    if (!(lo <= hi)) return {MinSupportRadius(), MaxSupportRadius()};  // NaN
+    // the points near it, then clamped as Closest clamps it; R(t) is affine in t, and ∇R is 0
+    // where t is clamped (beyond either end).
+    const double ta = glm::dot(a - from_, axis_) / length_;
+    const double tb = glm::dot(b - from_, axis_) / length_;
+    const double tLo = std::min(ta, tb) - margin / length_,
+                 tHi = std::max(ta, tb) + margin / length_;
+    if (!(tLo <= tHi)) return {{MinSupportRadius(), MaxSupportRadius()}, SupportRadiusSlope()};
+    const double lo = std::clamp(tLo, 0.0, 1.0), hi = std::clamp(tHi, 0.0, 1.0);
     const double rLo = radiusFrom_ + (radiusTo_ - radiusFrom_) * lo;
     const double rHi = radiusFrom_ + (radiusTo_ - radiusFrom_) * hi;
-    return {std::min(rLo, rHi), std::max(rLo, rHi)};
+    const bool inSlab = tLo < 1 && tHi > 0;
+    return {{std::min(rLo, rHi), std::max(rLo, rHi)}, inSlab ? SupportRadiusSlope() : 0.0};
 }
 
 Box ConeSkeleton::SupportBox() const {

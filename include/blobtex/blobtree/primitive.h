@@ -54,9 +54,9 @@ class Primitive final : public Node {
     // The interval of distances to the skeleton over the ball: distance is 1-Lipschitz.
     Interval DistanceBound(const Ball& region) const noexcept;
     // f's range and |∇f|'s bound over points at distances d from the skeleton whose support
-    // radii lie in `radii` (the skeleton's SupportRadiusRange over the region).
+    // radii and |∇R| are bounded by `radii` (the skeleton's SupportRadiiNear the region).
     Interval ValueOverDistances(Interval d, Interval radii) const noexcept;
-    double LipschitzOverDistances(Interval d, Interval radii) const noexcept;
+    double LipschitzOverDistances(Interval d, const Skeleton::SupportRadii& radii) const noexcept;
 
     std::string name_;
     std::unique_ptr<Skeleton> skeleton_;

@@ -21,8 +21,8 @@ class ConeSkeleton final : public Skeleton {
     double MinSupportRadius() const noexcept override;
     double MaxSupportRadius() const noexcept override;
     double SupportRadiusSlope() const noexcept override;
-    Interval SupportRadiusRange(const Vec3& a, const Vec3& b,
-                                double margin) const noexcept override;
+    SupportRadii SupportRadiiNear(const Vec3& a, const Vec3& b,
+                                  double margin) const noexcept override;
     Box SupportBox() const override;
     bool SegmentMeetsSupport(const Vec3& a, const Vec3& b) const noexcept override;
     Interval DistanceRange(const Vec3& a, const Vec3& b) const noexcept override;

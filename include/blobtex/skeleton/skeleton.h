@@ -76,12 +76,17 @@ class Skeleton {
     // An upper bound of |∇R| (0 unless the radius varies).
     virtual double SupportRadiusSlope() const noexcept { return 0; }
     // The support radii R(p) of the points within `margin` of the segment [a, b] (a = b: of a
-    // ball): the whole range unless the radius varies. A cone's field is as steep as its
-    // thinnest end only near that end; bounds over regions far from it use the radii there.
-    virtual Interval SupportRadiusRange(const Vec3& a, const Vec3& b,
-                                        double margin) const noexcept {
+    // ball), and a bound of |∇R| there: the whole range and SupportRadiusSlope() unless the
+    // radius varies. A cone's field is as steep as its thinnest end only near that end; bounds
+    // over regions far from it use the radii there.
+    struct SupportRadii {
+        Interval range;
+        double slope = 0;
+    };
+    virtual SupportRadii SupportRadiiNear(const Vec3& a, const Vec3& b,
+                                          double margin) const noexcept {
         (void)a, (void)b, (void)margin;
-        return {MinSupportRadius(), MaxSupportRadius()};
+        return {{MinSupportRadius(), MaxSupportRadius()}, SupportRadiusSlope()};
     }
     // A box containing the open support {p : r(p) < R(p)}.
     virtual Box SupportBox() const = 0;
